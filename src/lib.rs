@@ -1,0 +1,31 @@
+//! # DP Lab
+//!
+//! An interactive teaching lab for ship dynamic positioning under sea waves, implementing
+//! Vedyakova (2020), "Multi-purpose control law for marine dynamic positioning system under the
+//! influence of sea waves", with the consistent equation set of `spec/DP-MODEL.md`.
+//!
+//! - [`sim`]: the core (model, observer, controller, corrector tuning, estimator, scenarios). No
+//!   GUI, IO or clock.
+//! - [`session`]: a simulation advanced in real time at a chosen speed, with the state report the
+//!   GUI and the browser API share.
+//! - `cli` (native): the headless `dp-sim` runner and its CSV of spec §15.
+//! - `app` (feature `gui`): the egui/eframe app.
+//!
+//! | paper | code |
+//! |---|---|
+//! | (1)–(2) plant | [`sim::vessel::Vessel`] |
+//! | (5) observer | [`sim::observer::ObserverGains::derivatives`] |
+//! | (7) PD law | [`sim::controller::PdGains::tau_dp`] |
+//! | (14) K_Δ | [`sim::controller::astatic_gain`] |
+//! | (8) F(s) | [`sim::corrector::transfer`] |
+//! | (18)–(20) P(s) | [`sim::tuning::WaveToThrust::p`] |
+//! | (23) F* | [`sim::tuning::WaveToThrust::f_star`] |
+//! | (27)–(33) β, μ | [`sim::tuning::tune`] |
+//! | (37)–(51) estimator | [`sim::estimator::FrequencyEstimator::update`] |
+//! | (57), (59) waves | [`sim::waves`] |
+//! | (58) astatic corrector | [`sim::corrector::CorrectorMode::Astatic`] |
+
+#[cfg(not(target_arch = "wasm32"))]
+pub mod cli;
+pub mod session;
+pub mod sim;

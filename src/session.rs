@@ -1,0 +1,207 @@
+//! A simulation advanced in wall-clock time at a chosen speed: what the GUI and the browser API
+//! drive. It never reads a clock: the caller passes the elapsed wall time of each frame, and the
+//! session turns it into a whole number of fixed steps (the remainder is carried to the next frame).
+//!
+//! [`Session::state`] is the report shared by the GUI's readouts and `window.dpLab.state()`.
+
+use serde::Serialize;
+
+use crate::sim::{ConfigError, CorrectorMode, ScenarioConfig, SimError, Simulation};
+
+/// Speeds offered to the user: simulated seconds per wall-clock second. `f64::INFINITY` means as
+/// fast as the per-frame step budget allows.
+pub const SPEEDS: [f64; 5] = [0.0, 1.0, 10.0, 100.0, f64::INFINITY];
+
+/// Steps a single frame may take, whatever the speed: keeps a frame inside its budget
+/// (about 2 µs a step, so 4000 steps ≈ 8 ms natively).
+pub const MAX_STEPS_PER_FRAME: usize = 4000;
+
+/// Wave periods over which the wave-frequency thrust amplitude is fitted for the live readout.
+pub const FIT_PERIODS: f64 = 4.0;
+
+/// The state report of spec'd browser API (`dpLab.state()`), also used by the GUI readouts.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct StateReport {
+    /// Simulated time [s].
+    pub t: f64,
+    /// Advancing (speed > 0 and no error).
+    pub running: bool,
+    /// The divergence message, if the run stopped.
+    pub error: Option<String>,
+    /// Active corrector mode: `astatic` | `dynamical` | `off` | `fixed`.
+    pub mode: &'static str,
+    /// True wave frequency [rad/s].
+    pub omega: f64,
+    /// Estimated frequency ω̂ [rad/s].
+    pub omega_hat: f64,
+    /// Frequency the corrector is tuned to [rad/s].
+    pub w_tuned: f64,
+    /// η = [x m, y m, ψ rad].
+    pub eta: [f64; 3],
+    /// η* = [x m, y m, ψ rad].
+    pub eta_star: [f64; 3],
+    /// τ = [X N, Y N, N N·m].
+    pub tau: [f64; 3],
+    /// Fitted wave-frequency thrust amplitude over the last few wave periods [N, N, N·m].
+    pub wave_thrust_amp: Option<[f64; 3]>,
+    /// Simulation speed (simulated s per wall s; `null` = as fast as possible).
+    pub speed: Option<f64>,
+    /// Name of the scenario.
+    pub scenario: String,
+    /// Tunings done.
+    pub retunes: u64,
+    /// The last tuning error, if the last tuning failed.
+    pub tuning_error: Option<String>,
+}
+
+/// A simulation with a speed and a step accumulator.
+#[derive(Debug, Clone)]
+pub struct Session {
+    sim: Simulation,
+    speed: f64,
+    carry_steps: f64,
+}
+
+impl Session {
+    /// A session on a validated configuration, running at 1×.
+    pub fn new(config: ScenarioConfig) -> Result<Self, ConfigError> {
+        Ok(Self { sim: Simulation::new(config)?, speed: 1.0, carry_steps: 0.0 })
+    }
+
+    /// A session on a preset (`paper1`, `paper2`).
+    pub fn preset(name: &str) -> Result<Self, ConfigError> {
+        Self::new(ScenarioConfig::preset(name)?)
+    }
+
+    /// The simulation.
+    pub fn sim(&self) -> &Simulation {
+        &self.sim
+    }
+
+    /// The simulation, to apply changes.
+    pub fn sim_mut(&mut self) -> &mut Simulation {
+        &mut self.sim
+    }
+
+    /// Simulated seconds per wall second (0 = paused, ∞ = as fast as possible).
+    pub fn speed(&self) -> f64 {
+        self.speed
+    }
+
+    /// Sets the speed; negative or NaN is refused.
+    pub fn set_speed(&mut self, speed: f64) -> Result<(), ConfigError> {
+        if speed.is_nan() || speed < 0.0 {
+            return Err(ConfigError::invalid("speed", "must be ≥ 0 (0 pauses)", speed));
+        }
+        self.speed = speed;
+        self.carry_steps = 0.0;
+        Ok(())
+    }
+
+    /// Advancing: speed > 0 and no divergence.
+    pub fn running(&self) -> bool {
+        self.speed > 0.0 && self.sim.error().is_none()
+    }
+
+    /// Advances by the steps that `wall_dt_s` of wall time is worth at the current speed, at most
+    /// `max_steps`. Returns the steps taken. A divergence pauses the session (the error stays in
+    /// [`Simulation::error`]).
+    pub fn advance(&mut self, wall_dt_s: f64, max_steps: usize) -> usize {
+        if !self.running() || !(wall_dt_s.is_finite() && wall_dt_s > 0.0) {
+            return 0;
+        }
+        let wanted = if self.speed.is_infinite() {
+            max_steps as f64
+        } else {
+            self.carry_steps + self.speed * wall_dt_s / self.sim.config().dt
+        };
+        let n = (wanted.floor() as usize).min(max_steps);
+        // Do not pile up work the frame budget could not do: a slow frame must not cause a burst.
+        self.carry_steps = if n == max_steps { 0.0 } else { wanted - n as f64 };
+        self.steps(n)
+    }
+
+    /// Takes `n` steps now (also when paused); stops early at a divergence.
+    pub fn steps(&mut self, n: usize) -> usize {
+        for i in 0..n {
+            if self.sim.step().is_err() {
+                self.speed = 0.0;
+                return i;
+            }
+        }
+        n
+    }
+
+    /// Sets one dotted configuration key (the CLI vocabulary).
+    pub fn set(&mut self, key: &str, value: &str) -> Result<(), ConfigError> {
+        self.sim.set(key, value)
+    }
+
+    /// Loads a preset and restarts on it; the speed is kept.
+    pub fn load_preset(&mut self, name: &str) -> Result<(), ConfigError> {
+        let cap = self.sim.history().capacity();
+        self.sim = Simulation::with_history(ScenarioConfig::preset(name)?, cap)?;
+        self.carry_steps = 0.0;
+        Ok(())
+    }
+
+    /// Restarts at t = 0 with the current configuration.
+    pub fn reset(&mut self) {
+        self.sim.reset();
+        self.carry_steps = 0.0;
+    }
+
+    /// The state report.
+    pub fn state(&self) -> StateReport {
+        let sim = &self.sim;
+        let last = sim.last_sample();
+        let eta = sim.state().fixed_rows::<3>(3);
+        StateReport {
+            t: sim.time(),
+            running: self.running(),
+            error: sim.error().map(SimError::to_string),
+            mode: last.map_or(sim.mode(), |s| s.mode).name(),
+            omega: last.map_or_else(|| sim.config().wave.schedule[0][1], |s| s.w_true),
+            omega_hat: sim.omega_hat(),
+            w_tuned: sim.coeffs().omega_rad_s,
+            eta: [eta[0], eta[1], eta[2]],
+            eta_star: last.map_or([0.0; 3], |s| s.eta_star.into()),
+            tau: last.map_or([0.0; 3], |s| s.tau.into()),
+            wave_thrust_amp: sim.wave_thrust_amplitude(FIT_PERIODS).map(Into::into),
+            speed: self.speed.is_finite().then_some(self.speed),
+            scenario: sim.config().name.clone(),
+            retunes: sim.stats().retunes,
+            tuning_error: sim.stats().last_tuning_error.as_ref().map(ToString::to_string),
+        }
+    }
+
+    /// The state report as JSON text.
+    pub fn state_json(&self) -> String {
+        serde_json::to_string(&self.state()).unwrap_or_else(|e| format!("{{\"error\":\"{e}\"}}"))
+    }
+
+    /// The active mode.
+    pub fn mode(&self) -> CorrectorMode {
+        self.sim.mode()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn wall_time_becomes_whole_steps_with_carry() {
+        let mut s = Session::preset("paper1").expect("preset");
+        // 1× at dt = 0.05: 0.03 s of wall time is 0.6 step; two frames make one step.
+        assert_eq!(s.advance(0.03, 100), 0);
+        assert_eq!(s.advance(0.03, 100), 1);
+        s.set_speed(100.0).expect("speed");
+        assert_eq!(s.advance(0.1, 1000), 200);
+        assert_eq!(s.advance(0.1, 50), 50, "capped by the frame budget");
+        s.set_speed(0.0).expect("pause");
+        assert_eq!(s.advance(1.0, 1000), 0);
+        assert!(!s.state().running);
+        assert!(s.set_speed(-1.0).is_err());
+    }
+}

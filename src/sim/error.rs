@@ -1,0 +1,102 @@
+//! Errors of the core: configuration (a rule that a field breaks), tuning (a singular or
+//! ill-conditioned linear system in spec §6–§7) and simulation (divergence).
+//!
+//! Messages are lowercase and name the field or quantity, so that the CLI, the GUI and the
+//! browser API can show them as they are.
+
+use thiserror::Error;
+
+/// A configuration value that breaks a rule, or a key/value that cannot be applied.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum ConfigError {
+    /// A field holds a value that breaks a rule.
+    #[error("{field}: {rule} (got {value})")]
+    Invalid {
+        /// Dotted name of the field, as in `--set` (for example `estimator.h`).
+        field: String,
+        /// The rule that is broken, in words.
+        rule: String,
+        /// The offending value, printed.
+        value: String,
+    },
+    /// `set` was given a key that the configuration does not have.
+    #[error("unknown key `{key}`; allowed keys: {allowed}")]
+    UnknownKey {
+        /// The key as given.
+        key: String,
+        /// Every key that `set` accepts, comma-separated.
+        allowed: String,
+    },
+    /// A value that cannot be read as the type of its key.
+    #[error("{key}: cannot use `{value}`: {reason}")]
+    BadValue {
+        /// The key as given.
+        key: String,
+        /// The value as given.
+        value: String,
+        /// What was expected.
+        reason: String,
+    },
+    /// A preset name that does not exist.
+    #[error("unknown scenario `{0}`; presets: paper1, paper2")]
+    UnknownPreset(String),
+    /// A configuration file that is not valid TOML for a scenario.
+    #[error("scenario file: {0}")]
+    Parse(String),
+}
+
+impl ConfigError {
+    /// Shorthand for [`ConfigError::Invalid`].
+    pub fn invalid(field: impl Into<String>, rule: impl Into<String>, value: impl std::fmt::Debug) -> Self {
+        ConfigError::Invalid { field: field.into(), rule: rule.into(), value: format!("{value:?}") }
+    }
+}
+
+/// A tuning of the corrector that cannot be computed at the asked frequency (spec §6–§7).
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum TuningError {
+    /// The frequency is not a positive finite number.
+    #[error("tuning frequency must be finite and > 0 rad/s, got {0}")]
+    BadFrequency(f64),
+    /// `jωI − A` of the controller-side loop (18) is singular at this frequency.
+    #[error("jωI − A is singular at ω = {omega} rad/s")]
+    SingularLoop {
+        /// Frequency [rad/s].
+        omega: f64,
+    },
+    /// `P2(jω)` of (20) is singular or ill-conditioned, so F* = −P2⁻¹P1 (23) is not defined.
+    #[error("P2(jω) is singular or ill-conditioned at ω = {omega} rad/s (condition number {cond:.3e})")]
+    SingularP2 {
+        /// Frequency [rad/s].
+        omega: f64,
+        /// 1-norm condition number estimate.
+        cond: f64,
+    },
+    /// `N_i` of (31) is singular or ill-conditioned.
+    #[error(
+        "corrector channel {channel}: N is singular or ill-conditioned at ω = {omega} rad/s (condition number {cond:.3e})"
+    )]
+    SingularN {
+        /// Output channel 1..3.
+        channel: usize,
+        /// Frequency [rad/s].
+        omega: f64,
+        /// Frobenius condition number.
+        cond: f64,
+    },
+}
+
+/// The run cannot go on.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum SimError {
+    /// A state or output became NaN or infinite.
+    #[error("diverged at t = {t:.3} s (step {step}): {quantity} is not finite")]
+    NonFinite {
+        /// Simulated time of the step that produced it [s].
+        t: f64,
+        /// Step index.
+        step: u64,
+        /// Name of the quantity, as in the CSV header (for example `nu_hat_v_mps`).
+        quantity: &'static str,
+    },
+}

@@ -1,0 +1,296 @@
+//! The online wave-frequency estimator (37)–(51), spec §9 and §14 step 4.
+//!
+//! Any sinusoid `Y` of frequency ω satisfies `Y(t) + Y(t − 2h) = 2 cos(ωh) Y(t − h)` (42): a
+//! first-order regression in `c1 = cos(ωh)`. A gradient law estimates `ĉ`, projected onto
+//! `[cos ω̄h, cos ω̲h]` (50)–(51) so that `ω̂ = arccos(ĉ)/h` (49) is a bijection.
+//!
+//! Discrete time: forward Euler at the simulation step, delays as a ring buffer of `2N + 1` samples
+//! taken on the grid (N = h/dt), so (42) holds exactly for sampled sinusoids. The buffer and filters
+//! are allocated once; [`FrequencyEstimator::update`] does not allocate.
+
+use nalgebra::Vector3;
+
+/// Settings of the estimator in SI units, already validated (see `scenario`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EstimatorSettings {
+    /// Delay h as a number of steps N (h = N·dt).
+    pub delay_steps: usize,
+    /// Step dt [s].
+    pub dt_s: f64,
+    /// Gradient gain K [1/s for the normalised law, 1/(m²·s) for the raw one].
+    pub gain: f64,
+    /// Lower bound ω̲ of the projection [rad/s].
+    pub w_lo_rad_s: f64,
+    /// Upper bound ω̄ of the projection [rad/s].
+    pub w_hi_rad_s: f64,
+    /// Initial estimate ω̂(0) [rad/s].
+    pub w_init_rad_s: f64,
+    /// Power-normalised gradient (`true`) or the paper's raw gradient (44) (`false`).
+    pub normalized: bool,
+    /// Time constant Tp of the power estimate P_j [s].
+    pub tp_s: f64,
+    /// Regularisation ε of the normalisation.
+    pub eps: f64,
+    /// Band-pass pre-filter `2ζω_c s/(s² + 2ζω_c s + ω_c²)`, ω_c = √(ω̲ω̄), on ỹ before the regression.
+    pub prefilter: bool,
+    /// Damping ζ of the pre-filter.
+    pub prefilter_zeta: f64,
+    /// Which channels of ỹ (x, y, ψ) enter the regression.
+    pub channels: [bool; 3],
+}
+
+impl EstimatorSettings {
+    /// Delay h [s].
+    pub fn h_s(&self) -> f64 {
+        self.delay_steps as f64 * self.dt_s
+    }
+
+    /// Projection set `[cos ω̄h, cos ω̲h]` of ĉ (50).
+    pub fn c_bounds(&self) -> (f64, f64) {
+        let h = self.h_s();
+        (libm::cos(self.w_hi_rad_s * h), libm::cos(self.w_lo_rad_s * h))
+    }
+}
+
+/// A Tustin-discretised second-order band-pass, in transposed direct form II.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct BandPass {
+    b0: f64,
+    a1: f64,
+    a2: f64,
+    s1: [f64; 3],
+    s2: [f64; 3],
+}
+
+impl BandPass {
+    /// `2ζω_c s/(s² + 2ζω_c s + ω_c²)` with `s = (2/dt)(1 − z⁻¹)/(1 + z⁻¹)`.
+    pub fn new(omega_c_rad_s: f64, zeta: f64, dt_s: f64) -> Self {
+        let k = 2.0 / dt_s;
+        let bw = 2.0 * zeta * omega_c_rad_s;
+        let w2 = omega_c_rad_s * omega_c_rad_s;
+        let a0 = k * k + bw * k + w2;
+        Self {
+            b0: bw * k / a0,
+            a1: (2.0 * w2 - 2.0 * k * k) / a0,
+            a2: (k * k - bw * k + w2) / a0,
+            s1: [0.0; 3],
+            s2: [0.0; 3],
+        }
+    }
+
+    /// One sample of channel `j`; the numerator is `b0 (1 − z⁻²)`.
+    pub fn filter(&mut self, j: usize, x: f64) -> f64 {
+        let y = self.b0 * x + self.s1[j];
+        self.s1[j] = -self.a1 * y + self.s2[j];
+        self.s2[j] = -self.b0 * x - self.a2 * y;
+        y
+    }
+}
+
+/// The estimator state: delay line, ĉ, power estimates and the optional pre-filter.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FrequencyEstimator {
+    settings: EstimatorSettings,
+    /// Ring buffer of the last 2N + 1 regression inputs Y (per channel).
+    buffer: Vec<[f64; 3]>,
+    /// Number of samples pushed since the last reset.
+    count: usize,
+    c_hat: f64,
+    power: [f64; 3],
+    filter: BandPass,
+}
+
+impl FrequencyEstimator {
+    /// A fresh estimator with `ĉ = cos(ω̂(0) h)`.
+    pub fn new(settings: EstimatorSettings) -> Self {
+        let mut e = Self {
+            settings,
+            buffer: vec![[0.0; 3]; 2 * settings.delay_steps + 1],
+            count: 0,
+            c_hat: 0.0,
+            power: [0.0; 3],
+            filter: Self::make_filter(&settings),
+        };
+        e.reset();
+        e
+    }
+
+    fn make_filter(s: &EstimatorSettings) -> BandPass {
+        BandPass::new(libm::sqrt(s.w_lo_rad_s * s.w_hi_rad_s), s.prefilter_zeta, s.dt_s)
+    }
+
+    /// Back to ω̂(0), with an empty delay line: no adaptation for the next 2h.
+    pub fn reset(&mut self) {
+        self.count = 0;
+        self.power = [0.0; 3];
+        self.buffer.iter_mut().for_each(|b| *b = [0.0; 3]);
+        self.filter = Self::make_filter(&self.settings);
+        let (lo, hi) = self.settings.c_bounds();
+        self.c_hat = libm::cos(self.settings.w_init_rad_s * self.settings.h_s()).clamp(lo, hi);
+    }
+
+    /// Takes new settings while running. The estimate ω̂ is kept (re-projected onto the new bounds);
+    /// the delay line starts again when the delay, the step or the pre-filter changes, because its
+    /// content no longer fits the regression (42).
+    pub fn reconfigure(&mut self, settings: EstimatorSettings) {
+        let old = self.settings;
+        let omega_hat = self.omega_hat_rad_s();
+        self.settings = settings;
+        let restart = old.delay_steps != settings.delay_steps
+            || old.dt_s != settings.dt_s
+            || old.prefilter != settings.prefilter
+            || old.channels != settings.channels
+            || (settings.prefilter
+                && (old.w_lo_rad_s != settings.w_lo_rad_s
+                    || old.w_hi_rad_s != settings.w_hi_rad_s
+                    || old.prefilter_zeta != settings.prefilter_zeta));
+        if restart {
+            let w_init = omega_hat;
+            self.buffer = vec![[0.0; 3]; 2 * settings.delay_steps + 1];
+            self.count = 0;
+            self.power = [0.0; 3];
+            self.filter = Self::make_filter(&settings);
+            let (lo, hi) = settings.c_bounds();
+            self.c_hat = libm::cos(w_init * settings.h_s()).clamp(lo, hi);
+        } else {
+            let (lo, hi) = settings.c_bounds();
+            self.c_hat = libm::cos(omega_hat * settings.h_s()).clamp(lo, hi);
+        }
+    }
+
+    /// The settings in use.
+    pub fn settings(&self) -> &EstimatorSettings {
+        &self.settings
+    }
+
+    /// `ĉ`, the estimate of `cos(ω h)`.
+    pub fn c_hat(&self) -> f64 {
+        self.c_hat
+    }
+
+    /// `ω̂ = arccos(ĉ)/h` (49) [rad/s].
+    pub fn omega_hat_rad_s(&self) -> f64 {
+        libm::acos(self.c_hat) / self.settings.h_s()
+    }
+
+    /// Whether the delay line is full and the gradient law is running.
+    pub fn adapting(&self) -> bool {
+        self.count > 2 * self.settings.delay_steps
+    }
+
+    /// One step of spec §14 step 4 with the innovation `ỹ_k`.
+    pub fn update(&mut self, y_tilde: &Vector3<f64>) {
+        let s = self.settings;
+        let n = s.delay_steps;
+        let len = self.buffer.len();
+        let mut y = [0.0; 3];
+        for (j, yj) in y.iter_mut().enumerate() {
+            *yj = if s.prefilter { self.filter.filter(j, y_tilde[j]) } else { y_tilde[j] };
+        }
+        let k = self.count;
+        self.buffer[k % len] = y;
+        self.count += 1;
+        if k < 2 * n {
+            return;
+        }
+        let y1 = self.buffer[(k - n) % len];
+        let y2 = self.buffer[(k - 2 * n) % len];
+        let first = k == 2 * n;
+        let active = s.channels.iter().filter(|&&c| c).count().max(1) as f64;
+        let mut zeta = 0.0;
+        for j in 0..3 {
+            if !s.channels[j] {
+                continue;
+            }
+            let psi = y[j] + y2[j];
+            let phi = 2.0 * y1[j];
+            let residual = phi * (psi - self.c_hat * phi);
+            if s.normalized {
+                if first {
+                    let mean_sq = self.buffer.iter().map(|b| b[j] * b[j]).sum::<f64>() / len as f64;
+                    self.power[j] = 4.0 * mean_sq + s.eps;
+                } else {
+                    self.power[j] += (s.dt_s / s.tp_s) * (phi * phi - self.power[j]);
+                }
+                zeta += residual / (self.power[j] + s.eps);
+            } else {
+                zeta += residual;
+            }
+        }
+        zeta *= if s.normalized { s.gain / active } else { s.gain };
+        let (lo, hi) = s.c_bounds();
+        let next = self.c_hat + s.dt_s * zeta;
+        // A non-finite gradient (an overflowing raw law) must not poison ĉ: keep the old value.
+        if next.is_finite() {
+            self.c_hat = next.clamp(lo, hi);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn settings() -> EstimatorSettings {
+        EstimatorSettings {
+            delay_steps: 80,
+            dt_s: 0.05,
+            gain: 0.1,
+            w_lo_rad_s: 0.2,
+            w_hi_rad_s: 0.7,
+            w_init_rad_s: 0.6,
+            normalized: true,
+            tp_s: 15.0,
+            eps: 1e-12,
+            prefilter: false,
+            prefilter_zeta: 0.5,
+            channels: [true; 3],
+        }
+    }
+
+    fn converge(s: EstimatorSettings, omega: f64) -> f64 {
+        let mut e = FrequencyEstimator::new(s);
+        for k in 0..12_000 {
+            let t = k as f64 * s.dt_s;
+            let v = libm::sin(omega * t + 0.3);
+            e.update(&Vector3::new(v, 0.5 * v, -0.01 * v));
+        }
+        e.omega_hat_rad_s()
+    }
+
+    #[test]
+    fn regression_identity_makes_the_estimate_exact_for_a_clean_sinusoid_eq_42() {
+        for omega in [0.3, 0.455, 0.65] {
+            assert!((converge(settings(), omega) - omega).abs() < 1e-6, "omega {omega}");
+        }
+    }
+
+    #[test]
+    fn prefilter_keeps_the_sinusoid_regression_exact() {
+        let s = EstimatorSettings { prefilter: true, ..settings() };
+        assert!((converge(s, 0.3) - 0.3).abs() < 1e-6);
+    }
+
+    #[test]
+    fn projection_holds_the_estimate_inside_the_bounds_eq_50() {
+        // 0.9 rad/s is above ω̄ = 0.7: the estimate must stop at the bound, not leave it.
+        let w = converge(settings(), 0.9);
+        assert!((w - 0.7).abs() < 1e-9, "{w}");
+    }
+
+    #[test]
+    fn band_pass_has_unit_gain_at_its_centre() {
+        let dt = 0.05;
+        let wc = (0.2f64 * 0.7).sqrt();
+        let mut f = BandPass::new(wc, 0.5, dt);
+        let mut peak: f64 = 0.0;
+        for k in 0..40_000 {
+            let y = f.filter(0, libm::sin(wc * k as f64 * dt));
+            if k > 20_000 {
+                peak = peak.max(y.abs());
+            }
+        }
+        // Tustin warps the centre slightly; at ω_c·dt = 0.019 the warp is below 1e-3.
+        assert!((peak - 1.0).abs() < 1e-3, "{peak}");
+    }
+}

@@ -1,0 +1,77 @@
+//! The wave-frequency thrust amplitude: a least-squares fit of
+//! `τ_c(t) ≈ m + b (t − t0) + c cos θ(t) + s sin θ(t)` per component, with θ the phase of the
+//! active wave, and amplitude `√(c² + s²)`. This is the number that shows the corrector working:
+//! the dynamical corrector drives it towards zero, the astatic one does not (spec §6).
+//!
+//! The fit accumulates its normal equations, so a window of any length costs no memory.
+
+use nalgebra::{Matrix4, Vector3, Vector4};
+
+/// Running normal equations of the fit for the three thrust components.
+#[derive(Debug, Clone, PartialEq)]
+pub struct WaveFit {
+    t0: f64,
+    gram: Matrix4<f64>,
+    rhs: [Vector4<f64>; 3],
+    count: usize,
+}
+
+impl WaveFit {
+    /// An empty fit whose trend term is measured from `t0` (the window start, for conditioning).
+    pub fn new(t0: f64) -> Self {
+        Self { t0, gram: Matrix4::zeros(), rhs: [Vector4::zeros(); 3], count: 0 }
+    }
+
+    /// Adds one sample: time [s], wave phase θ [rad], and τ.
+    pub fn add(&mut self, t_s: f64, phase_rad: f64, tau: &Vector3<f64>) {
+        let r = Vector4::new(1.0, t_s - self.t0, libm::cos(phase_rad), libm::sin(phase_rad));
+        self.gram += r * r.transpose();
+        for j in 0..3 {
+            self.rhs[j] += r * tau[j];
+        }
+        self.count += 1;
+    }
+
+    /// Number of samples added.
+    pub fn len(&self) -> usize {
+        self.count
+    }
+
+    /// No samples.
+    pub fn is_empty(&self) -> bool {
+        self.count == 0
+    }
+
+    /// The fitted amplitude per component, or `None` if the window is too short to separate the
+    /// sinusoid from the mean and trend (fewer samples than unknowns, or a singular system).
+    pub fn amplitude(&self) -> Option<Vector3<f64>> {
+        if self.count < 8 {
+            return None;
+        }
+        let chol = self.gram.cholesky()?;
+        let mut out = Vector3::zeros();
+        for j in 0..3 {
+            let x = chol.solve(&self.rhs[j]);
+            out[j] = libm::sqrt(x[2] * x[2] + x[3] * x[3]);
+        }
+        out.iter().all(|v| v.is_finite()).then_some(out)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn recovers_the_amplitude_under_mean_and_trend() {
+        let mut f = WaveFit::new(100.0);
+        for k in 0..2000 {
+            let t = 100.0 + k as f64 * 0.05;
+            let th = 0.455 * t;
+            let tau = Vector3::new(5.0 + 0.1 * t + 3.0 * libm::sin(th + 0.4), -2.0, 7.0 * libm::cos(th));
+            f.add(t, th, &tau);
+        }
+        let a = f.amplitude().expect("fit");
+        assert!((a - Vector3::new(3.0, 0.0, 7.0)).norm() < 1e-9, "{a}");
+    }
+}

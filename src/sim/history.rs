@@ -1,0 +1,97 @@
+//! A bounded history of logged samples: a ring buffer whose memory does not grow with run length.
+
+use super::simulation::Sample;
+
+/// The last `capacity` samples, oldest first when iterated.
+#[derive(Debug, Clone)]
+pub struct History {
+    buf: Vec<Sample>,
+    capacity: usize,
+    head: usize,
+}
+
+impl History {
+    /// A history of at most `capacity` samples (at least 1). Memory is reserved up front.
+    pub fn new(capacity: usize) -> Self {
+        let capacity = capacity.max(1);
+        Self { buf: Vec::with_capacity(capacity), capacity, head: 0 }
+    }
+
+    /// Maximum number of samples kept.
+    pub fn capacity(&self) -> usize {
+        self.capacity
+    }
+
+    /// Number of samples kept.
+    pub fn len(&self) -> usize {
+        self.buf.len()
+    }
+
+    /// No sample yet.
+    pub fn is_empty(&self) -> bool {
+        self.buf.is_empty()
+    }
+
+    /// Appends a sample, dropping the oldest when full. Never allocates once full.
+    pub fn push(&mut self, s: Sample) {
+        if self.buf.len() < self.capacity {
+            self.buf.push(s);
+        } else {
+            self.buf[self.head] = s;
+            self.head = (self.head + 1) % self.capacity;
+        }
+    }
+
+    /// Forgets every sample.
+    pub fn clear(&mut self) {
+        self.buf.clear();
+        self.head = 0;
+    }
+
+    /// The `i`-th oldest sample.
+    pub fn get(&self, i: usize) -> Option<&Sample> {
+        (i < self.buf.len()).then(|| &self.buf[(self.head + i) % self.buf.len()])
+    }
+
+    /// The newest sample.
+    pub fn latest(&self) -> Option<&Sample> {
+        self.buf.len().checked_sub(1).and_then(|i| self.get(i))
+    }
+
+    /// Samples, oldest first.
+    pub fn iter(&self) -> impl DoubleEndedIterator<Item = &Sample> + '_ {
+        let (newer, older) = self.buf.split_at(self.head.min(self.buf.len()));
+        older.iter().chain(newer.iter())
+    }
+
+    /// Samples with `t ≥ t_from`, oldest first (binary search: samples are in time order).
+    pub fn since(&self, t_from: f64) -> impl Iterator<Item = &Sample> + '_ {
+        let (mut lo, mut hi) = (0, self.len());
+        while lo < hi {
+            let mid = (lo + hi) / 2;
+            if self.get(mid).is_some_and(|s| s.t < t_from) {
+                lo = mid + 1;
+            } else {
+                hi = mid;
+            }
+        }
+        (lo..self.len()).filter_map(move |i| self.get(i))
+    }
+}
+
+/// The CSV header of spec §15, in order.
+pub const CSV_HEADER: &str = "t,eta_x_m,eta_y_m,eta_psi_rad,eta_hat_x_m,eta_hat_y_m,eta_hat_psi_rad,nu_u_mps,nu_v_mps,nu_r_radps,nu_hat_u_mps,nu_hat_v_mps,nu_hat_r_radps,tau_X_N,tau_Y_N,tau_N_Nm,tau_f_X_N,tau_f_Y_N,tau_f_N_Nm,y_x_m,y_y_m,y_psi_rad,ytilde_x_m,ytilde_y_m,ytilde_psi_rad,eta_w_x,eta_w_y,eta_w_psi,eta_star_x_m,eta_star_y_m,eta_star_psi_rad,w_true,omega_hat,w_tuned,mode";
+
+/// Appends one CSV row of spec §15 (SI units, 16 significant digits, newline-terminated).
+pub fn write_csv_row(s: &Sample, out: &mut String) {
+    use std::fmt::Write;
+    let vectors = [s.eta, s.eta_hat, s.nu, s.nu_hat, s.tau, s.tau_f, s.y, s.y_tilde, s.eta_w, s.eta_star];
+    // Writing to a String cannot fail.
+    let _ = write!(out, "{:.15e}", s.t);
+    for v in vectors {
+        for x in v.iter() {
+            let _ = write!(out, ",{x:.15e}");
+        }
+    }
+    let _ = writeln!(out, ",{:.15e},{:.15e},{:.15e},{}", s.w_true, s.omega_hat, s.w_tuned, s.mode.code());
+}

@@ -1,0 +1,178 @@
+//! Corrector tuning: the wave-to-thrust loop P(s) (18)–(20), the zero-thrust target
+//! F* = −P2⁻¹P1 (21)–(23) and the per-channel solution for β, μ (27)–(33), spec §4, §6 and §7.
+//!
+//! ```text
+//! τ = P1(s) ỹ + P2(s) τ_f,   P(s) = C (sI₆ − A)⁻¹ B + Dm = [P1 P2]                    (20), (22)
+//! F(0) = K_Δ  and  F(jω0) = F*(ω0)                                                   (24), (16)
+//! β_i = N_i⁻¹ [Re F*_i − K_Δ,i ; Im F*_i],  μ_i = K_Δ,i + γ_i α_i⁻¹ β_i                 (31), (32)
+//! ```
+//!
+//! Every function here is pure and allocation-free; a singular or ill-conditioned system is an
+//! error, never a NaN.
+
+use nalgebra::{Complex, Matrix2, Matrix3, RowVector3, SMatrix};
+
+use super::controller::PdGains;
+use super::corrector::{CorrectorCoeffs, CorrectorStructure, resolvent_2x2};
+use super::error::TuningError;
+use super::frames::ned_from_body;
+use super::observer::ObserverGains;
+use super::vessel::Vessel;
+
+/// Condition numbers above this are treated as singular: the result would carry too few correct
+/// digits to be applied to the thrusters.
+pub const MAX_CONDITION: f64 = 1e12;
+
+type C64 = Complex<f64>;
+
+fn c(x: f64) -> C64 {
+    Complex::new(x, 0.0)
+}
+
+/// The controller-side loop (18)–(19) linearised at heading ψ_a, with inputs `[ỹ | τ_f]`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WaveToThrust {
+    /// A (6×6), states `(ν̂, e = η̂ − η*)` (erratum E7).
+    pub a: SMatrix<f64, 6, 6>,
+    /// B (6×6), columns `ỹ | τ_f` (errata E8, E9).
+    pub b: SMatrix<f64, 6, 6>,
+    /// C (3×6).
+    pub c: SMatrix<f64, 3, 6>,
+    /// The heading the loop is linearised at [rad].
+    pub psi_a_rad: f64,
+}
+
+impl WaveToThrust {
+    /// Builds A, B, C of (19) at heading ψ_a; `Dm = [0₃ I₃]` (erratum E10) is implicit.
+    pub fn new(vessel: &Vessel, observer: &ObserverGains, pd: &PdGains, psi_a_rad: f64) -> Self {
+        let r = ned_from_body(psi_a_rad);
+        let rt = r.transpose();
+        let mut a = SMatrix::<f64, 6, 6>::zeros();
+        a.fixed_view_mut::<3, 3>(0, 0).copy_from(&(-vessel.m_inv * (vessel.d + pd.kd)));
+        a.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-vessel.m_inv * rt * pd.kp));
+        a.fixed_view_mut::<3, 3>(3, 0).copy_from(&r);
+        let mut b = SMatrix::<f64, 6, 6>::zeros();
+        b.fixed_view_mut::<3, 3>(0, 0).copy_from(&(vessel.m_inv * rt * observer.k1));
+        b.fixed_view_mut::<3, 3>(0, 3).copy_from(&vessel.m_inv);
+        b.fixed_view_mut::<3, 3>(3, 0).copy_from(&observer.k2);
+        let mut cm = SMatrix::<f64, 3, 6>::zeros();
+        cm.fixed_view_mut::<3, 3>(0, 0).copy_from(&(-pd.kd));
+        cm.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-rt * pd.kp));
+        Self { a, b, c: cm, psi_a_rad }
+    }
+
+    /// `(P1(jω), P2(jω))` of (20).
+    pub fn p(&self, omega_rad_s: f64) -> Result<(Matrix3<C64>, Matrix3<C64>), TuningError> {
+        let s = Complex::new(0.0, omega_rad_s);
+        let si_a =
+            SMatrix::<C64, 6, 6>::from_fn(
+                |i, j| if i == j { s - self.a[(i, j)] } else { c(-self.a[(i, j)]) },
+            );
+        let x = si_a.lu().solve(&self.b.map(c)).ok_or(TuningError::SingularLoop { omega: omega_rad_s })?;
+        let p = self.c.map(c) * x;
+        let p1 = p.fixed_view::<3, 3>(0, 0).into_owned();
+        let p2 = p.fixed_view::<3, 3>(0, 3).into_owned() + Matrix3::identity();
+        Ok((p1, p2))
+    }
+
+    /// `F*(ω) = −P2⁻¹(jω) P1(jω)` (23): the corrector value at jω that zeroes the wave thrust.
+    pub fn f_star(&self, omega_rad_s: f64) -> Result<Matrix3<C64>, TuningError> {
+        if !(omega_rad_s.is_finite() && omega_rad_s > 0.0) {
+            return Err(TuningError::BadFrequency(omega_rad_s));
+        }
+        let (p1, p2) = self.p(omega_rad_s)?;
+        let singular = TuningError::SingularP2 { omega: omega_rad_s, cond: f64::INFINITY };
+        let p2_inv = p2.try_inverse().ok_or(singular.clone())?;
+        let cond = norm1(&p2) * norm1(&p2_inv);
+        if !(cond.is_finite() && cond < MAX_CONDITION) {
+            return Err(TuningError::SingularP2 { omega: omega_rad_s, cond });
+        }
+        Ok(-(p2_inv * p1))
+    }
+}
+
+/// The independent closed form of F* (spec §6), used to check (23):
+/// `F* = (Kd + RᵀKpR/(jω)) (jωM + D)⁻¹ RᵀK1 + RᵀKpK2/(jω)`.
+pub fn f_star_closed_form(
+    vessel: &Vessel,
+    observer: &ObserverGains,
+    pd: &PdGains,
+    psi_a_rad: f64,
+    omega_rad_s: f64,
+) -> Option<Matrix3<C64>> {
+    let jw = Complex::new(0.0, omega_rad_s);
+    let r = ned_from_body(psi_a_rad).map(c);
+    let rt = r.transpose();
+    let inner = (vessel.m.map(c) * jw + vessel.d.map(c)).try_inverse()?;
+    let kp = pd.kp.map(c);
+    Some(
+        (pd.kd.map(c) + rt * kp * r / jw) * inner * rt * observer.k1.map(c)
+            + rt * kp * observer.k2.map(c) / jw,
+    )
+}
+
+/// Solves (27)–(33) for β and μ so that `F(0) = K_Δ` and `F(jω0) = F*` in every output channel.
+pub fn tune(
+    structure: &CorrectorStructure,
+    k_delta: &Matrix3<f64>,
+    f_star: &Matrix3<C64>,
+    omega_rad_s: f64,
+) -> Result<CorrectorCoeffs, TuningError> {
+    if !(omega_rad_s.is_finite() && omega_rad_s > 0.0) {
+        return Err(TuningError::BadFrequency(omega_rad_s));
+    }
+    let s = Complex::new(0.0, omega_rad_s);
+    let mut beta = SMatrix::<f64, 6, 3>::zeros();
+    let mut mu = Matrix3::zeros();
+    for i in 0..3 {
+        let alpha = &structure.alpha_i[i];
+        let gamma = &structure.gamma_i[i];
+        let g = resolvent_2x2(alpha, s);
+        let alpha_inv = inverse_2x2(alpha).ok_or(TuningError::SingularN {
+            channel: i + 1,
+            omega: omega_rad_s,
+            cond: f64::INFINITY,
+        })?;
+        let re_g = g.map(|z| z.re);
+        let im_g = g.map(|z| z.im);
+        let top = gamma * (re_g + alpha_inv);
+        let bottom = gamma * im_g;
+        let n = Matrix2::new(top[0], top[1], bottom[0], bottom[1]);
+        let det = n.determinant();
+        let cond = n.norm_squared() / det.abs();
+        if !(det != 0.0 && cond.is_finite() && cond < MAX_CONDITION) {
+            return Err(TuningError::SingularN { channel: i + 1, omega: omega_rad_s, cond });
+        }
+        let n_inv = Matrix2::new(n[(1, 1)], -n[(0, 1)], -n[(1, 0)], n[(0, 0)]) / det;
+        let k_row: RowVector3<f64> = k_delta.row(i).into_owned();
+        let f_row = f_star.row(i);
+        let rhs =
+            SMatrix::<f64, 2, 3>::from_fn(|r, j| if r == 0 { f_row[j].re - k_row[j] } else { f_row[j].im });
+        let beta_i = n_inv * rhs;
+        let mu_i = k_row + gamma * alpha_inv * beta_i;
+        beta.fixed_rows_mut::<2>(2 * i).copy_from(&beta_i);
+        mu.row_mut(i).copy_from(&mu_i);
+    }
+    Ok(CorrectorCoeffs { beta, mu, omega_rad_s })
+}
+
+/// Tuning of the whole corrector at ω0: F*(ω0) from the loop, then (31)–(32).
+pub fn tune_at(
+    loop_: &WaveToThrust,
+    structure: &CorrectorStructure,
+    k_delta: &Matrix3<f64>,
+    omega_rad_s: f64,
+) -> Result<CorrectorCoeffs, TuningError> {
+    let f_star = loop_.f_star(omega_rad_s)?;
+    tune(structure, k_delta, &f_star, omega_rad_s)
+}
+
+fn inverse_2x2(a: &Matrix2<f64>) -> Option<Matrix2<f64>> {
+    let det = a.determinant();
+    (det != 0.0 && det.is_finite()).then(|| Matrix2::new(a[(1, 1)], -a[(0, 1)], -a[(1, 0)], a[(0, 0)]) / det)
+}
+
+/// Maximum absolute column sum, with `|z| = √(re² + im²)`.
+fn norm1(m: &Matrix3<C64>) -> f64 {
+    (0..3).map(|j| (0..3).map(|i| m[(i, j)].norm_sqr().sqrt()).sum::<f64>()).fold(0.0, f64::max)
+}

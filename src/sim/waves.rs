@@ -1,0 +1,190 @@
+//! The wave disturbance `η_w` added to the measurement (57), (59), spec §10 and §13.
+//!
+//! `η_w,i(t) = A_i sin(ω t + φ) + δ_i(t)`: one sinusoid with the same phase in all channels, a
+//! frequency schedule, and seeded uniform noise δ held for a chosen time. When ω changes, the
+//! phase either jumps (`A sin(ω1 t)`, as in (59)) or stays continuous.
+
+use nalgebra::Vector3;
+
+/// The frequency and phase of the sinusoid over one step (held, spec §14 step 1).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WaveSegment {
+    /// ω [rad/s].
+    pub omega_rad_s: f64,
+    /// φ [rad], so that the wave is `A sin(ω t + φ)`.
+    pub phase_rad: f64,
+}
+
+impl WaveSegment {
+    /// The phase of the sinusoid at time t [rad].
+    pub fn phase_at(&self, t_s: f64) -> f64 {
+        self.omega_rad_s * t_s + self.phase_rad
+    }
+}
+
+/// The sinusoid's schedule and the segment active now.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Waves {
+    /// `(t_start [s], ω [rad/s])`, strictly increasing in time; the first row also covers earlier times.
+    schedule: Vec<(f64, f64)>,
+    /// Keep the phase continuous when ω changes (otherwise `A sin(ω_new t)`).
+    pub phase_continuous: bool,
+    active: Option<WaveSegment>,
+}
+
+impl Waves {
+    /// A schedule (validated: non-empty, increasing times, ω > 0).
+    pub fn new(schedule: Vec<(f64, f64)>, phase_continuous: bool) -> Self {
+        Self { schedule, phase_continuous, active: None }
+    }
+
+    /// Replaces the schedule while running; the current phase is kept as the starting point.
+    pub fn set_schedule(&mut self, schedule: Vec<(f64, f64)>, phase_continuous: bool) {
+        self.schedule = schedule;
+        self.phase_continuous = phase_continuous;
+    }
+
+    /// The ω the schedule asks for at time t.
+    pub fn scheduled_omega(&self, t_s: f64) -> f64 {
+        let mut omega = self.schedule.first().map_or(0.0, |s| s.1);
+        for &(start, w) in &self.schedule {
+            if start <= t_s {
+                omega = w;
+            } else {
+                break;
+            }
+        }
+        omega
+    }
+
+    /// Selects the segment to hold over the step starting at `t_k`; returns it and whether ω changed.
+    pub fn hold(&mut self, t_k: f64) -> (WaveSegment, bool) {
+        let omega = self.scheduled_omega(t_k);
+        match self.active {
+            Some(seg) if seg.omega_rad_s == omega => (seg, false),
+            Some(seg) => {
+                let phase_rad = if self.phase_continuous { seg.phase_at(t_k) - omega * t_k } else { 0.0 };
+                let next = WaveSegment { omega_rad_s: omega, phase_rad };
+                self.active = Some(next);
+                (next, true)
+            }
+            None => {
+                let next = WaveSegment { omega_rad_s: omega, phase_rad: 0.0 };
+                self.active = Some(next);
+                (next, false)
+            }
+        }
+    }
+
+    /// The segment held now (after the first [`Waves::hold`]).
+    pub fn active(&self) -> Option<WaveSegment> {
+        self.active
+    }
+}
+
+/// `A ∘ sin(ω t + φ)` for a held segment, at any (RK4 stage) time.
+pub fn sinusoid(amplitude: &Vector3<f64>, segment: &WaveSegment, t_s: f64) -> Vector3<f64> {
+    amplitude * libm::sin(segment.phase_at(t_s))
+}
+
+/// SplitMix64: a tiny, seedable generator whose sequence is the same on every target.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SplitMix64 {
+    state: u64,
+}
+
+impl SplitMix64 {
+    /// Seeds the generator.
+    pub fn new(seed: u64) -> Self {
+        Self { state: seed }
+    }
+
+    /// The next 64 random bits.
+    pub fn next_u64(&mut self) -> u64 {
+        self.state = self.state.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.state;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+
+    /// Uniform in [−1, 1), with 53 random bits.
+    pub fn next_symmetric(&mut self) -> f64 {
+        let unit = (self.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64);
+        2.0 * unit - 1.0
+    }
+}
+
+/// Measurement noise δ: i.i.d. uniform in `[−n A_i, n A_i]`, a new sample every `hold_steps` steps.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Noise {
+    rng: SplitMix64,
+    /// Steps a sample is held (noise_hold / dt).
+    pub hold_steps: u64,
+    unit: Vector3<f64>,
+}
+
+impl Noise {
+    /// A seeded noise source.
+    pub fn new(seed: u64, hold_steps: u64) -> Self {
+        Self { rng: SplitMix64::new(seed), hold_steps: hold_steps.max(1), unit: Vector3::zeros() }
+    }
+
+    /// Draws a new sample at step k when k is a multiple of the hold; samples are drawn whatever the
+    /// noise level, so that the sequence depends only on the seed.
+    pub fn hold(&mut self, step: u64) {
+        if step % self.hold_steps == 0 {
+            for j in 0..3 {
+                self.unit[j] = self.rng.next_symmetric();
+            }
+        }
+    }
+
+    /// The held δ for noise level `level` (fraction of the amplitude).
+    pub fn sample(&self, level: f64, amplitude: &Vector3<f64>) -> Vector3<f64> {
+        amplitude.component_mul(&self.unit) * level
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn phase_jump_restarts_the_sinusoid_as_in_eq_59() {
+        let mut w = Waves::new(vec![(0.0, 0.455), (300.0, 0.3)], false);
+        w.hold(299.95);
+        let (seg, changed) = w.hold(300.0);
+        assert!(changed);
+        assert_eq!(seg.phase_at(310.0), 0.3 * 310.0);
+    }
+
+    #[test]
+    fn continuous_phase_has_no_jump_at_the_switch() {
+        let mut w = Waves::new(vec![(0.0, 0.455), (300.0, 0.3)], true);
+        let (before, _) = w.hold(299.95);
+        let (after, _) = w.hold(300.0);
+        assert!((before.phase_at(300.0) - after.phase_at(300.0)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn noise_is_uniform_within_the_level_and_held() {
+        let mut n = Noise::new(1, 2);
+        let a = Vector3::new(2.0, 1.0, 0.1);
+        let mut max: f64 = 0.0;
+        let mut sum = 0.0;
+        let mut prev = Vector3::zeros();
+        for k in 0..20_000 {
+            n.hold(k);
+            let d = n.sample(0.2, &a);
+            if k % 2 == 1 {
+                assert_eq!(d, prev, "held between draws");
+            }
+            prev = d;
+            max = max.max((d.x / 2.0).abs());
+            sum += d.x;
+        }
+        assert!(max <= 0.2 && max > 0.199);
+        assert!((sum / 20_000.0).abs() < 0.01);
+    }
+}
