@@ -29,3 +29,5 @@
 pub mod cli;
 pub mod session;
 pub mod sim;
+#[cfg(target_arch = "wasm32")]
+pub mod web_api;
