@@ -72,6 +72,12 @@ pub enum TuningError {
         /// 1-norm condition number estimate.
         cond: f64,
     },
+    /// The target F* or the solution is not finite.
+    #[error("the tuning at ω = {omega} rad/s is not finite (F* or β, μ overflowed)")]
+    NonFinite {
+        /// Frequency [rad/s].
+        omega: f64,
+    },
     /// `N_i` of (31) is singular or ill-conditioned.
     #[error(
         "corrector channel {channel}: N is singular or ill-conditioned at ω = {omega} rad/s (condition number {cond:.3e})"

@@ -153,6 +153,9 @@ pub fn tune(
         beta.fixed_rows_mut::<2>(2 * i).copy_from(&beta_i);
         mu.row_mut(i).copy_from(&mu_i);
     }
+    if !(beta.iter().all(|x| x.is_finite()) && mu.iter().all(|x| x.is_finite())) {
+        return Err(TuningError::NonFinite { omega: omega_rad_s });
+    }
     Ok(CorrectorCoeffs { beta, mu, omega_rad_s })
 }
 

@@ -1,0 +1,30 @@
+//! Helpers shared by the native integration tests.
+#![allow(dead_code)]
+
+use dp_lab::sim::fit::WaveFit;
+use dp_lab::sim::simulation::Sample;
+use dp_lab::sim::{ScenarioConfig, Simulation};
+
+/// Runs a configuration to `t_end` and returns every sample.
+pub fn run(config: ScenarioConfig) -> Vec<Sample> {
+    let steps = config.steps() as usize;
+    let mut sim = Simulation::with_history(config, 1).expect("valid config");
+    let mut out = Vec::with_capacity(steps);
+    sim.run(|s| out.push(*s)).expect("the run must not diverge");
+    out
+}
+
+/// Fitted wave-frequency amplitude of τ over samples with `from ≤ t < to`.
+pub fn wave_thrust(samples: &[Sample], from: f64, to: f64) -> [f64; 3] {
+    let mut fit = WaveFit::new(from);
+    for s in samples.iter().filter(|s| s.t >= from && s.t < to) {
+        fit.add(s.t, s.wave_phase, &s.tau);
+    }
+    fit.amplitude().expect("window long enough").into()
+}
+
+/// Mean of `f` over samples with `from ≤ t < to`.
+pub fn mean(samples: &[Sample], from: f64, to: f64, f: impl Fn(&Sample) -> f64) -> f64 {
+    let w: Vec<f64> = samples.iter().filter(|s| s.t >= from && s.t < to).map(f).collect();
+    w.iter().sum::<f64>() / w.len() as f64
+}
