@@ -1,70 +1,121 @@
 #!/usr/bin/env bash
-# Installs what the test command needs, idempotently: each tool is installed only when missing
-# or at the wrong version. Versions are pinned in ../shared/TOOLCHAIN.md terms: wasm-bindgen must
-# equal the `wasm-bindgen` pin in Cargo.toml exactly, trunk 0.21.14 (0.22 needs a newer rustc).
+# Installs what ./check.sh needs, idempotently: each tool is installed only when it is missing or at
+# the wrong version, so a second run costs a second. Run from anywhere; as root for the apt part.
+#
+#   apt (Debian 12): chromium chromium-driver (wasm-pack browser tests, Playwright), xvfb xauth
+#                    imagemagick libgl1-mesa-dri mesa-vulkan-drivers (native window check)
+#   rustup:          wasm32-unknown-unknown target, rustfmt, clippy
+#   cargo install:   wasm-bindgen-cli 0.2.130 (must equal Cargo.toml's `wasm-bindgen = "=0.2.130"`,
+#                    else trunk and wasm-pack fetch or build another), wasm-pack 0.15.1,
+#                    trunk 0.21.14 (0.22 needs a newer rustc than 1.95)
+#   npm:             web/node_modules from web/package-lock.json (playwright-core, no browser
+#                    download: Playwright drives Debian's /usr/bin/chromium)
+#
+# Cold, on 2 cores, the cargo installs take about 20 minutes (wasm-bindgen-cli ~8, trunk ~10,
+# wasm-pack ~2). Set INSTALL_TOOLS_DRY_RUN=1 to print what would be done and do nothing.
 set -euo pipefail
+
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
 WASM_BINDGEN_VERSION=0.2.130
 TRUNK_VERSION=0.21.14
 WASM_PACK_VERSION=0.15.1
-
-say() { printf '\033[1m[install]\033[0m %s\n' "$*" >&2; }
+PLAYWRIGHT_VERSION=1.64.1
 
 APT_PACKAGES=(chromium chromium-driver xvfb xauth imagemagick libgl1-mesa-dri mesa-vulkan-drivers)
 
+DRY_RUN="${INSTALL_TOOLS_DRY_RUN:-0}"
+say() { printf '\033[1m[install]\033[0m %s\n' "$*" >&2; }
+die() {
+  printf '\033[1;31m[install] error:\033[0m %s\n' "$*" >&2
+  exit 1
+}
+run() {
+  say "+ $*"
+  if [ "$DRY_RUN" = 1 ]; then return 0; fi
+  "$@"
+}
+
+# --- prerequisites that this script does not install -------------------------------------------
+for tool in cargo rustup node npm python3; do
+  command -v "$tool" >/dev/null 2>&1 ||
+    die "\`$tool\` is not on PATH. This project expects rustup's Rust 1.95, Node.js 20 + npm and python3 (see README)."
+done
+export PATH="${CARGO_HOME:-$HOME/.cargo}/bin:$PATH"
+
+# --- Debian packages ---------------------------------------------------------------------------
 missing_apt=()
 for p in "${APT_PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing_apt+=("$p")
 done
-if [ ${#missing_apt[@]} -gt 0 ]; then
-  if [ "$(id -u)" -eq 0 ]; then
-    say "apt-get install ${missing_apt[*]}"
-    export DEBIAN_FRONTEND=noninteractive
-    apt-get update -qq
-    apt-get install -y -qq "${missing_apt[@]}" >/dev/null
+if [ ${#missing_apt[@]} -eq 0 ]; then
+  say "system packages present (${APT_PACKAGES[*]})"
+elif ! command -v apt-get >/dev/null 2>&1; then
+  die "missing system packages ${missing_apt[*]} and no apt-get here: install their equivalents (Chromium + ChromeDriver, Xvfb, ImageMagick, Mesa) by hand"
+elif [ "$(id -u)" -ne 0 ]; then
+  say "missing system packages: ${missing_apt[*]}"
+  say "this needs root; run:"
+  printf '\n    sudo apt-get update && sudo apt-get install -y %s\n\n' "${missing_apt[*]}" >&2
+  say "then run this script again"
+  exit 1
+else
+  say "installing system packages: ${missing_apt[*]} (under a minute)"
+  export DEBIAN_FRONTEND=noninteractive
+  run apt-get update -qq
+  run apt-get install -y -qq --no-install-recommends "${missing_apt[@]}"
+fi
+
+# --- rustup components -------------------------------------------------------------------------
+if rustup target list --installed | grep -qx wasm32-unknown-unknown; then
+  say "rust target wasm32-unknown-unknown present"
+else
+  run rustup target add wasm32-unknown-unknown
+fi
+for component in rustfmt clippy; do
+  if rustup component list --installed 2>/dev/null | grep -q "^$component"; then
+    say "rustup component $component present"
   else
-    say "missing system packages: ${missing_apt[*]}"
-    say "run as root:  sudo apt-get update && sudo apt-get install -y ${missing_apt[*]}"
-    exit 1
+    run rustup component add "$component"
   fi
+done
+
+# --- cargo-installed tools ---------------------------------------------------------------------
+# `has_version TOOL VERSION`: TOOL is on PATH and `TOOL --version` prints exactly VERSION as a word.
+has_version() {
+  command -v "$1" >/dev/null 2>&1 && "$1" --version 2>/dev/null | grep -qw -- "$2"
+}
+
+if has_version wasm-bindgen "$WASM_BINDGEN_VERSION" && has_version wasm-bindgen-test-runner "$WASM_BINDGEN_VERSION"; then
+  say "wasm-bindgen-cli $WASM_BINDGEN_VERSION present"
 else
-  say "system packages present"
+  say "installing wasm-bindgen-cli $WASM_BINDGEN_VERSION (about 8 min cold on 2 cores)"
+  # Not --locked: a dependency that its lock file pins is missing from the registry mirror.
+  run cargo install wasm-bindgen-cli --version "$WASM_BINDGEN_VERSION" --force
 fi
 
-if ! rustup target list --installed | grep -qx wasm32-unknown-unknown; then
-  say "rustup target add wasm32-unknown-unknown"
-  rustup target add wasm32-unknown-unknown
-else
-  say "wasm32 target present"
-fi
-
-has_version() { command -v "$1" >/dev/null 2>&1 && "$1" --version 2>/dev/null | grep -q "$2"; }
-
-if ! has_version wasm-bindgen "$WASM_BINDGEN_VERSION" || ! command -v wasm-bindgen-test-runner >/dev/null; then
-  say "cargo install wasm-bindgen-cli $WASM_BINDGEN_VERSION (about 8 min cold)"
-  # Not --locked: a locked dependency is missing from the registry mirror (TOOLCHAIN.md).
-  cargo install wasm-bindgen-cli --version "$WASM_BINDGEN_VERSION" --force
-else
-  say "wasm-bindgen $WASM_BINDGEN_VERSION present"
-fi
-
-if ! has_version wasm-pack "$WASM_PACK_VERSION"; then
-  say "cargo install wasm-pack $WASM_PACK_VERSION (about 2 min cold)"
-  cargo install --locked wasm-pack --version "$WASM_PACK_VERSION" --force
-else
+if has_version wasm-pack "$WASM_PACK_VERSION"; then
   say "wasm-pack $WASM_PACK_VERSION present"
+else
+  say "installing wasm-pack $WASM_PACK_VERSION (about 2 min cold)"
+  run cargo install --locked wasm-pack --version "$WASM_PACK_VERSION" --force
 fi
 
-if ! has_version trunk "$TRUNK_VERSION"; then
-  say "cargo install trunk $TRUNK_VERSION (about 10 min cold)"
-  cargo install --locked trunk --version "$TRUNK_VERSION" --force
-else
+if has_version trunk "$TRUNK_VERSION"; then
   say "trunk $TRUNK_VERSION present"
+else
+  say "installing trunk $TRUNK_VERSION (about 10 min cold)"
+  run cargo install --locked trunk --version "$TRUNK_VERSION" --force
 fi
 
-if [ ! -d web/node_modules/playwright-core ]; then
-  say "npm install (playwright-core, no browser download)"
-  (cd web && PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm install --no-audit --no-fund --silent)
+# --- node packages -----------------------------------------------------------------------------
+installed_pw="$(node -p "try { require('./web/node_modules/playwright-core/package.json').version } catch (e) { '' }" 2>/dev/null || true)"
+if [ "$installed_pw" = "$PLAYWRIGHT_VERSION" ]; then
+  say "playwright-core $PLAYWRIGHT_VERSION present (web/node_modules)"
 else
-  say "node packages present"
+  say "installing web/node_modules (playwright-core $PLAYWRIGHT_VERSION; no browser download)"
+  if [ "$DRY_RUN" != 1 ]; then
+    (cd web && PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm ci --no-audit --no-fund --loglevel=error)
+  fi
 fi
+
+say "all tools present"
