@@ -1,0 +1,130 @@
+//! The paper's scenarios behave as the paper and spec §10–§13 say.
+#![cfg(not(target_arch = "wasm32"))]
+
+mod common;
+
+use common::{mean, run, wave_thrust};
+use dp_lab::sim::{CorrectorMode, ScenarioConfig};
+
+#[test]
+fn paper1_holds_position_notches_the_wave_and_estimates_omega() {
+    let s = run(ScenarioConfig::paper1());
+    assert_eq!(s.len(), 20_000);
+
+    // η settles to each set-point (the residual offset is the rectified heading-wave nonlinearity,
+    // a few cm).
+    for (from, to, x, y, psi_deg) in [(400.0, 500.0, 10.0, 20.0, 30.0), (900.0, 1000.0, 30.0, 30.0, 15.0)] {
+        let ex = mean(&s, from, to, |s| s.eta.x) - x;
+        let ey = mean(&s, from, to, |s| s.eta.y) - y;
+        let epsi = (mean(&s, from, to, |s| s.eta.z) - f64::to_radians(psi_deg)).to_degrees();
+        assert!(
+            ex.abs() < 0.1 && ey.abs() < 0.1 && epsi.abs() < 0.01,
+            "[{from}, {to}): error ({ex}, {ey}, {epsi}°)"
+        );
+    }
+
+    // The switch at 200 s: astatic (58) passes the wave to the thrusters, the dynamical corrector
+    // notches it out.
+    let astatic = wave_thrust(&s, 100.0, 200.0);
+    let dynamical = wave_thrust(&s, 300.0, 500.0);
+    for (axis, i) in [("surge", 0), ("yaw", 2)] {
+        let ratio = astatic[i] / dynamical[i];
+        assert!(
+            ratio > 100.0,
+            "{axis}: astatic {:e} vs dynamical {:e} (ratio {ratio})",
+            astatic[i],
+            dynamical[i]
+        );
+    }
+    assert!(s.iter().filter(|s| s.t < 200.0).all(|s| s.mode == CorrectorMode::Astatic));
+    assert!(s.iter().filter(|s| s.t >= 200.0).all(|s| s.mode == CorrectorMode::Dynamical));
+
+    // ω̂ is within 1 % of 0.455 well before the switch.
+    for smp in s.iter().filter(|s| s.t >= 100.0) {
+        assert!((smp.omega_hat - 0.455).abs() < 0.01 * 0.455, "t = {}: ω̂ = {}", smp.t, smp.omega_hat);
+    }
+    // Re-tuned every step: the corrector follows ω̂ exactly.
+    assert!(s.iter().all(|s| s.w_tuned == s.omega_hat));
+}
+
+#[test]
+fn paper2_estimate_follows_the_frequency_change_and_the_prefilter_removes_the_noise_bias() {
+    let raw = run(ScenarioConfig::paper2());
+    let mut cfg = ScenarioConfig::paper2();
+    cfg.estimator.prefilter = true;
+    let filtered = run(cfg);
+
+    for s in [&raw, &filtered] {
+        let before = mean(s, 150.0, 300.0, |s| s.omega_hat);
+        assert!((before - 0.455).abs() < 0.05 * 0.455, "before the change: {before}");
+        let after = mean(s, 400.0, 1000.0, |s| s.omega_hat);
+        assert!((after - 0.3).abs() < 0.15 * 0.3, "after the change: {after}");
+        assert!(s.iter().filter(|s| s.t >= 300.0).all(|s| s.w_true == 0.3));
+    }
+    let w_filtered = mean(&filtered, 600.0, 1000.0, |s| s.omega_hat);
+    assert!(
+        (w_filtered - 0.3).abs() < 0.01 * 0.3,
+        "with the band-pass: mean ω̂ over the last 400 s = {w_filtered}"
+    );
+    // Without it, noise in the regressor biases ĉ (spec §9): ω̂ sits visibly above 0.3.
+    let w_raw = mean(&raw, 600.0, 1000.0, |s| s.omega_hat);
+    assert!(w_raw > 1.03 * 0.3, "without the band-pass the bias must show: {w_raw}");
+    assert!((w_raw - 0.3).abs() > 3.0 * (w_filtered - 0.3).abs());
+}
+
+#[test]
+fn astatic_corrector_rejects_a_constant_load_and_plain_pd_does_not_prop_1() {
+    let mut cfg = ScenarioConfig::paper1();
+    cfg.t_end = 1500.0;
+    cfg.wave.amplitude = [0.0; 3];
+    cfg.load.d0 = [2e5, 1e5, 1e7];
+    cfg.setpoints = vec![[0.0, 10.0, 20.0, 30.0]];
+    let error_at_end = |mode: &str| {
+        let s = run(cfg.with_set("corrector.mode", mode).expect("mode"));
+        let last = s.last().expect("samples");
+        let e = last.eta - last.eta_star;
+        (e.x.hypot(e.y), e.z.to_degrees().abs())
+    };
+    let (pos_astatic, psi_astatic) = error_at_end("astatic");
+    let (pos_off, psi_off) = error_at_end("off");
+    let (pos_dyn, _) = error_at_end("dynamical");
+    assert!(pos_off > 0.5, "PD alone leaves a load offset: {pos_off} m");
+    assert!(psi_off > 0.05, "PD alone leaves a heading offset: {psi_off}°");
+    // K_Δ cancels the load through the observer innovation at the slowest observer rate
+    // (0.0095 1/s): after 1500 s the offset is e^-14 of its start.
+    assert!(pos_astatic < 1e-3 * pos_off, "astatic: {pos_astatic} m vs off {pos_off} m");
+    assert!(psi_astatic < 1e-3 * psi_off, "astatic: {psi_astatic}° vs off {psi_off}°");
+    // The dynamical corrector keeps F(0) = K_Δ, so it rejects the load too.
+    assert!(pos_dyn < 1e-2 * pos_off, "dynamical: {pos_dyn} m");
+}
+
+#[test]
+fn fixed_notch_off_the_wave_frequency_lets_the_wave_through() {
+    // Why the online estimate matters: a notch tuned to 0.3 rad/s does not stop a 0.455 rad/s sea.
+    let base = ScenarioConfig::paper1().with_set("corrector.switch_time", "0").expect("valid");
+    let tuned = run(base.clone());
+    let detuned = run(base
+        .with_set("corrector.mode", "fixed")
+        .and_then(|c| c.with_set("corrector.fixed_omega", "0.3"))
+        .expect("valid"));
+    let a = wave_thrust(&tuned, 300.0, 500.0);
+    let b = wave_thrust(&detuned, 300.0, 500.0);
+    assert!(b[0] > 50.0 * a[0] && b[2] > 50.0 * a[2], "tuned {a:?} vs notch at 0.3 {b:?}");
+}
+
+#[test]
+fn phase_continuous_schedule_has_no_jump_in_the_measurement() {
+    let mut cfg = ScenarioConfig::paper2().with_set("wave.phase_continuous", "true").expect("valid");
+    cfg.wave.noise = 0.0;
+    cfg.t_end = 310.0;
+    let s = run(cfg);
+    let before = s.iter().find(|s| (s.t - 299.95).abs() < 1e-9).expect("sample");
+    let after = s.iter().find(|s| (s.t - 300.0).abs() < 1e-9).expect("sample");
+    let slope = 0.455 * before.eta_w.x.abs().max(2.729 * 0.455);
+    assert!(
+        (after.eta_w.x - before.eta_w.x).abs() < 0.05 * slope + 0.2,
+        "{} → {}",
+        before.eta_w.x,
+        after.eta_w.x
+    );
+}
