@@ -26,6 +26,7 @@ pub mod error;
 pub mod estimator;
 pub mod fit;
 pub mod frames;
+pub mod golden;
 pub mod history;
 pub mod linear;
 pub mod observer;

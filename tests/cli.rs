@@ -1,0 +1,152 @@
+//! The `dp-sim` binary: the CSV of spec §15, the JSON summary, determinism, and error exits.
+#![cfg(not(target_arch = "wasm32"))]
+
+use std::path::Path;
+use std::process::{Command, Output};
+
+use dp_lab::sim::ScenarioConfig;
+use dp_lab::sim::history::CSV_HEADER;
+
+fn dp_sim(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_dp-sim")).args(args).output().expect("dp-sim runs")
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+fn fails_with(args: &[&str], needles: &[&str]) {
+    let o = dp_sim(args);
+    assert!(!o.status.success(), "{args:?} must fail");
+    assert_eq!(o.status.code(), Some(2), "{args:?}: exit code");
+    let e = stderr(&o);
+    for n in needles {
+        assert!(e.contains(n), "{args:?}: stderr `{e}` lacks `{n}`");
+    }
+}
+
+fn path(dir: &Path, name: &str) -> String {
+    dir.join(name).to_string_lossy().into_owned()
+}
+
+#[test]
+fn run_writes_the_spec_csv_and_a_summary() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let (csv, json) = (path(dir.path(), "out.csv"), path(dir.path(), "out.json"));
+    let o = dp_sim(&[
+        "run",
+        "--scenario",
+        "paper1",
+        "--set",
+        "t_end=300",
+        "--csv",
+        &csv,
+        "--summary",
+        &json,
+        "--every",
+        "10",
+        "--window",
+        "100:200",
+        "--window",
+        "250:300",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = std::fs::read_to_string(&csv).expect("csv");
+    let mut lines = text.lines();
+    assert_eq!(lines.next(), Some(CSV_HEADER));
+    let rows: Vec<Vec<f64>> =
+        lines.map(|l| l.split(',').map(|x| x.parse::<f64>().expect("number")).collect()).collect();
+    assert_eq!(rows.len(), 600, "6000 steps logged every 10th");
+    let columns = CSV_HEADER.split(',').count();
+    assert!(rows.iter().all(|r| r.len() == columns));
+    assert_eq!(rows[1][0], 0.5, "t of the second logged row");
+    // Mode column: astatic before 200 s, dynamical after; ψ* in radians.
+    let mode = columns - 1;
+    assert!(rows.iter().all(|r| (r[mode] == 0.0) == (r[0] < 200.0)));
+    assert!((rows[0][30] - 30f64.to_radians()).abs() < 1e-12);
+    // At least 10 significant digits.
+    let first_value = text.lines().nth(2).and_then(|l| l.split(',').nth(1)).expect("value");
+    assert!(first_value.trim_start_matches('-').replace('.', "").split('e').next().map_or(0, str::len) >= 10);
+
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).expect("json")).expect("parse");
+    assert_eq!(summary["steps"], 6000);
+    assert_eq!(summary["t_sim_s"], 300.0);
+    assert!(summary["wall_seconds"].as_f64().expect("wall") > 0.0);
+    assert!(summary["steps_per_second"].as_f64().expect("rate") > 0.0);
+    assert_eq!(summary["retunes"], 6001);
+    let amp = |i: usize| summary["windows"][i]["wave_thrust_amp"][0].as_f64().expect("amplitude");
+    assert!(amp(0) > 100.0 * amp(1), "astatic window {} vs dynamical {}", amp(0), amp(1));
+}
+
+#[test]
+fn same_config_and_seed_give_bit_identical_csv() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let files: Vec<String> = (0..3).map(|i| path(dir.path(), &format!("{i}.csv"))).collect();
+    let args = |f: &str, seed: &str| {
+        let o = dp_sim(&[
+            "run",
+            "--scenario",
+            "paper2",
+            "--set",
+            "t_end=120",
+            "--set",
+            &format!("seed={seed}"),
+            "--csv",
+            f,
+        ]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        std::fs::read(f).expect("csv")
+    };
+    let a = args(&files[0], "1");
+    let b = args(&files[1], "1");
+    let c = args(&files[2], "2");
+    assert_eq!(a, b, "same seed, same bytes");
+    assert_ne!(a, c, "the seed drives the noise");
+}
+
+#[test]
+fn config_prints_a_preset_that_reads_back_and_files_overlay_it() {
+    let o = dp_sim(&["config", "--scenario", "paper2"]);
+    assert!(o.status.success());
+    let text = String::from_utf8(o.stdout).expect("utf8");
+    assert_eq!(ScenarioConfig::from_toml(&text).expect("valid TOML"), ScenarioConfig::paper2());
+
+    let dir = tempfile::tempdir().expect("tmp");
+    let file = path(dir.path(), "s.toml");
+    std::fs::write(&file, "t_end = 20\n[corrector]\nmode = \"off\"\n").expect("write");
+    let o = dp_sim(&["config", "--config", &file, "--set", "wave.omega=0.3"]);
+    let merged = ScenarioConfig::from_toml(&String::from_utf8(o.stdout).expect("utf8")).expect("valid");
+    assert_eq!(merged.t_end, 20.0);
+    assert_eq!(merged.wave.schedule, vec![[0.0, 0.3]]);
+    assert_eq!(merged.corrector.mode, dp_lab::sim::scenario::ModeSetting::Off);
+
+    let o = dp_sim(&["scenarios"]);
+    assert_eq!(String::from_utf8_lossy(&o.stdout), "paper1\npaper2\n");
+}
+
+#[test]
+fn bad_input_exits_non_zero_naming_the_key_and_what_is_allowed() {
+    fails_with(&["run", "--set", "estimator.delay=4"], &["estimator.delay", "allowed keys", "estimator.h"]);
+    fails_with(&["run", "--set", "estimator.h=4.01"], &["estimator.h", "multiple of dt"]);
+    fails_with(&["run", "--set", "corrector.mode=sometimes"], &["corrector.mode", "`astatic`"]);
+    fails_with(&["run", "--set", "estimator.prefilter"], &["KEY=VALUE"]);
+    fails_with(&["run", "--set", "dt=nan"], &["dt", "finite"]);
+    fails_with(&["run", "--scenario", "paper3"], &["paper3", "paper1, paper2"]);
+    fails_with(&["run", "--window", "500:300"], &["--window 500:300", "FROM:TO"]);
+    fails_with(&["run", "--every", "0"], &["--every"]);
+    fails_with(&["run", "--config", "/nonexistent/x.toml"], &["/nonexistent/x.toml"]);
+    fails_with(&["run", "--csv", "/nonexistent/dir/out.csv"], &["/nonexistent/dir/out.csv"]);
+    let dir = tempfile::tempdir().expect("tmp");
+    let file = path(dir.path(), "bad.toml");
+    std::fs::write(&file, "[wave]\nnoize = 1\n").expect("write");
+    fails_with(&["run", "--config", &file], &["noize", "bad.toml"]);
+}
+
+#[test]
+fn a_diverging_run_exits_non_zero_saying_when_and_what() {
+    fails_with(
+        &["run", "--set", "controller.kp=[[2.13e11,0,0],[0,9.9e10,0],[0,0,4.49e13]]", "--set", "t_end=200"],
+        &["diverged at t =", "is not finite"],
+    );
+}
