@@ -1,1 +1,47 @@
-fn main() {}
+//! Criterion benchmarks of the core: one tuning (F* and β, μ), one simulation step with re-tuning,
+//! and the whole `paper1` run (20 000 steps, re-tuned every step, no CSV).
+
+use std::hint::black_box;
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use dp_lab::sim::simulation::ClosedLoop;
+use dp_lab::sim::tuning::tune_at;
+use dp_lab::sim::{ScenarioConfig, Simulation};
+
+fn tuning(c: &mut Criterion) {
+    let m = ClosedLoop::from_config(&ScenarioConfig::paper1()).expect("model");
+    let psi = 30f64.to_radians();
+    let k_delta = m.k_delta(psi);
+    let lp = m.wave_to_thrust(psi);
+    c.bench_function("tuning (F* = -P2^-1 P1, then beta, mu)", |b| {
+        b.iter(|| tune_at(&lp, &m.structure, &k_delta, black_box(0.455)).expect("tuning"))
+    });
+}
+
+fn step(c: &mut Criterion) {
+    let mut sim = Simulation::with_history(ScenarioConfig::paper1(), 1024).expect("sim");
+    // Start in the dynamical phase with the estimator adapting.
+    for _ in 0..5000 {
+        sim.step().expect("step");
+    }
+    c.bench_function("one step with re-tuning (paper1, dynamical)", |b| b.iter(|| black_box(sim.step().expect("step"))));
+}
+
+fn whole_run(c: &mut Criterion) {
+    let mut group = c.benchmark_group("paper1");
+    group.sample_size(20);
+    group.bench_function("whole run, 20000 steps, re-tuned every step, no CSV", |b| {
+        b.iter(|| {
+            let mut sim = Simulation::with_history(ScenarioConfig::paper1(), 1).expect("sim");
+            sim.run(|s| {
+                black_box(s);
+            })
+            .expect("run");
+            black_box(sim.omega_hat())
+        })
+    });
+    group.finish();
+}
+
+criterion_group!(benches, tuning, step, whole_run);
+criterion_main!(benches);
