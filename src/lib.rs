@@ -9,7 +9,7 @@
 //! - [`session`]: a simulation advanced in real time at a chosen speed, with the state report the
 //!   GUI and the browser API share.
 //! - `cli` (native): the headless `dp-sim` runner and its CSV of spec §15.
-//! - `app` (feature `gui`): the egui/eframe app.
+//! - `app` (feature `gui`): the egui/eframe app, a thin UI over a [`session::Session`].
 //!
 //! | paper | code |
 //! |---|---|
@@ -25,6 +25,8 @@
 //! | (57), (59) waves | [`sim::waves`] |
 //! | (58) astatic corrector | [`sim::corrector::CorrectorMode::Astatic`] |
 
+#[cfg(feature = "gui")]
+pub mod app;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod cli;
 pub mod session;

@@ -1,0 +1,451 @@
+//! The egui/eframe app of DP Lab (feature `gui`): a thin UI over a [`Session`].
+//!
+//! - [`DpLabApp`] ([`mod.rs`](self)): the frame loop. Each frame turns the wall time since the last
+//!   one (`stable_dt`) into whole fixed steps at the chosen speed ([`Session::advance`]), handles
+//!   the keyboard shortcuts and lays out the panels. It repaints continuously only while running.
+//! - [`controls`]: the control panel; widgets emit changes to the core and show its refusals.
+//! - [`plots`]: the stacked time plots on one time axis, decimated by [`decimate`].
+//! - [`vessel_view`]: the top-down map and the readouts.
+//! - [`state`]: the persisted UI state (no physics) and the validated restore of the scenario.
+//!
+//! Views implement [`View`]; the right-hand column is a list of them, so that a new one (a Bode plot
+//! of the corrector F(jω), thruster meters) is one more entry in [`DpLabApp::side_views`].
+//!
+//! The session is shared (`Rc<RefCell<_>>`) with the browser API `window.dpLab` on the web; the app
+//! borrows it only inside a frame.
+
+pub mod controls;
+pub mod decimate;
+pub mod plots;
+pub mod state;
+pub mod vessel_view;
+
+use std::cell::RefCell;
+use std::rc::Rc;
+
+use egui::{Key, Modifiers, RichText, Ui};
+
+use crate::session::{MAX_STEPS_PER_FRAME, SPEEDS, Session};
+use crate::sim::ConfigError;
+pub use controls::Edits;
+pub use state::{TimeWindow, UiState};
+
+/// A session shared by the app and (on the web) the browser API; the same type as
+/// `web_api::SharedSession`.
+pub type SharedSession = Rc<RefCell<Session>>;
+
+/// The longest wall time a frame may be worth [s]: after a stall (a hidden window, a debugger)
+/// the simulation resumes instead of jumping ahead.
+pub const MAX_WALL_DT_S: f64 = 0.5;
+
+/// What a view gets to work with for one frame.
+pub struct Lab<'a> {
+    /// The running session (read it, or send changes to its simulation).
+    pub session: &'a mut Session,
+    /// The persisted UI state.
+    pub ui: &'a mut UiState,
+    /// Edits the core refused, by control.
+    pub edits: &'a mut Edits,
+}
+
+/// A part of the window that shows (and possibly edits) the session.
+pub trait View {
+    /// The title shown above it.
+    fn title(&self) -> &'static str;
+    /// Draws it for one frame.
+    fn ui(&mut self, ui: &mut Ui, lab: &mut Lab<'_>);
+}
+
+/// The DP Lab app.
+pub struct DpLabApp {
+    session: SharedSession,
+    ui_state: UiState,
+    edits: Edits,
+    plots: plots::PlotsView,
+    /// The right-hand column, top to bottom.
+    pub side_views: Vec<Box<dyn View>>,
+    notice: Option<String>,
+    #[cfg(not(target_arch = "wasm32"))]
+    stats: Option<FrameStats>,
+}
+
+impl DpLabApp {
+    /// The app, restoring the saved UI state and scenario (validated; `paper1` if it does not
+    /// validate or nothing was saved).
+    pub fn new(cc: &eframe::CreationContext<'_>) -> Self {
+        let (ui, scenario) = match cc.storage {
+            Some(s) => (eframe::get_value(s, state::UI_STATE_KEY), eframe::get_value(s, state::SCENARIO_KEY)),
+            None => (None, None),
+        };
+        let (ui_state, session, notice) = state::restore(ui, scenario);
+        install_fonts(&cc.egui_ctx);
+        let mut app = Self::build(Rc::new(RefCell::new(session)), ui_state);
+        app.apply_speed();
+        app.notice = notice;
+        app
+    }
+
+    /// The app over an existing session (tests, embedding), keeping its speed; nothing is
+    /// restored.
+    pub fn from_session(cc: &eframe::CreationContext<'_>, session: SharedSession) -> Self {
+        install_fonts(&cc.egui_ctx);
+        let mut ui_state = UiState::default();
+        if let Ok(s) = session.try_borrow() {
+            ui_state.sync_from(&s);
+        }
+        Self::build(session, ui_state)
+    }
+
+    fn build(session: SharedSession, ui_state: UiState) -> Self {
+        Self {
+            session,
+            ui_state,
+            edits: Edits::default(),
+            plots: plots::PlotsView,
+            side_views: vec![
+                Box::new(vessel_view::VesselView::default()),
+                Box::new(vessel_view::ReadoutsView),
+            ],
+            notice: None,
+            #[cfg(not(target_arch = "wasm32"))]
+            stats: None,
+        }
+    }
+
+    /// The shared session.
+    pub fn session(&self) -> &SharedSession {
+        &self.session
+    }
+
+    /// The UI state.
+    pub fn ui_state(&self) -> &UiState {
+        &self.ui_state
+    }
+
+    /// The UI state, to change it (the session's speed follows at the next [`Self::apply_speed`]).
+    pub fn ui_state_mut(&mut self) -> &mut UiState {
+        &mut self.ui_state
+    }
+
+    /// Edits the core refused.
+    pub fn edits(&self) -> &Edits {
+        &self.edits
+    }
+
+    /// Sets the session's speed from the UI state (paused or the running speed).
+    pub fn apply_speed(&mut self) {
+        let speed = if self.ui_state.paused { 0.0 } else { self.ui_state.run_speed() };
+        if let Ok(mut s) = self.session.try_borrow_mut() {
+            // Speeds of `SPEEDS` are valid by construction.
+            let _ = s.set_speed(speed);
+        }
+    }
+
+    /// Prints frame-time statistics to stderr every 300 frames (native; `DP_LAB_FRAME_STATS=1`).
+    #[cfg(not(target_arch = "wasm32"))]
+    pub fn enable_frame_stats(&mut self) {
+        self.stats = Some(FrameStats::default());
+    }
+}
+
+/// Adds the bundled monospace font (Hack) as a fallback of the proportional one: it has the
+/// symbols the UI uses (ỹ, arrows, ▶, ■) that the default Ubuntu font lacks, and costs nothing
+/// since egui bundles it anyway.
+pub fn install_fonts(ctx: &egui::Context) {
+    let mut fonts = egui::FontDefinitions::default();
+    let mono = fonts.families.get(&egui::FontFamily::Monospace).and_then(|f| f.first()).cloned();
+    if let (Some(mono), Some(prop)) = (mono, fonts.families.get_mut(&egui::FontFamily::Proportional)) {
+        prop.push(mono);
+    }
+    ctx.set_fonts(fonts);
+}
+
+/// Back to the defaults: `paper1`, 1×, default UI state, no refused edits.
+fn reset_to_defaults(
+    session: &mut Session,
+    ui_state: &mut UiState,
+    edits: &mut Edits,
+) -> Result<(), ConfigError> {
+    session.load_preset(state::DEFAULT_PRESET)?;
+    *ui_state = UiState::default();
+    edits.clear();
+    session.set_speed(ui_state.run_speed())
+}
+
+/// Keyboard shortcuts: space pause/run, s single step, r restart, c cycle the corrector mode. They
+/// are left to a text field that has the focus, and consumed so that a focused button does not
+/// also take the space as a click.
+fn shortcuts_ui(ui: &Ui, session: &mut Session, ui_state: &mut UiState) {
+    if ui.ctx().text_edit_focused() {
+        return;
+    }
+    let [space, step, restart, cycle] =
+        ui.input_mut(|i| [Key::Space, Key::S, Key::R, Key::C].map(|k| i.consume_key(Modifiers::NONE, k)));
+    if space {
+        toggle_run(session, ui_state);
+    }
+    if step {
+        single_step(session);
+    }
+    if restart {
+        session.reset();
+    }
+    if cycle {
+        let next = session.mode().next();
+        if let Err(e) = session.sim_mut().set_mode(next) {
+            log::warn!("cannot switch the corrector to {}: {e}", next.name());
+        }
+    }
+}
+
+fn toggle_run(session: &mut Session, ui_state: &UiState) {
+    let speed = if session.speed() > 0.0 { 0.0 } else { ui_state.run_speed() };
+    let _ = session.set_speed(speed);
+}
+
+fn single_step(session: &mut Session) {
+    let _ = session.set_speed(0.0);
+    session.steps(1);
+}
+
+fn toolbar_ui(ui: &mut Ui, session: &mut Session, ui_state: &mut UiState, edits: &mut Edits) {
+    ui.horizontal_wrapped(|ui| {
+        ui.heading(RichText::new("DP Lab").strong())
+            .on_hover_text("Dynamic positioning under sea waves — Vedyakova (2020).");
+        ui.separator();
+        let running = session.running();
+        let diverged = session.sim().error().is_some();
+        let (text, name, tip) = if running {
+            ("‖ Pause", "Pause", "Pause the simulation (space).")
+        } else {
+            ("▶ Run", "Run", "Run the simulation at the chosen speed (space).")
+        };
+        if ui
+            .add_enabled(!diverged, egui::Button::new(text).min_size(egui::vec2(72.0, 0.0)))
+            .on_hover_text(tip)
+            .accessible_name(name)
+            .clicked()
+        {
+            toggle_run(session, ui_state);
+        }
+        if ui
+            .add_enabled(!diverged, egui::Button::new("▶| Step"))
+            .on_hover_text("Pause and advance by one step dt (s).")
+            .accessible_name("Step")
+            .clicked()
+        {
+            single_step(session);
+        }
+        if ui.button("↺ Restart").on_hover_text("Restart the current scenario at t = 0 (r).").accessible_name("Restart").clicked()
+        {
+            session.reset();
+        }
+        ui.separator();
+        ui.label("Speed:").on_hover_text("Simulated seconds per wall-clock second, whatever the frame rate.");
+        for (i, &speed) in SPEEDS.iter().enumerate() {
+            let label = match speed {
+                0.0 => "paused".to_string(),
+                s if s.is_infinite() => "max".to_string(),
+                s => format!("{s}×"),
+            };
+            let selected = session.speed() == speed;
+            let tip = match speed {
+                0.0 => "Paused.".to_string(),
+                s if s.is_infinite() => {
+                    format!("As fast as the frame budget allows ({MAX_STEPS_PER_FRAME} steps a frame).")
+                }
+                s => format!("{s} simulated seconds per second."),
+            };
+            if ui
+                .selectable_label(selected, &label)
+                .on_hover_text(tip)
+                .accessible_name(format!("speed {label}"))
+                .clicked()
+                && !diverged
+            {
+                if speed > 0.0 {
+                    ui_state.speed_index = i;
+                }
+                let _ = session.set_speed(speed);
+            }
+        }
+        ui.separator();
+        ui.label(RichText::new(format!("t = {:.1} s", session.sim().time())).monospace())
+            .on_hover_text("Simulated time.");
+        ui.separator();
+        ui.label("Scenario:");
+        for (name, tip) in [
+            ("paper1", "The paper's first experiment: ω = 0.455 rad/s, no noise, astatic → dynamical at 200 s, new set-point at 500 s."),
+            ("paper2", "The paper's second experiment: ω = 0.455 → 0.3 rad/s at 300 s (phase jump), 20 % noise, sway force 5·10⁶ N."),
+        ] {
+            let current = session.sim().config().name == name;
+            if ui.selectable_label(current, name).on_hover_text(format!("{tip} Loads it and restarts.")).clicked() {
+                match session.load_preset(name) {
+                    Ok(()) => edits.clear(),
+                    Err(e) => log::error!("cannot load {name}: {e}"),
+                }
+            }
+        }
+        if ui
+            .button("Reset to defaults")
+            .on_hover_text("Back to paper1 at 1×, with the default plot window and panels; forgets refused edits.")
+            .clicked()
+            && let Err(e) = reset_to_defaults(session, ui_state, edits)
+        {
+            log::error!("cannot reset to defaults: {e}");
+        }
+    });
+}
+
+fn status_ui(ui: &mut Ui, session: &mut Session, notice: &mut Option<String>) {
+    let mut reset = false;
+    if let Some(e) = session.sim().error() {
+        ui.horizontal_wrapped(|ui| {
+            ui.label(
+                RichText::new(format!("The simulation diverged and was paused: {e}"))
+                    .color(controls::ERROR_RED)
+                    .strong(),
+            );
+            reset = ui
+                .button("Restart")
+                .on_hover_text("Restart the scenario at t = 0 with its current settings.")
+                .accessible_name("Restart after divergence")
+                .clicked();
+        });
+    }
+    if reset {
+        session.reset();
+    }
+    if let Some(n) = notice.clone() {
+        ui.horizontal_wrapped(|ui| {
+            ui.label(RichText::new(n).color(controls::ERROR_RED));
+            if ui.small_button("dismiss").clicked() {
+                *notice = None;
+            }
+        });
+    }
+}
+
+impl eframe::App for DpLabApp {
+    fn ui(&mut self, ui: &mut Ui, frame: &mut eframe::Frame) {
+        #[cfg(not(target_arch = "wasm32"))]
+        let started = self.stats.is_some().then(std::time::Instant::now);
+
+        let shared = Rc::clone(&self.session);
+        let Ok(mut session) = shared.try_borrow_mut() else {
+            // Someone else holds the session (cannot happen between frames); try again next frame.
+            ui.ctx().request_repaint();
+            return;
+        };
+        let session = &mut *session;
+        self.ui_state.sync_from(session);
+        shortcuts_ui(ui, session, &mut self.ui_state);
+        let wall_dt = f64::from(ui.input(|i| i.stable_dt)).min(MAX_WALL_DT_S);
+        let steps = session.advance(wall_dt, MAX_STEPS_PER_FRAME);
+
+        egui::Panel::top("toolbar").show(ui, |ui| {
+            toolbar_ui(ui, session, &mut self.ui_state, &mut self.edits);
+            status_ui(ui, session, &mut self.notice);
+        });
+        egui::Panel::bottom("help").show(ui, |ui| {
+            ui.horizontal_wrapped(|ui| {
+                ui.label(
+                    RichText::new(
+                        "Keys: space pause/run · s step · r restart · c next corrector mode.   Hover any control for \
+                         what it does in the paper's terms.",
+                    )
+                    .small()
+                    .weak(),
+                );
+                if !self.edits.is_empty() {
+                    ui.label(
+                        RichText::new(format!("{} edit(s) refused, see the red messages", self.edits.len()))
+                            .small()
+                            .color(controls::ERROR_RED),
+                    );
+                }
+            });
+        });
+        egui::Panel::left("controls").resizable(true).default_size(330.0).min_size(260.0).show(ui, |ui| {
+            egui::ScrollArea::vertical().show(ui, |ui| {
+                controls::controls_ui(ui, session, &mut self.edits);
+            });
+        });
+        let mut lab = Lab { session, ui: &mut self.ui_state, edits: &mut self.edits };
+        let views = &mut self.side_views;
+        egui::Panel::right("side").resizable(true).default_size(360.0).min_size(260.0).show(ui, |ui| {
+            egui::ScrollArea::vertical().show(ui, |ui| {
+                for view in views.iter_mut() {
+                    egui::CollapsingHeader::new(view.title()).default_open(true).show(ui, |ui| {
+                        view.ui(ui, &mut lab);
+                    });
+                }
+            });
+        });
+        egui::CentralPanel::default().show(ui, |ui| self.plots.ui(ui, &mut lab));
+
+        if lab.session.running() {
+            ui.ctx().request_repaint();
+        } else if cfg!(target_arch = "wasm32") {
+            // The browser API may change the session between frames; look at it a few times a second.
+            ui.ctx().request_repaint_after(std::time::Duration::from_millis(250));
+        }
+
+        #[cfg(not(target_arch = "wasm32"))]
+        if let (Some(stats), Some(t0)) = (self.stats.as_mut(), started) {
+            stats.record(t0.elapsed().as_secs_f64(), frame.info().cpu_usage, steps, lab.session);
+        }
+        let _ = (frame, steps);
+    }
+
+    fn save(&mut self, storage: &mut dyn eframe::Storage) {
+        eframe::set_value(storage, state::UI_STATE_KEY, &self.ui_state);
+        if let Ok(s) = self.session.try_borrow() {
+            eframe::set_value(storage, state::SCENARIO_KEY, s.sim().config());
+        }
+    }
+}
+
+/// Frame-time statistics (native only: `Instant` is not available on the web).
+#[cfg(not(target_arch = "wasm32"))]
+#[derive(Debug, Default)]
+struct FrameStats {
+    frames: u32,
+    ui_s: f64,
+    ui_max_s: f64,
+    cpu_s: f64,
+    cpu_frames: u32,
+    steps: usize,
+}
+
+#[cfg(not(target_arch = "wasm32"))]
+impl FrameStats {
+    const EVERY: u32 = 300;
+
+    fn record(&mut self, ui_s: f64, cpu: Option<f32>, steps: usize, session: &Session) {
+        self.frames += 1;
+        self.ui_s += ui_s;
+        self.ui_max_s = self.ui_max_s.max(ui_s);
+        if let Some(c) = cpu {
+            self.cpu_s += f64::from(c);
+            self.cpu_frames += 1;
+        }
+        self.steps += steps;
+        if self.frames == Self::EVERY {
+            let n = f64::from(self.frames);
+            eprintln!(
+                "frame stats over {} frames: ui() mean {:.2} ms (max {:.2} ms), cpu_usage mean {:.2} ms, \
+                 {:.1} steps/frame, t = {:.0} s, {} samples in history, speed {}",
+                self.frames,
+                1e3 * self.ui_s / n,
+                1e3 * self.ui_max_s,
+                1e3 * self.cpu_s / f64::from(self.cpu_frames.max(1)),
+                self.steps as f64 / n,
+                session.sim().time(),
+                session.sim().history().len(),
+                session.speed()
+            );
+            *self = Self::default();
+        }
+    }
+}

@@ -1,0 +1,352 @@
+//! Live time plots on one shared time axis: thrust τ (paper Fig. 2 and 4), position and heading
+//! with their set-points (Fig. 1 and 3), and the frequency estimate ω̂ against the true and the
+//! tuned ω (Fig. 5). Vertical markers show events: a mode switch, a change of ω, a new set-point,
+//! a configuration change.
+//!
+//! What is drawn is decimated to the plot's pixel width ([`Decimator`]), so that the whole-run
+//! window stays smooth at 100× on a long run.
+
+use std::ops::RangeInclusive;
+
+use egui::{Color32, Id, RichText, Ui};
+use egui_plot::{Corner, GridMark, HoverPosition, Legend, Line, LineStyle, Plot, VLine};
+
+use super::decimate::Decimator;
+use super::state::TimeWindow;
+use super::{Lab, View};
+use crate::sim::simulation::{Event, EventKind};
+
+/// Signals taken from each sample, in the order of [`signals`].
+const N_SIGNALS: usize = 12;
+const TAU_X: usize = 0;
+const TAU_Y: usize = 1;
+const TAU_N: usize = 2;
+const X: usize = 3;
+const Y: usize = 4;
+const X_STAR: usize = 5;
+const Y_STAR: usize = 6;
+const PSI: usize = 7;
+const PSI_STAR: usize = 8;
+const OMEGA_HAT: usize = 9;
+const OMEGA: usize = 10;
+const OMEGA_TUNED: usize = 11;
+
+fn signals(s: &crate::sim::Sample) -> [f64; N_SIGNALS] {
+    [
+        s.tau.x,
+        s.tau.y,
+        s.tau.z,
+        s.eta.x,
+        s.eta.y,
+        s.eta_star.x,
+        s.eta_star.y,
+        s.eta.z.to_degrees(),
+        s.eta_star.z.to_degrees(),
+        s.omega_hat,
+        s.w_true,
+        s.w_tuned,
+    ]
+}
+
+/// Colours of the signals: x-like blue, y-like orange, heading green, estimates purple.
+const BLUE: Color32 = Color32::from_rgb(0x3d, 0x8b, 0xe6);
+const ORANGE: Color32 = Color32::from_rgb(0xf0, 0x8c, 0x2a);
+const GREEN: Color32 = Color32::from_rgb(0x3c, 0xb3, 0x71);
+const PURPLE: Color32 = Color32::from_rgb(0xb0, 0x6c, 0xe8);
+const GREY: Color32 = Color32::from_rgb(0x9a, 0x9a, 0x9a);
+const RED: Color32 = Color32::from_rgb(0xe0, 0x40, 0x40);
+const TEAL: Color32 = Color32::from_rgb(0x2a, 0xb7, 0xb0);
+const GOLD: Color32 = Color32::from_rgb(0xd4, 0xb0, 0x2a);
+
+/// One line of a plot.
+struct Series {
+    name: &'static str,
+    signal: usize,
+    color: Color32,
+    dashed: bool,
+}
+
+/// One plot of the stack.
+struct PlotSpec {
+    id: &'static str,
+    y_label: &'static str,
+    unit: &'static str,
+    series: &'static [Series],
+}
+
+const fn line(name: &'static str, signal: usize, color: Color32) -> Series {
+    Series { name, signal, color, dashed: false }
+}
+
+const fn target(name: &'static str, signal: usize, color: Color32) -> Series {
+    Series { name, signal, color, dashed: true }
+}
+
+const PLOTS: [PlotSpec; 5] = [
+    PlotSpec {
+        id: "plot_thrust",
+        y_label: "force [N]",
+        unit: "N",
+        series: &[line("τ_X surge", TAU_X, BLUE), line("τ_Y sway", TAU_Y, ORANGE)],
+    },
+    PlotSpec {
+        id: "plot_moment",
+        y_label: "moment [N·m]",
+        unit: "N·m",
+        series: &[line("τ_N yaw", TAU_N, GREEN)],
+    },
+    PlotSpec {
+        id: "plot_position",
+        y_label: "position [m]",
+        unit: "m",
+        series: &[
+            line("x north", X, BLUE),
+            line("y east", Y, ORANGE),
+            target("x* set-point", X_STAR, BLUE),
+            target("y* set-point", Y_STAR, ORANGE),
+        ],
+    },
+    PlotSpec {
+        id: "plot_heading",
+        y_label: "heading [deg]",
+        unit: "deg",
+        series: &[line("ψ heading", PSI, GREEN), target("ψ* set-point", PSI_STAR, GREEN)],
+    },
+    PlotSpec {
+        id: "plot_frequency",
+        y_label: "frequency [rad/s]",
+        unit: "rad/s",
+        series: &[
+            line("ω^ estimate", OMEGA_HAT, PURPLE),
+            target("ω true", OMEGA, GREY),
+            line("ω tuned", OMEGA_TUNED, GOLD),
+        ],
+    },
+];
+
+/// Room for the y axis' tick labels, the same on every plot so that their time axes line up.
+const Y_AXIS_WIDTH: f32 = 58.0;
+
+/// A marker: a vertical line at an event.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Marker {
+    /// Simulated time [s].
+    pub t: f64,
+    /// Legend group.
+    pub group: &'static str,
+    /// What happened, for the hover text.
+    pub text: String,
+    color: Color32,
+}
+
+/// The markers of the events in `[lo, hi]`. Configuration changes of one key that follow each other
+/// closely (a slider being dragged) become one marker, the first.
+pub fn markers<'a>(events: impl Iterator<Item = &'a Event>, lo: f64, hi: f64) -> Vec<Marker> {
+    let merge_within = (hi - lo) / 200.0;
+    let mut out: Vec<Marker> = Vec::new();
+    let mut last_config: Vec<(String, f64)> = Vec::new();
+    for e in events.filter(|e| e.t >= lo && e.t <= hi) {
+        let (group, text, color) = match &e.kind {
+            EventKind::Mode(m) => ("mode switch", format!("corrector → {}", m.name()), RED),
+            EventKind::Omega(w) => ("ω change", format!("wave ω → {w} rad/s"), TEAL),
+            EventKind::Setpoint(sp) => (
+                "set-point",
+                format!("set-point → ({:.1} m, {:.1} m, {:.1}°)", sp.x, sp.y, sp.z.to_degrees()),
+                GREEN,
+            ),
+            EventKind::Config(c) => {
+                let key = c.split('=').next().unwrap_or(c).to_string();
+                let recent = last_config.iter_mut().find(|(k, _)| *k == key);
+                match recent {
+                    Some((_, t)) if e.t - *t <= merge_within => {
+                        *t = e.t;
+                        continue;
+                    }
+                    Some((_, t)) => *t = e.t,
+                    None => last_config.push((key, e.t)),
+                }
+                ("config change", c.clone(), GREY)
+            }
+            EventKind::TuningFailed(msg) => ("tuning failed", format!("tuning failed: {msg}"), RED),
+            EventKind::EstimatorReset => ("ω^ reset", "estimator reset".to_string(), PURPLE),
+        };
+        out.push(Marker { t: e.t, group, text, color });
+    }
+    out
+}
+
+/// Tick labels with an SI prefix (2.5 M rather than 2500000): thrusts are 10⁵–10⁷ N.
+fn si_tick(mark: GridMark, range: &RangeInclusive<f64>) -> String {
+    let scale = range.start().abs().max(range.end().abs());
+    let (div, prefix) = if scale >= 1e6 {
+        (1e6, "M")
+    } else if scale >= 1e4 {
+        (1e3, "k")
+    } else {
+        (1.0, "")
+    };
+    let step = mark.step_size / div;
+    let decimals = if step >= 1.0 { 0 } else { (-step.log10()).ceil().clamp(0.0, 6.0) as usize };
+    format!("{:.*}{prefix}", decimals, mark.value / div)
+}
+
+/// The stack of time plots.
+#[derive(Debug, Default)]
+pub struct PlotsView;
+
+impl View for PlotsView {
+    fn title(&self) -> &'static str {
+        "Time plots"
+    }
+
+    fn ui(&mut self, ui: &mut Ui, lab: &mut Lab<'_>) {
+        ui.horizontal(|ui| {
+            ui.label("Window:").on_hover_text("How much of the run the plots show; y follows the data.");
+            for w in TimeWindow::ALL {
+                ui.selectable_value(&mut lab.ui.window, w, w.label())
+                    .on_hover_text(match w.seconds() {
+                        Some(s) => format!("The last {s} s"),
+                        None => "Everything kept in the history (up to 54 min at dt = 0.05 s)".into(),
+                    })
+                    .accessible_name(format!("window {}", w.label()));
+            }
+            ui.separator();
+            ui.checkbox(&mut lab.ui.panels.markers, "event markers")
+                .on_hover_text("Vertical lines at mode switches, changes of ω, set-points and edits.");
+            ui.checkbox(&mut lab.ui.panels.frequency_plot, "ω^ plot")
+                .on_hover_text("Show the frequency estimate plot.")
+                .accessible_name("frequency plot");
+        });
+
+        let sim = lab.session.sim();
+        let history = sim.history();
+        let t_first = history.get(0).map_or(0.0, |s| s.t);
+        let t_now = history.latest().map_or(sim.time(), |s| s.t);
+        let (lo, hi) = lab.ui.window.x_range(t_first, t_now);
+
+        let ppp = ui.ctx().pixels_per_point();
+        let columns = (((ui.available_width() - Y_AXIS_WIDTH) * ppp).max(16.0)) as usize;
+        let mut decimator = Decimator::<N_SIGNALS>::new(lo, hi, columns);
+        for s in history.since(lo) {
+            decimator.push(s.t, signals(s));
+        }
+        let data = decimator.finish();
+        let markers = if lab.ui.panels.markers { markers(sim.events(), lo, hi) } else { Vec::new() };
+
+        if history.is_empty() {
+            ui.label(RichText::new("No samples yet: press Run (space) or Step (s).").weak());
+        }
+
+        let shown: Vec<&PlotSpec> =
+            PLOTS.iter().filter(|p| lab.ui.panels.frequency_plot || p.id != "plot_frequency").collect();
+        let spacing = ui.spacing().item_spacing.y;
+        let height =
+            ((ui.available_height() - spacing * (shown.len() as f32 - 1.0)) / shown.len() as f32).max(90.0);
+        let group = Id::unique("dp_lab_time_axis");
+        for (i, spec) in shown.iter().enumerate() {
+            let last = i + 1 == shown.len();
+            let unit = spec.unit;
+            let mut plot = Plot::new(spec.id)
+                .height(height)
+                .link_axis(group, [true, false])
+                .link_cursor(group, [true, false])
+                .legend(Legend::default().position(Corner::LeftTop).background_alpha(0.6))
+                .y_axis_label(spec.y_label)
+                .y_axis_min_width(Y_AXIS_WIDTH)
+                .y_axis_formatter(si_tick)
+                .show_axes([last, true])
+                // The time axis follows the run; dragging or zooming would be undone next frame.
+                .allow_drag(false)
+                .allow_zoom(false)
+                .allow_scroll(false)
+                .allow_boxed_zoom(false)
+                .allow_double_click_reset(false)
+                .label_formatter(move |hover| {
+                    Some(match hover {
+                        HoverPosition::NearDataPoint { plot_name, position, .. } => {
+                            format!("{plot_name}\nt = {:.1} s\n{:.4e} {unit}", position.x, position.y)
+                        }
+                        HoverPosition::Elsewhere { position } => format!("t = {:.1} s", position.x),
+                    })
+                });
+            if last {
+                plot = plot.x_axis_label("time t [s]");
+            }
+            let lines: Vec<Line<'static>> = spec
+                .series
+                .iter()
+                .map(|s| {
+                    let l = Line::new(s.name, data[s.signal].clone()).color(s.color);
+                    if s.dashed { l.style(LineStyle::dashed_dense()).width(1.2) } else { l.width(1.6) }
+                })
+                .collect();
+            // Marker names go to the legend of the first plot only, so that the others stay clear.
+            let vlines: Vec<VLine> = markers
+                .iter()
+                .map(|m| {
+                    VLine::new(if i == 0 { m.group } else { "" }, m.t)
+                        .color(m.color.gamma_multiply(0.7))
+                        .width(1.0)
+                        .style(LineStyle::dotted_dense())
+                })
+                .collect();
+            plot.show(ui, move |p| {
+                p.set_plot_bounds_x(lo..=hi);
+                p.set_auto_bounds([false, true]);
+                for l in lines {
+                    p.line(l);
+                }
+                for v in vlines {
+                    p.vline(v);
+                }
+            });
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use nalgebra::Vector3;
+
+    use super::*;
+    use crate::sim::CorrectorMode;
+
+    fn ev(t: f64, kind: EventKind) -> Event {
+        Event { t, kind }
+    }
+
+    #[test]
+    fn dragging_a_slider_makes_one_marker_and_other_events_are_kept() {
+        let events = [
+            ev(1.0, EventKind::Config("wave.omega=0.40".into())),
+            ev(1.05, EventKind::Config("wave.omega=0.41".into())),
+            ev(1.10, EventKind::Config("wave.omega=0.42".into())),
+            ev(1.10, EventKind::Config("estimator.h=3".into())),
+            ev(2.0, EventKind::Mode(CorrectorMode::Off)),
+            ev(3.0, EventKind::Setpoint(Vector3::new(1.0, 2.0, 0.5))),
+            ev(50.0, EventKind::Config("wave.omega=0.5".into())),
+            ev(150.0, EventKind::Omega(0.3)),
+        ];
+        let m = markers(events.iter(), 0.0, 100.0);
+        let groups: Vec<_> = m.iter().map(|m| (m.t, m.group)).collect();
+        assert_eq!(
+            groups,
+            vec![
+                (1.0, "config change"),
+                (1.10, "config change"),
+                (2.0, "mode switch"),
+                (3.0, "set-point"),
+                (50.0, "config change"),
+            ]
+        );
+        assert!(m[2].text.contains("off"));
+    }
+
+    #[test]
+    fn ticks_use_si_prefixes() {
+        let mark = GridMark { value: 2_500_000.0, step_size: 500_000.0 };
+        assert_eq!(si_tick(mark, &(-3e6..=3e6)), "2.5M");
+        let mark = GridMark { value: 0.45, step_size: 0.05 };
+        assert_eq!(si_tick(mark, &(0.2..=0.7)), "0.45");
+    }
+}

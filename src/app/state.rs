@@ -1,0 +1,187 @@
+//! The persisted UI state: speed, plot window, which panels are open. No physics lives here; the
+//! scenario itself is persisted separately as a [`ScenarioConfig`] and validated on restore.
+
+use serde::{Deserialize, Serialize};
+
+use crate::session::{SPEEDS, Session};
+use crate::sim::ScenarioConfig;
+
+/// Storage key of [`UiState`].
+pub const UI_STATE_KEY: &str = "dp_lab.ui";
+/// Storage key of the scenario configuration.
+pub const SCENARIO_KEY: &str = "dp_lab.scenario";
+/// The scenario the app starts on when nothing (valid) was saved.
+pub const DEFAULT_PRESET: &str = "paper1";
+
+/// The rolling time window of the plots.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+pub enum TimeWindow {
+    /// The last 30 s.
+    S30,
+    /// The last 100 s.
+    #[default]
+    S100,
+    /// The last 300 s.
+    S300,
+    /// Everything the history holds.
+    All,
+}
+
+impl TimeWindow {
+    /// Every window, in the order of the selector.
+    pub const ALL: [TimeWindow; 4] = [TimeWindow::S30, TimeWindow::S100, TimeWindow::S300, TimeWindow::All];
+
+    /// Its length [s]; `None` for the whole run.
+    pub fn seconds(self) -> Option<f64> {
+        match self {
+            TimeWindow::S30 => Some(30.0),
+            TimeWindow::S100 => Some(100.0),
+            TimeWindow::S300 => Some(300.0),
+            TimeWindow::All => None,
+        }
+    }
+
+    /// The label of the selector.
+    pub fn label(self) -> &'static str {
+        match self {
+            TimeWindow::S30 => "30 s",
+            TimeWindow::S100 => "100 s",
+            TimeWindow::S300 => "300 s",
+            TimeWindow::All => "whole run",
+        }
+    }
+
+    /// The time axis `[lo, hi]` [s] when the simulation is at `t_now` and the history starts at
+    /// `t_first`: it fills from the left until the window is full, then scrolls, so that the axis
+    /// does not rescale every frame.
+    pub fn x_range(self, t_first: f64, t_now: f64) -> (f64, f64) {
+        match self.seconds() {
+            Some(w) => {
+                let lo = (t_now - w).max(t_first.min(t_now));
+                (lo, lo + w)
+            }
+            None => (t_first, t_now.max(t_first + 1.0)),
+        }
+    }
+}
+
+/// Which optional parts of the window are shown.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct PanelToggles {
+    /// The control panel on the left.
+    pub controls: bool,
+    /// The side views on the right (vessel map, readouts, …).
+    pub side: bool,
+    /// Draw event markers (mode switch, ω change, set-point, configuration) on the plots.
+    pub markers: bool,
+    /// The plot of the estimated wave frequency.
+    pub frequency_plot: bool,
+}
+
+impl Default for PanelToggles {
+    fn default() -> Self {
+        Self { controls: true, side: true, markers: true, frequency_plot: true }
+    }
+}
+
+/// Everything about the UI that is worth keeping between runs.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct UiState {
+    /// Index into [`SPEEDS`] of the speed used when running (never 0, which is "paused").
+    pub speed_index: usize,
+    /// Start paused.
+    pub paused: bool,
+    /// Rolling window of the plots.
+    pub window: TimeWindow,
+    /// Shown panels.
+    pub panels: PanelToggles,
+}
+
+impl Default for UiState {
+    fn default() -> Self {
+        Self { speed_index: 1, paused: false, window: TimeWindow::default(), panels: PanelToggles::default() }
+    }
+}
+
+impl UiState {
+    /// The running speed (simulated s per wall s), the index sanitised.
+    pub fn run_speed(&self) -> f64 {
+        SPEEDS.get(self.speed_index).copied().filter(|s| *s > 0.0).unwrap_or(1.0)
+    }
+
+    /// Takes over the speed of a session (that the browser API may have changed): a positive speed
+    /// that is one of [`SPEEDS`] becomes the running speed; 0 means paused.
+    pub fn sync_from(&mut self, session: &Session) {
+        let speed = session.speed();
+        if speed == 0.0 {
+            self.paused = true;
+        } else {
+            self.paused = false;
+            if let Some(i) = SPEEDS.iter().position(|s| *s == speed) {
+                self.speed_index = i;
+            }
+        }
+    }
+}
+
+/// Restores the persisted state: the UI state as saved (or the default), and a session on the saved
+/// scenario if it still validates, else on [`DEFAULT_PRESET`]. The second value is a message for
+/// the user when the saved scenario had to be dropped.
+pub fn restore(ui: Option<UiState>, scenario: Option<ScenarioConfig>) -> (UiState, Session, Option<String>) {
+    let ui = ui.unwrap_or_default();
+    let (session, note) = match scenario.map(Session::new) {
+        Some(Ok(s)) => (s, None),
+        Some(Err(e)) => {
+            let msg = format!("the saved scenario was not valid ({e}); started on {DEFAULT_PRESET}");
+            log::warn!("{msg}");
+            (default_session(), Some(msg))
+        }
+        None => (default_session(), None),
+    };
+    (ui, session, note)
+}
+
+/// A session on [`DEFAULT_PRESET`].
+pub fn default_session() -> Session {
+    // paper1 is a constant that the core's tests validate; failing here is a bug, not user input.
+    Session::new(ScenarioConfig::paper1()).expect("the built-in preset paper1 is valid")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn window_fills_then_scrolls() {
+        assert_eq!(TimeWindow::S30.x_range(0.0, 10.0), (0.0, 30.0));
+        assert_eq!(TimeWindow::S30.x_range(0.0, 100.0), (70.0, 100.0));
+        assert_eq!(TimeWindow::All.x_range(0.0, 0.0), (0.0, 1.0));
+        assert_eq!(TimeWindow::All.x_range(5.0, 500.0), (5.0, 500.0));
+    }
+
+    #[test]
+    fn a_broken_saved_scenario_falls_back_to_paper1() {
+        let mut bad = ScenarioConfig::paper1();
+        bad.name = "mine".into();
+        bad.estimator.h = 4.03;
+        let (_, s, note) = restore(None, Some(bad));
+        assert_eq!(s.sim().config().name, "paper1");
+        assert!(note.is_some_and(|n| n.contains("estimator.h")));
+
+        let mut good = ScenarioConfig::paper2();
+        good.name = "mine".into();
+        let (_, s, note) = restore(None, Some(good));
+        assert_eq!(s.sim().config().name, "mine");
+        assert!(note.is_none());
+    }
+
+    #[test]
+    fn speed_index_is_sanitised() {
+        let ui = UiState { speed_index: 99, ..UiState::default() };
+        assert_eq!(ui.run_speed(), 1.0);
+        let ui = UiState { speed_index: 0, ..UiState::default() };
+        assert_eq!(ui.run_speed(), 1.0);
+    }
+}

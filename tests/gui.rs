@@ -1,0 +1,281 @@
+#![cfg(all(feature = "gui", not(target_arch = "wasm32")))]
+//! Headless tests of the GUI with egui_kittest: widgets are found by their accessible names and
+//! driven like a user would; the assertions read the core's state through the shared session.
+//! Time is driven by the harness' frames (0.25 s of wall time each at 1×, i.e. 5 steps of
+//! dt = 0.05 s), never by the clock.
+
+use std::cell::RefCell;
+use std::rc::Rc;
+
+use dp_lab::app::{DpLabApp, SharedSession};
+use dp_lab::session::Session;
+use dp_lab::sim::CorrectorMode;
+use dp_lab::sim::scenario::ModeSetting;
+use egui::Key;
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable as _;
+
+const FRAME_DT: f32 = 0.25;
+
+fn harness_on(session: Session) -> Harness<'static, DpLabApp> {
+    let shared: SharedSession = Rc::new(RefCell::new(session));
+    Harness::builder()
+        .with_size([1280.0, 800.0])
+        .with_step_dt(FRAME_DT)
+        .build_eframe(move |cc| DpLabApp::from_session(cc, shared))
+}
+
+fn paper1() -> Harness<'static, DpLabApp> {
+    harness_on(Session::preset("paper1").expect("preset"))
+}
+
+fn time(h: &Harness<'_, DpLabApp>) -> f64 {
+    h.state().session().borrow().sim().time()
+}
+
+fn steps(h: &mut Harness<'_, DpLabApp>, n: usize) {
+    for _ in 0..n {
+        h.step();
+    }
+}
+
+#[test]
+fn starts_on_the_default_preset_and_steps() {
+    let mut h = Harness::builder()
+        .with_size([1280.0, 800.0])
+        .with_step_dt(FRAME_DT)
+        .build_eframe(|cc| DpLabApp::new(cc));
+    let t0 = time(&h);
+    let n0 = h.state().session().borrow().sim().history().len();
+    steps(&mut h, 4);
+    let s = h.state().session().borrow();
+    assert_eq!(s.sim().config().name, "paper1");
+    assert!(s.running());
+    // 1× and 0.25 s a frame: 5 steps of 0.05 s a frame.
+    assert_eq!(s.sim().history().len() - n0, 20);
+    assert!((s.sim().time() - t0 - 1.0).abs() < 1e-9, "advanced {} s", s.sim().time() - t0);
+}
+
+#[test]
+fn every_input_widget_has_an_accessible_name() {
+    let mut h = paper1();
+    steps(&mut h, 2);
+    let unnamed = h.unnamed_widgets();
+    assert!(unnamed.is_empty(), "unnamed widgets:\n{}", unnamed.join("\n"));
+}
+
+#[test]
+fn the_mode_selector_switches_the_core() {
+    let mut h = paper1();
+    steps(&mut h, 2);
+    assert_eq!(h.state().session().borrow().mode(), CorrectorMode::Astatic, "paper1 starts astatic");
+
+    h.get_by_label("Off").click();
+    steps(&mut h, 2);
+    {
+        let s = h.state().session().borrow();
+        assert_eq!(s.mode(), CorrectorMode::Off);
+        assert_eq!(s.sim().config().corrector.mode, ModeSetting::Off);
+        assert_eq!(s.sim().last_sample().map(|x| x.mode), Some(CorrectorMode::Off), "steps use it");
+    }
+
+    h.get_by_label("Fixed notch").click();
+    steps(&mut h, 2);
+    assert_eq!(h.state().session().borrow().mode(), CorrectorMode::Fixed);
+
+    h.get_by_label("Paper schedule").click();
+    steps(&mut h, 2);
+    let s = h.state().session().borrow();
+    assert_eq!(s.sim().config().corrector.mode, ModeSetting::Switch);
+    assert_eq!(s.mode(), CorrectorMode::Astatic, "before the switch time");
+}
+
+#[test]
+fn the_frequency_control_changes_omega_in_the_core() {
+    let mut h = paper1();
+    steps(&mut h, 2);
+    h.get_by_label("Wave frequency ω").set_value_accesskit(0.3);
+    steps(&mut h, 2);
+    let s = h.state().session().borrow();
+    assert_eq!(s.sim().config().wave.schedule, vec![[0.0, 0.3]]);
+    assert_eq!(s.state().omega, 0.3, "the steps run at the new ω");
+    drop(s);
+    // The slider shows the core's value, and the period next to it.
+    assert!(h.query_by_label_contains("period 2π/ω = 20.9 s").is_some());
+}
+
+#[test]
+fn an_invalid_delay_shows_the_core_error_and_the_run_goes_on_with_the_old_h() {
+    let mut h = paper1();
+    steps(&mut h, 2);
+    h.get_by_label("Estimator delay h").set_value_accesskit(4.03);
+    steps(&mut h, 2);
+    assert!(
+        h.query_by_label_contains("must be a multiple of dt").is_some(),
+        "the core's message is shown next to the control"
+    );
+    assert_eq!(h.state().edits().error("estimator.h").map(|e| e.contains("estimator.h")), Some(true));
+    let t0 = time(&h);
+    steps(&mut h, 3);
+    assert!(time(&h) > t0, "still running");
+    assert_eq!(h.state().session().borrow().sim().config().estimator.h, 4.0, "old h kept");
+    // The field keeps the user's value rather than snapping back.
+    assert_eq!(
+        h.get_by_label("Estimator delay h").value().as_deref().map(|v| v.contains("4.03")),
+        Some(true)
+    );
+
+    // ω̄·h ≥ π is refused too, then a valid value clears the message.
+    h.get_by_label("Estimator delay h").set_value_accesskit(5.0);
+    steps(&mut h, 2);
+    assert!(h.query_by_label_contains("must be < π").is_some());
+    h.get_by_label("Estimator delay h").set_value_accesskit(3.0);
+    steps(&mut h, 2);
+    assert_eq!(h.state().session().borrow().sim().config().estimator.h, 3.0);
+    assert!(h.state().edits().is_empty());
+    assert!(h.query_by_label_contains("must be < π").is_none());
+}
+
+#[test]
+fn a_refused_edit_goes_through_once_the_other_side_of_the_rule_is_fixed() {
+    let mut h = paper1();
+    steps(&mut h, 1);
+    // h = 5 s breaks ω̄·h < π with ω̄ = 0.7 rad/s …
+    h.get_by_label("Estimator delay h").set_value_accesskit(5.0);
+    steps(&mut h, 2);
+    assert_eq!(h.state().session().borrow().sim().config().estimator.h, 4.0);
+    // … and lowering ω̄ to 0.6 rad/s (3.0 < π) lets it through.
+    h.get_by_label("Estimator upper bound").set_value_accesskit(0.6);
+    steps(&mut h, 2);
+    let s = h.state().session().borrow();
+    assert_eq!(s.sim().config().estimator.w_hi, 0.6);
+    assert_eq!(s.sim().config().estimator.h, 5.0);
+    assert!(h.state().edits().is_empty());
+}
+
+#[test]
+fn pause_stops_time_and_run_resumes_it() {
+    let mut h = paper1();
+    steps(&mut h, 2);
+    h.get_by_label("Pause").click();
+    steps(&mut h, 1);
+    let t0 = time(&h);
+    steps(&mut h, 4);
+    assert_eq!(time(&h), t0, "paused");
+    assert!(!h.state().session().borrow().running());
+
+    h.get_by_label("Step").click();
+    steps(&mut h, 1);
+    assert!((time(&h) - t0 - 0.05).abs() < 1e-9, "one step of dt");
+
+    h.get_by_label("Run").click();
+    steps(&mut h, 3);
+    assert!(time(&h) > t0 + 0.5);
+}
+
+#[test]
+fn a_speed_button_sets_the_speed() {
+    let mut h = paper1();
+    steps(&mut h, 1);
+    h.get_by_label("speed 10×").click();
+    steps(&mut h, 1);
+    let t0 = time(&h);
+    steps(&mut h, 2);
+    // 10× at 0.25 s a frame: 2.5 simulated seconds a frame.
+    assert!((time(&h) - t0 - 5.0).abs() < 0.051, "advanced {} s", time(&h) - t0);
+    assert_eq!(h.state().session().borrow().speed(), 10.0);
+}
+
+#[test]
+fn a_preset_button_restarts_on_that_preset() {
+    let mut h = paper1();
+    steps(&mut h, 8);
+    let before = time(&h);
+    assert!(before > 1.5);
+    h.get_by_label("paper2").click();
+    steps(&mut h, 1);
+    let s = h.state().session().borrow();
+    assert_eq!(s.sim().config().name, "paper2");
+    assert_eq!(s.sim().config().wave.noise, 0.2);
+    assert!(s.sim().time() < before, "restarted at t = 0 (t = {})", s.sim().time());
+}
+
+#[test]
+fn keyboard_shortcuts_cycle_the_mode_pause_and_step() {
+    let mut h = paper1();
+    steps(&mut h, 2);
+    assert_eq!(h.state().session().borrow().mode(), CorrectorMode::Astatic);
+    h.key_press(Key::C);
+    steps(&mut h, 1);
+    assert_eq!(h.state().session().borrow().mode(), CorrectorMode::Dynamical, "c cycles to the next mode");
+
+    h.key_press(Key::Space);
+    steps(&mut h, 1);
+    assert!(!h.state().session().borrow().running(), "space pauses");
+    let t0 = time(&h);
+    h.key_press(Key::S);
+    steps(&mut h, 1);
+    assert!((time(&h) - t0 - 0.05).abs() < 1e-9, "s takes one step");
+
+    h.key_press(Key::R);
+    steps(&mut h, 1);
+    assert_eq!(time(&h), 0.0, "r restarts");
+}
+
+#[test]
+fn a_click_on_the_map_moves_the_setpoint_and_keeps_the_heading() {
+    let mut h = paper1();
+    steps(&mut h, 2);
+    let map = h.get_by_label("Vessel map");
+    let r = map.rect();
+    h.hover_at(r.center() + egui::vec2(r.width() * 0.3, -r.height() * 0.3));
+    steps(&mut h, 1);
+    h.event(egui::Event::PointerButton {
+        pos: r.center() + egui::vec2(r.width() * 0.3, -r.height() * 0.3),
+        button: egui::PointerButton::Primary,
+        pressed: true,
+        modifiers: egui::Modifiers::NONE,
+    });
+    h.event(egui::Event::PointerButton {
+        pos: r.center() + egui::vec2(r.width() * 0.3, -r.height() * 0.3),
+        button: egui::PointerButton::Primary,
+        pressed: false,
+        modifiers: egui::Modifiers::NONE,
+    });
+    steps(&mut h, 1);
+    let s = h.state().session().borrow();
+    let sp = s.sim().config().setpoints.clone();
+    assert_eq!(sp.len(), 1, "one set-point from now on: {sp:?}");
+    let [_, x, y, psi] = sp[0];
+    // The click was up and right of the map's centre: north-east of it.
+    assert!(x > 10.0 && y > 20.0, "set-point moved north-east: {x}, {y}");
+    assert_eq!(psi, 30.0, "ψ* kept");
+}
+
+#[test]
+fn shortcuts_are_left_to_a_focused_text_field() {
+    let mut h = paper1();
+    steps(&mut h, 1);
+    // A click on a number field opens it for typing.
+    h.get_by_label("Estimator gain K").click();
+    steps(&mut h, 2);
+    h.key_press(Key::Space);
+    h.key_press(Key::R);
+    steps(&mut h, 2);
+    let s = h.state().session().borrow();
+    assert!(s.running(), "space went to the text field, not to pause");
+    assert!(s.sim().time() > 0.5, "r did not restart");
+}
+
+#[test]
+fn reset_to_defaults_restores_paper1_at_1x() {
+    let mut h = harness_on(Session::preset("paper2").expect("preset"));
+    steps(&mut h, 1);
+    h.get_by_label("speed 100×").click();
+    steps(&mut h, 2);
+    h.get_by_label("Reset to defaults").click();
+    steps(&mut h, 1);
+    let s = h.state().session().borrow();
+    assert_eq!(s.sim().config().name, "paper1");
+    assert_eq!(s.speed(), 1.0);
+}
