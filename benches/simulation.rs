@@ -1,5 +1,6 @@
 //! Criterion benchmarks of the core: one tuning (F* and β, μ), one simulation step with re-tuning,
 //! and the whole `paper1` run (20 000 steps, re-tuned every step, no CSV).
+#![allow(missing_docs)] // criterion_group! generates an undocumented pub fn
 
 use std::hint::black_box;
 
@@ -24,7 +25,9 @@ fn step(c: &mut Criterion) {
     for _ in 0..5000 {
         sim.step().expect("step");
     }
-    c.bench_function("one step with re-tuning (paper1, dynamical)", |b| b.iter(|| black_box(sim.step().expect("step"))));
+    c.bench_function("one step with re-tuning (paper1, dynamical)", |b| {
+        b.iter(|| black_box(sim.step().expect("step")))
+    });
 }
 
 fn whole_run(c: &mut Criterion) {

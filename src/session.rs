@@ -107,7 +107,7 @@ impl Session {
     /// `max_steps`. Returns the steps taken. A divergence pauses the session (the error stays in
     /// [`Simulation::error`]).
     pub fn advance(&mut self, wall_dt_s: f64, max_steps: usize) -> usize {
-        if !self.running() || !(wall_dt_s.is_finite() && wall_dt_s > 0.0) {
+        if !(self.running() && wall_dt_s.is_finite() && wall_dt_s > 0.0) {
             return 0;
         }
         let wanted = if self.speed.is_infinite() {

@@ -128,3 +128,17 @@ fn phase_continuous_schedule_has_no_jump_in_the_measurement() {
         after.eta_w.x
     );
 }
+
+#[test]
+fn threshold_and_oracle_policies_retune_rarely_and_still_notch() {
+    for (policy, max_retunes) in [("threshold", 2_000), ("fixed", 3)] {
+        let cfg = ScenarioConfig::paper1().with_set("corrector.retune", policy).expect("valid");
+        let mut sim = dp_lab::sim::Simulation::with_history(cfg, 1).expect("sim");
+        let mut samples = Vec::new();
+        sim.run(|s| samples.push(*s)).expect("run");
+        let retunes = sim.stats().retunes;
+        assert!(retunes <= max_retunes, "{policy}: {retunes} retunes");
+        let ratio = wave_thrust(&samples, 100.0, 200.0)[0] / wave_thrust(&samples, 300.0, 500.0)[0];
+        assert!(ratio > 100.0, "{policy}: surge ratio {ratio}");
+    }
+}

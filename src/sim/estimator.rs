@@ -273,8 +273,8 @@ mod tests {
 
     #[test]
     fn projection_holds_the_estimate_inside_the_bounds_eq_50() {
-        // 0.9 rad/s is above ω̄ = 0.7: the estimate must stop at the bound, not leave it.
-        let w = converge(settings(), 0.9);
+        // 0.75 rad/s is above ω̄ = 0.7 (and ωh = 3 < π, no aliasing): the estimate stops at the bound.
+        let w = converge(settings(), 0.75);
         assert!((w - 0.7).abs() < 1e-9, "{w}");
     }
 

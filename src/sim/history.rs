@@ -95,3 +95,27 @@ pub fn write_csv_row(s: &Sample, out: &mut String) {
     }
     let _ = writeln!(out, ",{:.15e},{:.15e},{:.15e},{}", s.w_true, s.omega_hat, s.w_tuned, s.mode.code());
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sim::{ScenarioConfig, Simulation};
+
+    #[test]
+    fn ring_keeps_the_newest_samples_in_time_order_without_growing() {
+        let mut sim = Simulation::with_history(ScenarioConfig::paper1(), 100).expect("sim");
+        for _ in 0..250 {
+            sim.step().expect("step");
+        }
+        let h = sim.history();
+        assert_eq!((h.len(), h.capacity()), (100, 100));
+        let times: Vec<f64> = h.iter().map(|s| s.t).collect();
+        assert_eq!(times.first().copied(), Some(150.0 * 0.05));
+        assert_eq!(h.latest().map(|s| s.t), Some(249.0 * 0.05));
+        assert!(times.windows(2).all(|w| w[1] > w[0]));
+        assert_eq!(h.since(10.0).count(), 50);
+        let mut row = String::new();
+        write_csv_row(h.latest().expect("sample"), &mut row);
+        assert_eq!(row.trim_end().split(',').count(), CSV_HEADER.split(',').count());
+    }
+}

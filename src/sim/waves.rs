@@ -133,7 +133,7 @@ impl Noise {
     /// Draws a new sample at step k when k is a multiple of the hold; samples are drawn whatever the
     /// noise level, so that the sequence depends only on the seed.
     pub fn hold(&mut self, step: u64) {
-        if step % self.hold_steps == 0 {
+        if step.is_multiple_of(self.hold_steps) {
             for j in 0..3 {
                 self.unit[j] = self.rng.next_symmetric();
             }
