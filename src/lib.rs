@@ -2,7 +2,8 @@
 //!
 //! An interactive teaching lab for ship dynamic positioning under sea waves, implementing
 //! Vedyakova (2020), "Multi-purpose control law for marine dynamic positioning system under the
-//! influence of sea waves", with the consistent equation set of `spec/DP-MODEL.md`.
+//! influence of sea waves", with the consistent equation set of `docs/DP-MODEL.md` (the "spec": section numbers such as
+//! "spec §14" refer to it; equation numbers in brackets to the paper).
 //!
 //! - [`sim`]: the core (model, observer, controller, corrector tuning, estimator, scenarios). No
 //!   GUI, IO or clock.
