@@ -1,0 +1,111 @@
+#!/usr/bin/env bash
+# Native window check: runs the real `dp-lab` binary in a virtual X server (Xvfb) with Mesa's
+# software OpenGL (llvmpipe), takes a screenshot of the whole screen and checks that a window was
+# drawn (not a blank screen). Kills the app and the X server at the end, whatever happens.
+#
+#   scripts/window-check.sh                       build target/release/dp-lab (if stale), check
+#   UPDATE_SCREENSHOTS=1 scripts/window-check.sh  also write assets/screenshot-native.png
+#   WINDOW_CHECK_WAIT=8 ...                       seconds to let the app run before the shot
+#   WINDOW_CHECK_SPEED=100 ...                    simulation speed (DP_LAB_SPEED: 0, 1, 10, 100, max)
+#
+# Writes web/out/native.png and web/out/native.log (the app's stderr).
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+
+say() { printf '\033[1m[window-check]\033[0m %s\n' "$*" >&2; }
+fail() {
+  printf '\033[1;31m[window-check] FAILED:\033[0m %s\n' "$*" >&2
+  exit 1
+}
+
+WAIT="${WINDOW_CHECK_WAIT:-8}"
+BIN=target/release/dp-lab
+OUT=web/out
+mkdir -p "$OUT"
+
+for tool in Xvfb import identify; do
+  command -v "$tool" >/dev/null 2>&1 || fail "\`$tool\` is missing: run scripts/install-tools.sh (apt: xvfb imagemagick)"
+done
+
+# Cargo rebuilds only what changed (a second or so when the binary is up to date).
+say "cargo build --release --bin dp-lab"
+cargo build --release --bin dp-lab
+
+# A free display: the first :N from 99 up with no X lock file and no socket.
+display=""
+for n in $(seq 99 140); do
+  if [ ! -e "/tmp/.X$n-lock" ] && [ ! -e "/tmp/.X11-unix/X$n" ]; then
+    display=":$n"
+    break
+  fi
+done
+[ -n "$display" ] || fail "no free X display between :99 and :140"
+
+xvfb_pid=""
+app_pid=""
+cleanup() {
+  if [ -n "$app_pid" ]; then
+    kill "$app_pid" 2>/dev/null || true
+    wait "$app_pid" 2>/dev/null || true
+  fi
+  if [ -n "$xvfb_pid" ]; then
+    kill "$xvfb_pid" 2>/dev/null || true
+    wait "$xvfb_pid" 2>/dev/null || true
+  fi
+}
+trap cleanup EXIT
+
+say "Xvfb $display (1280x800x24)"
+Xvfb "$display" -screen 0 1280x800x24 -nolisten tcp -noreset >"$OUT/xvfb.log" 2>&1 &
+xvfb_pid=$!
+for _ in $(seq 50); do
+  [ -e "/tmp/.X11-unix/X${display#:}" ] && break
+  kill -0 "$xvfb_pid" 2>/dev/null || fail "Xvfb did not start: $(cat "$OUT/xvfb.log")"
+  sleep 0.1
+done
+[ -e "/tmp/.X11-unix/X${display#:}" ] || fail "Xvfb did not open $display in 5 s"
+
+# Mesa llvmpipe (software OpenGL); no Wayland, so winit uses X11. A fresh config dir, so that the
+# saved state of a developer's own runs does not change what is drawn. At 100× with a 300 s
+# plot window the picture shows the run well past the corrector's switch at 200 s.
+config_dir="$(mktemp -d /tmp/dp-lab-window-check.XXXXXX)"
+say "running $BIN for ${WAIT} s"
+env -u WAYLAND_DISPLAY DISPLAY="$display" LIBGL_ALWAYS_SOFTWARE=1 XDG_CONFIG_HOME="$config_dir" \
+  XDG_DATA_HOME="$config_dir" HOME="$config_dir" RUST_LOG="${RUST_LOG:-warn}" \
+  DP_LAB_SPEED="${WINDOW_CHECK_SPEED:-100}" DP_LAB_WINDOW=300 DP_LAB_FRAME_STATS=1 \
+  timeout 120 "$BIN" >"$OUT/native.log" 2>&1 &
+app_pid=$!
+
+sleep "$WAIT"
+if ! kill -0 "$app_pid" 2>/dev/null; then
+  wait "$app_pid" 2>/dev/null && code=0 || code=$?
+  app_pid=""
+  tail -n 30 "$OUT/native.log" >&2
+  fail "dp-lab exited (code $code) within ${WAIT} s instead of showing its window (log above, in $OUT/native.log)"
+fi
+
+DISPLAY="$display" import -window root "$OUT/native.png"
+colours="$(identify -format '%k' "$OUT/native.png")"
+std="$(identify -format '%[fx:int(1000*standard_deviation)]' "$OUT/native.png")"
+size="$(identify -format '%wx%h' "$OUT/native.png")"
+say "screenshot $OUT/native.png: $size, $colours colours, standard deviation $std/1000"
+
+cleanup
+app_pid=""
+xvfb_pid=""
+rm -rf "$config_dir"
+
+# A blank screen (no window drawn) is one colour with no spread; the app's UI has thousands.
+[ "$colours" -ge 64 ] || fail "the screen has only $colours colours: no window was drawn (see $OUT/native.png, $OUT/native.log)"
+[ "$std" -ge 30 ] || fail "the screen is almost uniform (standard deviation $std/1000): no window was drawn"
+
+grep "frame stats" "$OUT/native.log" | tail -n 2 | sed 's/^/[window-check] /' >&2 || true
+if grep -qi "panicked" "$OUT/native.log"; then
+  fail "dp-lab panicked (see $OUT/native.log)"
+fi
+
+if [ "${UPDATE_SCREENSHOTS:-0}" = 1 ]; then
+  cp "$OUT/native.png" assets/screenshot-native.png
+  say "updated assets/screenshot-native.png"
+fi
+say "ok: the native window was drawn"
