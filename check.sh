@@ -1,0 +1,179 @@
+#!/usr/bin/env bash
+# The one test command of DP Lab. Installs what is missing (scripts/install-tools.sh), then runs
+# every check as a named step with a banner and its duration, and stops at the first failure with
+# "FAILED: <step>" and a non-zero exit code.
+#
+#   ./check.sh            everything (what CI runs, through .ci/run)
+#   ./check.sh --quick    skip the wasm, browser and window steps (fmt, clippy, tests, CLI only)
+#   ./check.sh --list     print the steps and exit
+#   CHECK_SKIP="e2e window" ./check.sh    skip the named steps (names as in --list)
+#
+# Each step's duration goes to target/ci/check-times.tsv. Build output stays out of git (dist/,
+# target/, web/node_modules/, web/out/).
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")"
+export PATH="${CARGO_HOME:-$HOME/.cargo}/bin:$PATH"
+
+QUICK=0
+LIST=0
+for arg in "$@"; do
+  case "$arg" in
+    --quick) QUICK=1 ;;
+    --list) LIST=1 ;;
+    -h | --help)
+      sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'
+      exit 0
+      ;;
+    *)
+      echo "check.sh: unknown argument \`$arg\` (try --help)" >&2
+      exit 2
+      ;;
+  esac
+done
+
+bold=$'\033[1m'
+red=$'\033[1;31m'
+green=$'\033[1;32m'
+reset=$'\033[0m'
+if [ ! -t 1 ]; then bold='' red='' green='' reset=''; fi
+
+mkdir -p target/ci
+TIMES=target/ci/check-times.tsv
+: >"$TIMES"
+T_START=$SECONDS
+declare -a SUMMARY=()
+
+fmt_s() { printf '%dm%02ds' $(($1 / 60)) $(($1 % 60)); }
+
+summary() {
+  echo
+  echo "${bold}step durations${reset}"
+  for line in "${SUMMARY[@]}"; do echo "  $line"; done
+  echo "  total $(fmt_s $((SECONDS - T_START)))"
+}
+
+# step NAME DESCRIPTION COMMAND...   (NAME is what --list and CHECK_SKIP use)
+step() {
+  local name="$1" desc="$2"
+  shift 2
+  if [ "$LIST" = 1 ]; then
+    printf '  %-18s %s\n' "$name" "$desc"
+    return 0
+  fi
+  if [[ " ${CHECK_SKIP:-} " == *" $name "* ]]; then
+    echo "${bold}==> $name: skipped (CHECK_SKIP)${reset}"
+    SUMMARY+=("$(printf '%-18s skipped' "$name")")
+    return 0
+  fi
+  echo
+  echo "${bold}==> [$name] $desc${reset}"
+  echo "    \$ $*"
+  local t0=$SECONDS status=0
+  "$@" || status=$?
+  local dt=$((SECONDS - t0))
+  printf '%s\t%s\t%s\n' "$name" "$dt" "$status" >>"$TIMES"
+  SUMMARY+=("$(printf '%-18s %s' "$name" "$(fmt_s "$dt")")")
+  if [ "$status" -ne 0 ]; then
+    summary
+    echo
+    echo "${red}FAILED: $name${reset} ($desc; exit code $status, after $(fmt_s "$dt"))"
+    exit 1
+  fi
+  echo "${green}ok${reset} [$name] in $(fmt_s "$dt")"
+}
+
+# --- the checks that need more than a shell line -----------------------------------------------
+
+# The .wasm that trunk built, raw and gzip -9 (what a server would send).
+wasm_size() {
+  local wasm js
+  wasm="$(ls dist/*_bg.wasm 2>/dev/null | head -n 1)"
+  js="$(ls dist/*.js 2>/dev/null | grep -v '/sw.js$' | head -n 1)"
+  [ -n "$wasm" ] || { echo "no dist/*_bg.wasm"; return 1; }
+  local raw gz jsraw jsgz
+  raw=$(stat -c %s "$wasm")
+  gz=$(gzip -9 -c "$wasm" | wc -c)
+  jsraw=$(stat -c %s "$js")
+  jsgz=$(gzip -9 -c "$js" | wc -c)
+  awk -v f="$wasm" -v r="$raw" -v g="$gz" \
+    'BEGIN { printf "wasm size: %s %d bytes (%.2f MiB) raw, %d bytes (%.2f MiB) gzip -9\n", f, r, r / 1048576, g, g / 1048576 }'
+  printf 'js glue:   %s %d bytes raw, %d bytes gzip -9\n' "$js" "$jsraw" "$jsgz"
+  printf 'wasm\t%d\t%d\n' "$raw" "$gz" >target/ci/wasm-size.tsv
+}
+
+trunk_build() {
+  trunk build --release && wasm_size
+}
+
+# dp-sim on a preset, then a sanity check of its JSON summary and CSV.
+cli_preset() {
+  local preset="$1"
+  cargo run --release --no-default-features --bin dp-sim -- \
+    run --scenario "$preset" --csv "target/ci/$preset.csv" --summary "target/ci/$preset.json"
+  python3 - "$preset" <<'EOF'
+import json, math, sys
+name = sys.argv[1]
+s = json.load(open(f"target/ci/{name}.json"))
+with open(f"target/ci/{name}.csv") as f:
+    lines = sum(1 for _ in f)
+problems = []
+def need(ok, what):
+    if not ok:
+        problems.append(what)
+need(s.get("scenario") == name, f"scenario is {s.get('scenario')!r}")
+need(s.get("steps") == 20000, f"steps = {s.get('steps')} (1000 s at dt = 0.05 s is 20000)")
+need(s.get("rows") == s.get("steps"), f"rows = {s.get('rows')} != steps")
+need(lines == s.get("rows", -1) + 1, f"the CSV has {lines} lines, not rows + 1 (header)")
+need(s.get("tuning_failures") == 0, f"tuning_failures = {s.get('tuning_failures')}")
+eta = s.get("final_eta", [])
+need(len(eta) == 3 and all(math.isfinite(x) for x in eta), f"final_eta = {eta}")
+w_hat, w = s.get("final_omega_hat", float("nan")), s.get("final_w_true", float("nan"))
+need(math.isfinite(w_hat) and abs(w_hat - w) <= 0.25 * w, f"final ω̂ = {w_hat} is far from ω = {w}")
+print(f"{name}: {s.get('steps')} steps, {s.get('steps_per_second', 0):.0f} steps/s, final η = "
+      f"[{', '.join(f'{x:.3f}' for x in eta)}], ω̂ = {w_hat:.4f} (ω = {w})")
+if problems:
+    print(f"{name}: summary check failed: " + "; ".join(problems))
+    sys.exit(1)
+EOF
+}
+
+# --- the steps -----------------------------------------------------------------------------------
+[ "$LIST" = 1 ] && echo "steps of ./check.sh:"
+
+step install "install missing tools (idempotent)" scripts/install-tools.sh
+step fmt "rustfmt" cargo fmt --all -- --check
+step clippy "clippy, native, all targets, -D warnings" cargo clippy --all-targets -- -D warnings
+step clippy-wasm "clippy, wasm32 lib and bins, -D warnings" \
+  cargo clippy --lib --bins --target wasm32-unknown-unknown -- -D warnings
+step clippy-wasm-tests "clippy, wasm32 test files (no gui), -D warnings" \
+  cargo clippy --target wasm32-unknown-unknown --no-default-features --tests -- -D warnings
+step no-gui "cargo check --no-default-features: the core and CLI need no egui" \
+  cargo check --no-default-features --all-targets
+step test "cargo test: every native test (core, CLI, GUI with kittest, doc tests)" cargo test
+step test-no-gui "cargo test --no-default-features: core unit tests and the CLI built without egui" \
+  cargo test --no-default-features --lib --bins --test cli
+step cli-paper1 "dp-sim run --scenario paper1 + summary sanity check" cli_preset paper1
+step cli-paper2 "dp-sim run --scenario paper2 + summary sanity check" cli_preset paper2
+
+[ "$LIST" = 1 ] && echo "  (--quick stops here)"
+if [ "$QUICK" = 1 ] && [ "$LIST" != 1 ]; then
+  summary
+  echo
+  echo "${green}ALL QUICK CHECKS PASSED${reset} (wasm, browser and window steps skipped: run ./check.sh for all)"
+  exit 0
+fi
+
+# wasm-pack builds only the wasm test files (tests/wasm_*.rs) without the gui feature: the
+# library's API and core are what they test, and egui would triple the wasm32 build time.
+step wasm-chrome "wasm-pack test --headless --chrome (tests/wasm_api.rs, wasm_core.rs)" \
+  wasm-pack test --headless --chrome -- --no-default-features --test 'wasm_*'
+step wasm-node "wasm-pack test --node (tests/wasm_node.rs)" \
+  wasm-pack test --node -- --no-default-features --test 'wasm_*'
+step trunk "trunk build --release (dist/) and the size of the .wasm" trunk_build
+step e2e "browser end-to-end check of the page (web/run-e2e.sh)" env E2E_SKIP_BUILD=1 web/run-e2e.sh
+step window "native window under Xvfb (scripts/window-check.sh)" scripts/window-check.sh
+
+[ "$LIST" = 1 ] && exit 0
+summary
+echo
+echo "${green}ALL CHECKS PASSED${reset} in $(fmt_s $((SECONDS - T_START)))"
