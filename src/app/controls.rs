@@ -194,7 +194,7 @@ fn list(values: &[f64]) -> String {
 pub fn controls_ui(ui: &mut Ui, session: &mut Session, edits: &mut Edits) {
     let sim = session.sim_mut();
     egui::CollapsingHeader::new("Sea state").default_open(true).show(ui, |ui| sea_ui(ui, sim, edits));
-    egui::CollapsingHeader::new("Constant load").default_open(false).show(ui, |ui| load_ui(ui, sim, edits));
+    egui::CollapsingHeader::new("Constant load").default_open(true).show(ui, |ui| load_ui(ui, sim, edits));
     egui::CollapsingHeader::new("Corrector").default_open(true).show(ui, |ui| corrector_ui(ui, sim, edits));
     egui::CollapsingHeader::new("Set-point").default_open(true).show(ui, |ui| setpoint_ui(ui, sim, edits));
     egui::CollapsingHeader::new("Frequency estimator")

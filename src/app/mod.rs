@@ -366,14 +366,14 @@ impl eframe::App for DpLabApp {
                 }
             });
         });
-        egui::Panel::left("controls").resizable(true).default_size(330.0).min_size(260.0).show(ui, |ui| {
+        egui::Panel::left("controls").resizable(true).default_size(300.0).min_size(260.0).show(ui, |ui| {
             egui::ScrollArea::vertical().show(ui, |ui| {
                 controls::controls_ui(ui, session, &mut self.edits);
             });
         });
         let mut lab = Lab { session, ui: &mut self.ui_state, edits: &mut self.edits };
         let views = &mut self.side_views;
-        egui::Panel::right("side").resizable(true).default_size(360.0).min_size(260.0).show(ui, |ui| {
+        egui::Panel::right("side").resizable(true).default_size(310.0).min_size(260.0).show(ui, |ui| {
             egui::ScrollArea::vertical().show(ui, |ui| {
                 for view in views.iter_mut() {
                     egui::CollapsingHeader::new(view.title()).default_open(true).show(ui, |ui| {

@@ -71,6 +71,8 @@ struct PlotSpec {
     id: &'static str,
     y_label: &'static str,
     unit: &'static str,
+    /// The smallest y span shown: a settled run must not zoom into rounding noise.
+    min_span: f64,
     series: &'static [Series],
 }
 
@@ -87,18 +89,21 @@ const PLOTS: [PlotSpec; 5] = [
         id: "plot_thrust",
         y_label: "force [N]",
         unit: "N",
+        min_span: 2e5,
         series: &[line("τ_X surge", TAU_X, BLUE), line("τ_Y sway", TAU_Y, ORANGE)],
     },
     PlotSpec {
         id: "plot_moment",
         y_label: "moment [N·m]",
         unit: "N·m",
+        min_span: 2e6,
         series: &[line("τ_N yaw", TAU_N, GREEN)],
     },
     PlotSpec {
         id: "plot_position",
         y_label: "position [m]",
         unit: "m",
+        min_span: 2.0,
         series: &[
             line("x north", X, BLUE),
             line("y east", Y, ORANGE),
@@ -110,16 +115,19 @@ const PLOTS: [PlotSpec; 5] = [
         id: "plot_heading",
         y_label: "heading [deg]",
         unit: "deg",
+        min_span: 2.0,
         series: &[line("ψ heading", PSI, GREEN), target("ψ* set-point", PSI_STAR, GREEN)],
     },
     PlotSpec {
         id: "plot_frequency",
         y_label: "frequency [rad/s]",
         unit: "rad/s",
+        min_span: 0.2,
         series: &[
-            line("ω^ estimate", OMEGA_HAT, PURPLE),
+            // Tuned first and dashed: with re-tuning at every step it lies under ω^.
+            target("ω tuned", OMEGA_TUNED, GOLD),
             target("ω true", OMEGA, GREY),
-            line("ω tuned", OMEGA_TUNED, GOLD),
+            line("ω^ estimate", OMEGA_HAT, PURPLE),
         ],
     },
 ];
@@ -177,6 +185,9 @@ pub fn markers<'a>(events: impl Iterator<Item = &'a Event>, lo: f64, hi: f64) ->
 
 /// Tick labels with an SI prefix (2.5 M rather than 2500000): thrusts are 10⁵–10⁷ N.
 fn si_tick(mark: GridMark, range: &RangeInclusive<f64>) -> String {
+    if mark.value.abs() < mark.step_size * 1e-6 {
+        return "0".into();
+    }
     let scale = range.start().abs().max(range.end().abs());
     let (div, prefix) = if scale >= 1e6 {
         (1e6, "M")
@@ -250,7 +261,12 @@ impl View for PlotsView {
                 .height(height)
                 .link_axis(group, [true, false])
                 .link_cursor(group, [true, false])
-                .legend(Legend::default().position(Corner::LeftTop).background_alpha(0.6))
+                .legend(
+                    Legend::default()
+                        .position(Corner::LeftTop)
+                        .background_alpha(0.6)
+                        .text_style(egui::TextStyle::Small),
+                )
                 .y_axis_label(spec.y_label)
                 .y_axis_min_width(Y_AXIS_WIDTH)
                 .y_axis_formatter(si_tick)
@@ -269,8 +285,22 @@ impl View for PlotsView {
                         HoverPosition::Elsewhere { position } => format!("t = {:.1} s", position.x),
                     })
                 });
+            // y follows the data, but never spans less than `min_span` around it.
+            let (y_lo, y_hi) = spec
+                .series
+                .iter()
+                .flat_map(|s| data[s.signal].iter().map(|p| p[1]))
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), y| (a.min(y), b.max(y)));
+            if y_lo.is_finite() && y_hi - y_lo < spec.min_span {
+                let mid = 0.5 * (y_lo + y_hi);
+                plot = plot.include_y(mid - 0.5 * spec.min_span).include_y(mid + 0.5 * spec.min_span);
+            }
             if last {
-                plot = plot.x_axis_label("time t [s]");
+                // Labels every ≥ 30 px (egui_plot's default wants 60): a narrow plot of a whole run
+                // would otherwise label only t = 0.
+                plot = plot.custom_x_axes(vec![
+                    egui_plot::AxisHints::new_x().label("time t [s]").label_spacing(30.0..=45.0),
+                ]);
             }
             let lines: Vec<Line<'static>> = spec
                 .series

@@ -11,6 +11,7 @@ use egui::{Align2, Color32, FontId, Pos2, Rect, RichText, Sense, Shape, Stroke, 
 
 use super::{Lab, View};
 use crate::session::FIT_PERIODS;
+use crate::sim::CorrectorMode;
 use crate::sim::simulation::setpoint_at;
 
 /// Length between perpendiculars of the Northern Clipper [m].
@@ -154,7 +155,7 @@ impl View for VesselView {
         let grid = frame.half / 2.0;
         let grid_stroke = Stroke::new(1.0, visuals.weak_text_color().gamma_multiply(0.35));
         let font = FontId::proportional(10.0);
-        for k in -2..=2 {
+        for k in -1..=1 {
             let north = frame.center[0] + f64::from(k) * grid;
             let east = frame.center[1] + f64::from(k) * grid;
             let (a, b) = (
@@ -175,7 +176,7 @@ impl View for VesselView {
             );
             painter.line_segment([a, b], grid_stroke);
             painter.text(
-                b + vec2(2.0, -3.0),
+                b + vec2(3.0, -3.0),
                 Align2::LEFT_BOTTOM,
                 format!("y {east:.0}"),
                 font.clone(),
@@ -260,7 +261,7 @@ impl View for VesselView {
         // Scale bar and legend.
         let bar_m = nice_ceil(frame.half / 3.0) / 2.0;
         let bar_px = bar_m as f32 * tf.px_per_m;
-        let origin = rect.left_bottom() + vec2(10.0, -10.0);
+        let origin = rect.left_top() + vec2(10.0, 22.0);
         painter.line_segment([origin, origin + vec2(bar_px, 0.0)], Stroke::new(2.0, visuals.text_color()));
         painter.text(
             origin + vec2(0.0, -4.0),
@@ -302,6 +303,28 @@ impl View for VesselView {
 /// The readouts: errors, thrust, wave-frequency thrust.
 #[derive(Debug, Default)]
 pub struct ReadoutsView;
+
+/// What to look for in the current mode, in the paper's terms.
+fn mode_hint(mode: CorrectorMode) -> &'static str {
+    match mode {
+        CorrectorMode::Astatic => {
+            "Astatic corrector (58): the load is rejected, but the wave passes to the thrusters — \
+             τ oscillates at ω and the wave part of τ is large."
+        }
+        CorrectorMode::Dynamical => {
+            "Dynamical corrector: tuned to ω^ by (27)–(33), it cancels the thrust at the wave frequency. \
+             Once ω^ has converged to ω the wave part of τ drops to almost nothing."
+        }
+        CorrectorMode::Off => {
+            "No corrector: the PD law alone. The wave reaches the thrusters, and a constant load d0 \
+             leaves a steady position error."
+        }
+        CorrectorMode::Fixed => {
+            "Fixed notch: tuned once to ω_f. It works while the sea stays at ω_f; change ω and the \
+             wave part of τ comes back."
+        }
+    }
+}
 
 fn kilo(v: f64) -> String {
     format!("{:.0} k", v / 1e3)
@@ -361,13 +384,27 @@ impl View for ReadoutsView {
             }
             ui.end_row();
         });
-        ui.label(format!(
-            "distance to η*: {dist:.2} m   corrector: {}   ω = {:.3}, ω^ = {:.3}, tuned {:.3} rad/s",
-            last.mode.name(),
-            last.w_true,
-            sim.omega_hat(),
-            sim.coeffs().omega_rad_s
-        ));
+        egui::Grid::new("readouts_modes").num_columns(2).spacing([10.0, 3.0]).show(ui, |ui| {
+            ui.label("distance to η*");
+            ui.label(format!("{dist:.2} m"));
+            ui.end_row();
+            ui.label("corrector").on_hover_text("The corrector mode of the last step.");
+            ui.label(last.mode.name());
+            ui.end_row();
+            ui.label("wave ω / ω^ / tuned").on_hover_text(
+                "The true wave frequency, the estimate ω^ and the frequency the corrector is tuned to \
+                 [rad/s].",
+            );
+            ui.label(format!(
+                "{:.3} / {:.3} / {:.3} rad/s",
+                last.w_true,
+                sim.omega_hat(),
+                sim.coeffs().omega_rad_s
+            ));
+            ui.end_row();
+        });
+        ui.add_space(4.0);
+        ui.label(RichText::new(mode_hint(last.mode)).small().weak());
     }
 }
 
