@@ -279,3 +279,96 @@ fn reset_to_defaults_restores_paper1_at_1x() {
     assert_eq!(s.sim().config().name, "paper1");
     assert_eq!(s.speed(), 1.0);
 }
+
+/// An in-memory `eframe::Storage`, as the native file or the browser's local storage would be.
+#[derive(Default)]
+struct MemoryStorage(std::collections::HashMap<String, String>);
+
+impl eframe::Storage for MemoryStorage {
+    fn get_string(&self, key: &str) -> Option<String> {
+        self.0.get(key).cloned()
+    }
+    fn set_string(&mut self, key: &str, value: String) {
+        self.0.insert(key.to_string(), value);
+    }
+    fn remove_string(&mut self, key: &str) {
+        self.0.remove(key);
+    }
+    fn flush(&mut self) {}
+}
+
+fn app_from(storage: &MemoryStorage) -> Harness<'_, DpLabApp> {
+    Harness::builder().with_size([1280.0, 800.0]).with_step_dt(FRAME_DT).build_eframe(move |cc| {
+        cc.storage = Some(storage);
+        DpLabApp::new(cc)
+    })
+}
+
+#[test]
+fn the_ui_state_and_the_scenario_are_saved_and_restored() {
+    use dp_lab::app::TimeWindow;
+    use dp_lab::app::state::{SCENARIO_KEY, UI_STATE_KEY};
+    use eframe::App as _;
+
+    let mut storage = MemoryStorage::default();
+    {
+        let mut h = harness_on(Session::preset("paper2").expect("preset"));
+        steps(&mut h, 1);
+        h.get_by_label("window whole run").click();
+        h.get_by_label("speed 10×").click();
+        h.get_by_label("Estimator delay h").set_value_accesskit(3.0);
+        steps(&mut h, 3);
+        h.state_mut().save(&mut storage);
+    }
+    assert!(storage.0.contains_key(UI_STATE_KEY) && storage.0.contains_key(SCENARIO_KEY));
+
+    let mut h = app_from(&storage);
+    steps(&mut h, 1);
+    assert_eq!(h.state().ui_state().window, TimeWindow::All);
+    let s = h.state().session().borrow();
+    assert_eq!(s.sim().config().name, "paper2");
+    assert_eq!(s.sim().config().estimator.h, 3.0);
+    assert_eq!(s.speed(), 10.0);
+    assert_eq!(s.sim().history().get(0).map(|x| x.t), Some(0.0), "a restored scenario starts at t = 0");
+}
+
+#[test]
+fn a_saved_scenario_that_no_longer_validates_falls_back_to_paper1_with_a_notice() {
+    use dp_lab::app::state::SCENARIO_KEY;
+
+    let mut bad = dp_lab::sim::ScenarioConfig::paper2();
+    bad.estimator.h = 4.03;
+    let mut storage = MemoryStorage::default();
+    eframe::set_value(&mut storage, SCENARIO_KEY, &bad);
+    let mut h = app_from(&storage);
+    steps(&mut h, 1);
+    assert_eq!(h.state().session().borrow().sim().config().name, "paper1");
+    assert!(h.query_by_label_contains("the saved scenario was not valid").is_some());
+
+    // Garbage in the store is no saved scenario at all.
+    let mut storage = MemoryStorage::default();
+    storage.0.insert(SCENARIO_KEY.to_string(), "not ron".to_string());
+    let mut h = app_from(&storage);
+    steps(&mut h, 1);
+    assert_eq!(h.state().session().borrow().sim().config().name, "paper1");
+}
+
+#[test]
+fn a_diverged_run_pauses_shows_the_core_message_and_restarts_from_the_banner() {
+    let mut h = paper1();
+    steps(&mut h, 1);
+    // An absurd wave (allowed: amplitudes only need to be ≥ 0) overflows the thrust.
+    h.state().session().borrow_mut().set("wave.amplitude", "1e307,0,0").expect("a valid value");
+    steps(&mut h, 3);
+    {
+        let s = h.state().session().borrow();
+        assert!(s.sim().error().is_some(), "the run diverged");
+        assert!(!s.running(), "and is paused");
+    }
+    assert!(h.query_by_label_contains("diverged and was paused").is_some());
+    h.get_by_label("Restart after divergence").click();
+    steps(&mut h, 1);
+    let s = h.state().session().borrow();
+    assert!(s.sim().error().is_none());
+    assert!(s.sim().time() < 0.5, "restarted at t = 0");
+}

@@ -344,9 +344,14 @@ impl View for ReadoutsView {
         let err = last.eta - last.eta_star;
         let dist = err.x.hypot(err.y);
         let heading_err = err.z.to_degrees();
-        let wave = sim.wave_thrust_amplitude(FIT_PERIODS);
+        // The fit needs FIT_PERIODS whole wave periods of history; over a shorter stretch (the
+        // start of a run) it would report the start-up transient as wave thrust.
+        let fit_window_s = FIT_PERIODS * std::f64::consts::TAU / last.w_true;
+        let t_first = sim.history().get(0).map_or(last.t, |s| s.t);
+        let wave =
+            if last.t - t_first >= fit_window_s { sim.wave_thrust_amplitude(FIT_PERIODS) } else { None };
         egui::Grid::new("readouts").num_columns(4).striped(true).spacing([10.0, 3.0]).show(ui, |ui| {
-            ui.label("").on_hover_text("");
+            ui.label("");
             ui.label(RichText::new("X / x").strong());
             ui.label(RichText::new("Y / y").strong());
             ui.label(RichText::new("N / ψ").strong());
@@ -377,9 +382,11 @@ impl View for ReadoutsView {
                     ui.label(format!("{}N·m", kilo(a.z)));
                 }
                 None => {
-                    ui.label("—");
-                    ui.label("—");
-                    ui.label("—");
+                    for _ in 0..3 {
+                        ui.label("—").on_hover_text(format!(
+                            "Needs {FIT_PERIODS} wave periods ({fit_window_s:.0} s) of run to fit."
+                        ));
+                    }
                 }
             }
             ui.end_row();
