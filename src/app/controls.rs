@@ -110,8 +110,10 @@ impl Edits {
     fn error_ui(&mut self, ui: &mut Ui, key: &'static str) {
         if let Some(err) = self.error(key) {
             let err = err.to_string();
-            ui.horizontal_wrapped(|ui| {
-                ui.label(RichText::new(err.clone()).color(ERROR_RED).small());
+            // Wrap to a fixed width: inside a grid the cell would otherwise grow the whole panel.
+            ui.scope(|ui| {
+                ui.set_max_width(ERROR_WIDTH);
+                ui.add(egui::Label::new(RichText::new(err).color(ERROR_RED).small()).wrap());
                 if ui
                     .small_button("revert")
                     .on_hover_text("Forget this edit and show the value in use again.")
@@ -124,6 +126,9 @@ impl Edits {
         }
     }
 }
+
+/// Width at which the core's messages wrap under a control [points].
+const ERROR_WIDTH: f32 = 190.0;
 
 /// The key under which a refused set-point edit is kept.
 const SETPOINT_KEY: &str = "setpoints";
