@@ -372,3 +372,17 @@ fn a_diverged_run_pauses_shows_the_core_message_and_restarts_from_the_banner() {
     assert!(s.sim().error().is_none());
     assert!(s.sim().time() < 0.5, "restarted at t = 0");
 }
+
+#[test]
+fn the_view_menu_hides_the_control_panel() {
+    let mut h = paper1();
+    steps(&mut h, 1);
+    assert!(h.query_by_label("Estimator delay h").is_some());
+    h.get_by_label("View").click();
+    steps(&mut h, 3);
+    h.get_by_label("Control panel").click();
+    steps(&mut h, 2);
+    assert!(!h.state().ui_state().panels.controls);
+    assert!(h.query_by_label("Estimator delay h").is_none(), "the controls are gone");
+    assert!(h.state().session().borrow().running(), "and the run goes on");
+}

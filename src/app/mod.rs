@@ -212,6 +212,15 @@ fn toolbar_ui(ui: &mut Ui, session: &mut Session, ui_state: &mut UiState, edits:
     ui.horizontal_wrapped(|ui| {
         ui.heading(RichText::new("DP Lab").strong())
             .on_hover_text("Dynamic positioning under sea waves — Vedyakova (2020).");
+        ui.menu_button("View", |ui| {
+            let p = &mut ui_state.panels;
+            ui.checkbox(&mut p.controls, "Control panel");
+            ui.checkbox(&mut p.side, "Vessel map and readouts");
+            ui.checkbox(&mut p.markers, "Event markers on the plots");
+            ui.checkbox(&mut p.frequency_plot, "Frequency plot");
+        })
+        .response
+        .on_hover_text("Show or hide parts of the window.");
         ui.separator();
         let running = session.running();
         let diverged = session.sim().error().is_some();
@@ -366,22 +375,30 @@ impl eframe::App for DpLabApp {
                 }
             });
         });
-        egui::Panel::left("controls").resizable(true).default_size(300.0).min_size(260.0).show(ui, |ui| {
-            egui::ScrollArea::vertical().show(ui, |ui| {
-                controls::controls_ui(ui, session, &mut self.edits);
-            });
-        });
+        if self.ui_state.panels.controls {
+            egui::Panel::left("controls").resizable(true).default_size(300.0).min_size(260.0).show(
+                ui,
+                |ui| {
+                    egui::ScrollArea::vertical().show(ui, |ui| {
+                        controls::controls_ui(ui, session, &mut self.edits);
+                    });
+                },
+            );
+        }
+        let show_side = self.ui_state.panels.side;
         let mut lab = Lab { session, ui: &mut self.ui_state, edits: &mut self.edits };
         let views = &mut self.side_views;
-        egui::Panel::right("side").resizable(true).default_size(310.0).min_size(260.0).show(ui, |ui| {
-            egui::ScrollArea::vertical().show(ui, |ui| {
-                for view in views.iter_mut() {
-                    egui::CollapsingHeader::new(view.title()).default_open(true).show(ui, |ui| {
-                        view.ui(ui, &mut lab);
-                    });
-                }
+        if show_side {
+            egui::Panel::right("side").resizable(true).default_size(310.0).min_size(260.0).show(ui, |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| {
+                    for view in views.iter_mut() {
+                        egui::CollapsingHeader::new(view.title()).default_open(true).show(ui, |ui| {
+                            view.ui(ui, &mut lab);
+                        });
+                    }
+                });
             });
-        });
+        }
         egui::CentralPanel::default().show(ui, |ui| self.plots.ui(ui, &mut lab));
 
         if lab.session.running() {
