@@ -84,7 +84,7 @@ impl Edits {
         }
     }
 
-    /// Moves the set-point (x, y [m], ψ [deg]) as the set-point fields would (the vessel map's
+    /// Moves the set-point (x, y \[m\], ψ \[deg\]) as the set-point fields would (the vessel map's
     /// click).
     pub fn set_setpoint(&mut self, sim: &mut Simulation, x_m: f64, y_m: f64, psi_deg: f64) {
         let v = [x_m, y_m, psi_deg];
@@ -127,7 +127,7 @@ impl Edits {
     }
 }
 
-/// Width at which the core's messages wrap under a control [points].
+/// Width at which the core's messages wrap under a control \[points\].
 const ERROR_WIDTH: f32 = 190.0;
 
 /// The key under which a refused set-point edit is kept.
@@ -181,7 +181,7 @@ fn active_omega(sim: &Simulation) -> f64 {
     rows.iter().take_while(|r| r[0] <= t).last().or(rows.first()).map_or(0.0, |r| r[1])
 }
 
-/// The set-point row active at time t as the configuration holds it (x, y [m], ψ [deg]): the
+/// The set-point row active at time t as the configuration holds it (x, y \[m\], ψ \[deg\]): the
 /// degrees exactly as typed, not through radians and back. Same rule as
 /// [`crate::sim::simulation::setpoint_at`]: the last row that has started, else the first.
 pub fn active_setpoint(sim: &Simulation) -> [f64; 3] {

@@ -34,7 +34,7 @@ pub use state::{TimeWindow, UiState};
 /// `web_api::SharedSession`.
 pub type SharedSession = Rc<RefCell<Session>>;
 
-/// The longest wall time a frame may be worth [s]: after a stall (a hidden window, a debugger)
+/// The longest wall time a frame may be worth \[s\]: after a stall (a hidden window, a debugger)
 /// the simulation resumes instead of jumping ahead.
 pub const MAX_WALL_DT_S: f64 = 0.5;
 

@@ -138,7 +138,7 @@ const Y_AXIS_WIDTH: f32 = 58.0;
 /// A marker: a vertical line at an event.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Marker {
-    /// Simulated time [s].
+    /// Simulated time \[s\].
     pub t: f64,
     /// Legend group.
     pub group: &'static str,

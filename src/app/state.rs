@@ -31,7 +31,7 @@ impl TimeWindow {
     /// Every window, in the order of the selector.
     pub const ALL: [TimeWindow; 4] = [TimeWindow::S30, TimeWindow::S100, TimeWindow::S300, TimeWindow::All];
 
-    /// Its length [s]; `None` for the whole run.
+    /// Its length \[s\]; `None` for the whole run.
     pub fn seconds(self) -> Option<f64> {
         match self {
             TimeWindow::S30 => Some(30.0),
@@ -51,7 +51,7 @@ impl TimeWindow {
         }
     }
 
-    /// The time axis `[lo, hi]` [s] when the simulation is at `t_now` and the history starts at
+    /// The time axis `[lo, hi]` \[s\] when the simulation is at `t_now` and the history starts at
     /// `t_first`: it fills from the left until the window is full, then scrolls, so that the axis
     /// does not rescale every frame.
     pub fn x_range(self, t_first: f64, t_now: f64) -> (f64, f64) {

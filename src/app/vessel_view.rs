@@ -14,15 +14,15 @@ use crate::session::FIT_PERIODS;
 use crate::sim::CorrectorMode;
 use crate::sim::simulation::setpoint_at;
 
-/// Length between perpendiculars of the Northern Clipper [m].
+/// Length between perpendiculars of the Northern Clipper \[m\].
 pub const HULL_LENGTH_M: f64 = 76.2;
-/// Beam [m].
+/// Beam \[m\].
 pub const HULL_BEAM_M: f64 = 18.0;
 /// Thrust drawn as an arrow of 30 % of the map's width [N]: the paper's wave forces are 3–5 MN.
 const THRUST_REF_N: f64 = 5e6;
 /// Yaw moment drawn as a quarter turn [N·m]: the paper's wave moment is 2·10⁷ N·m.
 const MOMENT_REF_NM: f64 = 2e7;
-/// Track drawn behind the ship [s].
+/// Track drawn behind the ship \[s\].
 const TRACK_S: f64 = 300.0;
 
 const HULL_FILL: Color32 = Color32::from_rgb(0x5a, 0x6e, 0x8c);
@@ -33,14 +33,14 @@ const SURGE: Color32 = Color32::from_rgb(0x3d, 0x8b, 0xe6);
 const SWAY: Color32 = Color32::from_rgb(0xf0, 0x8c, 0x2a);
 const YAW: Color32 = Color32::from_rgb(0x3c, 0xb3, 0x71);
 
-/// The part of the NED plane on the map: a square of half-width `half` [m] around `center`
+/// The part of the NED plane on the map: a square of half-width `half` \[m\] around `center`
 /// (x north, y east). Kept between frames and changed only when the ship or the set-point leaves
 /// it, so that the map does not jitter.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MapFrame {
-    /// Centre (x north, y east) [m].
+    /// Centre (x north, y east) \[m\].
     pub center: [f64; 2],
-    /// Half the width of the square [m].
+    /// Half the width of the square \[m\].
     pub half: f64,
 }
 
@@ -95,7 +95,7 @@ impl Transform {
         Self { rect, frame, px_per_m: (rect.width().min(rect.height()) / 2.0) / frame.half as f32 }
     }
 
-    /// Screen position of a point (x north, y east) [m].
+    /// Screen position of a point (x north, y east) \[m\].
     fn screen(&self, x: f64, y: f64) -> Pos2 {
         let c = self.rect.center();
         pos2(
@@ -104,7 +104,7 @@ impl Transform {
         )
     }
 
-    /// The point (x north, y east) [m] under a screen position.
+    /// The point (x north, y east) \[m\] under a screen position.
     fn ned(&self, p: Pos2) -> [f64; 2] {
         let c = self.rect.center();
         [
