@@ -236,7 +236,8 @@ impl View for PlotsView {
         let (lo, hi) = lab.ui.window.x_range(t_first, t_now);
 
         let ppp = ui.ctx().pixels_per_point();
-        let columns = (((ui.available_width() - Y_AXIS_WIDTH) * ppp).max(16.0)) as usize;
+        // Bounded both ways: a degenerate layout must neither draw nothing nor allocate without end.
+        let columns = ((ui.available_width() - Y_AXIS_WIDTH) * ppp).clamp(16.0, 8192.0) as usize;
         let mut decimator = Decimator::<N_SIGNALS>::new(lo, hi, columns);
         for s in history.since(lo) {
             decimator.push(s.t, signals(s));
