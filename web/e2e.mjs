@@ -207,6 +207,29 @@ async function mainCheck(browser) {
   measured.fps = frames;
   check(frames > 1, `frames are drawn (${frames.toFixed(1)} frames/s in headless software WebGL)`);
 
+  // The core's speed in this browser, on a separate session (trunk exposes the wasm-bindgen
+  // exports as window.wasmBindings): a whole paper1 run of 20 000 steps. Reported, not checked
+  // beyond being far above what 100× needs (2 000 steps/s).
+  const bench = await page.evaluate(() => {
+    const B = window.wasmBindings;
+    if (!B || typeof B.DpLab !== 'function') return null;
+    const api = new B.DpLab();
+    const t0 = performance.now();
+    const n = api.step(20000);
+    const ms = performance.now() - t0;
+    api.free();
+    return { steps: n, ms };
+  });
+  if (bench) {
+    measured.wasm_steps_per_s = (bench.steps / bench.ms) * 1000;
+    check(
+      bench.steps === 20000 && measured.wasm_steps_per_s > 20000,
+      `a standalone paper1 run (20 000 steps) takes ${bench.ms.toFixed(0)} ms in the page: ${measured.wasm_steps_per_s.toFixed(0)} steps/s`,
+    );
+  } else {
+    log('window.wasmBindings.DpLab is not there: the core speed is not measured');
+  }
+
   // 1. t advances at 1×.
   const s0 = await state(page);
   check(s0.scenario === 'paper1', `starts on paper1 (scenario ${s0.scenario}, mode ${s0.mode})`);
@@ -382,7 +405,7 @@ async function main() {
   measured.wall_s = (Date.now() - t0) / 1000;
   measured.failures = failures;
   fs.writeFileSync(path.join(OUT, 'e2e.json'), JSON.stringify(measured, null, 2) + '\n');
-  log(`measured: ${JSON.stringify({ load_s: measured.load_s, fps: measured.fps, t_advance: measured.t_advance, ratio: measured.ratio })}`);
+  log(`measured: ${JSON.stringify({ load_s: measured.load_s, fps: measured.fps, wasm_steps_per_s: measured.wasm_steps_per_s, t_advance: measured.t_advance, ratio: measured.ratio })}`);
   log(failures === 0 ? `all checks passed in ${measured.wall_s.toFixed(1)} s` : `${failures} check(s) FAILED`);
   process.exit(failures === 0 ? 0 : 1);
 }
