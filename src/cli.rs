@@ -43,7 +43,7 @@ enum Command {
         /// Log every N-th step.
         #[arg(long, default_value_t = 1)]
         every: u64,
-        /// Window FROM:TO [s] for the wave-frequency thrust amplitude fit; repeatable.
+        /// Window FROM:TO (seconds) for the wave-frequency thrust amplitude fit; repeatable.
         /// Default: the last 200 s.
         #[arg(long = "window", value_name = "FROM:TO")]
         windows: Vec<String>,
@@ -96,7 +96,7 @@ struct WindowSummary {
     from_s: f64,
     to_s: f64,
     samples: usize,
-    /// Fitted amplitude of τ at the active wave frequency [N, N, N·m]; null if the window is too short.
+    /// Fitted amplitude of τ at the active wave frequency \[N, N, N·m\]; null if the window is too short.
     wave_thrust_amp: Option<[f64; 3]>,
 }
 

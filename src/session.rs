@@ -22,7 +22,7 @@ pub const FIT_PERIODS: f64 = 4.0;
 /// The state report of spec'd browser API (`dpLab.state()`), also used by the GUI readouts.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct StateReport {
-    /// Simulated time [s].
+    /// Simulated time \[s\].
     pub t: f64,
     /// Advancing (speed > 0 and no error).
     pub running: bool,
@@ -30,19 +30,19 @@ pub struct StateReport {
     pub error: Option<String>,
     /// Active corrector mode: `astatic` | `dynamical` | `off` | `fixed`.
     pub mode: &'static str,
-    /// True wave frequency [rad/s].
+    /// True wave frequency \[rad/s\].
     pub omega: f64,
-    /// Estimated frequency ω̂ [rad/s].
+    /// Estimated frequency ω̂ \[rad/s\].
     pub omega_hat: f64,
-    /// Frequency the corrector is tuned to [rad/s].
+    /// Frequency the corrector is tuned to \[rad/s\].
     pub w_tuned: f64,
-    /// η = [x m, y m, ψ rad].
+    /// η = \[x m, y m, ψ rad\].
     pub eta: [f64; 3],
-    /// η* = [x m, y m, ψ rad].
+    /// η* = \[x m, y m, ψ rad\].
     pub eta_star: [f64; 3],
-    /// τ = [X N, Y N, N N·m].
+    /// τ = \[X N, Y N, N N·m\].
     pub tau: [f64; 3],
-    /// Fitted wave-frequency thrust amplitude over the last few wave periods [N, N, N·m].
+    /// Fitted wave-frequency thrust amplitude over the last few wave periods \[N, N, N·m\].
     pub wave_thrust_amp: Option<[f64; 3]>,
     /// Simulation speed (simulated s per wall s; `null` = as fast as possible).
     pub speed: Option<f64>,

@@ -11,10 +11,10 @@ use super::frames::{body_from_ned, ned_from_body};
 use super::observer::ObserverGains;
 use super::vessel::Vessel;
 
-/// Damping gain Kd of the paper (§5) [N·s/m …].
+/// Damping gain Kd of the paper (§5) \[N·s/m …\].
 pub const PAPER_KD: [[f64; 3]; 3] =
     [[0.0207e8, 0.0, 0.0], [0.0, 0.0155e8, 0.0439e8], [0.0, 0.0439e8, 4.05e8]];
-/// Position gain Kp of the paper (§5) [N/m …].
+/// Position gain Kp of the paper (§5) \[N/m …\].
 pub const PAPER_KP: [[f64; 3]; 3] = [[0.0213e7, 0.0, 0.0], [0.0, 0.00990e7, 0.0], [0.0, 0.0, 4.49e7]];
 
 /// Symmetric positive definite gains of the PD law (7).

@@ -15,7 +15,7 @@ use serde::{Deserialize, Serialize};
 /// printed −0.0248 (erratum E13).
 pub const PAPER_ALPHA: [[[f64; 2]; 2]; 3] =
     [[[0.0, 1.0], [-0.0228, -0.302]], [[0.0, 1.0], [-0.0154, -0.248]], [[0.0, 1.0], [-0.0320, -0.358]]];
-/// γ_i = [0 1] of the paper (§5).
+/// γ_i = \[0 1\] of the paper (§5).
 pub const PAPER_GAMMA: [[f64; 2]; 3] = [[0.0, 1.0], [0.0, 1.0], [0.0, 1.0]];
 
 /// What the corrector feeds to the thrusters (spec §13).
@@ -90,7 +90,7 @@ impl CorrectorStructure {
         Self { alpha_i, gamma_i, alpha, gamma }
     }
 
-    /// The paper's structure (companion α_i, γ_i = [0 1]).
+    /// The paper's structure (companion α_i, γ_i = \[0 1\]).
     pub fn paper() -> Self {
         Self::new(PAPER_ALPHA, PAPER_GAMMA)
     }
@@ -99,11 +99,11 @@ impl CorrectorStructure {
 /// The tuned part of the corrector: β (6×3) and μ (3×3), and the frequency they were tuned for.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct CorrectorCoeffs {
-    /// β = [β_1; β_2; β_3] (33).
+    /// β = \[β_1; β_2; β_3\] (33).
     pub beta: SMatrix<f64, 6, 3>,
-    /// μ = [μ_1; μ_2; μ_3] (33).
+    /// μ = \[μ_1; μ_2; μ_3\] (33).
     pub mu: Matrix3<f64>,
-    /// The notch frequency ω0 these coefficients satisfy `F(jω0) = F*(ω0)` at [rad/s].
+    /// The notch frequency ω0 these coefficients satisfy `F(jω0) = F*(ω0)` at \[rad/s\].
     pub omega_rad_s: f64,
 }
 

@@ -61,13 +61,13 @@ pub enum TuningError {
     /// `jωI − A` of the controller-side loop (18) is singular at this frequency.
     #[error("jωI − A is singular at ω = {omega} rad/s")]
     SingularLoop {
-        /// Frequency [rad/s].
+        /// Frequency \[rad/s\].
         omega: f64,
     },
     /// `P2(jω)` of (20) is singular or ill-conditioned, so F* = −P2⁻¹P1 (23) is not defined.
     #[error("P2(jω) is singular or ill-conditioned at ω = {omega} rad/s (condition number {cond:.3e})")]
     SingularP2 {
-        /// Frequency [rad/s].
+        /// Frequency \[rad/s\].
         omega: f64,
         /// 1-norm condition number estimate.
         cond: f64,
@@ -75,7 +75,7 @@ pub enum TuningError {
     /// The target F* or the solution is not finite.
     #[error("the tuning at ω = {omega} rad/s is not finite (F* or β, μ overflowed)")]
     NonFinite {
-        /// Frequency [rad/s].
+        /// Frequency \[rad/s\].
         omega: f64,
     },
     /// `N_i` of (31) is singular or ill-conditioned.
@@ -85,7 +85,7 @@ pub enum TuningError {
     SingularN {
         /// Output channel 1..3.
         channel: usize,
-        /// Frequency [rad/s].
+        /// Frequency \[rad/s\].
         omega: f64,
         /// Frobenius condition number.
         cond: f64,
@@ -98,7 +98,7 @@ pub enum SimError {
     /// A state or output became NaN or infinite.
     #[error("diverged at t = {t:.3} s (step {step}): {quantity} is not finite")]
     NonFinite {
-        /// Simulated time of the step that produced it [s].
+        /// Simulated time of the step that produced it \[s\].
         t: f64,
         /// Step index.
         step: u64,

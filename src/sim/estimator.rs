@@ -15,19 +15,19 @@ use nalgebra::Vector3;
 pub struct EstimatorSettings {
     /// Delay h as a number of steps N (h = N·dt).
     pub delay_steps: usize,
-    /// Step dt [s].
+    /// Step dt \[s\].
     pub dt_s: f64,
     /// Gradient gain K [1/s for the normalised law, 1/(m²·s) for the raw one].
     pub gain: f64,
-    /// Lower bound ω̲ of the projection [rad/s].
+    /// Lower bound ω̲ of the projection \[rad/s\].
     pub w_lo_rad_s: f64,
-    /// Upper bound ω̄ of the projection [rad/s].
+    /// Upper bound ω̄ of the projection \[rad/s\].
     pub w_hi_rad_s: f64,
-    /// Initial estimate ω̂(0) [rad/s].
+    /// Initial estimate ω̂(0) \[rad/s\].
     pub w_init_rad_s: f64,
     /// Power-normalised gradient (`true`) or the paper's raw gradient (44) (`false`).
     pub normalized: bool,
-    /// Time constant Tp of the power estimate P_j [s].
+    /// Time constant Tp of the power estimate P_j \[s\].
     pub tp_s: f64,
     /// Regularisation ε of the normalisation.
     pub eps: f64,
@@ -40,7 +40,7 @@ pub struct EstimatorSettings {
 }
 
 impl EstimatorSettings {
-    /// Delay h [s].
+    /// Delay h \[s\].
     pub fn h_s(&self) -> f64 {
         self.delay_steps as f64 * self.dt_s
     }
@@ -168,7 +168,7 @@ impl FrequencyEstimator {
         self.c_hat
     }
 
-    /// `ω̂ = arccos(ĉ)/h` (49) [rad/s].
+    /// `ω̂ = arccos(ĉ)/h` (49) \[rad/s\].
     pub fn omega_hat_rad_s(&self) -> f64 {
         libm::acos(self.c_hat) / self.settings.h_s()
     }

@@ -22,7 +22,7 @@ impl WaveFit {
         Self { t0, gram: Matrix4::zeros(), rhs: [Vector4::zeros(); 3], count: 0 }
     }
 
-    /// Adds one sample: time [s], wave phase θ [rad], and τ.
+    /// Adds one sample: time \[s\], wave phase θ \[rad\], and τ.
     pub fn add(&mut self, t_s: f64, phase_rad: f64, tau: &Vector3<f64>) {
         let r = Vector4::new(1.0, t_s - self.t0, libm::cos(phase_rad), libm::sin(phase_rad));
         self.gram += r * r.transpose();

@@ -7,19 +7,19 @@ use super::error::{ConfigError, SimError};
 use super::scenario::ScenarioConfig;
 use super::simulation::Simulation;
 
-/// Times of the `paper1` golden file [s].
+/// Times of the `paper1` golden file \[s\].
 pub const GOLDEN_TIMES: [f64; 4] = [100.0, 250.0, 600.0, 1000.0];
 
 /// One checkpoint: the logged sample at `t`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Checkpoint {
-    /// Time [s].
+    /// Time \[s\].
     pub t: f64,
-    /// η [m, m, rad].
+    /// η \[m, m, rad\].
     pub eta: [f64; 3],
-    /// τ [N, N, N·m].
+    /// τ \[N, N, N·m\].
     pub tau: [f64; 3],
-    /// ω̂ [rad/s].
+    /// ω̂ \[rad/s\].
     pub omega_hat: f64,
 }
 

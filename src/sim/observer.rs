@@ -15,7 +15,7 @@ use super::frames::{body_from_ned, ned_from_body, ned_from_body_vec};
 use super::vessel::Vessel;
 
 /// Observer gains of the paper (§5): `K1 = diag(0.1, 0.1, 0.01)` (erratum E27: negligible in SI
-/// units, used as printed) and `K2 = diag(1.1, 1.1, 1.1)` [1/s].
+/// units, used as printed) and `K2 = diag(1.1, 1.1, 1.1)` \[1/s\].
 pub const PAPER_K1: [f64; 3] = [0.1, 0.1, 0.01];
 /// See [`PAPER_K1`].
 pub const PAPER_K2: [f64; 3] = [1.1, 1.1, 1.1];
@@ -23,9 +23,9 @@ pub const PAPER_K2: [f64; 3] = [1.1, 1.1, 1.1];
 /// Diagonal positive gains K1, K2 of (5).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ObserverGains {
-    /// K1 [N/m, N/m, N·m/rad].
+    /// K1 \[N/m, N/m, N·m/rad\].
     pub k1: Matrix3<f64>,
-    /// K2 [1/s].
+    /// K2 \[1/s\].
     pub k2: Matrix3<f64>,
 }
 

@@ -80,9 +80,9 @@ pub enum PsiA {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct VesselConfig {
-    /// M [kg, kg·m, kg·m²], symmetric positive definite.
+    /// M \[kg, kg·m, kg·m²\], symmetric positive definite.
     pub mass: [[f64; 3]; 3],
-    /// D [N·s/m …], with D + Dᵀ positive definite.
+    /// D \[N·s/m …\], with D + Dᵀ positive definite.
     pub damping: [[f64; 3]; 3],
 }
 
@@ -90,9 +90,9 @@ pub struct VesselConfig {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ObserverConfig {
-    /// diag K1 [N/m, N/m, N·m/rad], > 0.
+    /// diag K1 \[N/m, N/m, N·m/rad\], > 0.
     pub k1: [f64; 3],
-    /// diag K2 [1/s], > 0.
+    /// diag K2 \[1/s\], > 0.
     pub k2: [f64; 3],
 }
 
@@ -110,15 +110,15 @@ pub struct ControllerConfig {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct WaveConfig {
-    /// Amplitudes A (x [m], y [m], ψ [deg]), ≥ 0.
+    /// Amplitudes A (x \[m\], y \[m\], ψ \[deg\]), ≥ 0.
     pub amplitude: [f64; 3],
     /// Rows `[t_start s, ω rad/s]`, strictly increasing in time. `--set wave.omega=W` makes it `[[0, W]]`.
     pub schedule: Vec<[f64; 2]>,
     /// Keep the phase continuous when ω changes (otherwise `A sin(ω_new t)`, the paper's jump).
     pub phase_continuous: bool,
-    /// Noise level: δ_i uniform in [−noise·A_i, noise·A_i], ≥ 0.
+    /// Noise level: δ_i uniform in \[−noise·A_i, noise·A_i\], ≥ 0.
     pub noise: f64,
-    /// Time a noise sample is held [s], a positive multiple of dt.
+    /// Time a noise sample is held \[s\], a positive multiple of dt.
     pub noise_hold: f64,
 }
 
@@ -126,7 +126,7 @@ pub struct WaveConfig {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct LoadConfig {
-    /// Constant load d0 [N, N, N·m] (current, wind).
+    /// Constant load d0 \[N, N, N·m\] (current, wind).
     pub d0: [f64; 3],
 }
 
@@ -136,13 +136,13 @@ pub struct LoadConfig {
 pub struct CorrectorConfig {
     /// Mode, or `switch` for the paper's astatic → dynamical run.
     pub mode: ModeSetting,
-    /// Time of the switch in `switch` mode [s].
+    /// Time of the switch in `switch` mode \[s\].
     pub switch_time: f64,
-    /// Notch frequency of the `fixed` mode [rad/s].
+    /// Notch frequency of the `fixed` mode \[rad/s\].
     pub fixed_omega: f64,
     /// Re-tuning policy of the dynamical corrector.
     pub retune: RetunePolicy,
-    /// Threshold of the `threshold` policy [rad/s].
+    /// Threshold of the `threshold` policy \[rad/s\].
     pub retune_threshold: f64,
     /// Heading of the linearisation used by the tuning.
     pub psi_a: PsiA,
@@ -156,19 +156,19 @@ pub struct CorrectorConfig {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct EstimatorConfig {
-    /// Delay h [s], a multiple of dt, with ω̄h < π.
+    /// Delay h \[s\], a multiple of dt, with ω̄h < π.
     pub h: f64,
     /// Gradient gain K (> 0).
     pub gain: f64,
-    /// ω̲ [rad/s], 0 < ω̲ < ω̄.
+    /// ω̲ \[rad/s\], 0 < ω̲ < ω̄.
     pub w_lo: f64,
-    /// ω̄ [rad/s].
+    /// ω̄ \[rad/s\].
     pub w_hi: f64,
-    /// ω̂(0) [rad/s], within [ω̲, ω̄].
+    /// ω̂(0) \[rad/s\], within \[ω̲, ω̄\].
     pub w_init: f64,
     /// Power-normalised gradient (true) or the paper's raw gradient (44).
     pub normalized: bool,
-    /// Time constant of the power estimate [s] (> 0).
+    /// Time constant of the power estimate \[s\] (> 0).
     pub tp: f64,
     /// Regularisation ε (≥ 0).
     pub eps: f64,
@@ -186,9 +186,9 @@ pub struct EstimatorConfig {
 pub struct ScenarioConfig {
     /// Name, for display.
     pub name: String,
-    /// Duration of a headless run [s].
+    /// Duration of a headless run \[s\].
     pub t_end: f64,
-    /// Fixed step of RK4 and of the estimator [s].
+    /// Fixed step of RK4 and of the estimator \[s\].
     pub dt: f64,
     /// Seed of the measurement noise.
     pub seed: u64,

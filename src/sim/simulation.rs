@@ -50,7 +50,7 @@ pub const STATE_NAMES: [&str; 18] = [
 /// One logged step: the outputs at `t_k` of spec §14 step 3 (and the CSV row of spec §15).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Sample {
-    /// t_k [s].
+    /// t_k \[s\].
     pub t: f64,
     /// η = (x m, y m, ψ rad).
     pub eta: Vector3<f64>,
@@ -60,7 +60,7 @@ pub struct Sample {
     pub nu: Vector3<f64>,
     /// ν̂.
     pub nu_hat: Vector3<f64>,
-    /// τ = τ_dp + τ_f [N, N, N·m].
+    /// τ = τ_dp + τ_f \[N, N, N·m\].
     pub tau: Vector3<f64>,
     /// τ_f, the corrector's part.
     pub tau_f: Vector3<f64>,
@@ -72,15 +72,15 @@ pub struct Sample {
     pub eta_w: Vector3<f64>,
     /// η* (ψ in rad).
     pub eta_star: Vector3<f64>,
-    /// ω of the active wave segment [rad/s].
+    /// ω of the active wave segment \[rad/s\].
     pub w_true: f64,
-    /// ω̂ used for tuning in this step [rad/s].
+    /// ω̂ used for tuning in this step \[rad/s\].
     pub omega_hat: f64,
-    /// The frequency the corrector is tuned to [rad/s].
+    /// The frequency the corrector is tuned to \[rad/s\].
     pub w_tuned: f64,
     /// The active corrector mode.
     pub mode: CorrectorMode,
-    /// Phase θ of the wave sinusoid at t_k [rad] (for the wave-thrust fit).
+    /// Phase θ of the wave sinusoid at t_k \[rad\] (for the wave-thrust fit).
     pub wave_phase: f64,
 }
 
@@ -201,7 +201,7 @@ impl ClosedLoop {
 pub enum EventKind {
     /// The active corrector mode changed.
     Mode(CorrectorMode),
-    /// The wave frequency changed [rad/s].
+    /// The wave frequency changed \[rad/s\].
     Omega(f64),
     /// The set-point changed (x m, y m, ψ rad).
     Setpoint(Vector3<f64>),
@@ -216,7 +216,7 @@ pub enum EventKind {
 /// An [`EventKind`] at a time.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Event {
-    /// Simulated time [s].
+    /// Simulated time \[s\].
     pub t: f64,
     /// What happened.
     pub kind: EventKind,
@@ -373,7 +373,7 @@ impl Simulation {
         self.apply(c)
     }
 
-    /// Holds one set-point from now on (x, y [m], ψ [deg]); replaces the set-point schedule.
+    /// Holds one set-point from now on (x, y \[m\], ψ \[deg\]); replaces the set-point schedule.
     pub fn set_setpoint(&mut self, x_m: f64, y_m: f64, psi_deg: f64) -> Result<(), ConfigError> {
         let mut c = self.config.clone();
         c.setpoints = vec![[0.0, x_m, y_m, psi_deg]];
@@ -386,7 +386,7 @@ impl Simulation {
         self.push_event(EventKind::EstimatorReset);
     }
 
-    /// t_k of the next step [s].
+    /// t_k of the next step \[s\].
     pub fn time(&self) -> f64 {
         self.base_t + (self.step - self.base_step) as f64 * self.config.dt
     }
@@ -406,7 +406,7 @@ impl Simulation {
         &self.estimator
     }
 
-    /// The current ω̂ [rad/s].
+    /// The current ω̂ \[rad/s\].
     pub fn omega_hat(&self) -> f64 {
         self.estimator.omega_hat_rad_s()
     }

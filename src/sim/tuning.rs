@@ -2,7 +2,7 @@
 //! F* = −P2⁻¹P1 (21)–(23) and the per-channel solution for β, μ (27)–(33), spec §4, §6 and §7.
 //!
 //! ```text
-//! τ = P1(s) ỹ + P2(s) τ_f,   P(s) = C (sI₆ − A)⁻¹ B + Dm = [P1 P2]                    (20), (22)
+//! τ = P1(s) ỹ + P2(s) τ_f,   P(s) = C (sI₆ − A)⁻¹ B + Dm = \[P1 P2\]                    (20), (22)
 //! F(0) = K_Δ  and  F(jω0) = F*(ω0)                                                   (24), (16)
 //! β_i = N_i⁻¹ [Re F*_i − K_Δ,i ; Im F*_i],  μ_i = K_Δ,i + γ_i α_i⁻¹ β_i                 (31), (32)
 //! ```
@@ -38,7 +38,7 @@ pub struct WaveToThrust {
     pub b: SMatrix<f64, 6, 6>,
     /// C (3×6).
     pub c: SMatrix<f64, 3, 6>,
-    /// The heading the loop is linearised at [rad].
+    /// The heading the loop is linearised at \[rad\].
     pub psi_a_rad: f64,
 }
 

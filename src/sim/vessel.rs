@@ -7,10 +7,10 @@ use nalgebra::{Matrix3, Vector3};
 
 use super::frames::ned_from_body_vec;
 
-/// Mass matrix M of the Northern Clipper, including added mass [kg, kg, kg·m²] (paper, §5).
+/// Mass matrix M of the Northern Clipper, including added mass \[kg, kg, kg·m²\] (paper, §5).
 pub const NORTHERN_CLIPPER_M: [[f64; 3]; 3] = [[5.31e6, 0.0, 0.0], [0.0, 8.28e6, 0.0], [0.0, 0.0, 3.75e9]];
 
-/// Linear damping matrix D of the Northern Clipper [N·s/m, N·s, N·m·s] (paper, §5).
+/// Linear damping matrix D of the Northern Clipper \[N·s/m, N·s, N·m·s\] (paper, §5).
 pub const NORTHERN_CLIPPER_D: [[f64; 3]; 3] =
     [[5.02e4, 0.0, 0.0], [0.0, 2.72e5, -4.39e6], [0.0, -4.39e6, 4.19e8]];
 

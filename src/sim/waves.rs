@@ -9,14 +9,14 @@ use nalgebra::Vector3;
 /// The frequency and phase of the sinusoid over one step (held, spec §14 step 1).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct WaveSegment {
-    /// ω [rad/s].
+    /// ω \[rad/s\].
     pub omega_rad_s: f64,
-    /// φ [rad], so that the wave is `A sin(ω t + φ)`.
+    /// φ \[rad\], so that the wave is `A sin(ω t + φ)`.
     pub phase_rad: f64,
 }
 
 impl WaveSegment {
-    /// The phase of the sinusoid at time t [rad].
+    /// The phase of the sinusoid at time t \[rad\].
     pub fn phase_at(&self, t_s: f64) -> f64 {
         self.omega_rad_s * t_s + self.phase_rad
     }
