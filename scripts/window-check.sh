@@ -55,8 +55,11 @@ cleanup() {
 }
 trap cleanup EXIT
 
-say "Xvfb $display (1280x800x24)"
-Xvfb "$display" -screen 0 1280x800x24 -nolisten tcp -noreset >"$OUT/xvfb.log" 2>&1 &
+# The screen is larger than the 1280x800 window, which opens at (0, 0) (there is no window
+# manager): X puts the pointer at the centre of the screen, so it sits outside the window and
+# no hover tooltip shows in the picture. The screenshot is cropped to the window.
+say "Xvfb $display (2600x1700x24; the window is 1280x800 at the top left)"
+Xvfb "$display" -screen 0 2600x1700x24 -nolisten tcp -noreset >"$OUT/xvfb.log" 2>&1 &
 xvfb_pid=$!
 for _ in $(seq 50); do
   [ -e "/tmp/.X11-unix/X${display#:}" ] && break
@@ -84,7 +87,7 @@ if ! kill -0 "$app_pid" 2>/dev/null; then
   fail "dp-lab exited (code $code) within ${WAIT} s instead of showing its window (log above, in $OUT/native.log)"
 fi
 
-DISPLAY="$display" import -window root "$OUT/native.png"
+DISPLAY="$display" import -window root -crop 1280x800+0+0 +repage "$OUT/native.png"
 colours="$(identify -format '%k' "$OUT/native.png")"
 std="$(identify -format '%[fx:int(1000*standard_deviation)]' "$OUT/native.png")"
 size="$(identify -format '%wx%h' "$OUT/native.png")"

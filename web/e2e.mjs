@@ -263,7 +263,11 @@ async function mainCheck(browser) {
   const setOff = await page.evaluate(() => window.dpLab.set('corrector.mode', 'off'));
   check(setOff === '', `dpLab.set('corrector.mode', 'off') returns "" (got ${JSON.stringify(setOff)})`);
   const tOff = (await state(page)).t;
+  // 100× for 45 s, then 10× so that the pause lands just after tOff + 70 s (a poll takes a few
+  // hundred ms of wall time) and the 100 s plot window in the screenshot shows the switch.
   await speed(100);
+  await waitState(page, (s) => s.t > tOff + 45, `t > ${(tOff + 45).toFixed(0)} s`, RUN_TIMEOUT);
+  await speed(10);
   await waitState(page, (s) => s.t > tOff + 70, `t > ${(tOff + 70).toFixed(0)} s`, RUN_TIMEOUT);
   await speed(0);
   const off = await state(page);
