@@ -19,7 +19,7 @@ fail() {
 }
 
 WAIT="${WINDOW_CHECK_WAIT:-8}"
-BIN=target/release/dp-lab
+BIN="${CARGO_TARGET_DIR:-target}/release/dp-lab"
 OUT=web/out
 mkdir -p "$OUT"
 
