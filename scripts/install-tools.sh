@@ -11,8 +11,9 @@
 #   npm:             web/node_modules from web/package-lock.json (playwright-core, no browser
 #                    download: Playwright drives Debian's /usr/bin/chromium)
 #
-# Cold, on 2 cores, the cargo installs take about 20 minutes (wasm-bindgen-cli ~8, trunk ~10,
-# wasm-pack ~2). Set INSTALL_TOOLS_DRY_RUN=1 to print what would be done and do nothing.
+# Cold, on 2 cores, the cargo installs took 11 min here with the crate sources already downloaded
+# (wasm-bindgen-cli 2m39, wasm-pack 1m41, trunk 6m54), up to ~20 min on a machine that must also
+# fetch them. Set INSTALL_TOOLS_DRY_RUN=1 to print what would be done and do nothing.
 set -euo pipefail
 
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -88,7 +89,7 @@ has_version() {
 if has_version wasm-bindgen "$WASM_BINDGEN_VERSION" && has_version wasm-bindgen-test-runner "$WASM_BINDGEN_VERSION"; then
   say "wasm-bindgen-cli $WASM_BINDGEN_VERSION present"
 else
-  say "installing wasm-bindgen-cli $WASM_BINDGEN_VERSION (about 8 min cold on 2 cores)"
+  say "installing wasm-bindgen-cli $WASM_BINDGEN_VERSION (3–8 min cold on 2 cores)"
   # Not --locked: a dependency that its lock file pins is missing from the registry mirror.
   run cargo install wasm-bindgen-cli --version "$WASM_BINDGEN_VERSION" --force
 fi
@@ -103,7 +104,7 @@ fi
 if has_version trunk "$TRUNK_VERSION"; then
   say "trunk $TRUNK_VERSION present"
 else
-  say "installing trunk $TRUNK_VERSION (about 10 min cold)"
+  say "installing trunk $TRUNK_VERSION (7–10 min cold)"
   run cargo install --locked trunk --version "$TRUNK_VERSION" --force
 fi
 
