@@ -536,70 +536,62 @@ fn estimator_ui(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits) {
     );
     let e = sim.config().estimator.clone();
     egui::Grid::new("estimator_grid").num_columns(2).spacing([8.0, 6.0]).show(ui, |ui| {
-        let tip = "Gain K of the gradient law (44): larger converges faster but jitters more with noise.";
-        term(ui, "Gain K", tip);
-        ui.vertical(|ui| {
-            keyed_number(
-                ui,
-                sim,
-                edits,
+        // (label, key, value, drag speed, unit, accessible name, tooltip)
+        let rows = [
+            (
+                "Gain K",
                 "estimator.gain",
                 e.gain,
-                |ui, v| number(ui, v, 0.005, "", "Estimator gain K", tip),
-                |v| format!("{v:?}"),
-            );
-            edits.error_ui(ui, "estimator.gain");
-        });
-        ui.end_row();
-
-        let tip = "Delay h of (37) [s]: the estimator compares ỹ at t, t−h and t−2h. It must be a \
-                   multiple of the step dt, and ω_hi·h < π so that arccos stays one-to-one on [ω_lo, ω_hi].";
-        term(ui, "Delay h", tip);
-        ui.vertical(|ui| {
-            keyed_number(
-                ui,
-                sim,
-                edits,
+                0.005,
+                "",
+                "Estimator gain K",
+                "Gain K of the gradient law (44): larger converges faster but jitters more with noise.",
+            ),
+            (
+                "Delay h",
                 "estimator.h",
                 e.h,
-                |ui, v| number(ui, v, 0.05, " s", "Estimator delay h", tip),
-                |v| format!("{v:?}"),
-            );
-            edits.error_ui(ui, "estimator.h");
-        });
-        ui.end_row();
-
-        let tip = "Lower bound ω_lo of the projection of ω^ [rad/s] (51).";
-        term(ui, "Lower bound ω_lo", tip);
-        ui.vertical(|ui| {
-            keyed_number(
-                ui,
-                sim,
-                edits,
+                0.05,
+                " s",
+                "Estimator delay h",
+                "Delay h of (37) [s]: the estimator compares ỹ at t, t−h and t−2h. It must be a \
+                 multiple of the step dt, and ω_hi·h < π so that arccos stays one-to-one on [ω_lo, ω_hi].",
+            ),
+            (
+                "Lower bound ω_lo",
                 "estimator.w_lo",
                 e.w_lo,
-                |ui, v| number(ui, v, 0.005, " rad/s", "Estimator lower bound", tip),
-                |v| format!("{v:?}"),
-            );
-            edits.error_ui(ui, "estimator.w_lo");
-        });
-        ui.end_row();
-
-        let tip = "Upper bound ω_hi of the projection of ω^ [rad/s] (51); ω_hi·h must stay below π.";
-        term(ui, "Upper bound ω_hi", tip);
-        ui.vertical(|ui| {
-            keyed_number(
-                ui,
-                sim,
-                edits,
+                0.005,
+                " rad/s",
+                "Estimator lower bound",
+                "Lower bound ω_lo of the projection of ω^ [rad/s] (51).",
+            ),
+            (
+                "Upper bound ω_hi",
                 "estimator.w_hi",
                 e.w_hi,
-                |ui, v| number(ui, v, 0.005, " rad/s", "Estimator upper bound", tip),
-                |v| format!("{v:?}"),
-            );
-            edits.error_ui(ui, "estimator.w_hi");
-        });
-        ui.end_row();
+                0.005,
+                " rad/s",
+                "Estimator upper bound",
+                "Upper bound ω_hi of the projection of ω^ [rad/s] (51); ω_hi·h must stay below π.",
+            ),
+        ];
+        for (label, key, value, speed, unit, name, tip) in rows {
+            term(ui, label, tip);
+            ui.vertical(|ui| {
+                keyed_number(
+                    ui,
+                    sim,
+                    edits,
+                    key,
+                    value,
+                    |ui, v| number(ui, v, speed, unit, name, tip),
+                    |v| format!("{v:?}"),
+                );
+                edits.error_ui(ui, key);
+            });
+            ui.end_row();
+        }
 
         let tip = "The paper's raw gradient (44), whose speed grows with the square of the residual \
                    amplitude, or a power-normalised gradient that converges at the same rate for \
