@@ -49,9 +49,9 @@ fn signals(s: &crate::sim::Sample) -> [f64; N_SIGNALS] {
 }
 
 /// Colours of the signals: x-like blue, y-like orange, heading green, estimates purple.
-const BLUE: Color32 = Color32::from_rgb(0x3d, 0x8b, 0xe6);
-const ORANGE: Color32 = Color32::from_rgb(0xf0, 0x8c, 0x2a);
-const GREEN: Color32 = Color32::from_rgb(0x3c, 0xb3, 0x71);
+pub(super) const BLUE: Color32 = Color32::from_rgb(0x3d, 0x8b, 0xe6);
+pub(super) const ORANGE: Color32 = Color32::from_rgb(0xf0, 0x8c, 0x2a);
+pub(super) const GREEN: Color32 = Color32::from_rgb(0x3c, 0xb3, 0x71);
 const PURPLE: Color32 = Color32::from_rgb(0xb0, 0x6c, 0xe8);
 const GREY: Color32 = Color32::from_rgb(0x9a, 0x9a, 0x9a);
 const RED: Color32 = Color32::from_rgb(0xe0, 0x40, 0x40);

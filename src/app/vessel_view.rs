@@ -27,11 +27,12 @@ const TRACK_S: f64 = 300.0;
 
 const HULL_FILL: Color32 = Color32::from_rgb(0x5a, 0x6e, 0x8c);
 const HULL_EDGE: Color32 = Color32::from_rgb(0xd0, 0xd8, 0xe8);
-const SETPOINT: Color32 = Color32::from_rgb(0x3c, 0xb3, 0x71);
+// The map uses the plots' colours, so that an axis looks the same in both.
+const SETPOINT: Color32 = super::plots::GREEN;
 const TRACK: Color32 = Color32::from_rgb(0x8a, 0x9b, 0xb8);
-const SURGE: Color32 = Color32::from_rgb(0x3d, 0x8b, 0xe6);
-const SWAY: Color32 = Color32::from_rgb(0xf0, 0x8c, 0x2a);
-const YAW: Color32 = Color32::from_rgb(0x3c, 0xb3, 0x71);
+const SURGE: Color32 = super::plots::BLUE;
+const SWAY: Color32 = super::plots::ORANGE;
+const YAW: Color32 = super::plots::GREEN;
 
 /// The part of the NED plane on the map: a square of half-width `half` \[m\] around `center`
 /// (x north, y east). Kept between frames and changed only when the ship or the set-point leaves
