@@ -5,7 +5,7 @@
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use dp_lab::sim::simulation::ClosedLoop;
+use dp_lab::sim::closed_loop::ClosedLoop;
 use dp_lab::sim::tuning::tune_at;
 use dp_lab::sim::{ScenarioConfig, Simulation};
 

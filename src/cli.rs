@@ -12,8 +12,8 @@ use clap::{Parser, Subcommand};
 use serde::Serialize;
 
 use crate::sim::fit::WaveFit;
-use crate::sim::history::{CSV_HEADER, write_csv_row};
 use crate::sim::scenario::PRESETS;
+use crate::sim::signals::{csv_header, write_csv_row};
 use crate::sim::{ScenarioConfig, Simulation};
 
 /// Command line of `dp-sim`.
@@ -166,7 +166,7 @@ pub fn run(cli: Cli) -> Result<()> {
                 Some(path) => {
                     let f = File::create(path).with_context(|| format!("creating {}", path.display()))?;
                     let mut w = BufWriter::new(f);
-                    writeln!(w, "{CSV_HEADER}")?;
+                    writeln!(w, "{}", csv_header())?;
                     Some(w)
                 }
                 None => None,

@@ -6,7 +6,10 @@
 
 use serde::Serialize;
 
-use crate::sim::{ConfigError, CorrectorMode, ScenarioConfig, SimError, Simulation};
+use std::collections::BTreeMap;
+
+use crate::sim::signals::SIGNALS;
+use crate::sim::{ConfigError, CorrectorMode, Edit, ScenarioConfig, SimError, Simulation, WaveThrust};
 
 /// Speeds offered to the user: simulated seconds per wall-clock second. `f64::INFINITY` means as
 /// fast as the per-frame step budget allows.
@@ -15,6 +18,9 @@ pub const SPEEDS: [f64; 5] = [0.0, 1.0, 10.0, 100.0, f64::INFINITY];
 /// Steps a single frame may take, whatever the speed: keeps a frame inside its budget
 /// (about 2 µs a step, so 4000 steps ≈ 8 ms natively).
 pub const MAX_STEPS_PER_FRAME: usize = 4000;
+
+/// The fastest finite speed accepted (simulated s per wall s).
+pub const MAX_SPEED: f64 = 1e6;
 
 /// Wave periods over which the wave-frequency thrust amplitude is fitted for the live readout.
 pub const FIT_PERIODS: f64 = 4.0;
@@ -42,8 +48,11 @@ pub struct StateReport {
     pub eta_star: [f64; 3],
     /// τ = \[X N, Y N, N N·m\].
     pub tau: [f64; 3],
-    /// Fitted wave-frequency thrust amplitude over the last few wave periods \[N, N, N·m\].
+    /// Fitted wave-frequency thrust amplitude over the last few wave periods \[N, N, N·m\];
+    /// `null` while settling after an event (see `wave_thrust_ready_at`).
     pub wave_thrust_amp: Option<[f64; 3]>,
+    /// While the fit waits for a whole window after the newest event: when it will be ready \[s\].
+    pub wave_thrust_ready_at: Option<f64>,
     /// Simulation speed (simulated s per wall s; `null` = as fast as possible).
     pub speed: Option<f64>,
     /// Name of the scenario.
@@ -52,6 +61,10 @@ pub struct StateReport {
     pub retunes: u64,
     /// The last tuning error, if the last tuning failed.
     pub tuning_error: Option<String>,
+    /// Failed tunings so far.
+    pub tuning_failures: u64,
+    /// The last logged sample, every signal of the CSV by its column name (empty before a step).
+    pub sample: BTreeMap<&'static str, f64>,
 }
 
 /// A simulation with a speed and a step accumulator.
@@ -90,8 +103,12 @@ impl Session {
 
     /// Sets the speed; negative or NaN is refused.
     pub fn set_speed(&mut self, speed: f64) -> Result<(), ConfigError> {
-        if speed.is_nan() || speed < 0.0 {
-            return Err(ConfigError::invalid("speed", "must be ≥ 0 (0 pauses)", speed));
+        if speed.is_nan() || speed < 0.0 || (speed.is_finite() && speed > MAX_SPEED) {
+            return Err(ConfigError::invalid(
+                "speed",
+                format!("must be ≥ 0 (0 pauses) and ≤ {MAX_SPEED:e}, or infinity (as fast as possible)"),
+                speed,
+            ));
         }
         self.speed = speed;
         self.carry_steps = 0.0;
@@ -132,9 +149,14 @@ impl Session {
         n
     }
 
-    /// Sets one dotted configuration key (the CLI vocabulary).
+    /// Sets one dotted configuration key from text (the CLI vocabulary).
     pub fn set(&mut self, key: &str, value: &str) -> Result<(), ConfigError> {
         self.sim.set(key, value)
+    }
+
+    /// Applies one typed edit.
+    pub fn edit(&mut self, edit: Edit) -> Result<(), ConfigError> {
+        self.sim.edit(edit)
     }
 
     /// Loads a preset and restarts on it; the speed is kept.
@@ -156,22 +178,33 @@ impl Session {
         let sim = &self.sim;
         let last = sim.last_sample();
         let eta = sim.state().fixed_rows::<3>(3);
+        let fit = sim.wave_thrust(FIT_PERIODS);
         StateReport {
             t: sim.time(),
             running: self.running(),
             error: sim.error().map(SimError::to_string),
             mode: last.map_or(sim.mode(), |s| s.mode).name(),
-            omega: last.map_or_else(|| sim.config().wave.schedule[0][1], |s| s.w_true),
+            omega: last.map_or_else(|| sim.config().omega_at(sim.time()), |s| s.w_true),
             omega_hat: sim.omega_hat(),
             w_tuned: sim.coeffs().omega_rad_s,
             eta: [eta[0], eta[1], eta[2]],
             eta_star: last.map_or([0.0; 3], |s| s.eta_star.into()),
             tau: last.map_or([0.0; 3], |s| s.tau.into()),
-            wave_thrust_amp: sim.wave_thrust_amplitude(FIT_PERIODS).map(Into::into),
+            wave_thrust_amp: match fit {
+                Some(WaveThrust::Fitted(a)) => Some(a.into()),
+                _ => None,
+            },
+            wave_thrust_ready_at: match fit {
+                Some(WaveThrust::Settling { ready_at_s }) => Some(ready_at_s),
+                _ => None,
+            },
             speed: self.speed.is_finite().then_some(self.speed),
             scenario: sim.config().name.clone(),
             retunes: sim.stats().retunes,
             tuning_error: sim.stats().last_tuning_error.as_ref().map(ToString::to_string),
+            tuning_failures: sim.stats().tuning_failures,
+            sample: last
+                .map_or_else(BTreeMap::new, |s| SIGNALS.iter().map(|g| (g.name, (g.read)(s))).collect()),
         }
     }
 

@@ -53,10 +53,9 @@ impl DpLab {
 
     /// Reads a dotted configuration key as TOML text, or `error: …`.
     pub fn get(&self, key: &str) -> String {
-        self.session.try_borrow().map_or_else(
-            |_| BUSY.to_string(),
-            |s| s.sim().config().get(key).unwrap_or_else(|e| format!("error: {e}")),
-        )
+        self.session
+            .try_borrow()
+            .map_or_else(|_| BUSY.to_string(), |s| s.sim().get(key).unwrap_or_else(|e| format!("error: {e}")))
     }
 
     /// Sets the speed (simulated s per wall s; 0 pauses); returns "" or the error message.

@@ -5,7 +5,7 @@ use std::path::Path;
 use std::process::{Command, Output};
 
 use dp_lab::sim::ScenarioConfig;
-use dp_lab::sim::history::CSV_HEADER;
+use dp_lab::sim::signals::csv_header;
 
 fn dp_sim(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_dp-sim")).args(args).output().expect("dp-sim runs")
@@ -53,11 +53,11 @@ fn run_writes_the_spec_csv_and_a_summary() {
     assert!(o.status.success(), "{}", stderr(&o));
     let text = std::fs::read_to_string(&csv).expect("csv");
     let mut lines = text.lines();
-    assert_eq!(lines.next(), Some(CSV_HEADER));
+    assert_eq!(lines.next(), Some(csv_header().as_str()));
     let rows: Vec<Vec<f64>> =
         lines.map(|l| l.split(',').map(|x| x.parse::<f64>().expect("number")).collect()).collect();
     assert_eq!(rows.len(), 600, "6000 steps logged every 10th");
-    let columns = CSV_HEADER.split(',').count();
+    let columns = csv_header().split(',').count();
     assert!(rows.iter().all(|r| r.len() == columns));
     assert_eq!(rows[1][0], 0.5, "t of the second logged row");
     // Mode column: astatic before 200 s, dynamical after; ψ* in radians.
@@ -118,7 +118,7 @@ fn config_prints_a_preset_that_reads_back_and_files_overlay_it() {
     let o = dp_sim(&["config", "--config", &file, "--set", "wave.omega=0.3"]);
     let merged = ScenarioConfig::from_toml(&String::from_utf8(o.stdout).expect("utf8")).expect("valid");
     assert_eq!(merged.t_end, 20.0);
-    assert_eq!(merged.wave.schedule, vec![[0.0, 0.3]]);
+    assert_eq!(merged.wave.schedule, dp_lab::sim::Schedule::constant(0.3));
     assert_eq!(merged.corrector.mode, dp_lab::sim::scenario::ModeSetting::Off);
 
     let o = dp_sim(&["scenarios"]);

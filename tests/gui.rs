@@ -97,7 +97,7 @@ fn the_frequency_control_changes_omega_in_the_core() {
     h.get_by_label("Wave frequency ω").set_value_accesskit(0.3);
     steps(&mut h, 2);
     let s = h.state().session().borrow();
-    assert_eq!(s.sim().config().wave.schedule, vec![[0.0, 0.3]]);
+    assert_eq!(s.sim().config().wave.schedule, dp_lab::sim::Schedule::constant(0.3));
     assert_eq!(s.state().omega, 0.3, "the steps run at the new ω");
     drop(s);
     // The slider shows the core's value, and the period next to it.
@@ -114,7 +114,10 @@ fn an_invalid_delay_shows_the_core_error_and_the_run_goes_on_with_the_old_h() {
         h.query_by_label_contains("must be a multiple of dt").is_some(),
         "the core's message is shown next to the control"
     );
-    assert_eq!(h.state().edits().error("estimator.h").map(|e| e.contains("estimator.h")), Some(true));
+    assert_eq!(
+        h.state().edits().error(dp_lab::sim::Key::EstimatorH).map(|e| e.contains("estimator.h")),
+        Some(true)
+    );
     let t0 = time(&h);
     steps(&mut h, 3);
     assert!(time(&h) > t0, "still running");
@@ -246,7 +249,7 @@ fn a_click_on_the_map_moves_the_setpoint_and_keeps_the_heading() {
     let s = h.state().session().borrow();
     let sp = s.sim().config().setpoints.clone();
     assert_eq!(sp.len(), 1, "one set-point from now on: {sp:?}");
-    let [_, x, y, psi] = sp[0];
+    let [x, y, psi] = *sp.first();
     // The click was up and right of the map's centre: north-east of it.
     assert!(x > 10.0 && y > 20.0, "set-point moved north-east: {x}, {y}");
     assert_eq!(psi, 30.0, "ψ* kept");

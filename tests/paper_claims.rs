@@ -47,6 +47,56 @@ fn paper1_holds_position_notches_the_wave_and_estimates_omega() {
     assert!(s.iter().all(|s| s.w_tuned == s.omega_hat));
 }
 
+/// The windows of the README end exactly at an event (the mode switch at 200 s, the set-point step
+/// at 500 s). Half-open windows leave the event's sample out; with it the fit would report the
+/// step's transient as wave thrust (4.3e3 N instead of ~80 N in surge).
+#[test]
+fn windows_ending_at_an_event_are_not_contaminated_by_it() {
+    let s = run(ScenarioConfig::paper1());
+    let astatic = wave_thrust(&s, 100.0, 200.0);
+    let dynamical = wave_thrust(&s, 400.0, 500.0);
+    for (axis, i, at_least) in [("surge", 0, 1e4), ("sway", 1, 100.0), ("yaw", 2, 1e4)] {
+        let ratio = astatic[i] / dynamical[i];
+        assert!(
+            ratio >= at_least,
+            "{axis}: {:e} → {:e}, ×{ratio:.0} < ×{at_least}",
+            astatic[i],
+            dynamical[i]
+        );
+    }
+    // The same window with the event's sample in it is what the old inclusive windows measured.
+    let with_step = wave_thrust(&s, 400.0, 500.0 + 0.5 * 0.05);
+    assert!(with_step[0] > 10.0 * dynamical[0], "the step at 500 s dominates an inclusive window");
+}
+
+/// The live readout fits only since the newest event: right after the switch it is settling,
+/// four periods later it shows the dynamical corrector's small wave thrust.
+#[test]
+fn the_live_fit_waits_for_four_periods_after_an_event() {
+    use dp_lab::sim::{Simulation, WaveThrust};
+    let mut sim = Simulation::with_history(ScenarioConfig::paper1(), 1 << 14).expect("sim");
+    let window = 4.0 * std::f64::consts::TAU / 0.455;
+    let mut astatic = None;
+    while sim.time() < 200.0 + window + 1.0 {
+        sim.step().expect("step");
+        let t = sim.time();
+        match sim.wave_thrust(4.0) {
+            Some(WaveThrust::Fitted(a)) if t < 200.0 => astatic = Some(a),
+            Some(WaveThrust::Settling { ready_at_s }) if t > 200.0 => {
+                assert!(t < 200.0 + window, "settling at t = {t} s, ready at {ready_at_s}");
+                assert!((ready_at_s - (200.0 + window - 0.05)).abs() < 1e-6, "ready at {ready_at_s}");
+            }
+            Some(WaveThrust::Fitted(_)) if t > 200.0 => {
+                assert!(t >= 200.0 + window - 0.05 - 1e-9, "a fit straddling the switch at t = {t}")
+            }
+            _ => {}
+        }
+    }
+    let Some(WaveThrust::Fitted(dynamical)) = sim.wave_thrust(4.0) else { panic!("fitted by now") };
+    let astatic = astatic.expect("fitted before the switch");
+    assert!(astatic.x / dynamical.x > 100.0, "{astatic} vs {dynamical}");
+}
+
 #[test]
 fn paper2_estimate_follows_the_frequency_change_and_the_prefilter_removes_the_noise_bias() {
     let raw = run(ScenarioConfig::paper2());
@@ -78,7 +128,7 @@ fn astatic_corrector_rejects_a_constant_load_and_plain_pd_does_not_prop_1() {
     cfg.t_end = 1500.0;
     cfg.wave.amplitude = [0.0; 3];
     cfg.load.d0 = [2e5, 1e5, 1e7];
-    cfg.setpoints = vec![[0.0, 10.0, 20.0, 30.0]];
+    cfg.setpoints = dp_lab::sim::Schedule::constant([10.0, 20.0, 30.0]);
     let error_at_end = |mode: &str| {
         let s = run(cfg.with_set("corrector.mode", mode).expect("mode"));
         let last = s.last().expect("samples");

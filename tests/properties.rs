@@ -2,7 +2,7 @@
 //! finite or stops with a clean divergence error.
 #![cfg(not(target_arch = "wasm32"))]
 
-use dp_lab::sim::{ScenarioConfig, Simulation};
+use dp_lab::sim::{ScenarioConfig, Schedule, Simulation};
 use proptest::prelude::*;
 
 fn config() -> impl Strategy<Value = ScenarioConfig> {
@@ -32,12 +32,12 @@ fn config() -> impl Strategy<Value = ScenarioConfig> {
                 c.estimator.prefilter = pre;
                 c.estimator.gain = gain;
                 c.wave.amplitude = [amp_xy, amp_xy * 0.5, amp_psi];
-                c.wave.schedule = vec![[0.0, omega], [30.0, omega * 1.3]];
+                c.wave.schedule = Schedule::new(vec![(0.0, omega), (30.0, omega * 1.3)])?;
                 c.wave.phase_continuous = cont;
                 c.wave.noise = noise;
                 c.wave.noise_hold = dt * 2.0;
                 c.load.d0 = [dx, dy, dn];
-                c.setpoints = vec![[0.0, sp, -sp, sp], [40.0, 0.0, 0.0, 0.0]];
+                c.setpoints = Schedule::new(vec![(0.0, [sp, -sp, sp]), (40.0, [0.0, 0.0, 0.0])])?;
                 c.corrector.switch_time = switch * 10.0;
                 c.corrector.fixed_omega = fixed;
                 c.corrector.mode = ["switch", "astatic", "dynamical", "off", "fixed"][mode].parse_mode();
@@ -66,10 +66,11 @@ proptest! {
 
     #[test]
     fn any_valid_config_runs_finite_or_stops_cleanly(c in config()) {
+        let (lo, hi) = (c.estimator.w_lo, c.estimator.w_hi);
         let mut sim = Simulation::with_history(c, 64).expect("validated config builds");
         match sim.run(|s| {
             assert!(s.tau.iter().chain(s.eta.iter()).all(|x| x.is_finite()), "non-finite output at t = {}", s.t);
-            assert!(s.omega_hat.is_finite());
+            assert!(s.omega_hat >= lo && s.omega_hat <= hi, "ω̂ = {} outside [{lo}, {hi}]", s.omega_hat);
         }) {
             Ok(()) => prop_assert!(sim.state().iter().all(|x| x.is_finite())),
             Err(e) => prop_assert!(e.to_string().contains("diverged")),
@@ -89,4 +90,40 @@ proptest! {
         }
         let _ = sim.step();
     }
+
+    /// Several `--set`s are validated together: their order never changes the outcome, and no
+    /// value, however hostile, panics.
+    #[test]
+    fn the_order_of_edits_does_not_matter(picks in prop::collection::vec((0usize..POOL.len(), 0usize..4), 1..6)) {
+        let mut seen = std::collections::BTreeSet::new();
+        let sets: Vec<(String, String)> = picks
+            .into_iter()
+            .filter(|(k, _)| seen.insert(*k))
+            .map(|(k, v)| (POOL[k].0.to_string(), POOL[k].1[v].to_string()))
+            .collect();
+        let mut reversed = sets.clone();
+        reversed.reverse();
+        let a = ScenarioConfig::from_layers("paper1", None, &sets);
+        let b = ScenarioConfig::from_layers("paper1", None, &reversed);
+        match (&a, &b) {
+            (Ok(x), Ok(y)) => prop_assert_eq!(x, y),
+            (Err(x), Err(y)) => prop_assert!(!x.to_string().is_empty() && !y.to_string().is_empty()),
+            _ => prop_assert!(false, "order changed the outcome: {:?} vs {:?}", a, b),
+        }
+    }
 }
+
+/// Keys and values (valid and not) for the order property: pairs that only pass together are the
+/// point (h = 3 needs w_hi·h < π; dt = 0.1 needs h and the noise hold to be multiples of it).
+const POOL: [(&str, [&str; 4]); 10] = [
+    ("estimator.h", ["3", "4", "4.01", "0"]),
+    ("estimator.w_hi", ["0.9", "0.7", "1e308", "nan"]),
+    ("estimator.w_lo", ["0.2", "0.8", "-1", "0.1"]),
+    ("estimator.w_init", ["0.6", "0.85", "0.3", "x"]),
+    ("dt", ["0.1", "0.05", "1e-9", "0.03"]),
+    ("wave.noise_hold", ["0.1", "0.2", "0.15", "-1"]),
+    ("wave.omega", ["0.3", "1e-320", "inf", "0.455"]),
+    ("corrector.mode", ["off", "fixed", "sometimes", "switch"]),
+    ("setpoints", ["[[0, 1, 2, 3]]", "[[0, 0, 0, 1e300]]", "[]", "[[0, 1, 2]]"]),
+    ("t_end", ["500", "1e300", "\"long\"", "0.01"]),
+];

@@ -5,9 +5,9 @@
 #![cfg(not(target_arch = "wasm32"))]
 
 use dp_lab::sim::CorrectorMode;
+use dp_lab::sim::closed_loop::{ClosedLoop, Held, State};
 use dp_lab::sim::linear::closed_loop_linear;
 use dp_lab::sim::scenario::ScenarioConfig;
-use dp_lab::sim::simulation::{ClosedLoop, Held, State};
 use dp_lab::sim::tuning::tune_at;
 use dp_lab::sim::waves::WaveSegment;
 use nalgebra::linalg::balancing::balance_parlett_reinsch;

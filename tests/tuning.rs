@@ -2,9 +2,9 @@
 //! F* = −P2⁻¹P1 (23) against its closed form, and the zero wave-thrust condition P1 + P2F = 0 (22).
 #![cfg(not(target_arch = "wasm32"))]
 
+use dp_lab::sim::closed_loop::ClosedLoop;
 use dp_lab::sim::corrector::transfer;
 use dp_lab::sim::scenario::ScenarioConfig;
-use dp_lab::sim::simulation::ClosedLoop;
 use dp_lab::sim::tuning::{WaveToThrust, f_star_closed_form, tune, tune_at};
 use dp_lab::sim::{CorrectorMode, TuningError};
 use nalgebra::{Complex, Matrix3};
@@ -147,17 +147,20 @@ fn a_failed_retune_keeps_the_last_good_tuning_and_is_reported() {
     }
     let good = *sim.coeffs();
     // Far above the corrector poles N_i becomes ill-conditioned (cond ∝ ω): 1e13 rad/s exceeds the
-    // 1e12 limit, so the fixed notch cannot be tuned there.
-    sim.set("corrector.fixed_omega", "1e13").expect("a positive frequency is a valid setting");
-    sim.set_mode(CorrectorMode::Fixed).expect("mode");
+    // 1e12 limit. Validation keeps such a notch out of a configuration, so ask for it directly.
+    let err = sim.retune_now(1e13).expect_err("cannot tune there");
+    assert!(matches!(err, TuningError::SingularN { .. }));
+    assert_eq!(*sim.coeffs(), good, "the last good tuning is kept");
+    assert_eq!(sim.stats().tuning_failures, 1);
+    assert!(matches!(sim.stats().last_tuning_error, Some(TuningError::SingularN { .. })));
+    assert!(sim.events().any(|e| e.kind == dp_lab::sim::events::EventKind::TuningFailed), "and marked");
+    assert!(sim.set("corrector.fixed_omega", "1e13").is_err(), "validation refuses the absurd notch");
     for _ in 0..10 {
-        let s = sim.step().expect("the run goes on with the last good tuning");
+        let s = sim.step().expect("the run goes on");
         assert!(s.tau.iter().all(|x| x.is_finite()));
     }
-    assert_eq!(*sim.coeffs(), good, "the last good tuning is kept");
-    assert!(sim.stats().tuning_failures >= 1);
-    assert!(matches!(sim.stats().last_tuning_error, Some(TuningError::SingularN { .. })));
     sim.set("corrector.fixed_omega", "0.455").expect("valid");
+    sim.set_mode(CorrectorMode::Fixed).expect("mode");
     sim.step().expect("step");
     assert_eq!(sim.coeffs().omega_rad_s, 0.455);
     assert!(sim.stats().last_tuning_error.is_none());

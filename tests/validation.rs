@@ -15,8 +15,10 @@ fn rejected(key: &str, value: &str, field: &str, rule: &str) {
 
 #[test]
 fn step_and_duration_rules() {
-    rejected("dt", "0", "dt", "must be > 0");
-    rejected("dt", "-0.05", "dt", "must be > 0");
+    rejected("dt", "0", "dt", "must be in [0.001, 1] s");
+    rejected("dt", "-0.05", "dt", "must be in [0.001, 1] s");
+    rejected("dt", "1e-9", "dt", "must be in [0.001, 1] s");
+    rejected("t_end", "1e300", "t_end", "must be in [");
     rejected("dt", "nan", "dt", "finite");
     rejected("dt", "inf", "dt", "finite");
     rejected("t_end", "0.01", "t_end", "≥ dt");
@@ -27,25 +29,30 @@ fn step_and_duration_rules() {
 #[test]
 fn estimator_rules() {
     rejected("estimator.h", "4.01", "estimator.h", "multiple of dt");
-    rejected("estimator.h", "0", "estimator.h", "> 0");
+    rejected("estimator.h", "0", "estimator.h", "must be in [");
+    rejected("estimator.h", "1000", "estimator.h", "must be in [");
     rejected("estimator.w_hi", "0.8", "estimator.w_hi", "< π");
     rejected("estimator.w_lo", "0.7", "estimator.w_lo", "< estimator.w_hi");
     rejected("estimator.w_lo", "0.9", "estimator.w_lo", "< estimator.w_hi");
-    rejected("estimator.w_lo", "0", "estimator.w_lo", "> 0");
+    rejected("estimator.w_lo", "0", "estimator.w_lo", "must be in [0.01, 10] rad/s");
+    rejected("estimator.w_lo", "1e-320", "estimator.w_lo", "must be in [0.01, 10] rad/s");
     rejected("estimator.w_init", "0.1", "estimator.w_init", "[w_lo, w_hi]");
-    rejected("estimator.gain", "-1", "estimator.gain", "> 0");
-    rejected("estimator.tp", "0", "estimator.tp", "> 0");
+    rejected("estimator.gain", "-1", "estimator.gain", "must be in [1e-6, 1000]");
+    rejected("estimator.gain", "1e308", "estimator.gain", "must be in [1e-6, 1000]");
+    rejected("estimator.tp", "0", "estimator.tp", "must be in [");
     rejected("estimator.channels", "false,false,false", "estimator.channels", "at least one");
     rejected("estimator.normalized", "maybe", "estimator.normalized", "true or false");
 }
 
 #[test]
 fn wave_and_load_rules() {
-    rejected("wave.amplitude", "-1,1,1", "wave.amplitude", "≥ 0");
+    rejected("wave.amplitude", "-1,1,1", "wave.amplitude", "must be in [0, 100] m");
+    rejected("wave.amplitude", "1e307,0,0", "wave.amplitude", "must be in [0, 100] m");
     rejected("wave.amplitude", "1,1", "wave.amplitude", "3");
-    rejected("wave.noise", "-0.1", "wave.noise", "≥ 0");
+    rejected("wave.noise", "-0.1", "wave.noise", "must be in [0, 10]");
     rejected("wave.noise_hold", "0.07", "wave.noise_hold", "multiple of dt");
-    rejected("wave.omega", "0", "wave.schedule", "omega must be in (0, 10]");
+    rejected("wave.omega", "0", "wave.schedule", "must be in [0.01, 10] rad/s");
+    rejected("wave.omega", "1e-320", "wave.schedule", "must be in [0.01, 10] rad/s");
     rejected("wave.omega", "fast", "wave.omega", "number");
     rejected("wave.schedule", "[[0, 0.455], [300, 0.3], [200, 0.4]]", "wave.schedule", "strictly increasing");
     rejected("load.d0", "[nan, 0, 0]", "load.d0", "finite");
@@ -56,7 +63,7 @@ fn model_and_corrector_rules() {
     rejected("vessel.mass", "[[1, 0, 0], [0, -1, 0], [0, 0, 1]]", "vessel.mass", "positive definite");
     rejected("vessel.mass", "[[1, 2, 0], [0, 1, 0], [0, 0, 1]]", "vessel.mass", "symmetric");
     rejected("vessel.damping", "[[-1, 0, 0], [0, 1, 0], [0, 0, 1]]", "vessel.damping", "positive definite");
-    rejected("observer.k2", "1.1,0,1.1", "observer.k2", "> 0");
+    rejected("observer.k2", "1.1,0,1.1", "observer.k2", "must be in [");
     rejected("controller.kp", "[[1, 0, 0], [0, 0, 0], [0, 0, 1]]", "controller.kp", "positive definite");
     rejected(
         "corrector.alpha",
@@ -69,10 +76,18 @@ fn model_and_corrector_rules() {
         "corrector.mode",
         "sometimes",
         "corrector.mode",
-        "`switch`, `astatic`, `dynamical`, `off`, `fixed`",
+        "one of switch, astatic, dynamical, off, fixed",
     );
-    rejected("corrector.retune", "never", "corrector.retune", "`every_step`, `threshold`, `fixed`");
-    rejected("corrector.fixed_omega", "-0.3", "corrector.fixed_omega", "> 0");
+    rejected("corrector.retune", "never", "corrector.retune", "one of every_step, threshold, fixed");
+    rejected("corrector.fixed_omega", "-0.3", "corrector.fixed_omega", "must be in [0.01, 10] rad/s");
+    rejected(
+        "controller.kp",
+        "[[1e-300, 0, 0], [0, 1e-300, 0], [0, 0, 1e-300]]",
+        "controller.kp",
+        "eigenvalues must be in [1, 1e14]",
+    );
+    rejected("setpoints", "[[0, 0, 0, 1e300]]", "setpoints", "must be in [-360, 360] deg");
+    rejected("setpoint", "1e5,0,0", "setpoints", "must be in [-10000, 10000] m");
     rejected("setpoints", "[[0, 1, 2, 3], [0, 4, 5, 6]]", "setpoints", "strictly increasing");
     rejected("setpoints", "[]", "setpoints", "at least one row");
     rejected("seed", "-3", "seed", "non-negative integer");
@@ -172,10 +187,13 @@ fn a_diverging_run_stops_with_when_and_what_never_nan() {
         }
         assert!(sim.time() < 1000.0, "the run should diverge");
     };
-    let SimError::NonFinite { t, quantity, .. } = &err;
-    assert!(*t > 0.0 && !quantity.is_empty());
+    // Caught as a blow-up, long before anything overflows to infinity.
+    let SimError::OutOfBounds { t, quantity, value, bound, .. } = &err else {
+        panic!("expected a blow-up, got {err}")
+    };
+    assert!(*t > 0.0 && value.is_finite() && value.abs() > *bound, "{err}");
     let msg = err.to_string();
-    assert!(msg.contains("diverged at t =") && msg.contains(quantity), "{msg}");
+    assert!(msg.contains("diverged at t =") && msg.contains(quantity) && msg.contains("exceeds"), "{msg}");
     // The error stays; the state is the last finite one.
     assert_eq!(sim.step().expect_err("stays stopped"), err);
     assert!(sim.state().iter().all(|x| x.is_finite()));

@@ -26,7 +26,7 @@ use std::rc::Rc;
 use egui::{Key, Modifiers, RichText, Ui};
 
 use crate::session::{MAX_STEPS_PER_FRAME, SPEEDS, Session};
-use crate::sim::ConfigError;
+use crate::sim::{ConfigError, ScenarioConfig};
 pub use controls::Edits;
 pub use state::{TimeWindow, UiState};
 
@@ -65,8 +65,35 @@ pub struct DpLabApp {
     /// The right-hand column, top to bottom.
     pub side_views: Vec<Box<dyn View>>,
     notice: Option<String>,
+    /// An internal error (a panic) stopped a frame: what it said. The app then shows only a
+    /// banner with a restart.
+    fault: Option<String>,
+    /// The configuration of the last frame that ended well: what a restart after an internal error
+    /// starts from.
+    last_valid: ScenarioConfig,
     #[cfg(not(target_arch = "wasm32"))]
     stats: Option<FrameStats>,
+}
+
+thread_local! {
+    /// Test hook: make the next frame panic while it holds the session.
+    static PANIC_NEXT_FRAME: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+}
+
+/// Makes the next frame of the app panic on purpose while it holds the session (tests of the
+/// recovery path only).
+#[doc(hidden)]
+pub fn arm_test_panic() {
+    PANIC_NEXT_FRAME.with(|p| p.set(true));
+}
+
+/// The text of a panic payload.
+fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
+    payload
+        .downcast_ref::<&str>()
+        .map(|s| (*s).to_string())
+        .or_else(|| payload.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "unknown panic".to_string())
 }
 
 impl DpLabApp {
@@ -97,7 +124,13 @@ impl DpLabApp {
     }
 
     fn build(session: SharedSession, ui_state: UiState) -> Self {
+        let last_valid = session
+            .try_borrow()
+            .map(|s| s.sim().config().clone())
+            .unwrap_or_else(|_| ScenarioConfig::paper1());
         Self {
+            fault: None,
+            last_valid,
             session,
             ui_state,
             edits: Edits::default(),
@@ -335,8 +368,59 @@ fn status_ui(ui: &mut Ui, session: &mut Session, notice: &mut Option<String>) {
     }
 }
 
-impl eframe::App for DpLabApp {
-    fn ui(&mut self, ui: &mut Ui, frame: &mut eframe::Frame) {
+impl DpLabApp {
+    /// The internal error that stopped the app, if any.
+    pub fn fault(&self) -> Option<&str> {
+        self.fault.as_deref()
+    }
+
+    /// After an internal error: a fresh session on the last configuration that a frame ended
+    /// with, paused at the chosen speed.
+    pub fn restart_after_fault(&mut self) {
+        let fresh = Session::new(self.last_valid.clone()).or_else(|_| Session::preset(state::DEFAULT_PRESET));
+        match fresh {
+            Ok(mut fresh) => {
+                let _ = fresh.set_speed(0.0);
+                // Natively the unwinding released the borrow; if it somehow did not, use a new cell.
+                let stuck = match self.session.try_borrow_mut() {
+                    Ok(mut s) => {
+                        *s = fresh;
+                        None
+                    }
+                    Err(_) => Some(fresh),
+                };
+                if let Some(fresh) = stuck {
+                    self.session = Rc::new(RefCell::new(fresh));
+                }
+                self.ui_state.paused = true;
+                self.edits.clear();
+                self.fault = None;
+            }
+            Err(e) => self.fault = Some(format!("cannot restart: {e}")),
+        }
+    }
+
+    fn fault_ui(&mut self, ui: &mut Ui) {
+        let mut restart = false;
+        egui::CentralPanel::default().show(ui, |ui| {
+            ui.heading(RichText::new("DP Lab stopped on an internal error").color(controls::ERROR_RED));
+            ui.label(RichText::new(self.fault.clone().unwrap_or_default()).monospace())
+                .accessible_name("internal error message");
+            ui.label(
+                "This is a bug in DP Lab, not something you did wrong. The message above is also on \
+                 the console (stderr). Restarting keeps the last settings that worked.",
+            );
+            restart = ui
+                .button("Restart from the last valid settings")
+                .accessible_name("Restart from the last valid settings")
+                .clicked();
+        });
+        if restart {
+            self.restart_after_fault();
+        }
+    }
+
+    fn frame_ui(&mut self, ui: &mut Ui, frame: &mut eframe::Frame) {
         #[cfg(not(target_arch = "wasm32"))]
         let started = self.stats.is_some().then(std::time::Instant::now);
 
@@ -347,6 +431,9 @@ impl eframe::App for DpLabApp {
             return;
         };
         let session = &mut *session;
+        if PANIC_NEXT_FRAME.with(|p| p.replace(false)) {
+            panic!("test panic inside a frame (app::arm_test_panic)");
+        }
         self.ui_state.sync_from(session);
         shortcuts_ui(ui, session, &mut self.ui_state);
         let wall_dt = f64::from(ui.input(|i| i.stable_dt)).min(MAX_WALL_DT_S);
@@ -413,6 +500,29 @@ impl eframe::App for DpLabApp {
             stats.record(t0.elapsed().as_secs_f64(), frame.info().cpu_usage, steps, lab.session);
         }
         let _ = (frame, steps);
+        let config = lab.session.sim().config();
+        if config != &self.last_valid {
+            self.last_valid = config.clone();
+        }
+    }
+}
+
+impl eframe::App for DpLabApp {
+    fn ui(&mut self, ui: &mut Ui, frame: &mut eframe::Frame) {
+        if self.fault.is_some() {
+            self.fault_ui(ui);
+            return;
+        }
+        // Natively a panic unwinds to here (its message is on stderr through the default hook);
+        // the app then shows what happened and offers a restart instead of closing. On the web a
+        // panic aborts the module: `web_api` handles that case.
+        let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| self.frame_ui(ui, frame)));
+        if let Err(payload) = result {
+            let msg = panic_text(payload.as_ref());
+            log::error!("internal error: {msg}");
+            self.fault = Some(msg);
+            ui.ctx().request_repaint();
+        }
     }
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {

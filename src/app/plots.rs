@@ -14,9 +14,27 @@ use egui_plot::{Corner, GridMark, HoverPosition, Legend, Line, LineStyle, Plot, 
 use super::decimate::Decimator;
 use super::state::TimeWindow;
 use super::{Lab, View};
-use crate::sim::simulation::{Event, EventKind};
+use crate::sim::Key;
+use crate::sim::events::{Event, EventKind};
+use crate::sim::signals::{SIGNALS, signal_index};
 
-/// Signals taken from each sample, in the order of [`signals`].
+/// The plotted signals: an entry of the core's signal table and the factor to the plot's unit
+/// (radians are shown in degrees). The constants below index this list.
+const PLOTTED: [(usize, f64); N_SIGNALS] = [
+    (signal_index("tau_X_N"), 1.0),
+    (signal_index("tau_Y_N"), 1.0),
+    (signal_index("tau_N_Nm"), 1.0),
+    (signal_index("eta_x_m"), 1.0),
+    (signal_index("eta_y_m"), 1.0),
+    (signal_index("eta_star_x_m"), 1.0),
+    (signal_index("eta_star_y_m"), 1.0),
+    (signal_index("eta_psi_rad"), DEG_PER_RAD),
+    (signal_index("eta_star_psi_rad"), DEG_PER_RAD),
+    (signal_index("omega_hat"), 1.0),
+    (signal_index("w_true"), 1.0),
+    (signal_index("w_tuned"), 1.0),
+];
+const DEG_PER_RAD: f64 = 180.0 / std::f64::consts::PI;
 const N_SIGNALS: usize = 12;
 const TAU_X: usize = 0;
 const TAU_Y: usize = 1;
@@ -32,20 +50,7 @@ const OMEGA: usize = 10;
 const OMEGA_TUNED: usize = 11;
 
 fn signals(s: &crate::sim::Sample) -> [f64; N_SIGNALS] {
-    [
-        s.tau.x,
-        s.tau.y,
-        s.tau.z,
-        s.eta.x,
-        s.eta.y,
-        s.eta_star.x,
-        s.eta_star.y,
-        s.eta.z.to_degrees(),
-        s.eta_star.z.to_degrees(),
-        s.omega_hat,
-        s.w_true,
-        s.w_tuned,
-    ]
+    PLOTTED.map(|(i, scale)| (SIGNALS[i].read)(s) * scale)
 }
 
 /// Colours of the signals: x-like blue, y-like orange, heading green, estimates purple.
@@ -152,7 +157,7 @@ pub struct Marker {
 pub fn markers<'a>(events: impl Iterator<Item = &'a Event>, lo: f64, hi: f64) -> Vec<Marker> {
     let merge_within = (hi - lo) / 200.0;
     let mut out: Vec<Marker> = Vec::new();
-    let mut last_config: Vec<(String, f64)> = Vec::new();
+    let mut last_config: Vec<(Key, f64)> = Vec::new();
     for e in events.filter(|e| e.t >= lo && e.t <= hi) {
         let (group, text, color) = match &e.kind {
             EventKind::Mode(m) => ("mode switch", format!("corrector → {}", m.name()), RED),
@@ -162,8 +167,8 @@ pub fn markers<'a>(events: impl Iterator<Item = &'a Event>, lo: f64, hi: f64) ->
                 format!("set-point → ({:.1} m, {:.1} m, {:.1}°)", sp.x, sp.y, sp.z.to_degrees()),
                 GREEN,
             ),
-            EventKind::Config(c) => {
-                let key = c.split('=').next().unwrap_or(c).to_string();
+            EventKind::Edited(edit) => {
+                let key = edit.key();
                 let recent = last_config.iter_mut().find(|(k, _)| *k == key);
                 match recent {
                     Some((_, t)) if e.t - *t <= merge_within => {
@@ -173,9 +178,11 @@ pub fn markers<'a>(events: impl Iterator<Item = &'a Event>, lo: f64, hi: f64) ->
                     Some((_, t)) => *t = e.t,
                     None => last_config.push((key, e.t)),
                 }
-                ("config change", c.clone(), GREY)
+                ("config change", format!("{} = {}", key.name(), edit.value_text()), GREY)
             }
-            EventKind::TuningFailed(msg) => ("tuning failed", format!("tuning failed: {msg}"), RED),
+            EventKind::TuningFailed => {
+                ("tuning failed", "tuning failed; the last good tuning is kept".to_string(), RED)
+            }
             EventKind::EstimatorReset => ("ω^ reset", "estimator reset".to_string(), PURPLE),
         };
         out.push(Marker { t: e.t, group, text, color });
@@ -340,7 +347,7 @@ mod tests {
     use nalgebra::Vector3;
 
     use super::*;
-    use crate::sim::CorrectorMode;
+    use crate::sim::{CorrectorMode, Edit};
 
     fn ev(t: f64, kind: EventKind) -> Event {
         Event { t, kind }
@@ -349,13 +356,13 @@ mod tests {
     #[test]
     fn dragging_a_slider_makes_one_marker_and_other_events_are_kept() {
         let events = [
-            ev(1.0, EventKind::Config("wave.omega=0.40".into())),
-            ev(1.05, EventKind::Config("wave.omega=0.41".into())),
-            ev(1.10, EventKind::Config("wave.omega=0.42".into())),
-            ev(1.10, EventKind::Config("estimator.h=3".into())),
+            ev(1.0, EventKind::Edited(Edit::WaveOmega(0.40))),
+            ev(1.05, EventKind::Edited(Edit::WaveOmega(0.41))),
+            ev(1.10, EventKind::Edited(Edit::WaveOmega(0.42))),
+            ev(1.10, EventKind::Edited(Edit::EstimatorH(3.0))),
             ev(2.0, EventKind::Mode(CorrectorMode::Off)),
             ev(3.0, EventKind::Setpoint(Vector3::new(1.0, 2.0, 0.5))),
-            ev(50.0, EventKind::Config("wave.omega=0.5".into())),
+            ev(50.0, EventKind::Edited(Edit::WaveOmega(0.5))),
             ev(150.0, EventKind::Omega(0.3)),
         ];
         let m = markers(events.iter(), 0.0, 100.0);
@@ -371,6 +378,7 @@ mod tests {
             ]
         );
         assert!(m[2].text.contains("off"));
+        assert_eq!(m[0].text, "wave.omega = 0.4");
     }
 
     #[test]

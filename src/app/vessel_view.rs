@@ -12,6 +12,7 @@ use egui::{Align2, Color32, FontId, Pos2, Rect, RichText, Sense, Shape, Stroke, 
 use super::{Lab, View};
 use crate::session::FIT_PERIODS;
 use crate::sim::CorrectorMode;
+use crate::sim::WaveThrust;
 use crate::sim::simulation::setpoint_at;
 
 /// Length between perpendiculars of the Northern Clipper \[m\].
@@ -345,12 +346,11 @@ impl View for ReadoutsView {
         let err = last.eta - last.eta_star;
         let dist = err.x.hypot(err.y);
         let heading_err = err.z.to_degrees();
-        // The fit needs FIT_PERIODS whole wave periods of history; over a shorter stretch (the
-        // start of a run) it would report the start-up transient as wave thrust.
+        // The fit needs FIT_PERIODS whole wave periods since the start or the newest event (a mode
+        // switch, a new set-point or sea, an edit): over a shorter stretch it would report that
+        // transient as wave thrust.
         let fit_window_s = FIT_PERIODS * std::f64::consts::TAU / last.w_true;
-        let t_first = sim.history().get(0).map_or(last.t, |s| s.t);
-        let wave =
-            if last.t - t_first >= fit_window_s { sim.wave_thrust_amplitude(FIT_PERIODS) } else { None };
+        let wave = sim.wave_thrust(FIT_PERIODS);
         egui::Grid::new("readouts").num_columns(4).striped(true).spacing([10.0, 3.0]).show(ui, |ui| {
             ui.label("");
             ui.label(RichText::new("X / x").strong());
@@ -373,20 +373,27 @@ impl View for ReadoutsView {
 
             ui.label("wave part of τ").on_hover_text(format!(
                 "Amplitude of the thrust at the wave frequency, fitted over the last {FIT_PERIODS} wave \
-                 periods. The astatic corrector passes the wave to the thrusters; the dynamical one, \
-                 tuned to ω^ ≈ ω, removes it (the paper's claim)."
+                 periods ({fit_window_s:.0} s) with no event inside them. The astatic corrector passes \
+                 the wave to the thrusters; the dynamical one, tuned to ω^ ≈ ω, removes it (the \
+                 paper's claim)."
             ));
             match wave {
-                Some(a) => {
+                Some(WaveThrust::Fitted(a)) => {
                     ui.label(format!("{}N", kilo(a.x)));
                     ui.label(format!("{}N", kilo(a.y)));
                     ui.label(format!("{}N·m", kilo(a.z)));
                 }
+                Some(WaveThrust::Settling { ready_at_s }) => {
+                    ui.label("settling…").on_hover_text(format!(
+                        "Something changed less than {FIT_PERIODS} wave periods ago; its transient is not \
+                         the wave's response. The fit starts again at t = {ready_at_s:.0} s."
+                    ));
+                    ui.label("");
+                    ui.label("");
+                }
                 None => {
                     for _ in 0..3 {
-                        ui.label("—").on_hover_text(format!(
-                            "Needs {FIT_PERIODS} wave periods ({fit_window_s:.0} s) of run to fit."
-                        ));
+                        ui.label("—").on_hover_text("No step yet.");
                     }
                 }
             }

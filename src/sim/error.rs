@@ -43,12 +43,52 @@ pub enum ConfigError {
     /// A configuration file that is not valid TOML for a scenario.
     #[error("scenario file: {0}")]
     Parse(String),
+    /// An error about a key of a scenario file, with the line it is on.
+    #[error("line {line}: {source}")]
+    AtLine {
+        /// 1-based line of the key in the file.
+        line: usize,
+        /// What is wrong with it.
+        source: Box<ConfigError>,
+    },
 }
 
 impl ConfigError {
-    /// Shorthand for [`ConfigError::Invalid`].
+    /// Shorthand for [`ConfigError::Invalid`]; the value is printed with `{:?}` (shortest
+    /// round-trip form, so 1e300 stays short) and clipped.
     pub fn invalid(field: impl Into<String>, rule: impl Into<String>, value: impl std::fmt::Debug) -> Self {
-        ConfigError::Invalid { field: field.into(), rule: rule.into(), value: format!("{value:?}") }
+        ConfigError::Invalid {
+            field: field.into(),
+            rule: rule.into(),
+            value: clip(&format!("{value:?}"), 120),
+        }
+    }
+
+    /// The dotted key this error is about, if it names one.
+    pub fn key(&self) -> Option<&str> {
+        match self {
+            ConfigError::Invalid { field, .. } => Some(field),
+            ConfigError::UnknownKey { key, .. } | ConfigError::BadValue { key, .. } => Some(key),
+            ConfigError::AtLine { source, .. } => source.key(),
+            ConfigError::UnknownPreset(_) | ConfigError::Parse(_) => None,
+        }
+    }
+}
+
+/// A number for a message: plain between 0.001 and 10⁶, else with an exponent (never 300 digits).
+pub fn num(x: f64) -> String {
+    let a = x.abs();
+    if x == 0.0 || (a >= 1e-3 && a < 1e6) || !x.is_finite() { format!("{x}") } else { format!("{x:e}") }
+}
+
+/// Text cut to at most `max` characters (with `…`), so that a hostile value cannot flood a message.
+pub fn clip(text: &str, max: usize) -> String {
+    if text.chars().count() <= max {
+        text.to_string()
+    } else {
+        let mut s: String = text.chars().take(max).collect();
+        s.push('…');
+        s
     }
 }
 
@@ -105,4 +145,35 @@ pub enum SimError {
         /// Name of the quantity, as in the CSV header (for example `nu_hat_v_mps`).
         quantity: &'static str,
     },
+    /// A logged quantity grew beyond any sane magnitude: the loop is unstable (a blow-up is caught
+    /// long before it overflows to infinity).
+    #[error("diverged at t = {t:.3} s (step {step}): |{quantity}| = {value:.3e} exceeds {bound:.0e}")]
+    OutOfBounds {
+        /// Simulated time of the step \[s\].
+        t: f64,
+        /// Step index.
+        step: u64,
+        /// Name of the quantity, as in the CSV header.
+        quantity: &'static str,
+        /// Its value.
+        value: f64,
+        /// The bound of the signal table.
+        bound: f64,
+    },
+}
+
+impl SimError {
+    /// The quantity that diverged (a CSV column or state name).
+    pub fn quantity(&self) -> &'static str {
+        match self {
+            SimError::NonFinite { quantity, .. } | SimError::OutOfBounds { quantity, .. } => quantity,
+        }
+    }
+
+    /// The simulated time of the divergence \[s\].
+    pub fn time(&self) -> f64 {
+        match self {
+            SimError::NonFinite { t, .. } | SimError::OutOfBounds { t, .. } => *t,
+        }
+    }
 }

@@ -4,6 +4,10 @@
 //! the dynamical corrector drives it towards zero, the astatic one does not (spec §6).
 //!
 //! The fit accumulates its normal equations, so a window of any length costs no memory.
+//!
+//! A window is **half-open**, `[from, to)` ([`FitWindow`]): a window ending at an event (the mode
+//! switch at 200 s, the set-point step at 500 s of `paper1`) must not take in the sample at the
+//! event, whose transient would dominate the least-squares fit.
 
 use nalgebra::{Matrix4, Vector3, Vector4};
 
@@ -55,6 +59,40 @@ impl WaveFit {
             out[j] = libm::sqrt(x[2] * x[2] + x[3] * x[3]);
         }
         out.iter().all(|v| v.is_finite()).then_some(out)
+    }
+}
+
+/// A wave-thrust fit over the half-open time window `[from_s, to_s)`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FitWindow {
+    /// Start \[s\], included.
+    pub from_s: f64,
+    /// End \[s\], excluded.
+    pub to_s: f64,
+    fit: WaveFit,
+}
+
+impl FitWindow {
+    /// An empty window `[from_s, to_s)`.
+    pub fn new(from_s: f64, to_s: f64) -> Self {
+        Self { from_s, to_s, fit: WaveFit::new(from_s) }
+    }
+
+    /// Whether a sample at t belongs to the window: `from ≤ t < to`.
+    pub fn contains(&self, t_s: f64) -> bool {
+        self.from_s <= t_s && t_s < self.to_s
+    }
+
+    /// Adds a sample if it lies in the window.
+    pub fn add(&mut self, s: &crate::sim::Sample) {
+        if self.contains(s.t) {
+            self.fit.add(s.t, s.wave_phase, &s.tau);
+        }
+    }
+
+    /// The fit so far.
+    pub fn fit(&self) -> &WaveFit {
+        &self.fit
     }
 }
 

@@ -1,6 +1,6 @@
 //! A bounded history of logged samples: a ring buffer whose memory does not grow with run length.
 
-use super::simulation::Sample;
+use super::sample::Sample;
 
 /// The last `capacity` samples, oldest first when iterated.
 #[derive(Debug, Clone)]
@@ -79,26 +79,8 @@ impl History {
     }
 }
 
-/// The CSV header of spec §15, in order.
-pub const CSV_HEADER: &str = "t,eta_x_m,eta_y_m,eta_psi_rad,eta_hat_x_m,eta_hat_y_m,eta_hat_psi_rad,nu_u_mps,nu_v_mps,nu_r_radps,nu_hat_u_mps,nu_hat_v_mps,nu_hat_r_radps,tau_X_N,tau_Y_N,tau_N_Nm,tau_f_X_N,tau_f_Y_N,tau_f_N_Nm,y_x_m,y_y_m,y_psi_rad,ytilde_x_m,ytilde_y_m,ytilde_psi_rad,eta_w_x,eta_w_y,eta_w_psi,eta_star_x_m,eta_star_y_m,eta_star_psi_rad,w_true,omega_hat,w_tuned,mode";
-
-/// Appends one CSV row of spec §15 (SI units, 16 significant digits, newline-terminated).
-pub fn write_csv_row(s: &Sample, out: &mut String) {
-    use std::fmt::Write;
-    let vectors = [s.eta, s.eta_hat, s.nu, s.nu_hat, s.tau, s.tau_f, s.y, s.y_tilde, s.eta_w, s.eta_star];
-    // Writing to a String cannot fail.
-    let _ = write!(out, "{:.15e}", s.t);
-    for v in vectors {
-        for x in v.iter() {
-            let _ = write!(out, ",{x:.15e}");
-        }
-    }
-    let _ = writeln!(out, ",{:.15e},{:.15e},{:.15e},{}", s.w_true, s.omega_hat, s.w_tuned, s.mode.code());
-}
-
 #[cfg(test)]
 mod tests {
-    use super::*;
     use crate::sim::{ScenarioConfig, Simulation};
 
     #[test]
@@ -115,7 +97,7 @@ mod tests {
         assert!(times.windows(2).all(|w| w[1] > w[0]));
         assert_eq!(h.since(10.0).count(), 50);
         let mut row = String::new();
-        write_csv_row(h.latest().expect("sample"), &mut row);
-        assert_eq!(row.trim_end().split(',').count(), CSV_HEADER.split(',').count());
+        crate::sim::signals::write_csv_row(h.latest().expect("sample"), &mut row);
+        assert_eq!(row.trim_end().split(',').count(), crate::sim::signals::csv_header().split(',').count());
     }
 }

@@ -7,9 +7,9 @@
 
 use nalgebra::{Matrix3, SMatrix};
 
+use super::closed_loop::ClosedLoop;
 use super::corrector::{CorrectorCoeffs, CorrectorMode};
 use super::frames::ned_from_body;
-use super::simulation::ClosedLoop;
 
 /// `A_cl` (18×18) of the nonlinear RHS [`ClosedLoop::rhs`] linearised at heading ψ*.
 pub fn closed_loop_linear(

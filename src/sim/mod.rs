@@ -14,29 +14,48 @@
 //! | P(s) (18)–(20), F* (23), β, μ (27)–(33) | [`tuning`] |
 //! | frequency estimator (37)–(51) | [`estimator`] |
 //! | waves (57), (59) | [`waves`] |
-//! | scenarios, presets, validation | [`scenario`] |
-//! | the closed loop, RK4, schedule of spec §14 | [`simulation`] |
+//! | scenarios: schema, presets, validation, files | [`scenario`] |
+//! | typed edits, the dotted-key vocabulary | [`edit`] |
+//! | piecewise-constant schedules (ω, η*, mode) | [`schedule`] |
+//! | the closed loop (spec §8) and RK4 | [`closed_loop`] |
+//! | when to re-tune (spec §10) | [`retune`] |
+//! | the stepper, schedule of spec §14 | [`simulation`] |
+//! | events (markers, fit windows) | [`events`] |
+//! | one logged step; the signal table and CSV of spec §15 | [`sample`], [`signals`] |
 //! | linearisation, spectrum (spec §8) | [`linear`] |
 //! | bounded history | [`history`] |
 //! | wave-frequency thrust amplitude | [`fit`] |
 
+// No clock, no file, no process in the core (the bans are listed in clippy.toml).
+#![deny(clippy::disallowed_methods, clippy::disallowed_types)]
+
+pub mod closed_loop;
 pub mod controller;
 pub mod corrector;
+pub mod edit;
 pub mod error;
 pub mod estimator;
+pub mod events;
 pub mod fit;
 pub mod frames;
 pub mod golden;
 pub mod history;
 pub mod linear;
 pub mod observer;
+pub mod retune;
+pub mod sample;
 pub mod scenario;
+pub mod schedule;
+pub mod signals;
 pub mod simulation;
 pub mod tuning;
 pub mod vessel;
 pub mod waves;
 
 pub use corrector::CorrectorMode;
+pub use edit::{Edit, Key};
 pub use error::{ConfigError, SimError, TuningError};
+pub use sample::Sample;
 pub use scenario::ScenarioConfig;
-pub use simulation::{Sample, Simulation};
+pub use schedule::Schedule;
+pub use simulation::{Simulation, WaveThrust};

@@ -6,6 +6,8 @@
 
 use nalgebra::Vector3;
 
+use super::schedule::Schedule;
+
 /// The frequency and phase of the sinusoid over one step (held, spec §14 step 1).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct WaveSegment {
@@ -25,8 +27,8 @@ impl WaveSegment {
 /// The sinusoid's schedule and the segment active now.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Waves {
-    /// `(t_start [s], ω [rad/s])`, strictly increasing in time; the first row also covers earlier times.
-    schedule: Vec<(f64, f64)>,
+    /// ω over time \[rad/s\].
+    schedule: Schedule<f64>,
     /// Keep the phase continuous when ω changes (otherwise `A sin(ω_new t)`).
     pub phase_continuous: bool,
     active: Option<WaveSegment>,
@@ -34,27 +36,19 @@ pub struct Waves {
 
 impl Waves {
     /// A schedule (validated: non-empty, increasing times, ω > 0).
-    pub fn new(schedule: Vec<(f64, f64)>, phase_continuous: bool) -> Self {
+    pub fn new(schedule: Schedule<f64>, phase_continuous: bool) -> Self {
         Self { schedule, phase_continuous, active: None }
     }
 
     /// Replaces the schedule while running; the current phase is kept as the starting point.
-    pub fn set_schedule(&mut self, schedule: Vec<(f64, f64)>, phase_continuous: bool) {
+    pub fn set_schedule(&mut self, schedule: Schedule<f64>, phase_continuous: bool) {
         self.schedule = schedule;
         self.phase_continuous = phase_continuous;
     }
 
     /// The ω the schedule asks for at time t.
     pub fn scheduled_omega(&self, t_s: f64) -> f64 {
-        let mut omega = self.schedule.first().map_or(0.0, |s| s.1);
-        for &(start, w) in &self.schedule {
-            if start <= t_s {
-                omega = w;
-            } else {
-                break;
-            }
-        }
-        omega
+        *self.schedule.at(t_s)
     }
 
     /// Selects the segment to hold over the step starting at `t_k`; returns it and whether ω changed.
@@ -152,7 +146,7 @@ mod tests {
 
     #[test]
     fn phase_jump_restarts_the_sinusoid_as_in_eq_59() {
-        let mut w = Waves::new(vec![(0.0, 0.455), (300.0, 0.3)], false);
+        let mut w = Waves::new(Schedule::new(vec![(0.0, 0.455), (300.0, 0.3)]).expect("rows"), false);
         w.hold(299.95);
         let (seg, changed) = w.hold(300.0);
         assert!(changed);
@@ -161,7 +155,7 @@ mod tests {
 
     #[test]
     fn continuous_phase_has_no_jump_at_the_switch() {
-        let mut w = Waves::new(vec![(0.0, 0.455), (300.0, 0.3)], true);
+        let mut w = Waves::new(Schedule::new(vec![(0.0, 0.455), (300.0, 0.3)]).expect("rows"), true);
         let (before, _) = w.hold(299.95);
         let (after, _) = w.hold(300.0);
         assert!((before.phase_at(300.0) - after.phase_at(300.0)).abs() < 1e-12);

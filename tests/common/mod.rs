@@ -1,8 +1,8 @@
 //! Helpers shared by the native integration tests.
 #![allow(dead_code)]
 
-use dp_lab::sim::fit::WaveFit;
-use dp_lab::sim::simulation::Sample;
+use dp_lab::sim::Sample;
+use dp_lab::sim::fit::FitWindow;
 use dp_lab::sim::{ScenarioConfig, Simulation};
 
 /// Runs a configuration to `t_end` and returns every sample.
@@ -14,13 +14,12 @@ pub fn run(config: ScenarioConfig) -> Vec<Sample> {
     out
 }
 
-/// Fitted wave-frequency amplitude of τ over samples with `from ≤ t < to`.
+/// Fitted wave-frequency amplitude of τ over samples with `from ≤ t < to` (the core's half-open
+/// [`FitWindow`], as the CLI uses it).
 pub fn wave_thrust(samples: &[Sample], from: f64, to: f64) -> [f64; 3] {
-    let mut fit = WaveFit::new(from);
-    for s in samples.iter().filter(|s| s.t >= from && s.t < to) {
-        fit.add(s.t, s.wave_phase, &s.tau);
-    }
-    fit.amplitude().expect("window long enough").into()
+    let mut w = FitWindow::new(from, to);
+    samples.iter().for_each(|s| w.add(s));
+    w.fit().amplitude().expect("window long enough").into()
 }
 
 /// Mean of `f` over samples with `from ≤ t < to`.

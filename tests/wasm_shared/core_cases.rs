@@ -3,7 +3,7 @@
 
 use dp_lab::sim::corrector::transfer;
 use dp_lab::sim::golden::{Checkpoints, GOLDEN_TIMES, checkpoints};
-use dp_lab::sim::simulation::ClosedLoop;
+use dp_lab::sim::closed_loop::ClosedLoop;
 use dp_lab::sim::tuning::tune_at;
 use dp_lab::sim::{ConfigError, ScenarioConfig, SimError, Simulation};
 use nalgebra::{Complex, Matrix3};

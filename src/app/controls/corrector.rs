@@ -1,0 +1,106 @@
+//! The corrector: its mode (astatic (58), dynamical, off, fixed notch, or the paper's switch) and
+//! the notch frequency.
+
+use egui::{RichText, Ui};
+
+use super::{ERROR_RED, Edits, frequency_slider, keyed_number, number, term};
+use crate::sim::scenario::ModeSetting;
+use crate::sim::{Edit, Key, Simulation};
+
+pub(super) fn corrector_ui(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits) {
+    ui.label(RichText::new("τ = τ_dp + τ_f: the corrector F(s) (7)–(8) adds τ_f = F(s) ỹ.").weak().small());
+    let current = sim.config().corrector.mode;
+    let mut chosen = current;
+    ui.horizontal_wrapped(|ui| {
+        for (setting, label, tip) in MODE_CHOICES {
+            ui.selectable_value(&mut chosen, setting, label).on_hover_text(tip).accessible_name(label);
+        }
+    });
+    if chosen != current {
+        edits.apply(sim, vec![], Edit::CorrectorMode(chosen), false);
+    }
+    edits.error_ui(ui, Key::CorrectorMode);
+    let active = sim.mode();
+    ui.label(RichText::new(format!("active now: {}", active.name())).small());
+
+    egui::Grid::new("corrector_grid").num_columns(2).spacing([8.0, 6.0]).show(ui, |ui| {
+        if current == ModeSetting::Switch {
+            let tip = "Time of the paper's switch from the astatic to the dynamical corrector [s].";
+            term(ui, "Switch at", tip);
+            ui.vertical(|ui| {
+                keyed_number(
+                    ui,
+                    sim,
+                    edits,
+                    Key::SwitchTime,
+                    sim.config().corrector.switch_time,
+                    |ui, v| number(ui, v, 1.0, " s", "Switch time", tip),
+                    Edit::SwitchTime,
+                );
+                edits.error_ui(ui, Key::SwitchTime);
+            });
+            ui.end_row();
+        }
+        let tip = "Frequency of the fixed notch: the dynamical corrector is tuned once, by (27)–(33), \
+                   to this ω instead of following ω^. Used in the 'Fixed notch' mode.";
+        term(ui, "Notch ω_f", tip);
+        ui.vertical(|ui| {
+            ui.add_enabled_ui(current == ModeSetting::Fixed, |ui| {
+                keyed_number(
+                    ui,
+                    sim,
+                    edits,
+                    Key::FixedOmega,
+                    sim.config().corrector.fixed_omega,
+                    |ui, v| frequency_slider(ui, v, "Fixed notch frequency", tip),
+                    Edit::FixedOmega,
+                );
+            });
+            edits.error_ui(ui, Key::FixedOmega);
+        });
+        ui.end_row();
+    });
+    if let Some(e) = &sim.stats().last_tuning_error {
+        ui.label(
+            RichText::new(format!("tuning failed, last good tuning kept: {e}")).color(ERROR_RED).small(),
+        );
+    }
+}
+
+/// The mode selector's choices: the four modes of the core and the paper's switch schedule.
+pub(super) const MODE_CHOICES: [(ModeSetting, &str, &str); 5] = [
+    (
+        ModeSetting::Switch,
+        "Paper schedule",
+        "Astatic corrector until the switch time, dynamical afterwards: the run of the paper's §5.",
+    ),
+    (
+        ModeSetting::Astatic,
+        "Astatic",
+        "Astatic corrector (58): τ_f = K_Δ ỹ with K_Δ = F(0) (14). Rejects the constant load d0 \
+         (no steady offset) but passes the wave: the thrusters follow the wave-frequency motion.",
+    ),
+    (
+        ModeSetting::Dynamical,
+        "Dynamical",
+        "Dynamical corrector (7)–(8), re-tuned from the online estimate ω^ (37)–(51) by (27)–(33): \
+         rejects the constant load and cancels the wave-frequency thrust at ω^.",
+    ),
+    (
+        ModeSetting::Off,
+        "Off",
+        "No corrector (τ_f = 0): plain PD law (7) on the observer estimates. A constant load leaves a \
+         steady position error.",
+    ),
+    (
+        ModeSetting::Fixed,
+        "Fixed notch",
+        "The dynamical corrector tuned once to the fixed frequency below (a notch that does not \
+         follow the sea): compare with the adaptive one after a change of ω.",
+    ),
+];
+
+/// The accessible names (and labels) of the mode selector's choices.
+pub fn mode_label(mode: ModeSetting) -> &'static str {
+    MODE_CHOICES.iter().find(|c| c.0 == mode).map_or("?", |c| c.1)
+}

@@ -1,0 +1,131 @@
+//! The frequency estimator (37)–(51): gain, delay, bounds, gradient and pre-filter.
+
+use egui::{RichText, Ui};
+
+use super::{Edits, keyed_bool, keyed_number, number, term};
+use crate::sim::{Edit, Key, Simulation};
+
+pub(super) fn estimator_ui(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits) {
+    ui.label(
+        RichText::new("Online ω^ from the delayed residual ỹ(t), ỹ(t−h), ỹ(t−2h) (37)–(51).").weak().small(),
+    );
+    let e = sim.config().estimator.clone();
+    egui::Grid::new("estimator_grid").num_columns(2).spacing([8.0, 6.0]).show(ui, |ui| {
+        // (label, key, edit, value, drag speed, unit, accessible name, tooltip)
+        let rows = [
+            (
+                "Gain K",
+                Key::EstimatorGain,
+                Edit::EstimatorGain as fn(f64) -> Edit,
+                e.gain,
+                0.005,
+                "",
+                "Estimator gain K",
+                "Gain K of the gradient law (44): larger converges faster but jitters more with noise.",
+            ),
+            (
+                "Delay h",
+                Key::EstimatorH,
+                Edit::EstimatorH as fn(f64) -> Edit,
+                e.h,
+                0.05,
+                " s",
+                "Estimator delay h",
+                "Delay h of (37) [s]: the estimator compares ỹ at t, t−h and t−2h. It must be a \
+                 multiple of the step dt, and ω_hi·h < π so that arccos stays one-to-one on [ω_lo, ω_hi].",
+            ),
+            (
+                "Lower bound ω_lo",
+                Key::EstimatorWLo,
+                Edit::EstimatorWLo as fn(f64) -> Edit,
+                e.w_lo,
+                0.005,
+                " rad/s",
+                "Estimator lower bound",
+                "Lower bound ω_lo of the projection of ω^ [rad/s] (51).",
+            ),
+            (
+                "Upper bound ω_hi",
+                Key::EstimatorWHi,
+                Edit::EstimatorWHi as fn(f64) -> Edit,
+                e.w_hi,
+                0.005,
+                " rad/s",
+                "Estimator upper bound",
+                "Upper bound ω_hi of the projection of ω^ [rad/s] (51); ω_hi·h must stay below π.",
+            ),
+        ];
+        for (label, key, make, value, speed, unit, name, tip) in rows {
+            term(ui, label, tip);
+            ui.vertical(|ui| {
+                keyed_number(ui, sim, edits, key, value, |ui, v| number(ui, v, speed, unit, name, tip), make);
+                edits.error_ui(ui, key);
+            });
+            ui.end_row();
+        }
+
+        let tip = "The paper's raw gradient (44), whose speed grows with the square of the residual \
+                   amplitude, or a power-normalised gradient that converges at the same rate for \
+                   any amplitude.";
+        term(ui, "Gradient", tip);
+        ui.vertical(|ui| {
+            keyed_bool(
+                sim,
+                edits,
+                Key::EstimatorNormalized,
+                e.normalized,
+                |b| {
+                    let mut changed = false;
+                    ui.horizontal(|ui| {
+                        changed |= ui
+                            .radio_value(b, true, "normalised")
+                            .on_hover_text(tip)
+                            .accessible_name("normalised gradient")
+                            .changed();
+                        changed |= ui
+                            .radio_value(b, false, "raw (44)")
+                            .on_hover_text(tip)
+                            .accessible_name("raw gradient")
+                            .changed();
+                    });
+                    changed
+                },
+                Edit::EstimatorNormalized,
+            );
+            edits.error_ui(ui, Key::EstimatorNormalized);
+        });
+        ui.end_row();
+
+        let tip = "Band-pass the residual ỹ around ω^ before estimating: rejects the measurement noise \
+                   and the slow position error, at the price of a little lag.";
+        term(ui, "Prefilter", tip);
+        ui.vertical(|ui| {
+            keyed_bool(
+                sim,
+                edits,
+                Key::EstimatorPrefilter,
+                e.prefilter,
+                |b| {
+                    ui.checkbox(b, "band-pass ỹ")
+                        .on_hover_text(tip)
+                        .accessible_name("Band-pass prefilter")
+                        .changed()
+                },
+                Edit::EstimatorPrefilter,
+            );
+            edits.error_ui(ui, Key::EstimatorPrefilter);
+        });
+        ui.end_row();
+    });
+    ui.horizontal(|ui| {
+        ui.label(format!("ω^ = {:.4} rad/s", sim.omega_hat()));
+        if ui
+            .button("Reset ω^")
+            .on_hover_text("Restart the estimator at its initial value ω^(0), to watch it converge again.")
+            .accessible_name("Reset estimate")
+            .clicked()
+        {
+            sim.reset_estimator();
+        }
+    });
+}

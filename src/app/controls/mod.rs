@@ -1,0 +1,263 @@
+//! The control panel, one file per group: [`sea`] (wave), [`load`] (constant load), [`corrector`]
+//! (mode and notch), [`setpoint`], [`estimator`] and [`scenario`].
+//!
+//! Every widget only *emits* a typed [`Edit`] to the core ([`Simulation::edit`]; a slider being
+//! dragged continues its previous edit, so a drag is one event on the plots), and every change
+//! takes effect at the next step, while running. Nothing here computes physics or formats text for
+//! the core.
+//!
+//! The value a widget shows is read from the current configuration each frame, so that changes from
+//! elsewhere (a preset, the browser API, a shortcut) show up at once. The exception is an edit that
+//! the core refused ([`Edits`]): the widget keeps the user's value, the core's message is shown under
+//! it in red, and the simulation keeps its last valid setting. A refused edit is tried again after
+//! every accepted change, so that fixing the *other* side of a rule (lowering ω̄ after a too long
+//! delay h, say) lets it through.
+
+mod corrector;
+mod estimator;
+mod load;
+mod scenario;
+mod sea;
+mod setpoint;
+
+use std::collections::BTreeMap;
+
+use egui::{Color32, DragValue, Response, RichText, Slider, SliderClamping, Ui};
+
+use crate::session::Session;
+use crate::sim::{Edit, Key, Simulation};
+
+pub use corrector::mode_label;
+
+/// An edit the core refused: what the user entered, and why it was refused.
+struct Pending {
+    shown: Vec<f64>,
+    error: String,
+    edit: Edit,
+}
+
+/// Edits the core refused, by control (its key).
+#[derive(Default)]
+pub struct Edits {
+    pending: BTreeMap<Key, Pending>,
+}
+
+impl std::fmt::Debug for Edits {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_map().entries(self.pending.iter().map(|(k, p)| (k.name(), &p.error))).finish()
+    }
+}
+
+impl Edits {
+    /// Forgets every refused edit (after a preset or a reset to defaults).
+    pub fn clear(&mut self) {
+        self.pending.clear();
+    }
+
+    /// The core's message for a control's refused edit.
+    pub fn error(&self, key: Key) -> Option<&str> {
+        self.pending.get(&key).map(|p| p.error.as_str())
+    }
+
+    /// Number of refused edits.
+    pub fn len(&self) -> usize {
+        self.pending.len()
+    }
+
+    /// No refused edit.
+    pub fn is_empty(&self) -> bool {
+        self.pending.is_empty()
+    }
+
+    /// The values a control shows: the refused edit if there is one, else the current ones.
+    fn shown<const N: usize>(&self, key: Key, current: [f64; N]) -> [f64; N] {
+        self.pending.get(&key).and_then(|p| p.shown.as_slice().try_into().ok()).unwrap_or(current)
+    }
+
+    /// Applies an edit (continuing the previous one of its key while a slider is dragged);
+    /// records it as refused on error, and retries the other refused edits on success.
+    pub fn apply(&mut self, sim: &mut Simulation, shown: Vec<f64>, edit: Edit, continuing: bool) {
+        let key = edit.key();
+        let result = if continuing { sim.edit_continuing(edit.clone()) } else { sim.edit(edit.clone()) };
+        match result {
+            Ok(()) => {
+                self.pending.remove(&key);
+                self.retry_pending(sim);
+            }
+            Err(e) => {
+                log::info!("refused {}: {e}", key.name());
+                self.pending.insert(key, Pending { shown, error: e.to_string(), edit });
+            }
+        }
+    }
+
+    /// Moves the set-point (x, y \[m\], ψ \[deg\]) as the set-point fields would (the vessel map's
+    /// click).
+    pub fn set_setpoint(&mut self, sim: &mut Simulation, x_m: f64, y_m: f64, psi_deg: f64) {
+        let v = [x_m, y_m, psi_deg];
+        self.apply(sim, v.to_vec(), Edit::Setpoint(v), false);
+    }
+
+    fn retry_pending(&mut self, sim: &mut Simulation) {
+        // One accepted edit can unblock another, so go round until nothing more gets through.
+        loop {
+            let accepted: Vec<Key> = self
+                .pending
+                .iter()
+                .filter(|(_, p)| sim.edit(p.edit.clone()).is_ok())
+                .map(|(k, _)| *k)
+                .collect();
+            if accepted.is_empty() {
+                return;
+            }
+            for k in accepted {
+                self.pending.remove(&k);
+            }
+        }
+    }
+
+    /// Shows the refused edit's message (red) with a button to go back to the current value.
+    fn error_ui(&mut self, ui: &mut Ui, key: Key) {
+        if let Some(err) = self.error(key) {
+            let err = err.to_string();
+            // Wrap to a fixed width: inside a grid the cell would otherwise grow the whole panel.
+            ui.scope(|ui| {
+                ui.set_max_width(ERROR_WIDTH);
+                ui.add(egui::Label::new(RichText::new(err).color(ERROR_RED).small()).wrap());
+                if ui
+                    .small_button("revert")
+                    .on_hover_text("Forget this edit and show the value in use again.")
+                    .accessible_name(format!("revert {}", key.name()))
+                    .clicked()
+                {
+                    self.pending.remove(&key);
+                }
+            });
+        }
+    }
+}
+
+/// Width at which the core's messages wrap under a control \[points\].
+const ERROR_WIDTH: f32 = 190.0;
+
+/// The colour of error messages.
+pub const ERROR_RED: Color32 = Color32::from_rgb(0xe0, 0x40, 0x40);
+
+/// The set-point row active now as the configuration holds it (x, y \[m\], ψ \[deg\]): the
+/// degrees exactly as typed, not through radians and back.
+pub fn active_setpoint(sim: &Simulation) -> [f64; 3] {
+    sim.config().setpoint_at(sim.time())
+}
+
+/// The control panel.
+pub fn controls_ui(ui: &mut Ui, session: &mut Session, edits: &mut Edits) {
+    let sim = session.sim_mut();
+    egui::CollapsingHeader::new("Sea state").default_open(true).show(ui, |ui| sea::sea_ui(ui, sim, edits));
+    egui::CollapsingHeader::new("Constant load")
+        .default_open(true)
+        .show(ui, |ui| load::load_ui(ui, sim, edits));
+    egui::CollapsingHeader::new("Corrector")
+        .default_open(true)
+        .show(ui, |ui| corrector::corrector_ui(ui, sim, edits));
+    egui::CollapsingHeader::new("Set-point")
+        .default_open(true)
+        .show(ui, |ui| setpoint::setpoint_ui(ui, sim, edits));
+    egui::CollapsingHeader::new("Frequency estimator")
+        .default_open(true)
+        .show(ui, |ui| estimator::estimator_ui(ui, sim, edits));
+    egui::CollapsingHeader::new("Scenario").default_open(false).show(ui, |ui| scenario::scenario_ui(ui, sim));
+}
+
+/// A number field that does not clamp (the core judges the value) and applies on Enter or when the
+/// field loses focus, so that half-typed numbers are not sent.
+fn number(ui: &mut Ui, value: &mut f64, speed: f64, suffix: &str, name: &str, tip: &str) -> Response {
+    ui.add(DragValue::new(value).speed(speed).suffix(suffix).max_decimals(4).update_while_editing(false))
+        .on_hover_text(tip)
+        .accessible_name(name)
+}
+
+/// A frequency slider [rad/s] that lets typed values go outside its track.
+fn frequency_slider(ui: &mut Ui, value: &mut f64, name: &str, tip: &str) -> Response {
+    ui.add(
+        Slider::new(value, 0.05..=1.5)
+            .clamping(SliderClamping::Never)
+            .suffix(" rad/s")
+            .max_decimals(3)
+            .step_by(0.005),
+    )
+    .on_hover_text(tip)
+    .accessible_name(name)
+}
+
+/// A label that explains itself on hover.
+fn term(ui: &mut Ui, text: &str, tip: &str) {
+    ui.label(text).on_hover_text(tip);
+}
+
+/// A drag that goes on: the edit continues the previous one of the same key.
+fn continuing(r: &Response) -> bool {
+    r.dragged() && !r.drag_started()
+}
+
+/// A number control bound to one key; `make` builds the edit from the shown value.
+fn keyed_number(
+    ui: &mut Ui,
+    sim: &mut Simulation,
+    edits: &mut Edits,
+    key: Key,
+    current: f64,
+    draw: impl FnOnce(&mut Ui, &mut f64) -> Response,
+    make: fn(f64) -> Edit,
+) -> f64 {
+    let [mut v] = edits.shown(key, [current]);
+    let r = draw(ui, &mut v);
+    if r.changed() {
+        edits.apply(sim, vec![v], make(v), continuing(&r));
+    }
+    v
+}
+
+/// A yes/no control bound to one key.
+fn keyed_bool(
+    sim: &mut Simulation,
+    edits: &mut Edits,
+    key: Key,
+    current: bool,
+    draw: impl FnOnce(&mut bool) -> bool,
+    make: fn(bool) -> Edit,
+) {
+    let [shown] = edits.shown(key, [f64::from(u8::from(current))]);
+    let mut b = shown != 0.0;
+    if draw(&mut b) {
+        edits.apply(sim, vec![f64::from(u8::from(b))], make(b), false);
+    }
+}
+
+/// Three number fields (x, y, ψ or X, Y, N) bound to one key; `scale` converts the shown unit to
+/// the configuration's (1000 for kN).
+#[allow(clippy::too_many_arguments)]
+fn keyed_triplet(
+    ui: &mut Ui,
+    sim: &mut Simulation,
+    edits: &mut Edits,
+    key: Key,
+    current: [f64; 3],
+    fields: [(&str, &str, f64); 3],
+    tip: &str,
+    scale: f64,
+    make: fn([f64; 3]) -> Edit,
+) {
+    let mut v = edits.shown(key, current.map(|x| x / scale));
+    let mut changed = false;
+    let mut dragging = false;
+    ui.horizontal(|ui| {
+        for (i, (name, suffix, speed)) in fields.iter().enumerate() {
+            let r = number(ui, &mut v[i], *speed, suffix, name, tip);
+            changed |= r.changed();
+            dragging |= continuing(&r);
+        }
+    });
+    if changed {
+        edits.apply(sim, v.to_vec(), make(v.map(|x| x * scale)), dragging);
+    }
+}

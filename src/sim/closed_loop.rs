@@ -1,0 +1,166 @@
+//! The closed loop of spec §8: the 18 continuous states `X = (ν, η, ν̂, η̂, x_f)`, the parameters
+//! derived from a configuration, the nonlinear right-hand side and one classical RK4 step with the
+//! inputs held over it (spec §14 step 5).
+//!
+//! ```text
+//! M ν' = −D ν + τ + d0,  η' = R(ψ) ν                                            (1)–(2)
+//! observer (5) on y = η + η_w,  τ = τ_dp(ν̂, η̂, η*) + τ_f,  x_f' = α x_f + β ỹ  (7)–(8)
+//! ```
+
+use nalgebra::{Matrix3, SVector, Vector3};
+
+use super::controller::{PdGains, astatic_gain};
+use super::corrector::{self, CorrectorCoeffs, CorrectorMode, CorrectorStructure};
+use super::error::ConfigError;
+use super::observer::ObserverGains;
+use super::scenario::ScenarioConfig;
+use super::tuning::WaveToThrust;
+use super::vessel::Vessel;
+use super::waves::{WaveSegment, sinusoid};
+
+/// The 18 continuous states `(ν, η, ν̂, η̂, x_f)`.
+pub type State = SVector<f64, 18>;
+
+/// Names of the 18 states, as in the CSV header (the corrector states have no CSV column).
+pub const STATE_NAMES: [&str; 18] = [
+    "nu_u_mps",
+    "nu_v_mps",
+    "nu_r_radps",
+    "eta_x_m",
+    "eta_y_m",
+    "eta_psi_rad",
+    "nu_hat_u_mps",
+    "nu_hat_v_mps",
+    "nu_hat_r_radps",
+    "eta_hat_x_m",
+    "eta_hat_y_m",
+    "eta_hat_psi_rad",
+    "x_f_1",
+    "x_f_2",
+    "x_f_3",
+    "x_f_4",
+    "x_f_5",
+    "x_f_6",
+];
+
+/// What is held over one step (spec §14 steps 1–2).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Held {
+    /// The wave segment.
+    pub segment: WaveSegment,
+    /// The noise sample δ.
+    pub delta: Vector3<f64>,
+    /// η* (ψ in rad).
+    pub eta_star: Vector3<f64>,
+    /// The corrector mode.
+    pub mode: CorrectorMode,
+    /// K_Δ(ψ*).
+    pub k_delta: Matrix3<f64>,
+    /// β, μ.
+    pub coeffs: CorrectorCoeffs,
+}
+
+/// Outputs of the loop at one instant.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Outputs {
+    /// η_w incl. noise.
+    pub eta_w: Vector3<f64>,
+    /// y.
+    pub y: Vector3<f64>,
+    /// ỹ.
+    pub y_tilde: Vector3<f64>,
+    /// τ_f.
+    pub tau_f: Vector3<f64>,
+    /// τ.
+    pub tau: Vector3<f64>,
+}
+
+/// The parameters of the closed loop, in SI units (ψ in rad), derived from a configuration.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ClosedLoop {
+    /// Vessel model (1).
+    pub vessel: Vessel,
+    /// Observer gains (5).
+    pub observer: ObserverGains,
+    /// PD gains (7).
+    pub pd: PdGains,
+    /// α, γ (33).
+    pub structure: CorrectorStructure,
+    /// Constant load d0.
+    pub load: Vector3<f64>,
+    /// Wave amplitudes (m, m, rad).
+    pub amplitude: Vector3<f64>,
+}
+
+impl ClosedLoop {
+    /// From a validated configuration.
+    pub fn from_config(c: &ScenarioConfig) -> Result<Self, ConfigError> {
+        let m = Matrix3::from_fn(|i, j| c.vessel.mass[i][j]);
+        let d = Matrix3::from_fn(|i, j| c.vessel.damping[i][j]);
+        let vessel = Vessel::new(m, d)
+            .ok_or_else(|| ConfigError::invalid("vessel.mass", "must be invertible", c.vessel.mass))?;
+        let a = c.wave.amplitude;
+        Ok(Self {
+            vessel,
+            observer: ObserverGains::from_diagonals(c.observer.k1, c.observer.k2),
+            pd: PdGains {
+                kd: Matrix3::from_fn(|i, j| c.controller.kd[i][j]),
+                kp: Matrix3::from_fn(|i, j| c.controller.kp[i][j]),
+            },
+            structure: CorrectorStructure::new(c.corrector.alpha, c.corrector.gamma),
+            load: Vector3::from(c.load.d0),
+            amplitude: Vector3::new(a[0], a[1], a[2].to_radians()),
+        })
+    }
+
+    /// The nonlinear right-hand side of spec §8 and its outputs at time t.
+    pub fn rhs(&self, held: &Held, t_s: f64, x: &State) -> (State, Outputs) {
+        let nu = x.fixed_rows::<3>(0).into_owned();
+        let eta = x.fixed_rows::<3>(3).into_owned();
+        let nu_hat = x.fixed_rows::<3>(6).into_owned();
+        let eta_hat = x.fixed_rows::<3>(9).into_owned();
+        let x_f = x.fixed_rows::<6>(12).into_owned();
+
+        let eta_w = sinusoid(&self.amplitude, &held.segment, t_s) + held.delta;
+        let y = eta + eta_w;
+        let y_tilde = y - eta_hat;
+        let tau_dp = self.pd.tau_dp(&nu_hat, &eta_hat, &held.eta_star, y.z);
+        let tau_f =
+            corrector::output(held.mode, &self.structure, &held.coeffs, &held.k_delta, &x_f, &y_tilde);
+        let tau = tau_dp + tau_f;
+
+        let mut dx = State::zeros();
+        dx.fixed_rows_mut::<3>(0).copy_from(&self.vessel.acceleration(&nu, &tau, &self.load));
+        dx.fixed_rows_mut::<3>(3).copy_from(&Vessel::kinematics(eta.z, &nu));
+        let (nu_hat_dot, eta_hat_dot) = self.observer.derivatives(&self.vessel, &nu_hat, y.z, &tau, &y_tilde);
+        dx.fixed_rows_mut::<3>(6).copy_from(&nu_hat_dot);
+        dx.fixed_rows_mut::<3>(9).copy_from(&eta_hat_dot);
+        dx.fixed_rows_mut::<6>(12).copy_from(&corrector::state_derivative(
+            &self.structure,
+            &held.coeffs,
+            &x_f,
+            &y_tilde,
+        ));
+        (dx, Outputs { eta_w, y, y_tilde, tau_f, tau })
+    }
+
+    /// K_Δ(ψ*) (14).
+    pub fn k_delta(&self, psi_star_rad: f64) -> Matrix3<f64> {
+        astatic_gain(&self.vessel, &self.observer, &self.pd, psi_star_rad)
+    }
+
+    /// The loop P(s) linearised at ψ_a.
+    pub fn wave_to_thrust(&self, psi_a_rad: f64) -> WaveToThrust {
+        WaveToThrust::new(&self.vessel, &self.observer, &self.pd, psi_a_rad)
+    }
+}
+
+/// One classical RK4 step of length `dt` from `(t, x)` with the held inputs; `k1` is the first
+/// stage, already evaluated for the step's logged outputs (spec §14 step 3).
+pub fn rk4_step(model: &ClosedLoop, held: &Held, t_s: f64, dt_s: f64, x: &State, k1: &State) -> State {
+    let h2 = 0.5 * dt_s;
+    let (k2, _) = model.rhs(held, t_s + h2, &(x + k1 * h2));
+    let (k3, _) = model.rhs(held, t_s + h2, &(x + k2 * h2));
+    let (k4, _) = model.rhs(held, t_s + dt_s, &(x + k3 * dt_s));
+    x + (k1 + (k2 + k3) * 2.0 + k4) * (dt_s / 6.0)
+}

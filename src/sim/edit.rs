@@ -1,0 +1,346 @@
+//! Typed edits: the one path from a control, a `--set`, `dpLab.set`, a file or a link to the core.
+//!
+//! An [`Edit`] is one dotted key with a value of its own type (`Edit::WaveOmega(0.3)`,
+//! `Edit::CorrectorMode(ModeSetting::Off)`). The GUI builds edits directly; text is parsed into an
+//! edit once, at the edges ([`Edit::parse`] for `--set` and the browser API, [`Edit::from_toml`]
+//! for the leaves of a scenario file). [`Edit::apply_to`] writes it into a configuration without
+//! judging it: validation runs once, after every edit of a batch, in
+//! [`ScenarioConfig::validate`], so that the result of several edits never depends on their
+//! order. [`super::Simulation::edit`] applies edits to a running simulation.
+//!
+//! Two keys are conveniences over a schedule: `wave.omega` (a constant sea, the schedule becomes
+//! `[[0, ω]]`) and `setpoint` (hold one set-point `[x m, y m, ψ deg]`, the set-point schedule
+//! becomes one row).
+
+use super::error::{ConfigError, clip};
+use super::scenario::{ModeSetting, PsiA, RetunePolicy, ScenarioConfig};
+use super::schedule::Schedule;
+
+macro_rules! config_keys {
+    ($( $(#[$doc:meta])* $variant:ident($ty:ty) = $key:literal, $($field:ident).+, $hint:literal; )*) => {
+        /// One typed change of a scenario: a dotted key and its value (units as in the
+        /// configuration: SI, angles in degrees).
+        #[derive(Debug, Clone, PartialEq)]
+        pub enum Edit {
+            $( $(#[$doc])* $variant($ty), )*
+            /// `wave.omega`: a constant sea of this frequency \[rad/s\] (the schedule becomes one row).
+            WaveOmega(f64),
+            /// `setpoint`: hold this set-point `[x m, y m, ψ deg]` (the schedule becomes one row).
+            Setpoint([f64; 3]),
+        }
+
+        /// The dotted keys of [`Edit`].
+        #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+        pub enum Key {
+            $( $(#[$doc])* $variant, )*
+            /// `wave.omega`.
+            WaveOmega,
+            /// `setpoint`.
+            Setpoint,
+        }
+
+        impl Key {
+            /// Every key.
+            pub const ALL: &'static [Key] = &[ $(Key::$variant,)* Key::WaveOmega, Key::Setpoint ];
+
+            /// The dotted name (`estimator.h`).
+            pub fn name(self) -> &'static str {
+                match self {
+                    $( Key::$variant => $key, )*
+                    Key::WaveOmega => "wave.omega",
+                    Key::Setpoint => "setpoint",
+                }
+            }
+
+            /// What a value looks like, for messages and help.
+            pub fn hint(self) -> &'static str {
+                match self {
+                    $( Key::$variant => $hint, )*
+                    Key::WaveOmega => "a number [rad/s], e.g. 0.3",
+                    Key::Setpoint => "3 numbers x m, y m, ψ deg, e.g. 10,20,30",
+                }
+            }
+        }
+
+        impl Edit {
+            /// Its key.
+            pub fn key(&self) -> Key {
+                match self {
+                    $( Edit::$variant(_) => Key::$variant, )*
+                    Edit::WaveOmega(_) => Key::WaveOmega,
+                    Edit::Setpoint(_) => Key::Setpoint,
+                }
+            }
+
+            /// Writes the value into `c`, unjudged (validate afterwards).
+            pub fn apply_to(&self, c: &mut ScenarioConfig) {
+                match self {
+                    $( Edit::$variant(v) => c.$($field).+ = v.clone(), )*
+                    Edit::WaveOmega(w) => c.wave.schedule = Schedule::constant(*w),
+                    Edit::Setpoint(p) => c.setpoints = Schedule::constant(*p),
+                }
+            }
+
+            /// The edit of `key` from a TOML value (a file's leaf, or parsed text).
+            fn from_value(key: Key, v: toml::Value) -> Result<Edit, String> {
+                fn conv<T: serde::de::DeserializeOwned>(v: toml::Value) -> Result<T, String> {
+                    v.try_into::<T>().map_err(|e| e.message().to_string())
+                }
+                Ok(match key {
+                    $( Key::$variant => Edit::$variant(conv(v)?), )*
+                    Key::WaveOmega => Edit::WaveOmega(conv(v)?),
+                    Key::Setpoint => Edit::Setpoint(conv(v)?),
+                })
+            }
+
+            /// The value as TOML.
+            fn value(&self) -> Option<toml::Value> {
+                match self {
+                    $( Edit::$variant(v) => toml::Value::try_from(v).ok(), )*
+                    Edit::WaveOmega(w) => toml::Value::try_from(w).ok(),
+                    Edit::Setpoint(p) => toml::Value::try_from(p).ok(),
+                }
+            }
+
+            /// The value of `key` in `c` as TOML (the `wave.omega` and `setpoint` of t = 0).
+            fn read(c: &ScenarioConfig, key: Key) -> Option<toml::Value> {
+                match key {
+                    $( Key::$variant => toml::Value::try_from(&c.$($field).+).ok(), )*
+                    Key::WaveOmega => toml::Value::try_from(c.omega_at(0.0)).ok(),
+                    Key::Setpoint => toml::Value::try_from(c.setpoint_at(0.0)).ok(),
+                }
+            }
+        }
+    };
+}
+
+config_keys! {
+    /// `name`: display name.
+    Name(String) = "name", name, "a short name";
+    /// `t_end` \[s\]: duration of a headless run.
+    TEnd(f64) = "t_end", t_end, "a number [s], e.g. 1000";
+    /// `dt` \[s\]: the fixed step.
+    Dt(f64) = "dt", dt, "a number [s], e.g. 0.05";
+    /// `seed`: of the measurement noise.
+    Seed(u64) = "seed", seed, "a non-negative integer, e.g. 7";
+    /// `setpoints`: rows `[t s, x m, y m, ψ deg]`.
+    Setpoints(Schedule<[f64; 3]>) = "setpoints", setpoints,
+        "rows [t s, x m, y m, ψ deg], e.g. [[0, 10, 20, 30], [500, 30, 30, 15]]";
+    /// `vessel.mass`: M.
+    VesselMass([[f64; 3]; 3]) = "vessel.mass", vessel.mass, "a 3×3 matrix, e.g. [[1, 0, 0], [0, 1, 0], [0, 0, 1]]";
+    /// `vessel.damping`: D.
+    VesselDamping([[f64; 3]; 3]) = "vessel.damping", vessel.damping, "a 3×3 matrix, e.g. [[1, 0, 0], [0, 1, 0], [0, 0, 1]]";
+    /// `observer.k1`: diag K1.
+    ObserverK1([f64; 3]) = "observer.k1", observer.k1, "3 numbers, e.g. 0.1,0.1,0.01";
+    /// `observer.k2`: diag K2 \[1/s\].
+    ObserverK2([f64; 3]) = "observer.k2", observer.k2, "3 numbers [1/s], e.g. 1.1,1.1,1.1";
+    /// `controller.kd`: Kd.
+    ControllerKd([[f64; 3]; 3]) = "controller.kd", controller.kd, "a 3×3 matrix, e.g. [[1, 0, 0], [0, 1, 0], [0, 0, 1]]";
+    /// `controller.kp`: Kp.
+    ControllerKp([[f64; 3]; 3]) = "controller.kp", controller.kp, "a 3×3 matrix, e.g. [[1, 0, 0], [0, 1, 0], [0, 0, 1]]";
+    /// `wave.amplitude`: A (x m, y m, ψ deg).
+    WaveAmplitude([f64; 3]) = "wave.amplitude", wave.amplitude, "3 numbers x m, y m, ψ deg, e.g. 2.7,1.75,1.5";
+    /// `wave.schedule`: rows `[t s, ω rad/s]`.
+    WaveSchedule(Schedule<f64>) = "wave.schedule", wave.schedule, "rows [t s, ω rad/s], e.g. [[0, 0.455], [300, 0.3]]";
+    /// `wave.phase_continuous`.
+    WavePhaseContinuous(bool) = "wave.phase_continuous", wave.phase_continuous, "true or false";
+    /// `wave.noise`: fraction of the amplitude.
+    WaveNoise(f64) = "wave.noise", wave.noise, "a number (fraction of the amplitude), e.g. 0.2";
+    /// `wave.noise_hold` \[s\].
+    WaveNoiseHold(f64) = "wave.noise_hold", wave.noise_hold, "a number [s], a multiple of dt, e.g. 0.1";
+    /// `load.d0` \[N, N, N·m\].
+    LoadD0([f64; 3]) = "load.d0", load.d0, "3 numbers X N, Y N, N N·m, e.g. 1e5,0,0";
+    /// `corrector.mode`.
+    CorrectorMode(ModeSetting) = "corrector.mode", corrector.mode, "one of switch, astatic, dynamical, off, fixed";
+    /// `corrector.switch_time` \[s\].
+    SwitchTime(f64) = "corrector.switch_time", corrector.switch_time, "a number [s], e.g. 200";
+    /// `corrector.fixed_omega` \[rad/s\].
+    FixedOmega(f64) = "corrector.fixed_omega", corrector.fixed_omega, "a number [rad/s], e.g. 0.455";
+    /// `corrector.retune`.
+    Retune(RetunePolicy) = "corrector.retune", corrector.retune, "one of every_step, threshold, fixed";
+    /// `corrector.retune_threshold` \[rad/s\].
+    RetuneThreshold(f64) = "corrector.retune_threshold", corrector.retune_threshold, "a number [rad/s], e.g. 1e-4";
+    /// `corrector.psi_a`.
+    PsiA(PsiA) = "corrector.psi_a", corrector.psi_a, "one of setpoint, measured";
+    /// `corrector.alpha`: α_i per channel.
+    Alpha([[[f64; 2]; 2]; 3]) = "corrector.alpha", corrector.alpha,
+        "three 2×2 matrices, e.g. [[[0, 1], [-0.02, -0.3]], [[0, 1], [-0.02, -0.3]], [[0, 1], [-0.03, -0.4]]]";
+    /// `corrector.gamma`: γ_i per channel.
+    Gamma([[f64; 2]; 3]) = "corrector.gamma", corrector.gamma, "three rows of 2, e.g. [[0, 1], [0, 1], [0, 1]]";
+    /// `estimator.h` \[s\].
+    EstimatorH(f64) = "estimator.h", estimator.h, "a number [s], a multiple of dt, e.g. 4";
+    /// `estimator.gain`.
+    EstimatorGain(f64) = "estimator.gain", estimator.gain, "a number, e.g. 0.1";
+    /// `estimator.w_lo` \[rad/s\].
+    EstimatorWLo(f64) = "estimator.w_lo", estimator.w_lo, "a number [rad/s], e.g. 0.2";
+    /// `estimator.w_hi` \[rad/s\].
+    EstimatorWHi(f64) = "estimator.w_hi", estimator.w_hi, "a number [rad/s], e.g. 0.7";
+    /// `estimator.w_init` \[rad/s\].
+    EstimatorWInit(f64) = "estimator.w_init", estimator.w_init, "a number [rad/s], e.g. 0.6";
+    /// `estimator.normalized`.
+    EstimatorNormalized(bool) = "estimator.normalized", estimator.normalized, "true or false";
+    /// `estimator.tp` \[s\].
+    EstimatorTp(f64) = "estimator.tp", estimator.tp, "a number [s], e.g. 15";
+    /// `estimator.eps`.
+    EstimatorEps(f64) = "estimator.eps", estimator.eps, "a number, e.g. 1e-12";
+    /// `estimator.prefilter`.
+    EstimatorPrefilter(bool) = "estimator.prefilter", estimator.prefilter, "true or false";
+    /// `estimator.prefilter_zeta`.
+    EstimatorPrefilterZeta(f64) = "estimator.prefilter_zeta", estimator.prefilter_zeta, "a number, e.g. 0.5";
+    /// `estimator.channels`: x, y, ψ used.
+    EstimatorChannels([bool; 3]) = "estimator.channels", estimator.channels, "3 booleans, e.g. true,true,false";
+}
+
+/// Longest text accepted for one value (a schedule of 1000 rows fits).
+pub const MAX_VALUE_LEN: usize = 64 * 1024;
+
+impl Key {
+    /// The key of a dotted name.
+    pub fn parse(name: &str) -> Result<Key, ConfigError> {
+        let name = name.trim();
+        Key::ALL
+            .iter()
+            .copied()
+            .find(|k| k.name() == name)
+            .ok_or_else(|| ConfigError::UnknownKey { key: clip(name, 60), allowed: Key::names().join(", ") })
+    }
+
+    /// Every dotted name, sorted.
+    pub fn names() -> Vec<&'static str> {
+        let mut v: Vec<_> = Key::ALL.iter().map(|k| k.name()).collect();
+        v.sort_unstable();
+        v
+    }
+}
+
+impl Edit {
+    /// Parses `value` as the type of `key`. Numbers, `true`/`false`, bare words for the choices,
+    /// lists with or without brackets (`1,2,3` or `[1, 2, 3]`), rows as TOML (`[[0, 0.455]]`).
+    pub fn parse(key: &str, value: &str) -> Result<Edit, ConfigError> {
+        let key = Key::parse(key)?;
+        let bad = |reason: String| ConfigError::BadValue {
+            key: key.name().into(),
+            value: clip(value.trim(), 60),
+            reason,
+        };
+        if value.len() > MAX_VALUE_LEN {
+            return Err(bad(format!("longer than {MAX_VALUE_LEN} bytes")));
+        }
+        let v = lenient_value(value.trim()).ok_or_else(|| bad(format!("expected {}", key.hint())))?;
+        Edit::from_value(key, v).map_err(|e| bad(format!("expected {} ({})", key.hint(), clip(&e, 80))))
+    }
+
+    /// The edit of one leaf of a scenario file (`key` dotted).
+    pub fn from_toml(key: &str, value: toml::Value) -> Result<Edit, ConfigError> {
+        let key = Key::parse(key)?;
+        let shown = clip(&value.to_string(), 60);
+        Edit::from_value(key, value).map_err(|e| ConfigError::BadValue {
+            key: key.name().into(),
+            value: shown,
+            reason: format!("expected {} ({})", key.hint(), clip(&e, 80)),
+        })
+    }
+
+    /// The value as text that [`Edit::parse`] reads back.
+    pub fn value_text(&self) -> String {
+        self.value().map_or_else(String::new, |v| v.to_string())
+    }
+}
+
+/// The value of `key` in `c` as TOML text (`wave.omega` and `setpoint`: those of t = 0).
+pub fn get(c: &ScenarioConfig, key: Key) -> String {
+    Edit::read(c, key).map_or_else(String::new, |v| v.to_string())
+}
+
+/// A value as the TOML text [`Edit::parse`] reads back.
+pub fn get_value<T: serde::Serialize>(v: T) -> String {
+    toml::Value::try_from(v).map_or_else(|_| String::new(), |v| v.to_string())
+}
+
+/// Applies edits in order and validates once at the end: the outcome does not depend on the order
+/// of edits to different keys. On error `c` is unchanged.
+pub fn apply_all(c: &ScenarioConfig, edits: &[Edit]) -> Result<ScenarioConfig, ConfigError> {
+    let mut next = c.clone();
+    for e in edits {
+        e.apply_to(&mut next);
+    }
+    next.validate()?;
+    Ok(next)
+}
+
+/// A TOML value from user text: an integer, a number (also `.5`, `nan`, `inf`, which validation
+/// then names), TOML (`true`, `[[0, 1]]`, `"x"`), a list without brackets, or else a bare word.
+fn lenient_value(text: &str) -> Option<toml::Value> {
+    if text.is_empty() {
+        return None;
+    }
+    if let Ok(i) = text.parse::<i64>() {
+        return Some(toml::Value::Integer(i));
+    }
+    if let Ok(x) = text.parse::<f64>() {
+        return Some(toml::Value::Float(x));
+    }
+    let parse =
+        |t: &str| toml::from_str::<toml::Table>(&format!("v = {t}")).ok().and_then(|mut m| m.remove("v"));
+    if let Some(v) = parse(text) {
+        return Some(v);
+    }
+    if !text.starts_with('[') && text.contains(',') {
+        let items: Option<Vec<toml::Value>> = text.split(',').map(|p| lenient_value(p.trim())).collect();
+        return items.map(toml::Value::Array);
+    }
+    let word = text.chars().all(|c| c.is_alphanumeric() || "_-. ".contains(c));
+    word.then(|| toml::Value::String(text.to_string()))
+}
+
+impl ScenarioConfig {
+    /// Every key that [`ScenarioConfig::with_set`] accepts, sorted.
+    pub fn keys() -> Vec<String> {
+        Key::names().into_iter().map(String::from).collect()
+    }
+
+    /// This configuration with one dotted key set from text, validated.
+    pub fn with_set(&self, key: &str, value: &str) -> Result<Self, ConfigError> {
+        apply_all(self, &[Edit::parse(key, value)?])
+    }
+
+    /// The value of one dotted key, as TOML text (`wave.omega`, `setpoint`: at t = 0; a running
+    /// simulation answers for its own time, [`super::Simulation::get`]).
+    pub fn get(&self, key: &str) -> Result<String, ConfigError> {
+        Key::parse(key).map(|k| get(self, k))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_key_reads_back_what_it_wrote() {
+        let c = ScenarioConfig::paper2();
+        for &k in Key::ALL {
+            let text = get(&c, k);
+            let e = Edit::parse(k.name(), &text).unwrap_or_else(|e| panic!("{}={text}: {e}", k.name()));
+            assert_eq!(e.key(), k);
+            let mut d = c.clone();
+            e.apply_to(&mut d);
+            if !matches!(k, Key::WaveOmega | Key::Setpoint) {
+                assert_eq!(d, c, "{} round trip", k.name());
+            }
+        }
+    }
+
+    #[test]
+    fn text_is_read_leniently_and_refusals_name_the_key_and_shape() {
+        assert_eq!(Edit::parse("wave.amplitude", "1,2,3").ok(), Some(Edit::WaveAmplitude([1.0, 2.0, 3.0])));
+        assert_eq!(Edit::parse("corrector.mode", "off").ok(), Some(Edit::CorrectorMode(ModeSetting::Off)));
+        assert_eq!(Edit::parse("dt", ".05").ok(), Some(Edit::Dt(0.05)));
+        assert_eq!(Edit::parse("t_end", "500").ok(), Some(Edit::TEnd(500.0)));
+        let e = Edit::parse("wave.schedule", "[[0, 1, 2]]").expect_err("row of 3");
+        let msg = e.to_string();
+        assert!(msg.starts_with("wave.schedule:") && msg.contains("[t s, ω rad/s]"), "{msg}");
+        let long = "9".repeat(100_000);
+        let msg = Edit::parse("dt", &long).expect_err("too long").to_string();
+        assert!(msg.len() < 300, "clipped: {msg}");
+    }
+}

@@ -1,0 +1,194 @@
+//! Scenario files: TOML laid over a preset. Each leaf of the file is one typed [`Edit`] (its dotted
+//! key is the path of tables, `[wave]` + `noise = 0.1` is `wave.noise`); the file's edits, then the
+//! `--set` overrides, are applied and the result validated once. Every error names the dotted key
+//! and, for a key of the file, its line.
+
+use std::collections::BTreeMap;
+
+use super::super::edit::{Edit, apply_all};
+use super::super::error::{ConfigError, clip};
+use super::ScenarioConfig;
+
+/// Largest scenario file read \[bytes\]: a full scenario is about 2 kB.
+pub const MAX_FILE_BYTES: usize = 1 << 20;
+
+/// The edits of a scenario file, each with its 1-based line.
+pub fn edits_from_toml(text: &str) -> Result<Vec<(usize, Edit)>, ConfigError> {
+    if text.len() > MAX_FILE_BYTES {
+        return Err(ConfigError::Parse(format!("larger than {MAX_FILE_BYTES} bytes")));
+    }
+    let table: toml::Table = toml::from_str(text).map_err(|e| parse_error(text, &e))?;
+    let lines = key_lines(text);
+    let mut leaves = Vec::new();
+    collect_leaves(&table, "", &mut leaves);
+    leaves
+        .into_iter()
+        .map(|(key, value)| {
+            let line = lines.get(&key).copied().unwrap_or(0);
+            Edit::from_toml(&key, value).map(|e| (line, e)).map_err(|e| at_line(line, e))
+        })
+        .collect()
+}
+
+fn at_line(line: usize, e: ConfigError) -> ConfigError {
+    if line == 0 { e } else { ConfigError::AtLine { line, source: Box::new(e) } }
+}
+
+/// A TOML syntax error (a duplicated key, a missing bracket) as `line L, column C: what`.
+fn parse_error(text: &str, e: &toml::de::Error) -> ConfigError {
+    let msg = clip(e.message(), 120);
+    match e.span() {
+        Some(span) => {
+            let (line, col) = line_col(text, span.start);
+            let key = dotted_key_at(text, span);
+            let about = if key.is_empty() { String::new() } else { format!("{key}: ") };
+            ConfigError::Parse(format!("line {line}, column {col}: {about}{msg}"))
+        }
+        None => ConfigError::Parse(msg),
+    }
+}
+
+/// The dotted key an error span points at: the `[table]` header above it, then the span's text
+/// if it is a bare key (`wave.noise` for a duplicated `noise` under `[wave]`); else empty.
+fn dotted_key_at(text: &str, span: std::ops::Range<usize>) -> String {
+    let Some(word) = text.get(span.clone()).map(str::trim) else { return String::new() };
+    let bare = |w: &str| !w.is_empty() && w.chars().all(|c| c.is_alphanumeric() || "_-.".contains(c));
+    if !bare(word) {
+        return String::new();
+    }
+    let before = text.get(..span.start).unwrap_or("");
+    let table = before
+        .lines()
+        .rev()
+        .map(str::trim)
+        .find(|l| l.starts_with('[') && l.ends_with(']'))
+        .map(|l| l.trim_matches(|c| c == '[' || c == ']').trim())
+        .filter(|t| bare(t));
+    match table {
+        Some(t) => format!("{t}.{word}"),
+        None => word.to_string(),
+    }
+}
+
+fn line_col(text: &str, offset: usize) -> (usize, usize) {
+    let before = &text.as_bytes()[..offset.min(text.len())];
+    let line = before.iter().filter(|&&b| b == b'\n').count() + 1;
+    let col = before.iter().rev().take_while(|&&b| b != b'\n').count() + 1;
+    (line, col)
+}
+
+/// The line of every leaf key of the document (through toml's spanned parse).
+fn key_lines(text: &str) -> BTreeMap<String, usize> {
+    let mut out = BTreeMap::new();
+    if let Ok(doc) = toml::de::DeTable::parse(text) {
+        walk_spans(text, doc.get_ref(), "", &mut out);
+    }
+    out
+}
+
+fn walk_spans(text: &str, t: &toml::de::DeTable<'_>, prefix: &str, out: &mut BTreeMap<String, usize>) {
+    for (k, v) in t.iter() {
+        let name =
+            if prefix.is_empty() { k.get_ref().to_string() } else { format!("{prefix}.{}", k.get_ref()) };
+        match v.get_ref() {
+            toml::de::DeValue::Table(inner) => walk_spans(text, inner, &name, out),
+            _ => {
+                out.insert(name, line_col(text, k.span().start).0);
+            }
+        }
+    }
+}
+
+fn collect_leaves(t: &toml::Table, prefix: &str, out: &mut Vec<(String, toml::Value)>) {
+    for (k, v) in t {
+        let name = if prefix.is_empty() { k.clone() } else { format!("{prefix}.{k}") };
+        match v {
+            toml::Value::Table(inner) => collect_leaves(inner, &name, out),
+            other => out.push((name, other.clone())),
+        }
+    }
+}
+
+impl ScenarioConfig {
+    /// Reads and validates a TOML scenario: `paper1` with the file's keys laid over it (a full
+    /// file, as [`ScenarioConfig::to_toml`] writes, replaces every key).
+    pub fn from_toml(text: &str) -> Result<Self, ConfigError> {
+        Self::paper1().overlay_toml(text)
+    }
+
+    /// This scenario with a (possibly partial) TOML file laid over it, validated. Unknown keys are
+    /// errors naming the key and line.
+    pub fn overlay_toml(&self, text: &str) -> Result<Self, ConfigError> {
+        let edits = edits_from_toml(text)?;
+        let only: Vec<Edit> = edits.iter().map(|(_, e)| e.clone()).collect();
+        apply_all(self, &only).map_err(|e| with_file_line(e, &edits))
+    }
+
+    /// A preset, then a file (a name for messages, its text), then `--set` pairs, validated once
+    /// at the end: the one way the CLI and a share link build a scenario.
+    pub fn from_layers(
+        preset: &str,
+        file: Option<&str>,
+        sets: &[(String, String)],
+    ) -> Result<Self, ConfigError> {
+        let base = Self::preset(preset)?;
+        let file_edits = match file {
+            Some(text) => edits_from_toml(text)?,
+            None => Vec::new(),
+        };
+        let mut edits: Vec<Edit> = file_edits.iter().map(|(_, e)| e.clone()).collect();
+        for (k, v) in sets {
+            edits.push(Edit::parse(k, v)?);
+        }
+        apply_all(&base, &edits).map_err(|e| with_file_line(e, &file_edits))
+    }
+
+    /// The full TOML of this scenario, for a user to copy and edit.
+    pub fn to_toml(&self) -> String {
+        // Every field is a plain number, bool, string or array: serialisation cannot fail.
+        toml::to_string(self).unwrap_or_else(|e| format!("# cannot serialise: {e}\n"))
+    }
+}
+
+/// A validation error about a key that the file set gets the file's line.
+fn with_file_line(e: ConfigError, file: &[(usize, Edit)]) -> ConfigError {
+    let line = e.key().and_then(|k| {
+        let base = k.split('[').next().unwrap_or(k);
+        file.iter().rev().find(|(_, ed)| ed.key().name() == base).map(|(l, _)| *l)
+    });
+    match line {
+        Some(l) if l > 0 => at_line(l, e),
+        _ => e,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn errors_name_the_dotted_key_and_its_line() {
+        let msg = ScenarioConfig::paper1().overlay_toml("t_end = \"long\"\n").expect_err("type").to_string();
+        assert!(msg.contains("line 1") && msg.contains("t_end"), "{msg}");
+        let msg = ScenarioConfig::paper1()
+            .overlay_toml("\n[wave]\namplitude = [1, 2]\n")
+            .expect_err("len")
+            .to_string();
+        assert!(msg.contains("line 3") && msg.contains("wave.amplitude"), "{msg}");
+        let msg = ScenarioConfig::paper1().overlay_toml("dt = 0.1\ndt = 0.2\n").expect_err("dup").to_string();
+        assert!(msg.contains("line 2") && msg.contains("dt"), "{msg}");
+        let msg =
+            ScenarioConfig::paper1().overlay_toml("[estimator]\n\nh = 4.01\n").expect_err("rule").to_string();
+        assert!(msg.contains("line 3") && msg.contains("estimator.h"), "{msg}");
+    }
+
+    #[test]
+    fn the_layers_are_validated_once_so_their_order_does_not_matter() {
+        let a =
+            [("estimator.w_hi".to_string(), "0.9".to_string()), ("estimator.h".to_string(), "3".to_string())];
+        let mut b = a.clone();
+        b.reverse();
+        let ca = ScenarioConfig::from_layers("paper1", None, &a).expect("valid together");
+        assert_eq!(ScenarioConfig::from_layers("paper1", None, &b).expect("either order"), ca);
+    }
+}

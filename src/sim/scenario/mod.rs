@@ -1,0 +1,287 @@
+//! Scenarios: the configuration of a run as serde structs (TOML in files, spec §13).
+//!
+//! - this module: the schema, one struct per part of the loop;
+//! - [`presets`]: the paper's runs `paper1` and `paper2`;
+//! - [`validate`]: the rules every configuration must keep, with physical bounds that keep a run
+//!   meaningful and bounded in memory and time;
+//! - [`file`]: reading a TOML file laid over a preset, with errors that name the key and line.
+//!
+//! The dotted-key vocabulary (`wave.omega`, `corrector.mode`, …) shared by the CLI's `--set`, the
+//! GUI, the browser API and files is [`super::edit`].
+//!
+//! Units: SI, except that **angles are in degrees** here (the heading wave amplitude and the heading
+//! set-points); the simulation converts them to radians.
+
+pub mod file;
+pub mod presets;
+pub mod validate;
+
+use serde::{Deserialize, Serialize};
+
+use super::corrector::CorrectorMode;
+use super::schedule::Schedule;
+
+pub use presets::{PRESETS, force_equivalent_amplitude};
+pub use validate::multiple_of;
+
+/// Which corrector drives the thrusters; `Switch` is the paper's astatic-then-dynamical run.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ModeSetting {
+    /// Astatic (58) before `corrector.switch_time`, dynamical afterwards (paper, §5).
+    Switch,
+    /// Always astatic.
+    Astatic,
+    /// Always dynamical.
+    Dynamical,
+    /// Always off.
+    Off,
+    /// Always the fixed notch at `corrector.fixed_omega`.
+    Fixed,
+}
+
+impl ModeSetting {
+    /// The corrector modes over time: the paper's switch is astatic from 0, dynamical from
+    /// `switch_time_s`; every other setting is one mode throughout.
+    pub fn schedule(self, switch_time_s: f64) -> Schedule<CorrectorMode> {
+        let one = |m| Schedule::constant(m);
+        match self {
+            ModeSetting::Switch if switch_time_s > 0.0 => {
+                Schedule::new(vec![(0.0, CorrectorMode::Astatic), (switch_time_s, CorrectorMode::Dynamical)])
+                    .unwrap_or_else(|| one(CorrectorMode::Astatic))
+            }
+            ModeSetting::Switch | ModeSetting::Dynamical => one(CorrectorMode::Dynamical),
+            ModeSetting::Astatic => one(CorrectorMode::Astatic),
+            ModeSetting::Off => one(CorrectorMode::Off),
+            ModeSetting::Fixed => one(CorrectorMode::Fixed),
+        }
+    }
+
+    /// The configuration name (`switch`, `astatic`, …).
+    pub fn name(self) -> &'static str {
+        match self {
+            ModeSetting::Switch => "switch",
+            ModeSetting::Astatic => "astatic",
+            ModeSetting::Dynamical => "dynamical",
+            ModeSetting::Off => "off",
+            ModeSetting::Fixed => "fixed",
+        }
+    }
+}
+
+impl From<CorrectorMode> for ModeSetting {
+    fn from(m: CorrectorMode) -> Self {
+        match m {
+            CorrectorMode::Astatic => ModeSetting::Astatic,
+            CorrectorMode::Dynamical => ModeSetting::Dynamical,
+            CorrectorMode::Off => ModeSetting::Off,
+            CorrectorMode::Fixed => ModeSetting::Fixed,
+        }
+    }
+}
+
+/// When the dynamical corrector is re-tuned (spec §10).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RetunePolicy {
+    /// From ω̂ at every step.
+    EveryStep,
+    /// When |ω̂ − ω_tuned| exceeds `corrector.retune_threshold` or the set-point changes.
+    Threshold,
+    /// An oracle: tuned to the true wave frequency whenever it changes.
+    Fixed,
+}
+
+/// The heading ψ_a at which the loop P(s) is linearised for the tuning (spec §6).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PsiA {
+    /// ψ_a = ψ*, the operating point (default).
+    Setpoint,
+    /// ψ_a = y₃, the measured heading at the time of tuning.
+    Measured,
+}
+
+/// The vessel model (1).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct VesselConfig {
+    /// M \[kg, kg·m, kg·m²\], symmetric positive definite.
+    pub mass: [[f64; 3]; 3],
+    /// D \[N·s/m …\], with D + Dᵀ positive definite.
+    pub damping: [[f64; 3]; 3],
+}
+
+/// The observer gains of (5), diagonals.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ObserverConfig {
+    /// diag K1 \[N/m, N/m, N·m/rad\], > 0.
+    pub k1: [f64; 3],
+    /// diag K2 \[1/s\], > 0.
+    pub k2: [f64; 3],
+}
+
+/// The PD law (7).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ControllerConfig {
+    /// Kd, symmetric positive definite.
+    pub kd: [[f64; 3]; 3],
+    /// Kp, symmetric positive definite.
+    pub kp: [[f64; 3]; 3],
+}
+
+/// The wave disturbance η_w (57), (59).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct WaveConfig {
+    /// Amplitudes A (x \[m\], y \[m\], ψ \[deg\]), ≥ 0.
+    pub amplitude: [f64; 3],
+    /// Rows `[t_start s, ω rad/s]`, strictly increasing in time. `--set wave.omega=W` makes it `[[0, W]]`.
+    pub schedule: Schedule<f64>,
+    /// Keep the phase continuous when ω changes (otherwise `A sin(ω_new t)`, the paper's jump).
+    pub phase_continuous: bool,
+    /// Noise level: δ_i uniform in \[−noise·A_i, noise·A_i\], ≥ 0.
+    pub noise: f64,
+    /// Time a noise sample is held \[s\], a positive multiple of dt.
+    pub noise_hold: f64,
+}
+
+/// A slowly varying load d (1).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LoadConfig {
+    /// Constant load d0 \[N, N, N·m\] (current, wind).
+    pub d0: [f64; 3],
+}
+
+/// The corrector (7), its mode and tuning policy.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CorrectorConfig {
+    /// Mode, or `switch` for the paper's astatic → dynamical run.
+    pub mode: ModeSetting,
+    /// Time of the switch in `switch` mode \[s\].
+    pub switch_time: f64,
+    /// Notch frequency of the `fixed` mode \[rad/s\].
+    pub fixed_omega: f64,
+    /// Re-tuning policy of the dynamical corrector.
+    pub retune: RetunePolicy,
+    /// Threshold of the `threshold` policy \[rad/s\].
+    pub retune_threshold: f64,
+    /// Heading of the linearisation used by the tuning.
+    pub psi_a: PsiA,
+    /// α_i (2×2 Hurwitz, rows), per channel.
+    pub alpha: [[[f64; 2]; 2]; 3],
+    /// γ_i (1×2), per channel; (α_i, γ_i) observable.
+    pub gamma: [[f64; 2]; 3],
+}
+
+/// The frequency estimator (37)–(51).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EstimatorConfig {
+    /// Delay h \[s\], a multiple of dt, with ω̄h < π.
+    pub h: f64,
+    /// Gradient gain K (> 0).
+    pub gain: f64,
+    /// ω̲ \[rad/s\], 0 < ω̲ < ω̄.
+    pub w_lo: f64,
+    /// ω̄ \[rad/s\].
+    pub w_hi: f64,
+    /// ω̂(0) \[rad/s\], within \[ω̲, ω̄\].
+    pub w_init: f64,
+    /// Power-normalised gradient (true) or the paper's raw gradient (44).
+    pub normalized: bool,
+    /// Time constant of the power estimate \[s\] (> 0).
+    pub tp: f64,
+    /// Regularisation ε (≥ 0).
+    pub eps: f64,
+    /// Band-pass pre-filter on ỹ.
+    pub prefilter: bool,
+    /// Damping ζ of the pre-filter (> 0).
+    pub prefilter_zeta: f64,
+    /// Channels of ỹ used (x, y, ψ); at least one.
+    pub channels: [bool; 3],
+}
+
+/// Everything a run needs (spec §13). Build one with [`ScenarioConfig::preset`] or from TOML.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ScenarioConfig {
+    /// Name, for display.
+    pub name: String,
+    /// Duration of a headless run \[s\].
+    pub t_end: f64,
+    /// Fixed step of RK4 and of the estimator \[s\].
+    pub dt: f64,
+    /// Seed of the measurement noise.
+    pub seed: u64,
+    /// Rows `[t s, x m, y m, ψ deg]`, strictly increasing in time.
+    pub setpoints: Schedule<[f64; 3]>,
+    /// The vessel.
+    pub vessel: VesselConfig,
+    /// The observer.
+    pub observer: ObserverConfig,
+    /// The PD law.
+    pub controller: ControllerConfig,
+    /// The wave.
+    pub wave: WaveConfig,
+    /// The slowly varying load.
+    pub load: LoadConfig,
+    /// The corrector.
+    pub corrector: CorrectorConfig,
+    /// The frequency estimator.
+    pub estimator: EstimatorConfig,
+}
+
+impl ScenarioConfig {
+    /// The number of fixed steps of a headless run: the whole steps that fit in `t_end`, so that a
+    /// run never goes past it (to 1e-9 of a step, so that 1000 s at 0.05 s is 20 000 steps).
+    pub fn steps(&self) -> u64 {
+        (self.t_end / self.dt + 1e-9).floor().max(0.0) as u64
+    }
+
+    /// The time a headless run ends at: `steps() · dt` (≤ `t_end`).
+    pub fn end_time(&self) -> f64 {
+        self.steps() as f64 * self.dt
+    }
+
+    /// The set-point η* active at time t (x, y \[m\], ψ \[deg\] as configured).
+    pub fn setpoint_at(&self, t_s: f64) -> [f64; 3] {
+        *self.setpoints.at(t_s)
+    }
+
+    /// The wave frequency the schedule asks for at time t \[rad/s\].
+    pub fn omega_at(&self, t_s: f64) -> f64 {
+        *self.wave.schedule.at(t_s)
+    }
+
+    /// The corrector mode active at time t.
+    pub fn mode_at(&self, t_s: f64) -> CorrectorMode {
+        *self.corrector.mode.schedule(self.corrector.switch_time).at(t_s)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn presets_are_valid_and_round_trip_through_toml() {
+        for name in PRESETS {
+            let c = ScenarioConfig::preset(name).expect("preset");
+            c.validate().expect("valid");
+            assert_eq!(ScenarioConfig::from_toml(&c.to_toml()).expect("parse"), c);
+        }
+    }
+
+    #[test]
+    fn amplitudes_are_the_force_equivalent_ones_of_spec_10() {
+        let a = ScenarioConfig::paper1().wave.amplitude;
+        assert!((a[0] - 2.729).abs() < 1e-3 && (a[1] - 1.750).abs() < 1e-3);
+        assert!((a[2].to_radians() - 0.02576).abs() < 1e-5);
+        assert!((ScenarioConfig::paper2().wave.amplitude[1] - 2.917).abs() < 1e-3);
+    }
+}

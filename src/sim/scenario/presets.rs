@@ -1,0 +1,93 @@
+//! The paper's runs (spec §13): `paper1` (constant sea, astatic → dynamical at 200 s, a new
+//! set-point at 500 s) and `paper2` (the sea changes from 0.455 to 0.3 rad/s at 300 s, with 20 %
+//! measurement noise).
+
+use super::super::controller::{PAPER_KD, PAPER_KP};
+use super::super::corrector::{PAPER_ALPHA, PAPER_GAMMA};
+use super::super::error::ConfigError;
+use super::super::observer::{PAPER_K1, PAPER_K2};
+use super::super::schedule::Schedule;
+use super::super::vessel::{NORTHERN_CLIPPER_D, NORTHERN_CLIPPER_M};
+use super::{
+    ControllerConfig, CorrectorConfig, EstimatorConfig, LoadConfig, ModeSetting, ObserverConfig, PsiA,
+    RetunePolicy, ScenarioConfig, VesselConfig, WaveConfig,
+};
+
+/// Names of the presets.
+pub const PRESETS: [&str; 2] = ["paper1", "paper2"];
+
+/// The force-equivalent motion amplitude `A_i = F_i/(ω0² M_ii)` of spec §10 (erratum E22), with the
+/// heading in degrees.
+pub fn force_equivalent_amplitude(force: [f64; 3], omega0: f64) -> [f64; 3] {
+    let a = |i: usize| force[i] / (omega0 * omega0 * NORTHERN_CLIPPER_M[i][i]);
+    [a(0), a(1), a(2).to_degrees()]
+}
+
+impl ScenarioConfig {
+    /// `paper1`: constant ω = 0.455 rad/s, no noise, switch at 200 s (spec §13).
+    pub fn paper1() -> Self {
+        Self {
+            name: "paper1".into(),
+            t_end: 1000.0,
+            dt: 0.05,
+            seed: 1,
+            setpoints: Schedule::new(vec![(0.0, [10.0, 20.0, 30.0]), (500.0, [30.0, 30.0, 15.0])])
+                .unwrap_or_else(|| Schedule::constant([10.0, 20.0, 30.0])),
+            vessel: VesselConfig { mass: NORTHERN_CLIPPER_M, damping: NORTHERN_CLIPPER_D },
+            observer: ObserverConfig { k1: PAPER_K1, k2: PAPER_K2 },
+            controller: ControllerConfig { kd: PAPER_KD, kp: PAPER_KP },
+            wave: WaveConfig {
+                amplitude: force_equivalent_amplitude([3e6, 3e6, 2e7], 0.455),
+                schedule: Schedule::constant(0.455),
+                phase_continuous: false,
+                noise: 0.0,
+                noise_hold: 0.1,
+            },
+            load: LoadConfig { d0: [0.0; 3] },
+            corrector: CorrectorConfig {
+                mode: ModeSetting::Switch,
+                switch_time: 200.0,
+                fixed_omega: 0.455,
+                retune: RetunePolicy::EveryStep,
+                retune_threshold: 1e-4,
+                psi_a: PsiA::Setpoint,
+                alpha: PAPER_ALPHA,
+                gamma: PAPER_GAMMA,
+            },
+            estimator: EstimatorConfig {
+                h: 4.0,
+                gain: 0.1,
+                w_lo: 0.2,
+                w_hi: 0.7,
+                w_init: 0.6,
+                normalized: true,
+                tp: 15.0,
+                eps: 1e-12,
+                prefilter: false,
+                prefilter_zeta: 0.5,
+                channels: [true; 3],
+            },
+        }
+    }
+
+    /// `paper2`: ω = 0.455 → 0.3 at 300 s (phase jump), sway force 5e6 N, 20 % uniform noise held
+    /// 0.1 s, seed 1 (spec §13).
+    pub fn paper2() -> Self {
+        let mut c = Self::paper1();
+        c.name = "paper2".into();
+        c.wave.amplitude = force_equivalent_amplitude([3e6, 5e6, 2e7], 0.455);
+        c.wave.schedule =
+            Schedule::new(vec![(0.0, 0.455), (300.0, 0.3)]).unwrap_or_else(|| Schedule::constant(0.455));
+        c.wave.noise = 0.2;
+        c
+    }
+
+    /// A preset by name (`paper1`, `paper2`).
+    pub fn preset(name: &str) -> Result<Self, ConfigError> {
+        match name {
+            "paper1" => Ok(Self::paper1()),
+            "paper2" => Ok(Self::paper2()),
+            other => Err(ConfigError::UnknownPreset(super::super::error::clip(other, 40))),
+        }
+    }
+}

@@ -1,0 +1,313 @@
+//! The rules a configuration must keep. Every key has physical bounds that make a run meaningful
+//! and bounded in memory and time: the step dt and the delays h/dt, t_end/dt (buffers and step
+//! counts), frequencies, gains, set-points and the conditioning of the matrices. The same rules
+//! apply to every input — the GUI, `dpLab.set`, `--set`, files and links — because every change
+//! reaches the simulation through [`ScenarioConfig::validate`].
+//!
+//! A broken rule is a [`ConfigError::Invalid`] naming the dotted key, the rule (with its bound and
+//! unit) and the value.
+
+use nalgebra::Matrix3;
+
+use super::super::error::{ConfigError, num};
+use super::ScenarioConfig;
+
+/// Bounds, in one place so that messages, the GUI and the browser fuzz test agree.
+pub mod bounds {
+    /// Step dt \[s\]: below 1 ms the buffers and step counts of a run grow without use; above 1 s
+    /// RK4 no longer resolves the wave.
+    pub const DT_S: (f64, f64) = (1e-3, 1.0);
+    /// Longest headless run \[s\].
+    pub const T_END_MAX_S: f64 = 1e7;
+    /// Most steps of a headless run (about 4 minutes natively).
+    pub const STEPS_MAX: f64 = 1e8;
+    /// Set-point positions \[m\] (10 km around the origin).
+    pub const POSITION_M: f64 = 1e4;
+    /// Set-point headings \[deg\].
+    pub const HEADING_DEG: f64 = 360.0;
+    /// Rows of a schedule.
+    pub const ROWS_MAX: usize = 1000;
+    /// Schedule times \[s\].
+    pub const TIME_MAX_S: f64 = 1e7;
+    /// Wave frequencies and notch frequencies \[rad/s\] (periods 0.6 s … 10 min).
+    pub const OMEGA_RAD_S: (f64, f64) = (0.01, 10.0);
+    /// Wave amplitudes in x and y \[m\].
+    pub const AMPLITUDE_M: f64 = 100.0;
+    /// Heading wave amplitude \[deg\].
+    pub const AMPLITUDE_DEG: f64 = 45.0;
+    /// Noise level (fraction of the amplitude).
+    pub const NOISE_MAX: f64 = 10.0;
+    /// Noise hold \[s\].
+    pub const NOISE_HOLD_MAX_S: f64 = 1000.0;
+    /// Constant load: forces \[N\], moment \[N·m\].
+    pub const LOAD: (f64, f64) = (1e8, 1e10);
+    /// Estimator delay h \[s\] and its length in steps (the estimator keeps 2h/dt samples).
+    pub const H_MAX_S: f64 = 100.0;
+    /// Most estimator delay steps h/dt.
+    pub const H_STEPS_MAX: u64 = 100_000;
+    /// Estimator gain K.
+    pub const GAIN: (f64, f64) = (1e-6, 1e3);
+    /// Power time constant \[s\].
+    pub const TP_S: (f64, f64) = (0.01, 1e4);
+    /// Regularisation ε.
+    pub const EPS_MAX: f64 = 1.0;
+    /// Damping of the pre-filter.
+    pub const ZETA: (f64, f64) = (0.01, 10.0);
+    /// Eigenvalues of Kp and Kd.
+    pub const GAIN_EIGEN: (f64, f64) = (1.0, 1e14);
+    /// Observer K1 \[N/m …\] and K2 \[1/s\].
+    pub const K1: (f64, f64) = (1e-6, 1e12);
+    /// See [`K1`].
+    pub const K2: (f64, f64) = (1e-3, 100.0);
+    /// Entries of M and D.
+    pub const MATRIX_ENTRY: f64 = 1e13;
+    /// Largest condition number of M.
+    pub const MASS_COND: f64 = 1e12;
+    /// Entries of α.
+    pub const ALPHA_ENTRY: f64 = 1e3;
+    /// Entries of γ.
+    pub const GAMMA_ENTRY: f64 = 1e6;
+    /// Retune threshold \[rad/s\].
+    pub const RETUNE_THRESHOLD_MAX: f64 = 10.0;
+    /// Length of a scenario name.
+    pub const NAME_MAX: usize = 64;
+}
+
+/// `Some(n)` if `value = n·dt` for an integer n ≥ 1 (to 1e-9 relative).
+pub fn multiple_of(value: f64, dt: f64) -> Option<u64> {
+    if !(value > 0.0 && dt > 0.0 && value.is_finite() && dt.is_finite()) {
+        return None;
+    }
+    let n = (value / dt).round();
+    (n >= 1.0 && n < 1e15 && ((value / dt) - n).abs() <= 1e-9 * n.max(1.0)).then_some(n as u64)
+}
+
+fn rule(ok: bool, field: &str, rule: &str, value: &dyn std::fmt::Debug) -> Result<(), ConfigError> {
+    if ok { Ok(()) } else { Err(ConfigError::invalid(field, rule, value)) }
+}
+
+fn finite(field: &str, values: &[f64]) -> Result<(), ConfigError> {
+    match values.iter().find(|v| !v.is_finite()) {
+        Some(v) => Err(ConfigError::invalid(field, "must be a finite number (no NaN or infinity)", v)),
+        None => Ok(()),
+    }
+}
+
+/// `lo ≤ v ≤ hi`, finite, with a message that gives the bounds and the unit.
+fn within(field: &str, v: f64, lo: f64, hi: f64, unit: &str) -> Result<(), ConfigError> {
+    finite(field, &[v])?;
+    rule(lo <= v && v <= hi, field, &format!("must be in [{}, {}]{}", num(lo), num(hi), unit_sep(unit)), &v)
+}
+
+fn unit_sep(unit: &str) -> String {
+    if unit.is_empty() { String::new() } else { format!(" {unit}") }
+}
+
+fn all_within(field: &str, v: &[f64], lo: f64, hi: f64, unit: &str) -> Result<(), ConfigError> {
+    v.iter().try_for_each(|&x| within(field, x, lo, hi, unit))
+}
+
+fn flat<const N: usize, const M: usize>(m: &[[f64; N]; M]) -> Vec<f64> {
+    m.iter().flatten().copied().collect()
+}
+
+impl ScenarioConfig {
+    /// Checks every rule; the error names the first field that breaks one.
+    pub fn validate(&self) -> Result<(), ConfigError> {
+        use bounds::*;
+        rule(
+            self.name.chars().count() <= NAME_MAX && !self.name.chars().any(char::is_control),
+            "name",
+            &format!("must be at most {NAME_MAX} characters, without control characters"),
+            &super::super::error::clip(&self.name, 40),
+        )?;
+        within("dt", self.dt, DT_S.0, DT_S.1, "s")?;
+        within("t_end", self.t_end, self.dt, T_END_MAX_S, "s (and ≥ dt)")?;
+        rule(
+            self.t_end / self.dt <= STEPS_MAX,
+            "t_end",
+            &format!("t_end/dt must be ≤ {} steps", num(STEPS_MAX)),
+            &(self.t_end / self.dt),
+        )?;
+        rule(self.seed <= i64::MAX as u64, "seed", "must be ≤ 9223372036854775807", &self.seed)?;
+
+        self.validate_setpoints()?;
+        self.validate_model()?;
+        self.validate_wave()?;
+        self.validate_corrector()?;
+        self.validate_estimator()
+    }
+
+    fn validate_setpoints(&self) -> Result<(), ConfigError> {
+        use bounds::*;
+        let f = "setpoints";
+        rule(
+            self.setpoints.len() <= ROWS_MAX,
+            f,
+            &format!("at most {ROWS_MAX} rows"),
+            &self.setpoints.len(),
+        )?;
+        schedule_times(f, self.setpoints.times())?;
+        for (_, [x, y, psi]) in self.setpoints.rows() {
+            all_within(f, &[*x, *y], -POSITION_M, POSITION_M, "m (x, y)")?;
+            within(f, *psi, -HEADING_DEG, HEADING_DEG, "deg (ψ)")?;
+        }
+        Ok(())
+    }
+
+    fn validate_model(&self) -> Result<(), ConfigError> {
+        use bounds::*;
+        let m = &self.vessel.mass;
+        all_within("vessel.mass", &flat(m), -MATRIX_ENTRY, MATRIX_ENTRY, "")?;
+        symmetric_positive_definite(m, "vessel.mass", (f64::MIN_POSITIVE, f64::INFINITY))?;
+        let mm = Matrix3::from_fn(|i, j| m[i][j]);
+        let eig = mm.symmetric_eigenvalues();
+        let cond = eig.max() / eig.min();
+        rule(
+            cond <= MASS_COND,
+            "vessel.mass",
+            &format!("condition number must be ≤ {}", num(MASS_COND)),
+            &cond,
+        )?;
+        let d = &self.vessel.damping;
+        all_within("vessel.damping", &flat(d), -MATRIX_ENTRY, MATRIX_ENTRY, "")?;
+        let d_sym: [[f64; 3]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| d[i][j] + d[j][i]));
+        if Matrix3::from_fn(|i, j| d_sym[i][j]).cholesky().is_none() {
+            return Err(ConfigError::invalid("vessel.damping", "D + Dᵀ must be positive definite", d));
+        }
+        all_within("observer.k1", &self.observer.k1, K1.0, K1.1, "")?;
+        all_within("observer.k2", &self.observer.k2, K2.0, K2.1, "1/s")?;
+        symmetric_positive_definite(&self.controller.kd, "controller.kd", GAIN_EIGEN)?;
+        symmetric_positive_definite(&self.controller.kp, "controller.kp", GAIN_EIGEN)?;
+        let l = self.load.d0;
+        all_within("load.d0", &l[..2], -LOAD.0, LOAD.0, "N (X, Y)")?;
+        within("load.d0", l[2], -LOAD.1, LOAD.1, "N·m (N)")
+    }
+
+    fn validate_wave(&self) -> Result<(), ConfigError> {
+        use bounds::*;
+        let w = &self.wave;
+        all_within("wave.amplitude", &w.amplitude[..2], 0.0, AMPLITUDE_M, "m (x, y)")?;
+        within("wave.amplitude", w.amplitude[2], 0.0, AMPLITUDE_DEG, "deg (ψ)")?;
+        let f = "wave.schedule";
+        rule(w.schedule.len() <= ROWS_MAX, f, &format!("at most {ROWS_MAX} rows"), &w.schedule.len())?;
+        schedule_times(f, w.schedule.times())?;
+        for (_, omega) in w.schedule.rows() {
+            within(f, *omega, OMEGA_RAD_S.0, OMEGA_RAD_S.1, "rad/s (ω)")?;
+        }
+        within("wave.noise", w.noise, 0.0, NOISE_MAX, "(a fraction of the amplitude)")?;
+        within("wave.noise_hold", w.noise_hold, self.dt, NOISE_HOLD_MAX_S, "s")?;
+        rule(
+            multiple_of(w.noise_hold, self.dt).is_some(),
+            "wave.noise_hold",
+            "must be a positive multiple of dt",
+            &[w.noise_hold, self.dt],
+        )
+    }
+
+    fn validate_corrector(&self) -> Result<(), ConfigError> {
+        use bounds::*;
+        let c = &self.corrector;
+        within("corrector.switch_time", c.switch_time, 0.0, TIME_MAX_S, "s")?;
+        within("corrector.fixed_omega", c.fixed_omega, OMEGA_RAD_S.0, OMEGA_RAD_S.1, "rad/s")?;
+        within("corrector.retune_threshold", c.retune_threshold, 0.0, RETUNE_THRESHOLD_MAX, "rad/s")?;
+        for i in 0..3 {
+            let a = c.alpha[i];
+            let field = format!("corrector.alpha[{i}]");
+            all_within(&field, &flat(&a), -ALPHA_ENTRY, ALPHA_ENTRY, "")?;
+            let (tr, det) = (a[0][0] + a[1][1], a[0][0] * a[1][1] - a[0][1] * a[1][0]);
+            rule(tr < 0.0 && det > 0.0, &field, "must be Hurwitz (trace < 0, det > 0)", &a)?;
+            let g = c.gamma[i];
+            let field = format!("corrector.gamma[{i}]");
+            all_within(&field, &g, -GAMMA_ENTRY, GAMMA_ENTRY, "")?;
+            // Observability of (α_i, γ_i): det [γ; γα] ≠ 0, relative to the sizes involved.
+            let ga = [g[0] * a[0][0] + g[1] * a[1][0], g[0] * a[0][1] + g[1] * a[1][1]];
+            let obs = g[0] * ga[1] - g[1] * ga[0];
+            let scale = (g[0].abs() + g[1].abs()) * (ga[0].abs() + ga[1].abs());
+            rule(
+                obs.abs() > 1e-12 * scale && scale > 0.0,
+                &field,
+                "(alpha_i, gamma_i) must be observable",
+                &g,
+            )?;
+        }
+        Ok(())
+    }
+
+    fn validate_estimator(&self) -> Result<(), ConfigError> {
+        use bounds::*;
+        let e = &self.estimator;
+        within("estimator.w_lo", e.w_lo, OMEGA_RAD_S.0, OMEGA_RAD_S.1, "rad/s")?;
+        within("estimator.w_hi", e.w_hi, OMEGA_RAD_S.0, OMEGA_RAD_S.1, "rad/s")?;
+        rule(e.w_lo < e.w_hi, "estimator.w_lo", "must be < estimator.w_hi", &[e.w_lo, e.w_hi])?;
+        within("estimator.h", e.h, self.dt, H_MAX_S, "s (and ≥ dt)")?;
+        let steps = multiple_of(e.h, self.dt);
+        rule(steps.is_some(), "estimator.h", "must be a multiple of dt", &[e.h, self.dt])?;
+        rule(
+            steps.is_some_and(|n| n <= H_STEPS_MAX),
+            "estimator.h",
+            &format!("h/dt must be ≤ {H_STEPS_MAX} steps"),
+            &(e.h / self.dt),
+        )?;
+        rule(
+            e.w_hi * e.h < std::f64::consts::PI,
+            "estimator.w_hi",
+            "w_hi·h must be < π (arccos must stay a bijection)",
+            &(e.w_hi * e.h),
+        )?;
+        finite("estimator.w_init", &[e.w_init])?;
+        rule(
+            e.w_init >= e.w_lo && e.w_init <= e.w_hi,
+            "estimator.w_init",
+            "must lie in [w_lo, w_hi]",
+            &e.w_init,
+        )?;
+        within("estimator.gain", e.gain, GAIN.0, GAIN.1, "")?;
+        within("estimator.tp", e.tp, TP_S.0, TP_S.1, "s")?;
+        within("estimator.eps", e.eps, 0.0, EPS_MAX, "")?;
+        within("estimator.prefilter_zeta", e.prefilter_zeta, ZETA.0, ZETA.1, "")?;
+        rule(
+            e.channels.iter().any(|&c| c),
+            "estimator.channels",
+            "at least one channel must be used",
+            &e.channels,
+        )
+    }
+}
+
+/// Times of a schedule: finite, in [0, 1e7] s, strictly increasing.
+fn schedule_times(field: &str, times: impl Iterator<Item = f64>) -> Result<(), ConfigError> {
+    let mut prev: Option<f64> = None;
+    for t in times {
+        within(field, t, 0.0, bounds::TIME_MAX_S, "s (row times)")?;
+        if let Some(p) = prev {
+            rule(t > p, field, "times must be strictly increasing", &[p, t])?;
+        }
+        prev = Some(t);
+    }
+    Ok(())
+}
+
+/// Symmetric (to 1e-12 relative) and positive definite with eigenvalues in `eig`.
+fn symmetric_positive_definite(m: &[[f64; 3]; 3], field: &str, eig: (f64, f64)) -> Result<(), ConfigError> {
+    finite(field, &flat(m))?;
+    for i in 0..3 {
+        for j in 0..i {
+            let scale = m[i][j].abs().max(m[j][i].abs()).max(f64::MIN_POSITIVE);
+            if (m[i][j] - m[j][i]).abs() > 1e-12 * scale {
+                return Err(ConfigError::invalid(field, "must be symmetric", m));
+            }
+        }
+    }
+    let mat = Matrix3::from_fn(|i, j| m[i][j]);
+    if mat.cholesky().is_none() {
+        return Err(ConfigError::invalid(field, "must be positive definite", m));
+    }
+    let e = mat.symmetric_eigenvalues();
+    rule(
+        e.min() >= eig.0 && e.max() <= eig.1,
+        field,
+        &format!("eigenvalues must be in [{}, {}]", num(eig.0), num(eig.1)),
+        &[e.min(), e.max()],
+    )
+}

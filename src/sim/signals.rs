@@ -1,0 +1,175 @@
+//! The signal table: every logged quantity once, with its name (the CSV column of spec §15), unit,
+//! meaning, how to read it from a [`Sample`], and the magnitude beyond which the run counts as
+//! diverged. The CSV header and rows, the plot series, `dpLab.state()` and the names in a
+//! divergence error all come from here, so adding a signal is one entry.
+
+use super::sample::Sample;
+
+/// How a signal is written in the CSV.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Format {
+    /// A real number, `{:.15e}` (16 significant digits).
+    Real,
+    /// A small integer code (the corrector mode of spec §15).
+    Code,
+}
+
+/// One logged quantity.
+#[derive(Debug, Clone, Copy)]
+pub struct Signal {
+    /// Column name of spec §15 (units in the name where the spec puts them).
+    pub name: &'static str,
+    /// Unit, for axes and legends (`""` for codes).
+    pub unit: &'static str,
+    /// What it is, in the paper's terms (hover text).
+    pub description: &'static str,
+    /// Reads it from a sample.
+    pub read: fn(&Sample) -> f64,
+    /// Largest magnitude of a run that has not diverged (a blow-up, not only NaN, stops the run).
+    pub bound: f64,
+    /// How the CSV writes it.
+    pub format: Format,
+}
+
+/// Positions: 1000 km is far beyond any DP operation, yet reached within seconds by an unstable loop.
+const POSITION_BOUND_M: f64 = 1e6;
+/// Headings \[rad\]: 160 turns.
+const HEADING_BOUND_RAD: f64 = 1e3;
+/// Speeds \[m/s\] and yaw rates \[rad/s\].
+const SPEED_BOUND: f64 = 1e3;
+/// Forces \[N\] and moments \[N·m\]: 10⁴ times the largest thrust the presets ever ask for.
+const FORCE_BOUND: f64 = 1e13;
+/// Frequencies \[rad/s\].
+const FREQUENCY_BOUND: f64 = 1e3;
+
+const fn real(
+    name: &'static str,
+    unit: &'static str,
+    description: &'static str,
+    read: fn(&Sample) -> f64,
+    bound: f64,
+) -> Signal {
+    Signal { name, unit, description, read, bound, format: Format::Real }
+}
+
+/// Every logged signal, in the column order of spec §15.
+pub const SIGNALS: [Signal; 35] = [
+    real("t", "s", "simulated time t_k", |s| s.t, f64::INFINITY),
+    real("eta_x_m", "m", "north position x of η", |s| s.eta.x, POSITION_BOUND_M),
+    real("eta_y_m", "m", "east position y of η", |s| s.eta.y, POSITION_BOUND_M),
+    real("eta_psi_rad", "rad", "heading ψ of η", |s| s.eta.z, HEADING_BOUND_RAD),
+    real("eta_hat_x_m", "m", "observer estimate x̂ (5)", |s| s.eta_hat.x, POSITION_BOUND_M),
+    real("eta_hat_y_m", "m", "observer estimate ŷ (5)", |s| s.eta_hat.y, POSITION_BOUND_M),
+    real("eta_hat_psi_rad", "rad", "observer estimate ψ̂ (5)", |s| s.eta_hat.z, HEADING_BOUND_RAD),
+    real("nu_u_mps", "m/s", "surge speed u of ν", |s| s.nu.x, SPEED_BOUND),
+    real("nu_v_mps", "m/s", "sway speed v of ν", |s| s.nu.y, SPEED_BOUND),
+    real("nu_r_radps", "rad/s", "yaw rate r of ν", |s| s.nu.z, SPEED_BOUND),
+    real("nu_hat_u_mps", "m/s", "observer estimate û (5)", |s| s.nu_hat.x, SPEED_BOUND),
+    real("nu_hat_v_mps", "m/s", "observer estimate v̂ (5)", |s| s.nu_hat.y, SPEED_BOUND),
+    real("nu_hat_r_radps", "rad/s", "observer estimate r̂ (5)", |s| s.nu_hat.z, SPEED_BOUND),
+    real("tau_X_N", "N", "thrust τ_X = τ_dp + τ_f, surge (7)", |s| s.tau.x, FORCE_BOUND),
+    real("tau_Y_N", "N", "thrust τ_Y, sway (7)", |s| s.tau.y, FORCE_BOUND),
+    real("tau_N_Nm", "N·m", "thrust moment τ_N, yaw (7)", |s| s.tau.z, FORCE_BOUND),
+    real("tau_f_X_N", "N", "corrector output τ_f, surge (8)", |s| s.tau_f.x, FORCE_BOUND),
+    real("tau_f_Y_N", "N", "corrector output τ_f, sway (8)", |s| s.tau_f.y, FORCE_BOUND),
+    real("tau_f_N_Nm", "N·m", "corrector output τ_f, yaw (8)", |s| s.tau_f.z, FORCE_BOUND),
+    real("y_x_m", "m", "measured x, y = η + η_w", |s| s.y.x, POSITION_BOUND_M),
+    real("y_y_m", "m", "measured y", |s| s.y.y, POSITION_BOUND_M),
+    real("y_psi_rad", "rad", "measured heading", |s| s.y.z, HEADING_BOUND_RAD),
+    real("ytilde_x_m", "m", "residual ỹ = y − η̂, x", |s| s.y_tilde.x, POSITION_BOUND_M),
+    real("ytilde_y_m", "m", "residual ỹ, y", |s| s.y_tilde.y, POSITION_BOUND_M),
+    real("ytilde_psi_rad", "rad", "residual ỹ, ψ", |s| s.y_tilde.z, HEADING_BOUND_RAD),
+    real("eta_w_x", "m", "wave motion plus noise η_w, x (57)", |s| s.eta_w.x, POSITION_BOUND_M),
+    real("eta_w_y", "m", "wave motion plus noise η_w, y (57)", |s| s.eta_w.y, POSITION_BOUND_M),
+    real("eta_w_psi", "rad", "wave motion plus noise η_w, ψ (57)", |s| s.eta_w.z, HEADING_BOUND_RAD),
+    real("eta_star_x_m", "m", "set-point x*", |s| s.eta_star.x, POSITION_BOUND_M),
+    real("eta_star_y_m", "m", "set-point y*", |s| s.eta_star.y, POSITION_BOUND_M),
+    real("eta_star_psi_rad", "rad", "set-point ψ*", |s| s.eta_star.z, HEADING_BOUND_RAD),
+    real("w_true", "rad/s", "true wave frequency ω", |s| s.w_true, FREQUENCY_BOUND),
+    real("omega_hat", "rad/s", "estimated wave frequency ω̂ (37)–(51)", |s| s.omega_hat, FREQUENCY_BOUND),
+    real("w_tuned", "rad/s", "frequency the corrector is tuned to", |s| s.w_tuned, FREQUENCY_BOUND),
+    Signal {
+        name: "mode",
+        unit: "",
+        description: "corrector mode: 0 astatic, 1 dynamical, 2 off, 3 fixed notch",
+        read: |s| f64::from(s.mode.code()),
+        bound: f64::INFINITY,
+        format: Format::Code,
+    },
+];
+
+/// The index in [`SIGNALS`] of a name; usable in constants, where a wrong name is a compile error.
+pub const fn signal_index(name: &str) -> usize {
+    let mut i = 0;
+    while i < SIGNALS.len() {
+        if str_eq(SIGNALS[i].name, name) {
+            return i;
+        }
+        i += 1;
+    }
+    panic!("no such signal")
+}
+
+const fn str_eq(a: &str, b: &str) -> bool {
+    let (a, b) = (a.as_bytes(), b.as_bytes());
+    if a.len() != b.len() {
+        return false;
+    }
+    let mut i = 0;
+    while i < a.len() {
+        if a[i] != b[i] {
+            return false;
+        }
+        i += 1;
+    }
+    true
+}
+
+/// The signal of a name.
+pub fn signal(name: &str) -> Option<&'static Signal> {
+    SIGNALS.iter().find(|s| s.name == name)
+}
+
+/// The CSV header of spec §15.
+pub fn csv_header() -> String {
+    SIGNALS.iter().map(|s| s.name).collect::<Vec<_>>().join(",")
+}
+
+/// Appends one CSV row of spec §15 (SI units, 16 significant digits, newline-terminated).
+pub fn write_csv_row(s: &Sample, out: &mut String) {
+    use std::fmt::Write;
+    for (i, sig) in SIGNALS.iter().enumerate() {
+        let v = (sig.read)(s);
+        let sep = if i == 0 { "" } else { "," };
+        // Writing to a String cannot fail.
+        let _ = match sig.format {
+            Format::Real => write!(out, "{sep}{v:.15e}"),
+            Format::Code => write!(out, "{sep}{}", v as i64),
+        };
+    }
+    out.push('\n');
+}
+
+/// The first signal of a sample that is not finite or beyond its bound, with its value.
+pub fn first_out_of_bounds(s: &Sample) -> Option<(&'static Signal, f64)> {
+    SIGNALS.iter().find_map(|sig| {
+        let v = (sig.read)(s);
+        (!v.is_finite() || v.abs() > sig.bound).then_some((sig, v))
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn names_are_unique_and_the_header_is_spec_15() {
+        let header = csv_header();
+        assert!(header.starts_with("t,eta_x_m,eta_y_m,eta_psi_rad,eta_hat_x_m"));
+        assert!(header.ends_with("eta_star_psi_rad,w_true,omega_hat,w_tuned,mode"));
+        let mut names: Vec<_> = SIGNALS.iter().map(|s| s.name).collect();
+        names.sort_unstable();
+        names.dedup();
+        assert_eq!(names.len(), SIGNALS.len());
+    }
+}
