@@ -144,9 +144,17 @@ fn bad_input_exits_non_zero_naming_the_key_and_what_is_allowed() {
 }
 
 #[test]
-fn a_diverging_run_exits_non_zero_saying_when_and_what() {
-    fails_with(
-        &["run", "--set", "controller.kp=[[2.13e11,0,0],[0,9.9e10,0],[0,0,4.49e13]]", "--set", "t_end=200"],
-        &["diverged at t =", "is not finite"],
-    );
+fn a_diverging_run_exits_1_saying_when_and_what() {
+    let o = dp_sim(&[
+        "run",
+        "--set",
+        "controller.kp=[[2.13e11,0,0],[0,9.9e10,0],[0,0,4.49e13]]",
+        "--set",
+        "t_end=200",
+    ]);
+    assert_eq!(o.status.code(), Some(1), "a diverged run (not a usage error): {}", stderr(&o));
+    let e = stderr(&o);
+    for n in ["error: ", "diverged at t =", "is not finite"] {
+        assert!(e.contains(n), "stderr `{e}` lacks `{n}`");
+    }
 }

@@ -1,13 +1,24 @@
 //! `dp-sim`: headless runs of DP Lab scenarios (see `dp-sim --help`).
+//!
+//! Errors print as `error: …` on stderr. Exit status: 0 success (also when the reader of stdout
+//! goes away), 1 the run diverged or an output could not be written, 2 bad usage or configuration.
 
 #[cfg(not(target_arch = "wasm32"))]
 fn main() {
     use clap::Parser;
-    let cli = dp_lab::cli::Cli::parse();
-    if let Err(e) = dp_lab::cli::run(cli) {
-        eprintln!("error: {e:#}");
-        std::process::exit(2);
-    }
+    let code = match dp_lab::cli::Cli::try_parse() {
+        Err(e) => dp_lab::cli::report_clap(&e),
+        Ok(cli) => match dp_lab::cli::run(cli) {
+            Ok(()) => 0,
+            Err(failure) => {
+                if let Some(e) = failure.error() {
+                    dp_lab::cli::say(&format!("error: {e:#}"));
+                }
+                failure.exit_code()
+            }
+        },
+    };
+    std::process::exit(code);
 }
 
 /// The CLI is native only. On wasm32 this binary is empty, so that `cargo clippy --bins --target
