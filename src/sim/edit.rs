@@ -260,6 +260,16 @@ pub fn get_value<T: serde::Serialize>(v: T) -> String {
 /// Applies edits in order and validates once at the end: the outcome does not depend on the order
 /// of edits to different keys. On error `c` is unchanged.
 pub fn apply_all(c: &ScenarioConfig, edits: &[Edit]) -> Result<ScenarioConfig, ConfigError> {
+    // Two keys write the same field: in one batch their order would decide, so refuse the pair.
+    for (a, b) in [(Key::WaveOmega, Key::WaveSchedule), (Key::Setpoint, Key::Setpoints)] {
+        if edits.iter().any(|e| e.key() == a) && edits.iter().any(|e| e.key() == b) {
+            return Err(ConfigError::invalid(
+                a.name(),
+                format!("cannot be given together with {} (both set the same schedule): give one", b.name()),
+                "both",
+            ));
+        }
+    }
     let mut next = c.clone();
     for e in edits {
         e.apply_to(&mut next);

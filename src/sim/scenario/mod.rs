@@ -237,10 +237,12 @@ pub struct ScenarioConfig {
 }
 
 impl ScenarioConfig {
-    /// The number of fixed steps of a headless run: the whole steps that fit in `t_end`, so that a
-    /// run never goes past it (to 1e-9 of a step, so that 1000 s at 0.05 s is 20 000 steps).
+    /// The number of fixed steps of a headless run: `t_end/dt` when `t_end` is a multiple of `dt`
+    /// (to 1e-9 relative, as [`multiple_of`] judges), otherwise the whole steps that fit, so that a
+    /// run never goes past `t_end` (10.03 s at dt = 0.05 s runs 200 steps, to 10 s).
     pub fn steps(&self) -> u64 {
-        (self.t_end / self.dt + 1e-9).floor().max(0.0) as u64
+        // `as` saturates; validation bounds t_end/dt.
+        multiple_of(self.t_end, self.dt).unwrap_or_else(|| (self.t_end / self.dt).floor().max(0.0) as u64)
     }
 
     /// The time a headless run ends at: `steps() · dt` (≤ `t_end`).
