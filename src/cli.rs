@@ -136,7 +136,6 @@ fn split_set(kv: &str) -> Result<(String, String)> {
     }
 }
 
-
 /// The user's text for a message: at most 40 characters.
 fn shown(text: &str) -> String {
     const MAX: usize = 40;

@@ -154,7 +154,8 @@ fn a_diverging_run_exits_1_saying_when_and_what() {
     ]);
     assert_eq!(o.status.code(), Some(1), "a diverged run (not a usage error): {}", stderr(&o));
     let e = stderr(&o);
-    for n in ["error: ", "diverged at t =", "is not finite"] {
+    for n in ["error: ", "diverged at t ="] {
         assert!(e.contains(n), "stderr `{e}` lacks `{n}`");
     }
+    assert!(e.contains("exceeds") || e.contains("is not finite"), "names the blow-up: {e}");
 }

@@ -314,13 +314,13 @@ fn a_diverging_run_keeps_its_csv_rows_and_writes_a_failed_summary() {
         &p(&summary),
     ]);
     assert_eq!(r.code, Some(1), "a diverged run exits 1: {}", r.stderr);
-    for n in ["error: ", "diverged at t =", "is not finite", "out.csv", "stops at t ="] {
+    for n in ["error: ", "diverged at t =", "exceeds", "out.csv", "stops at t ="] {
         assert!(r.stderr.contains(n), "stderr `{}` lacks `{n}`", r.stderr);
     }
     let s = json(&summary);
     assert_eq!(s["status"], "diverged");
     let error = s["error"].as_str().expect("error");
-    assert!(error.contains("diverged at t =") && error.contains("is not finite"), "{error}");
+    assert!(error.contains("diverged at t =") && error.contains("exceeds"), "{error}");
     let times = csv_times(&csv);
     assert!(!times.is_empty() && times.len() < 4000, "{} rows", times.len());
     assert_eq!(s["csv_last_t"].as_f64(), times.last().copied());
@@ -504,12 +504,14 @@ fn the_cores_messages_are_compact_too() {
 // --- 7. tuning failures ------------------------------------------------------------------------
 
 #[test]
-fn an_initial_tuning_failure_is_a_configuration_error() {
+fn a_notch_that_cannot_be_tuned_is_a_configuration_error() {
+    // Far above the corrector's poles the tuning is ill-conditioned; validation bounds the notch
+    // frequency, so such a run never starts (and `config` refuses it as `run` does).
     let args = ["--set", "corrector.mode=fixed", "--set", "corrector.fixed_omega=1e13"];
     for cmd in ["run", "config"] {
         let mut a = vec![cmd];
         a.extend(args);
-        refused(&a, 2, &["corrector", "initial tuning failed"]);
+        refused(&a, 2, &["corrector.fixed_omega", "must be in [0.01, 10] rad/s", "(got 1e13)"]);
     }
 }
 

@@ -360,8 +360,13 @@ fn a_saved_scenario_that_no_longer_validates_falls_back_to_paper1_with_a_notice(
 fn a_diverged_run_pauses_shows_the_core_message_and_restarts_from_the_banner() {
     let mut h = paper1();
     steps(&mut h, 1);
-    // An absurd wave (allowed: amplitudes only need to be ≥ 0) overflows the thrust.
-    h.state().session().borrow_mut().set("wave.amplitude", "1e307,0,0").expect("a valid value");
+    // Position gains a million times the paper's: valid (positive definite, within bounds) but
+    // unstable at dt = 0.05 s, so the run blows up within a few steps.
+    h.state()
+        .session()
+        .borrow_mut()
+        .set("controller.kp", "[[2.13e11, 0, 0], [0, 9.9e10, 0], [0, 0, 4.49e13]]")
+        .expect("a valid value");
     steps(&mut h, 3);
     {
         let s = h.state().session().borrow();
@@ -388,4 +393,44 @@ fn the_view_menu_hides_the_control_panel() {
     assert!(!h.state().ui_state().panels.controls);
     assert!(h.query_by_label("Estimator delay h").is_none(), "the controls are gone");
     assert!(h.state().session().borrow().running(), "and the run goes on");
+}
+
+#[test]
+fn an_internal_error_in_a_frame_shows_a_banner_and_restarts_from_the_last_valid_settings() {
+    let mut h = paper1();
+    steps(&mut h, 2);
+    h.state().session().borrow_mut().set("wave.noise", "0.3").expect("valid");
+    steps(&mut h, 2);
+    dp_lab::app::arm_test_panic();
+    steps(&mut h, 1);
+    assert!(h.state().fault().is_some_and(|m| m.contains("test panic")), "the fault is recorded");
+    steps(&mut h, 2);
+    assert!(
+        h.query_by_label("Restart from the last valid settings").is_some(),
+        "the banner offers a restart"
+    );
+    assert!(h.state().session().try_borrow_mut().is_ok(), "no borrow of the session is left behind");
+    h.get_by_label("Restart from the last valid settings").click();
+    steps(&mut h, 2);
+    assert!(h.state().fault().is_none());
+    let s = h.state().session().borrow();
+    assert_eq!(s.sim().config().wave.noise, 0.3, "the last valid settings are kept");
+    assert!(s.sim().error().is_none());
+}
+
+#[test]
+fn the_wave_thrust_readout_settles_after_an_edit() {
+    let mut h = paper1();
+    steps(&mut h, 1);
+    {
+        let mut s = h.state().session().borrow_mut();
+        s.steps(2000);
+        s.set("wave.noise", "0.1").expect("valid");
+        s.steps(20);
+    }
+    steps(&mut h, 2);
+    assert!(h.query_by_label("settling…").is_some(), "an edit less than four periods ago: settling");
+    h.state().session().borrow_mut().steps(1200);
+    steps(&mut h, 2);
+    assert!(h.query_by_label("settling…").is_none(), "four periods later the fit is shown");
 }

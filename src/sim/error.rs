@@ -64,6 +64,11 @@ impl ConfigError {
         }
     }
 
+    /// [`ConfigError::Invalid`] for one number, printed compactly ([`num`]).
+    pub fn invalid_num(field: impl Into<String>, rule: impl Into<String>, value: f64) -> Self {
+        ConfigError::Invalid { field: field.into(), rule: rule.into(), value: num(value) }
+    }
+
     /// The dotted key this error is about, if it names one.
     pub fn key(&self) -> Option<&str> {
         match self {

@@ -168,9 +168,11 @@ impl FrequencyEstimator {
         self.c_hat
     }
 
-    /// `ω̂ = arccos(ĉ)/h` (49) \[rad/s\].
+    /// `ω̂ = arccos(ĉ)/h` (49) \[rad/s\], inside \[ω̲, ω̄\]: ĉ is projected onto the image of the
+    /// bounds (51), but arccos of the projected bound can round one ulp outside them.
     pub fn omega_hat_rad_s(&self) -> f64 {
-        libm::acos(self.c_hat) / self.settings.h_s()
+        let s = &self.settings;
+        (libm::acos(self.c_hat) / s.h_s()).clamp(s.w_lo_rad_s, s.w_hi_rad_s)
     }
 
     /// Whether the delay line is full and the gradient law is running.

@@ -37,8 +37,9 @@ const POSITION_BOUND_M: f64 = 1e6;
 const HEADING_BOUND_RAD: f64 = 1e3;
 /// Speeds \[m/s\] and yaw rates \[rad/s\].
 const SPEED_BOUND: f64 = 1e3;
-/// Forces \[N\] and moments \[N·m\]: 10⁴ times the largest thrust the presets ever ask for.
-const FORCE_BOUND: f64 = 1e13;
+/// Forces \[N\] and moments \[N·m\]: 10⁸ times the largest thrust the presets ever ask for (an
+/// absurd but stable gain set may ask 10¹³ at the start; a blow-up passes 10¹⁵ within steps).
+const FORCE_BOUND: f64 = 1e15;
 /// Frequencies \[rad/s\].
 const FREQUENCY_BOUND: f64 = 1e3;
 

@@ -96,7 +96,15 @@ fn finite(field: &str, values: &[f64]) -> Result<(), ConfigError> {
 /// `lo ≤ v ≤ hi`, finite, with a message that gives the bounds and the unit.
 fn within(field: &str, v: f64, lo: f64, hi: f64, unit: &str) -> Result<(), ConfigError> {
     finite(field, &[v])?;
-    rule(lo <= v && v <= hi, field, &format!("must be in [{}, {}]{}", num(lo), num(hi), unit_sep(unit)), &v)
+    if lo <= v && v <= hi {
+        Ok(())
+    } else {
+        Err(ConfigError::invalid_num(
+            field,
+            format!("must be in [{}, {}]{}", num(lo), num(hi), unit_sep(unit)),
+            v,
+        ))
+    }
 }
 
 fn unit_sep(unit: &str) -> String {
