@@ -8,7 +8,17 @@
 #![cfg(target_arch = "wasm32")]
 
 use dp_lab::web_api::DpLab;
+use wasm_bindgen::JsValue;
 use wasm_bindgen_test::*;
+
+fn js(s: &str) -> JsValue {
+    JsValue::from_str(s)
+}
+
+fn step(api: &DpLab, n: u32) {
+    let out = api.step(JsValue::from(n));
+    assert_eq!(out.as_f64(), Some(f64::from(n)), "step({n}) gave {out:?}");
+}
 
 fn state(api: &DpLab) -> serde_json::Value {
     let text = api.state();
@@ -23,11 +33,12 @@ fn amp(s: &serde_json::Value) -> [f64; 3] {
 #[wasm_bindgen_test]
 fn api_round_trip_in_node() {
     let api = DpLab::new();
-    assert_eq!(api.set("estimator.gain", "0.2"), "");
-    assert_eq!(api.get("estimator.gain"), "0.2");
-    assert!(api.set("no.such.key", "1").contains("no.such.key"));
-    assert!(!api.speed(-1.0).is_empty());
-    assert_eq!(api.step(100), 100);
+    assert_eq!(api.set(js("estimator.gain"), js("0.2")), "");
+    assert_eq!(api.get(js("estimator.gain")), "0.2");
+    assert!(api.set(js("no.such.key"), js("1")).contains("no.such.key"));
+    assert!(!api.speed(JsValue::from_f64(-1.0)).is_empty());
+    assert!(api.set(JsValue::symbol(None), js("1")).starts_with("error: set: key must be a string"));
+    step(&api, 100);
     assert!((state(&api)["t"].as_f64().expect("t") - 5.0).abs() < 1e-9);
 }
 
@@ -35,13 +46,13 @@ fn api_round_trip_in_node() {
 fn switching_the_corrector_off_lets_wave_thrust_through() {
     let api = DpLab::new();
     // paper1: dt = 0.05 s; the corrector switches from astatic to dynamical at 200 s.
-    api.step(6000); // 300 s
+    step(&api, 6000); // 300 s
     let on = state(&api);
     assert_eq!(on["mode"], "dynamical", "{on}");
     assert!(on["error"].is_null(), "{on}");
     let a_on = amp(&on);
-    assert_eq!(api.set("corrector.mode", "off"), "");
-    api.step(1600); // 80 s: several wave periods (2π/0.455 ≈ 13.8 s)
+    assert_eq!(api.set(js("corrector.mode"), js("off")), "");
+    step(&api, 1600); // 80 s: several wave periods (2π/0.455 ≈ 13.8 s)
     let off = state(&api);
     assert_eq!(off["mode"], "off", "{off}");
     let a_off = amp(&off);

@@ -347,6 +347,9 @@ impl eframe::App for DpLabApp {
             return;
         };
         let session = &mut *session;
+        // DP Lab web (web_api): marks the frame as running; `__test_panic('frame')` panics here.
+        #[cfg(target_arch = "wasm32")]
+        let _frame = crate::web_api::frame_begin();
         self.ui_state.sync_from(session);
         shortcuts_ui(ui, session, &mut self.ui_state);
         let wall_dt = f64::from(ui.input(|i| i.stable_dt)).min(MAX_WALL_DT_S);
@@ -413,6 +416,9 @@ impl eframe::App for DpLabApp {
             stats.record(t0.elapsed().as_secs_f64(), frame.info().cpu_usage, steps, lab.session);
         }
         let _ = (frame, steps);
+        // DP Lab web (web_api): the last valid settings, for a restart after an internal error.
+        #[cfg(target_arch = "wasm32")]
+        crate::web_api::remember(lab.session);
     }
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
