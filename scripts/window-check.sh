@@ -7,8 +7,15 @@
 #   UPDATE_SCREENSHOTS=1 scripts/window-check.sh  also write assets/screenshot-native.png
 #   WINDOW_CHECK_WAIT=8 ...                       seconds to let the app run before the shot
 #   WINDOW_CHECK_SPEED=100 ...                    simulation speed (DP_LAB_SPEED: 0, 1, 10, 100, max)
+#   WINDOW_CHECK_SOAK_S=60 ...                    seconds of resident-memory samples at maximum speed
 #
-# Writes web/out/native.png and web/out/native.log (the app's stderr).
+# Then a second run at maximum speed (DP_LAB_SPEED=max, DP_LAB_FRAME_STATS=1): its frame-stats
+# lines must show simulated time advancing, and once the history ring is full (65 536 samples)
+# the process's resident memory (VmRSS) is sampled every 10 s for WINDOW_CHECK_SOAK_S seconds:
+# more than 10 % growth over the first sample fails. (About 75 s.)
+#
+# Writes web/out/native.png, web/out/native.log (the app's stderr), web/out/native-max.log (the
+# second run's) and web/out/native-rss.tsv (seconds, VmRSS kB).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
@@ -75,7 +82,7 @@ config_dir="$(mktemp -d /tmp/dp-lab-window-check.XXXXXX)"
 say "running $BIN for ${WAIT} s"
 env -u WAYLAND_DISPLAY DISPLAY="$display" LIBGL_ALWAYS_SOFTWARE=1 XDG_CONFIG_HOME="$config_dir" \
   XDG_DATA_HOME="$config_dir" HOME="$config_dir" RUST_LOG="${RUST_LOG:-warn}" \
-  DP_LAB_SPEED="${WINDOW_CHECK_SPEED:-100}" DP_LAB_WINDOW=300 DP_LAB_FRAME_STATS=1 \
+  DP_LAB_SPEED="${WINDOW_CHECK_SPEED:-100}" DP_LAB_WINDOW=300 \
   timeout 120 "$BIN" >"$OUT/native.log" 2>&1 &
 app_pid=$!
 
@@ -93,22 +100,99 @@ std="$(identify -format '%[fx:int(1000*standard_deviation)]' "$OUT/native.png")"
 size="$(identify -format '%wx%h' "$OUT/native.png")"
 say "screenshot $OUT/native.png: $size, $colours colours, standard deviation $std/1000"
 
-cleanup
+# The app only; the X server stays for the second run.
+kill "$app_pid" 2>/dev/null || true
+wait "$app_pid" 2>/dev/null || true
 app_pid=""
-xvfb_pid=""
-rm -rf "$config_dir"
 
 # A blank screen (no window drawn) is one colour with no spread; the app's UI has thousands.
 [ "$colours" -ge 64 ] || fail "the screen has only $colours colours: no window was drawn (see $OUT/native.png, $OUT/native.log)"
 [ "$std" -ge 30 ] || fail "the screen is almost uniform (standard deviation $std/1000): no window was drawn"
-
-grep "frame stats" "$OUT/native.log" | tail -n 2 | sed 's/^/[window-check] /' >&2 || true
 if grep -qi "panicked" "$OUT/native.log"; then
   fail "dp-lab panicked (see $OUT/native.log)"
 fi
-
 if [ "${UPDATE_SCREENSHOTS:-0}" = 1 ]; then
   cp "$OUT/native.png" assets/screenshot-native.png
   say "updated assets/screenshot-native.png"
 fi
 say "ok: the native window was drawn"
+
+# --- second run: maximum speed, frame stats and resident memory ---------------------------------
+SOAK="${WINDOW_CHECK_SOAK_S:-60}"
+say "running $BIN at maximum speed with frame stats, then VmRSS every 10 s for ${SOAK} s"
+env -u WAYLAND_DISPLAY DISPLAY="$display" LIBGL_ALWAYS_SOFTWARE=1 XDG_CONFIG_HOME="$config_dir" \
+  XDG_DATA_HOME="$config_dir" HOME="$config_dir" RUST_LOG="${RUST_LOG:-warn}" \
+  DP_LAB_SPEED=max DP_LAB_WINDOW=300 DP_LAB_FRAME_STATS=1 \
+  timeout $((SOAK + 90)) "$BIN" >"$OUT/native-max.log" 2>&1 &
+app_pid=$!
+
+# The dp-lab process is the child of `timeout`.
+pid=""
+for _ in $(seq 50); do
+  pid="$(awk '{print $1}' "/proc/$app_pid/task/$app_pid/children" 2>/dev/null || true)"
+  [ -n "$pid" ] && break
+  sleep 0.1
+done
+[ -n "$pid" ] || fail "cannot find the dp-lab process (child of timeout, pid $app_pid)"
+
+# Stats lines come every 300 frames; the ring is full after 65 536 steps (< 1 s at max speed).
+deadline=$((SECONDS + 45))
+until grep -q " 65536 samples in history" "$OUT/native-max.log"; do
+  kill -0 "$pid" 2>/dev/null || {
+    tail -n 30 "$OUT/native-max.log" >&2
+    fail "dp-lab exited at maximum speed (log above, in $OUT/native-max.log)"
+  }
+  [ "$SECONDS" -lt "$deadline" ] || fail "no frame-stats line with a full history (65536 samples) within 45 s (see $OUT/native-max.log)"
+  sleep 1
+done
+
+: >"$OUT/native-rss.tsv"
+t_rss=$SECONDS
+for i in $(seq 0 $((SOAK / 10))); do
+  [ "$i" -eq 0 ] || sleep 10
+  kill -0 "$pid" 2>/dev/null || fail "dp-lab exited during the memory samples (see $OUT/native-max.log)"
+  rss_kb="$(awk '/^VmRSS:/ {print $2}' "/proc/$pid/status")"
+  printf '%d\t%s\n' $((SECONDS - t_rss)) "$rss_kb" >>"$OUT/native-rss.tsv"
+done
+kill "$app_pid" 2>/dev/null || true
+wait "$app_pid" 2>/dev/null || true
+app_pid=""
+
+if grep -qi "panicked" "$OUT/native-max.log"; then
+  fail "dp-lab panicked at maximum speed (see $OUT/native-max.log)"
+fi
+
+# Frame stats: at least two lines, simulated time strictly increasing from line to line.
+grep "frame stats" "$OUT/native-max.log" | sed 's/^/[window-check] /' >&2
+awk '
+  /frame stats/ {
+    if (match($0, /t = [0-9.]+ s/)) {
+      t = substr($0, RSTART + 4, RLENGTH - 6) + 0
+      n += 1
+      if (n > 1 && t <= prev) { bad = bad sprintf(" line %d: t = %s s after %s s;", n, t, prev) }
+      if (n == 1) first = t
+      prev = t
+    }
+  }
+  END {
+    if (n < 2) { printf "only %d frame-stats line(s) with a time: need two to see time advance\n", n; exit 1 }
+    if (bad != "") { printf "simulated time does not advance between frame-stats lines:%s\n", bad; exit 1 }
+    printf "simulated time advances over %d frame-stats lines: t = %s s -> %s s\n", n, first, prev
+  }' "$OUT/native-max.log" >"$OUT/native-stats.txt" || fail "$(cat "$OUT/native-stats.txt")"
+say "$(cat "$OUT/native-stats.txt")"
+
+# Resident memory: at most 10 % over the first sample (taken with the history already full).
+rss_report="$(awk '
+  NR == 1 { first = $2; max = $2 }
+  { line = line sprintf(" %ds:%.1f", $1, $2 / 1024); if ($2 > max) max = $2; last = $2 }
+  END {
+    growth = 100 * (max - first) / first
+    printf "VmRSS MiB at max speed, history full:%s; first %.1f, max %.1f, last %.1f MiB (%+.1f %%)\n", line, first / 1024, max / 1024, last / 1024, growth
+    exit (growth > 10) ? 1 : 0
+  }' "$OUT/native-rss.tsv")" || fail "resident memory grows by more than 10 %: $rss_report"
+say "$rss_report"
+
+cleanup
+xvfb_pid=""
+rm -rf "$config_dir"
+say "ok: frame stats show time advancing and the resident memory stays flat"

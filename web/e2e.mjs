@@ -3,20 +3,33 @@
 //
 //   node web/e2e.mjs http://127.0.0.1:PORT/      (web/run-e2e.sh builds, serves and calls this)
 //
-// What it checks, through the page's own API `window.dpLab` (src/web_api.rs):
+// Every check below can fail. What it checks, through the page's own API `window.dpLab`
+// (src/web_api.rs):
 //  1. the page loads with no console error or page error, the loading message goes away, the
-//     canvas is drawn (frames are requested) and simulated time t advances at 1×;
+//     error overlay is hidden, and the app starts RUNNING at 1× (a paused start is a failure):
+//     simulated time t advances AND two screenshots of the plot area 2 s apart differ ("alive");
 //  2. at 100× the run gets well into the dynamical phase of paper1 (t > 300 s; the corrector
 //     switches from astatic to dynamical at 200 s);
-//  3. switching the corrector off (`dpLab.set('corrector.mode', 'off')` returns "") lets the
-//     wave-frequency thrust through: after 70 simulated s (≈ 5 wave periods) its fitted amplitude
-//     is > 100× larger in surge (X) and yaw (N) — the paper's claim, seen on the page;
-//  4. a bad key gives a non-empty error naming it and does not break the page;
+//  3. switching the corrector off lets the wave-frequency thrust through: after 70 simulated s
+//     its fitted amplitude is > 100× larger in surge (X) and yaw (N) — the paper's claim;
+//  4. a bad key or value gives a non-empty error naming it, and the page stays alive;
 //  5. a screenshot of the page is not blank (PNG decoded here: distinct colours, pixel spread);
-//  6. with WebGL or WebAssembly taken away, or the wasm file blocked, the page says so in
+//  6. fuzz: `dpLab.set(key, v)` for every key of `dpLab.keys()` × hostile values, and hostile
+//     `get`, `speed`, `preset`, `step`, `set` calls: no call throws, every refusal names its key,
+//     every accepted value is inside the core's bounds table (BOUNDS below) and leaves a finite
+//     run without error, `dt = 1e-9` is refused; then the page is still alive;
+//  7. recovery: `dpLab.__test_panic('api')` throws (the only throw allowed), the overlay shows the
+//     message, every method answers "error: internal error: …" (never "busy"), `dpLab.restart()`
+//     brings the app back alive with its settings and speed; `__test_panic('frame')` panics an
+//     app frame and the overlay's button brings it back;
+//  8. soak (E2E_SOAK_S wall seconds, default 180; 0 skips): at maximum speed, sampled every ~5 s,
+//     the wasm memory does not grow once the history ring is full, the JS heap's max in the last
+//     third is ≤ 1.2 × that of the middle third (after a forced GC), t keeps advancing, no error;
+//  9. with WebGL or WebAssembly taken away, or the wasm file blocked, the page says so in
 //     words; with WebGL 2 taken away (WebGL 1 left) the app still runs.
 //
-// Writes web/out/web.png, web/out/web-dynamical.png and web/out/e2e.json; with
+// Timings are reported, never checked. Writes web/out/web.png, web/out/web-dynamical.png and
+// web/out/e2e.json (every figure, the fuzz refusals and failures, the soak samples); with
 // UPDATE_SCREENSHOTS=1 also copies web.png to assets/screenshot-web.png (the README's picture).
 // Exit code 0 = all checks passed.
 
@@ -31,9 +44,18 @@ const ROOT = path.resolve(HERE, '..');
 const OUT = path.join(HERE, 'out');
 const URL_ = process.argv[2] || process.env.E2E_URL || 'http://127.0.0.1:8080/';
 const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
-// Wall-clock limits [ms]. Software WebGL on 2 shared cores is slow; these are generous.
+const SOAK_S = Number(process.env.E2E_SOAK_S ?? 180);
+// Wall-clock limits [ms] (not checks: a limit only stops a wait). Software WebGL on 2 shared
+// cores is slow; these are generous.
 const LOAD_TIMEOUT = 90_000;
 const RUN_TIMEOUT = 240_000;
+// The plot column of the 1280×800 page (left of the map, right of the controls): it changes from
+// frame to frame while the run advances, whatever the readouts do.
+const PLOT_CLIP = { x: 470, y: 60, width: 480, height: 670 };
+// Differing pixels that make two plot screenshots "different" (a moving trace changes thousands).
+const MIN_CHANGED_PIXELS = 50;
+// The history ring: 65 536 samples; at dt = 0.05 s it is full at t = 3276.8 s.
+const HISTORY_SAMPLES = 65536;
 
 const CHROMIUM_ARGS = [
   '--no-sandbox',
@@ -46,21 +68,32 @@ const CHROMIUM_ARGS = [
   '--disable-component-update',
   '--disable-sync',
   '--disable-dev-shm-usage',
+  // performance.memory with exact figures, and window.gc() for the soak.
+  '--enable-precise-memory-info',
+  '--js-flags=--expose-gc',
 ];
 
 const measured = { url: URL_ };
 let failures = 0;
+const failed = [];
 
 function log(msg) {
   console.log(`[e2e] ${msg}`);
 }
 function check(ok, what) {
   console.log(`[e2e] ${ok ? 'ok  ' : 'FAIL'} ${what}`);
-  if (!ok) failures += 1;
+  if (!ok) {
+    failures += 1;
+    failed.push(what.slice(0, 300));
+  }
   return ok;
 }
 function fmt(x) {
   return typeof x === 'number' ? x.toExponential(3) : String(x);
+}
+function cut(s, n = 160) {
+  s = String(s);
+  return s.length > n ? `${s.slice(0, n)}… (${s.length} chars)` : s;
 }
 
 // --- a small PNG decoder (8-bit grey/RGB/RGBA, not interlaced: what Chromium writes) -----------
@@ -136,6 +169,195 @@ function imageStats(png) {
   return { width, height, colours: colours.size, mean, std: Math.sqrt(Math.max(0, sum2 / n - mean * mean)) };
 }
 
+
+// Pixels that differ between two PNG screenshots of the same size.
+function changedPixels(a, b) {
+  const A = decodePng(a), B = decodePng(b);
+  if (A.width !== B.width || A.height !== B.height || A.channels !== B.channels) return A.width * A.height;
+  let n = 0;
+  for (let i = 0, c = A.channels; i < A.px.length; i += c) {
+    for (let k = 0; k < Math.min(c, 3); k++) {
+      if (A.px[i + k] !== B.px[i + k]) {
+        n += 1;
+        break;
+      }
+    }
+  }
+  return n;
+}
+
+// --- the core's bounds table (what `dpLab.set` may accept; see the task's table) ---------------
+const BOUNDS = {
+  dt: [0.001, 1],
+  t_end: ['dt', 1e7],
+  'setpoints rows': [1, 1000],
+  'setpoints t': [0, 1e7],
+  'setpoints x, y': [-1e4, 1e4],
+  'setpoints ψ': [-360, 360],
+  'wave.amplitude x, y': [0, 100],
+  'wave.amplitude ψ': [0, 45],
+  'wave.omega, wave.schedule ω': [0.01, 10],
+  'wave.noise': [0, 10],
+  'wave.noise_hold': ['(0', '1000]', 'multiple of dt'],
+  'load.d0 |X|, |Y|': 1e8,
+  'load.d0 |N|': 1e10,
+  'corrector.switch_time': [0, 1e7],
+  'corrector.fixed_omega': [0.01, 10],
+  'corrector.retune_threshold': [0, 10],
+  'estimator.h': ['(0', '100]', 'multiple of dt', 'h/dt ≤ 100000'],
+  'estimator.gain': [1e-6, 1e3],
+  'estimator.w_lo, w_hi': ['w_lo ∈ [0.01, 10)', 'w_hi ≤ 10', 'w_lo < w_hi', 'w_hi·h < π'],
+  'estimator.w_init': ['w_lo', 'w_hi'],
+  'estimator.tp': [0.01, 1e4],
+  'estimator.eps': [0, 1],
+  'estimator.prefilter_zeta': [0.01, 10],
+  'controller.kp, kd': 'symmetric, eigenvalues in [1, 1e14]',
+  'observer.k1': [1e-6, 1e12],
+  'observer.k2': [1e-3, 100],
+  all: 'finite',
+};
+
+const NON_FINITE = 'non-finite';
+// A value of `dpLab.get` (TOML text) as JS: numbers, arrays of numbers, "text", booleans are JSON.
+function parseValue(text) {
+  try {
+    return JSON.parse(text);
+  } catch {
+    return /\b(nan|inf)\b/i.test(text) ? NON_FINITE : text;
+  }
+}
+
+function eigenSym3(m) {
+  // Jacobi rotations on a copy of a symmetric 3×3 matrix.
+  const a = m.map((r) => r.slice());
+  for (let sweep = 0; sweep < 50; sweep++) {
+    let off = 0;
+    for (let p = 0; p < 3; p++) for (let q = p + 1; q < 3; q++) off += a[p][q] * a[p][q];
+    if (off < 1e-30 * (a[0][0] ** 2 + a[1][1] ** 2 + a[2][2] ** 2 + 1e-300)) break;
+    for (let p = 0; p < 3; p++) {
+      for (let q = p + 1; q < 3; q++) {
+        if (a[p][q] === 0) continue;
+        const theta = (a[q][q] - a[p][p]) / (2 * a[p][q]);
+        const t = Math.sign(theta || 1) / (Math.abs(theta) + Math.sqrt(theta * theta + 1));
+        const c = 1 / Math.sqrt(t * t + 1), s = t * c;
+        for (let k = 0; k < 3; k++) {
+          const akp = a[k][p], akq = a[k][q];
+          a[k][p] = c * akp - s * akq;
+          a[k][q] = s * akp + c * akq;
+        }
+        for (let k = 0; k < 3; k++) {
+          const apk = a[p][k], aqk = a[q][k];
+          a[p][k] = c * apk - s * aqk;
+          a[q][k] = s * apk + c * aqk;
+        }
+      }
+    }
+  }
+  return [a[0][0], a[1][1], a[2][2]];
+}
+
+// Every rule of BOUNDS that the configuration `c` (key → parsed value) breaks.
+function boundsViolations(c) {
+  const v = [];
+  const fin = (x) => typeof x === 'number' && Number.isFinite(x);
+  const flat = (x) => (Array.isArray(x) ? x.flat(Infinity) : [x]);
+  for (const [k, x] of Object.entries(c)) {
+    if (x === NON_FINITE || flat(x).some((y) => typeof y === 'number' && !Number.isFinite(y))) v.push(`${k} is not finite`);
+  }
+  const inR = (name, x, lo, hi) => {
+    if (!fin(x) || x < lo || x > hi) v.push(`${name} = ${x} is outside [${lo}, ${hi}]`);
+  };
+  const multiple = (name, x, dt) => {
+    const q = x / dt;
+    if (!(fin(q) && Math.round(q) >= 1 && Math.abs(q - Math.round(q)) <= 1e-6 * Math.max(1, q))) {
+      v.push(`${name} = ${x} is not a positive multiple of dt = ${dt}`);
+    }
+  };
+  const vec = (name, n) => {
+    const x = c[name];
+    if (!Array.isArray(x) || x.length !== n || !x.every(fin)) {
+      v.push(`${name} = ${JSON.stringify(x)} is not ${n} finite numbers`);
+      return null;
+    }
+    return x;
+  };
+  const dt = c.dt;
+  inR('dt', dt, 0.001, 1);
+  inR('t_end', c.t_end, dt, 1e7);
+  const sp = c.setpoints;
+  if (!Array.isArray(sp) || sp.length < 1 || sp.length > 1000) v.push(`setpoints has ${sp?.length} rows (1 to 1000)`);
+  else {
+    sp.forEach((r, i) => {
+      if (!Array.isArray(r) || r.length !== 4) return v.push(`setpoints[${i}] = ${JSON.stringify(r)} is not [t, x, y, ψ]`);
+      inR(`setpoints[${i}] t`, r[0], 0, 1e7);
+      inR(`setpoints[${i}] x`, r[1], -1e4, 1e4);
+      inR(`setpoints[${i}] y`, r[2], -1e4, 1e4);
+      inR(`setpoints[${i}] ψ`, r[3], -360, 360);
+    });
+  }
+  const A = vec('wave.amplitude', 3);
+  if (A) {
+    inR('wave.amplitude x', A[0], 0, 100);
+    inR('wave.amplitude y', A[1], 0, 100);
+    inR('wave.amplitude ψ', A[2], 0, 45);
+  }
+  inR('wave.omega', c['wave.omega'], 0.01, 10);
+  const sched = c['wave.schedule'];
+  if (!Array.isArray(sched) || sched.length < 1) v.push(`wave.schedule = ${JSON.stringify(sched)} has no rows`);
+  else sched.forEach((r, i) => inR(`wave.schedule[${i}] ω`, Array.isArray(r) ? r[1] : NaN, 0.01, 10));
+  inR('wave.noise', c['wave.noise'], 0, 10);
+  const hold = c['wave.noise_hold'];
+  if (!(fin(hold) && hold > 0 && hold <= 1000)) v.push(`wave.noise_hold = ${hold} is outside (0, 1000]`);
+  else multiple('wave.noise_hold', hold, dt);
+  const d0 = vec('load.d0', 3);
+  if (d0) {
+    inR('load.d0 X', d0[0], -1e8, 1e8);
+    inR('load.d0 Y', d0[1], -1e8, 1e8);
+    inR('load.d0 N', d0[2], -1e10, 1e10);
+  }
+  inR('corrector.switch_time', c['corrector.switch_time'], 0, 1e7);
+  inR('corrector.fixed_omega', c['corrector.fixed_omega'], 0.01, 10);
+  inR('corrector.retune_threshold', c['corrector.retune_threshold'], 0, 10);
+  const h = c['estimator.h'];
+  if (!(fin(h) && h > 0 && h <= 100)) v.push(`estimator.h = ${h} is outside (0, 100]`);
+  else {
+    multiple('estimator.h', h, dt);
+    if (h / dt > 100000) v.push(`estimator.h / dt = ${h / dt} > 100000`);
+  }
+  inR('estimator.gain', c['estimator.gain'], 1e-6, 1e3);
+  const lo = c['estimator.w_lo'], hi = c['estimator.w_hi'];
+  if (!(fin(lo) && lo >= 0.01 && lo < 10)) v.push(`estimator.w_lo = ${lo} is outside [0.01, 10)`);
+  if (!(fin(hi) && hi <= 10)) v.push(`estimator.w_hi = ${hi} is > 10`);
+  if (!(lo < hi)) v.push(`estimator.w_lo = ${lo} is not < w_hi = ${hi}`);
+  if (!(hi * h < Math.PI)) v.push(`estimator.w_hi·h = ${hi * h} is not < π`);
+  inR('estimator.w_init', c['estimator.w_init'], lo, hi);
+  inR('estimator.tp', c['estimator.tp'], 0.01, 1e4);
+  inR('estimator.eps', c['estimator.eps'], 0, 1);
+  inR('estimator.prefilter_zeta', c['estimator.prefilter_zeta'], 0.01, 10);
+  for (const k of ['controller.kp', 'controller.kd']) {
+    const m = c[k];
+    if (!Array.isArray(m) || m.length !== 3 || !m.every((r) => Array.isArray(r) && r.length === 3 && r.every(fin))) {
+      v.push(`${k} = ${JSON.stringify(m)} is not a finite 3×3 matrix`);
+      continue;
+    }
+    const scale = Math.max(...m.flat().map(Math.abs), 1e-300);
+    let sym = true;
+    for (let i = 0; i < 3; i++) for (let j = 0; j < i; j++) if (Math.abs(m[i][j] - m[j][i]) > 1e-9 * scale) sym = false;
+    if (!sym) v.push(`${k} is not symmetric`);
+    else {
+      const ev = eigenSym3(m);
+      if (!ev.every((e) => e >= 1 * (1 - 1e-9) && e <= 1e14 * (1 + 1e-9))) {
+        v.push(`${k} has eigenvalues ${ev.map((e) => e.toExponential(3)).join(', ')} outside [1, 1e14]`);
+      }
+    }
+  }
+  const k1 = vec('observer.k1', 3);
+  if (k1) k1.forEach((x, i) => inR(`observer.k1[${i}]`, x, 1e-6, 1e12));
+  const k2 = vec('observer.k2', 3);
+  if (k2) k2.forEach((x, i) => inR(`observer.k2[${i}]`, x, 1e-3, 100));
+  return v;
+}
+
 // --- the page ------------------------------------------------------------------------------------
 async function newContext(browser) {
   return browser.newContext({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
@@ -145,10 +367,10 @@ function watchErrors(page, errors) {
   page.on('console', (msg) => {
     // eframe's WebLogger prints Rust's log::error! as a console warning that starts with ERROR.
     if (msg.type() === 'error' || /^ERROR\b|panicked at/.test(msg.text())) {
-      errors.push(`console.${msg.type()}: ${msg.text()}`);
+      errors.push(`console.${msg.type()}: ${cut(msg.text(), 400)}`);
     }
   });
-  page.on('pageerror', (err) => errors.push(`page error: ${err.message}`));
+  page.on('pageerror', (err) => errors.push(`page error: ${cut(err.message, 400)}`));
   page.on('requestfailed', (req) => errors.push(`request failed: ${req.url()} (${req.failure()?.errorText})`));
   page.on('response', (res) => {
     if (res.status() >= 400) errors.push(`HTTP ${res.status()}: ${res.url()}`);
@@ -159,6 +381,8 @@ async function state(page) {
   const text = await page.evaluate(() => window.dpLab.state());
   return JSON.parse(text);
 }
+
+const api = (page, method, ...args) => page.evaluate(({ method, args }) => window.dpLab[method](...args), { method, args });
 
 // Polls `dpLab.state()` until `pred(state)` holds; returns that state.
 async function waitState(page, pred, what, timeoutMs) {
@@ -173,10 +397,45 @@ async function waitState(page, pred, what, timeoutMs) {
   throw new Error(`timed out after ${timeoutMs / 1000} s waiting for ${what}; last state ${JSON.stringify(s)}`);
 }
 
+const plotShot = (page) => page.screenshot({ type: 'png', clip: PLOT_CLIP });
+
+// The app is alive: over `ms` of wall time simulated time advances, with no error, and the plot
+// area is redrawn (two screenshots differ).
+async function checkAlive(page, what, ms = 2000) {
+  const s1 = await state(page);
+  const shot1 = await plotShot(page);
+  await page.waitForTimeout(ms);
+  const s2 = await state(page);
+  const shot2 = await plotShot(page);
+  const changed = changedPixels(shot1, shot2);
+  const ok1 = check(
+    !s1.error && !s2.error && s2.running === true && s2.t > s1.t,
+    `${what}: running, t advances ${s1.t?.toFixed?.(2)} → ${s2.t?.toFixed?.(2)} s in ${ms / 1000} s (error ${JSON.stringify(s2.error ?? null)})`,
+  );
+  const ok2 = check(
+    changed >= MIN_CHANGED_PIXELS,
+    `${what}: the plots are redrawn (${changed} of ${PLOT_CLIP.width * PLOT_CLIP.height} pixels changed)`,
+  );
+  return { ok: ok1 && ok2, t: [s1.t, s2.t], changed };
+}
+
+async function overlay(page) {
+  return page.evaluate(() => {
+    const el = document.getElementById('dp_fault');
+    return {
+      exists: !!el,
+      visible: !!el && !el.hidden && el.getBoundingClientRect().height > 0,
+      text: document.getElementById('dp_fault_text')?.textContent ?? '',
+    };
+  });
+}
+
 async function mainCheck(browser) {
   const context = await newContext(browser);
   const page = await context.newPage();
   const errors = [];
+  // Errors that the recovery section provokes on purpose (and only those), removed from `errors`.
+  const provoked = [];
   watchErrors(page, errors);
 
   const tLoad0 = Date.now();
@@ -186,66 +445,60 @@ async function mainCheck(browser) {
   });
   measured.load_s = (Date.now() - tLoad0) / 1000;
   log(`window.dpLab is there after ${measured.load_s.toFixed(1)} s`);
-  await page.waitForFunction(() => !document.getElementById('loading_text'), null, { timeout: LOAD_TIMEOUT });
-  check(true, 'the loading message was removed');
+  const gone = await page
+    .waitForFunction(() => !document.getElementById('loading_text'), null, { timeout: LOAD_TIMEOUT })
+    .then(() => true, () => false);
+  check(gone, 'the loading message was removed');
+  const ov0 = await overlay(page);
+  check(ov0.exists && !ov0.visible, `the error overlay #dp_fault is in the page and hidden (${JSON.stringify(ov0)})`);
 
-  // Frames: count requestAnimationFrame callbacks for 2 s (eframe repaints continuously while
-  // the simulation runs).
-  const frames = await page.evaluate(
+  // 1. The app starts running (fresh browser profile: the default UI state runs at 1×).
+  const s0 = await state(page);
+  check(s0.scenario === 'paper1', `starts on paper1 (scenario ${s0.scenario}, mode ${s0.mode})`);
+  check(s0.running === true && s0.speed === 1 && !s0.error, `starts running at 1× (running ${s0.running}, speed ${s0.speed})`);
+  const alive0 = await checkAlive(page, 'at start, 1×');
+  measured.t_advance = alive0.t;
+  measured.start_changed_pixels = alive0.changed;
+
+  // Frame rate (reported, not checked).
+  measured.raf_per_s = await page.evaluate(
     () =>
       new Promise((resolve) => {
         let n = 0;
         const t0 = performance.now();
         const tick = () => {
           n += 1;
-          if (performance.now() - t0 < 2000) requestAnimationFrame(tick);
+          if (performance.now() - t0 < 1000) requestAnimationFrame(tick);
           else resolve(n / ((performance.now() - t0) / 1000));
         };
         requestAnimationFrame(tick);
       }),
   );
-  measured.fps = frames;
-  check(frames > 1, `frames are drawn (${frames.toFixed(1)} frames/s in headless software WebGL)`);
 
   // The core's speed in this browser, on a separate session (trunk exposes the wasm-bindgen
-  // exports as window.wasmBindings): a whole paper1 run of 20 000 steps. Reported, not checked
-  // beyond being far above what 100× needs (2 000 steps/s).
+  // exports as window.wasmBindings): a whole paper1 run of 20 000 steps (speed reported only).
   const bench = await page.evaluate(() => {
     const B = window.wasmBindings;
     if (!B || typeof B.DpLab !== 'function') return null;
-    const api = new B.DpLab();
+    const lab = new B.DpLab();
     const t0 = performance.now();
-    const n = api.step(20000);
+    const n = lab.step(20000);
     const ms = performance.now() - t0;
-    api.free();
-    return { steps: n, ms };
+    const st = JSON.parse(lab.state());
+    lab.free();
+    return { steps: n, ms, t: st.t, error: st.error };
   });
-  if (bench) {
+  if (check(bench !== null, 'window.wasmBindings.DpLab is there (a stand-alone API)')) {
     measured.wasm_steps_per_s = (bench.steps / bench.ms) * 1000;
     check(
-      bench.steps === 20000 && measured.wasm_steps_per_s > 20000,
-      `a standalone paper1 run (20 000 steps) takes ${bench.ms.toFixed(0)} ms in the page: ${measured.wasm_steps_per_s.toFixed(0)} steps/s`,
+      bench.steps === 20000 && Math.abs(bench.t - 1000) < 1e-6 && !bench.error,
+      `a stand-alone paper1 run takes 20 000 steps to t = ${bench.t} s (${bench.ms.toFixed(0)} ms: ${measured.wasm_steps_per_s.toFixed(0)} steps/s)`,
     );
-  } else {
-    log('window.wasmBindings.DpLab is not there: the core speed is not measured');
   }
-
-  // 1. t advances at 1×.
-  const s0 = await state(page);
-  check(s0.scenario === 'paper1', `starts on paper1 (scenario ${s0.scenario}, mode ${s0.mode})`);
-  if (!s0.running) {
-    log('the app started paused: setting speed 1');
-    check((await page.evaluate(() => window.dpLab.speed(1))) === '', 'dpLab.speed(1) returns ""');
-  }
-  const t1 = (await state(page)).t;
-  await page.waitForTimeout(2000);
-  const t2 = (await state(page)).t;
-  measured.t_advance = [t1, t2];
-  check(t2 > t1, `simulated time advances at 1×: t ${t1.toFixed(2)} s → ${t2.toFixed(2)} s in 2 s of wall time`);
 
   // 2. 100× to the dynamical phase. The run is paused (speed 0) while the state is read and a
   // screenshot is taken, so that what is read is what the picture shows.
-  const speed = (x) => page.evaluate((x) => window.dpLab.speed(x), x);
+  const speed = (x) => api(page, 'speed', x);
   check((await speed(100)) === '', 'dpLab.speed(100) returns ""');
   const tRun0 = Date.now();
   await waitState(page, (s) => s.t > 320, 't > 320 s', RUN_TIMEOUT);
@@ -253,6 +506,7 @@ async function mainCheck(browser) {
   measured.wall_s_to_320 = (Date.now() - tRun0) / 1000;
   const on = await state(page);
   log(`t = ${on.t.toFixed(1)} s after ${measured.wall_s_to_320.toFixed(1)} s of wall time at 100×`);
+  check(on.running === false, 'paused: state().running is false');
   check(on.mode === 'dynamical', `the corrector is dynamical at t = ${on.t.toFixed(1)} s (mode ${on.mode}, ω̂ = ${on.omega_hat.toFixed(4)} rad/s, ω = ${on.omega} rad/s)`);
   check(Array.isArray(on.wave_thrust_amp), `wave_thrust_amp is reported (${JSON.stringify(on.wave_thrust_amp)})`);
   measured.on = { t: on.t, mode: on.mode, omega_hat: on.omega_hat, wave_thrust_amp: on.wave_thrust_amp };
@@ -260,11 +514,9 @@ async function mainCheck(browser) {
 
   // 3. Corrector off, then 70 simulated s (≈ 5 wave periods of 13.8 s; the amplitude is fitted
   // over the last 4).
-  const setOff = await page.evaluate(() => window.dpLab.set('corrector.mode', 'off'));
+  const setOff = await api(page, 'set', 'corrector.mode', 'off');
   check(setOff === '', `dpLab.set('corrector.mode', 'off') returns "" (got ${JSON.stringify(setOff)})`);
   const tOff = (await state(page)).t;
-  // 100× for 45 s, then 10× so that the pause lands just after tOff + 70 s (a poll takes a few
-  // hundred ms of wall time) and the 100 s plot window in the screenshot shows the switch.
   await speed(100);
   await waitState(page, (s) => s.t > tOff + 45, `t > ${(tOff + 45).toFixed(0)} s`, RUN_TIMEOUT);
   await speed(10);
@@ -298,21 +550,415 @@ async function mainCheck(browser) {
     fs.copyFileSync(path.join(OUT, 'web.png'), path.join(ROOT, 'assets', 'screenshot-web.png'));
     log('updated assets/screenshot-web.png');
   }
-  check((await speed(100)) === '', 'dpLab.speed(100) resumes');
 
-  // 4. A bad key.
-  const bad = await page.evaluate(() => window.dpLab.set('no.such.key', '1'));
-  check(bad !== '' && bad.includes('no.such.key'), `a bad key is refused with a message naming it: ${bad.slice(0, 80)}…`);
-  const badValue = await page.evaluate(() => window.dpLab.set('estimator.h', '4.01'));
+  // 4. A bad key and a bad value; the page stays alive.
+  const bad = await api(page, 'set', 'no.such.key', '1');
+  check(bad !== '' && bad.includes('no.such.key'), `a bad key is refused with a message naming it: ${cut(bad, 80)}`);
+  const badValue = await api(page, 'set', 'estimator.h', '4.01');
   check(badValue.includes('estimator.h'), `a bad value is refused: ${badValue}`);
-  const tb1 = (await state(page)).t;
-  await page.waitForTimeout(1000);
-  const after = await state(page);
-  check(after.t > tb1 && !after.error, `the page still runs after the bad calls (t ${tb1.toFixed(1)} → ${after.t.toFixed(1)} s)`);
+  check((await speed(1)) === '', 'dpLab.speed(1) resumes');
+  await checkAlive(page, 'after the bad calls');
+
+  const nErrorsBeforeFuzz = errors.length;
+  await fuzz(page);
+  // Checked here, and taken out of the final check (which would count them twice).
+  const fuzzErrors = errors.splice(nErrorsBeforeFuzz);
+  measured.fuzz.errors = fuzzErrors;
+  check(fuzzErrors.length === 0, `no console or page error during the fuzz${fuzzErrors.length ? ` (${fuzzErrors.length}):\n  ` + fuzzErrors.slice(0, 10).join('\n  ') : ''}`);
+
+  const nErrorsBeforeRecovery = errors.length;
+  await recovery(page);
+  // The recovery section's panics log to the console (eframe's and DP Lab's hooks) and the frame
+  // panic is an uncaught RuntimeError: those, and only those, are expected.
+  const expected = /__test_panic|internal error|RuntimeError|unreachable|panicked at/;
+  const fromRecovery = errors.splice(nErrorsBeforeRecovery);
+  provoked.push(...fromRecovery.filter((e) => expected.test(e)));
+  errors.push(...fromRecovery.filter((e) => !expected.test(e)));
+  measured.provoked_errors = provoked.length;
+  check(provoked.length >= 2, `the provoked panics were logged to the console (${provoked.length} lines)`);
+
+  await soak(page);
 
   measured.errors = errors.slice();
-  check(errors.length === 0, `no console error, page error or failed request${errors.length ? ':\n  ' + errors.join('\n  ') : ''}`);
+  check(errors.length === 0, `no unexpected console error, page error or failed request${errors.length ? ':\n  ' + errors.slice(0, 20).join('\n  ') : ''}`);
   await context.close();
+}
+
+// --- 6. fuzz --------------------------------------------------------------------------------------
+const FUZZ_NAMES = [
+  'NaN', "'nan'", 'Infinity', "'-inf'", "'1e308'", "'-1e308'", "'1e-320'", "'5e-324'", "''", "' '",
+  "'x'.repeat(1e6)", "'[1,2]'", "'[[1,2,3]]'", "'{a=1}'", "'true'", "'0'", "'-1'", "'1e9'", 'Symbol()',
+  '10n', '{}', 'null', 'undefined', "'1e-9'",
+];
+
+async function installFuzzValues(page) {
+  await page.evaluate(() => {
+    window.__fuzz = [
+      NaN, 'nan', Infinity, '-inf', '1e308', '-1e308', '1e-320', '5e-324', '', ' ',
+      'x'.repeat(1e6), '[1,2]', '[[1,2,3]]', '{a=1}', 'true', '0', '-1', '1e9', Symbol('fuzz'),
+      10n, {}, null, undefined, '1e-9',
+    ];
+  });
+}
+
+// One hostile call in the page: `dpLab[method](...args)` where each arg is a fuzz value index
+// (a number) or a literal in `{lit: x}`; never throws out of the page.
+async function hostileCall(page, method, args, after = {}) {
+  return page.evaluate(
+    ({ method, args, after }) => {
+      const lab = window.dpLab;
+      const vals = args.map((a) => (typeof a === 'number' ? window.__fuzz[a] : a.lit));
+      const out = { threw: null };
+      const cutS = (s) => (typeof s === 'string' && s.length > 600 ? s.slice(0, 600) + `… (${s.length} chars)` : s);
+      try {
+        const r = lab[method](...vals);
+        out.type = typeof r;
+        out.len = typeof r === 'string' ? r.length : null;
+        out.r = cutS(r);
+      } catch (e) {
+        out.threw = String(e);
+      }
+      try {
+        if (after.key) out.get = cutS(lab.get(after.key));
+        if (out.r === '' && after.step) {
+          out.steps = lab.step(20);
+          out.cfg = Object.fromEntries(JSON.parse(lab.keys()).map((k) => [k, lab.get(k)]));
+        }
+        out.state = JSON.parse(lab.state());
+      } catch (e) {
+        out.threw_after = String(e);
+      }
+      return out;
+    },
+    { method, args, after },
+  );
+}
+
+function finiteState(s) {
+  const nums = [s.t, s.omega, s.omega_hat, s.w_tuned, ...(s.eta || []), ...(s.tau || []), ...(s.eta_star || [])];
+  return nums.length >= 13 && nums.every((x) => typeof x === 'number' && Number.isFinite(x));
+}
+
+async function fuzz(page) {
+  log('fuzz: hostile calls to every dpLab method');
+  await installFuzzValues(page);
+  const tFuzz0 = Date.now();
+  check((await api(page, 'speed', 0)) === '', 'fuzz: paused for the fuzz');
+  const keysText = await api(page, 'keys');
+  let keys = [];
+  try {
+    keys = JSON.parse(keysText);
+  } catch {}
+  check(Array.isArray(keys) && keys.length >= 20 && keys.includes('dt') && keys.includes('estimator.h'), `dpLab.keys() lists the keys (${keys.length}: ${cut(keys.join(', '), 120)})`);
+
+  // The bounds table itself against the presets (else every accepted value would "fail").
+  for (const p of ['paper1', 'paper2']) {
+    await api(page, 'preset', p);
+    const cfg = await page.evaluate(() => Object.fromEntries(JSON.parse(window.dpLab.keys()).map((k) => [k, window.dpLab.get(k)])));
+    const v = boundsViolations(Object.fromEntries(Object.entries(cfg).map(([k, x]) => [k, parseValue(x)])));
+    check(v.length === 0, `the bounds table holds for ${p}${v.length ? ': ' + v.join('; ') : ''}`);
+  }
+  await api(page, 'preset', 'paper1');
+
+  const problems = { threw: [], unnamed: [], out_of_bounds: [], bad_run: [], internal: [] };
+  const accepted = [];
+  let calls = 0, refusals = 0, restarts = 0;
+  const recover = async (why) => {
+    restarts += 1;
+    const r = await page.evaluate(() => window.dpLab.restart('paper1'));
+    if (r !== '') log(`fuzz: restart after ${why} answered ${cut(r)}`);
+    await page.waitForTimeout(1500);
+    await api(page, 'speed', 0);
+  };
+  const note = (list, line) => {
+    list.push(line);
+    if (list.length <= 25) log(`fuzz FAIL ${line}`);
+  };
+
+  // set(key, v) for every key × every value (and 1e-9 for dt).
+  let dtTiny = null;
+  for (const key of keys) {
+    for (let i = 0; i < FUZZ_NAMES.length; i++) {
+      if (FUZZ_NAMES[i] === "'1e-9'" && key !== 'dt') continue;
+      const what = `set(${JSON.stringify(key)}, ${FUZZ_NAMES[i]})`;
+      const o = await hostileCall(page, 'set', [{ lit: key }, i], { key, step: true });
+      calls += 1;
+      if (key === 'dt' && FUZZ_NAMES[i] === "'1e-9'") dtTiny = o;
+      if (o.threw || o.threw_after) {
+        note(problems.threw, `${what} threw: ${cut(o.threw || o.threw_after, 120)}`);
+        await recover(what);
+        continue;
+      }
+      if (o.type !== 'string') {
+        note(problems.threw, `${what} returned a ${o.type}, not text`);
+        continue;
+      }
+      if (o.r !== '') {
+        refusals += 1;
+        if (o.r.startsWith('error: internal error')) {
+          note(problems.internal, `${what}: ${cut(o.r, 160)}`);
+          await recover(what);
+        } else if (!o.r.includes(key)) {
+          note(problems.unnamed, `${what} was refused without naming the key: ${cut(o.r, 160)}`);
+        } else if (o.len > 3000) {
+          note(problems.unnamed, `${what} was refused with a ${o.len}-char message`);
+        }
+        continue;
+      }
+      // Accepted: inside the bounds table, and the run goes on, finite, with no error.
+      const cfg = Object.fromEntries(Object.entries(o.cfg || {}).map(([k, x]) => [k, parseValue(x)]));
+      const v = boundsViolations(cfg);
+      accepted.push({ call: what, value: cut(o.get, 100), violations: v });
+      if (v.length) note(problems.out_of_bounds, `${what} was accepted (now ${cut(o.get, 80)}): ${v.join('; ')}`);
+      if (o.steps !== 20 || o.state?.error || !finiteState(o.state || {})) {
+        note(problems.bad_run, `${what} was accepted (now ${cut(o.get, 80)}) and then the run ${o.state?.error ? 'failed: ' + cut(o.state.error, 120) : `took ${o.steps} of 20 steps / is not finite (t ${o.state?.t})`}`);
+      }
+      await api(page, 'preset', 'paper1');
+    }
+  }
+
+  // Hostile get / speed / preset / step / set-key calls: refused with a message naming the
+  // method (or key); never a throw.
+  const lit = (x) => ({ lit: x });
+  const S = { sym: 18, big: 19, obj: 20, nul: 21, und: 22, long: 10, nan: 0, inf: 2 };
+  const hostile = [
+    ['get', [S.sym], 'get'], ['get', [S.big], 'get'], ['get', [S.obj], 'get'], ['get', [S.nul], 'get'],
+    ['get', [S.und], 'get'], ['get', [lit('')], ''], ['get', [S.long], 'xxxx'], ['get', [lit('dt.x')], 'dt.x'],
+    ['get', [S.nan], 'get'], ['get', [lit(1)], 'get'],
+    ['speed', [S.nan], 'speed'], ['speed', [lit(-1)], 'speed'], ['speed', [lit(-0.001)], 'speed'],
+    ['speed', [lit('10')], 'speed'], ['speed', [S.sym], 'speed'], ['speed', [S.big], 'speed'],
+    ['speed', [S.obj], 'speed'], ['speed', [S.nul], 'speed'], ['speed', [S.und], 'speed'],
+    ['speed', [lit(1e7)], 'speed'], ['speed', [lit(1e308)], 'speed'], ['speed', [lit(-Infinity)], 'speed'],
+    ['preset', [lit('paper3')], 'paper3'], ['preset', [lit('')], 'preset'], ['preset', [S.long], 'xxxx'],
+    ['preset', [S.sym], 'preset'], ['preset', [S.big], 'preset'], ['preset', [S.obj], 'preset'],
+    ['preset', [S.nul], 'preset'], ['preset', [S.und], 'preset'], ['preset', [lit(1)], 'preset'],
+    ['step', [lit(-1)], 'step'], ['step', [lit(1.5)], 'step'], ['step', [S.nan], 'step'], ['step', [S.inf], 'step'],
+    ['step', [lit(1e6)], 'step'], ['step', [lit(100001)], 'step'], ['step', [lit('10')], 'step'],
+    ['step', [S.sym], 'step'], ['step', [S.big], 'step'], ['step', [S.obj], 'step'], ['step', [S.nul], 'step'],
+    ['step', [S.und], 'step'],
+    ['set', [S.sym, lit('1')], 'key'], ['set', [lit(''), lit('1')], 'unknown key'], ['set', [S.long, lit('1')], 'xxxx'],
+    ['set', [S.nul, lit('1')], 'key'], ['set', [S.und, S.und], 'key'], ['set', [lit(5), lit('1')], 'key'],
+    ['restart', [S.sym], 'restart'], ['restart', [lit('paper3')], 'paper3'],
+    ['__test_panic', [lit('nowhere')], '__test_panic'], ['__test_panic', [S.sym], '__test_panic'],
+  ];
+  for (const [method, args, mustName] of hostile) {
+    const what = `${method}(${args.map((a) => (typeof a === 'number' ? FUZZ_NAMES[a] : JSON.stringify(a.lit) ?? String(a.lit))).join(', ')})`;
+    const o = await hostileCall(page, method, args);
+    calls += 1;
+    if (o.threw || o.threw_after) {
+      note(problems.threw, `${what} threw: ${cut(o.threw || o.threw_after, 120)}`);
+      await recover(what);
+      continue;
+    }
+    refusals += 1;
+    if (typeof o.r === 'string' && o.r.startsWith('error: internal error')) {
+      note(problems.internal, `${what}: ${cut(o.r, 160)}`);
+      await recover(what);
+    } else if (o.type !== 'string' || o.r === '' || !o.r.includes(mustName) || o.len > 3000) {
+      note(problems.unnamed, `${what} was not refused with a message naming ${JSON.stringify(mustName)}: ${o.type} ${cut(o.r, 160)}`);
+    }
+  }
+  // The accepted speeds and step counts.
+  for (const [method, arg, want] of [['speed', Infinity, ''], ['speed', 1e6, ''], ['speed', 0, ''], ['step', 0, 0], ['step', 100000, 100000]]) {
+    const r = await api(page, method, arg);
+    calls += 1;
+    check(r === want, `fuzz: ${method}(${arg}) is accepted (${JSON.stringify(r)})`);
+  }
+  const afterSteps = await state(page);
+  check(!afterSteps.error && finiteState(afterSteps), `fuzz: 100 000 steps in one call leave a finite run (t = ${afterSteps.t} s)`);
+
+  measured.fuzz = {
+    calls,
+    refusals,
+    accepted: accepted.length,
+    restarts,
+    wall_s: (Date.now() - tFuzz0) / 1000,
+    accepted_values: accepted,
+    problems,
+  };
+  log(`fuzz: ${calls} calls, ${refusals} refusals, ${accepted.length} accepted, ${restarts} restarts, in ${measured.fuzz.wall_s.toFixed(1)} s`);
+  check(problems.threw.length === 0, `fuzz: no call threw (${problems.threw.length} did${problems.threw.length ? ': ' + problems.threw.slice(0, 5).join(' | ') : ''})`);
+  check(problems.internal.length === 0, `fuzz: no call led to an internal error (${problems.internal.length})`);
+  check(problems.unnamed.length === 0, `fuzz: every refusal is a message naming its key or method (${problems.unnamed.length} did not)`);
+  check(problems.out_of_bounds.length === 0, `fuzz: every accepted value is inside the bounds table (${problems.out_of_bounds.length} outside${problems.out_of_bounds.length ? ': ' + problems.out_of_bounds.slice(0, 5).join(' | ') : ''})`);
+  check(problems.bad_run.length === 0, `fuzz: every accepted value leaves a finite run with no error (${problems.bad_run.length} did not)`);
+  check(
+    dtTiny !== null && !dtTiny.threw && typeof dtTiny.r === 'string' && dtTiny.r !== '' && dtTiny.r.includes('dt') && !dtTiny.r.includes('internal error'),
+    `fuzz: set('dt', '1e-9') is refused (${dtTiny ? cut(dtTiny.threw || dtTiny.r, 160) : 'not run'})`,
+  );
+
+  // Afterwards: back to paper1 at 1×, alive.
+  check((await api(page, 'preset', 'paper1')) === '', "fuzz: dpLab.preset('paper1') restores paper1");
+  check((await api(page, 'speed', 1)) === '', 'fuzz: dpLab.speed(1)');
+  await checkAlive(page, 'after the fuzz');
+  await page.evaluate(() => delete window.__fuzz);
+}
+
+// --- 7. recovery from an internal error -----------------------------------------------------------
+async function recovery(page) {
+  log('recovery: a panic inside a dpLab call, then one inside an app frame');
+  check((await api(page, 'set', 'estimator.gain', '0.2')) === '', "recovery: set('estimator.gain', '0.2') before the panic");
+  check((await api(page, 'speed', 10)) === '', 'recovery: speed(10) before the panic');
+  const mem0 = await api(page, 'memory_bytes');
+
+  let thrown = null;
+  try {
+    await page.evaluate(() => window.dpLab.__test_panic('api'));
+  } catch (e) {
+    thrown = String(e.message || e);
+  }
+  check(thrown !== null && /RuntimeError|unreachable/.test(thrown), `__test_panic('api') throws a RuntimeError (${cut(thrown, 120)})`);
+  const ov = await overlay(page);
+  check(ov.visible && ov.text.includes("__test_panic('api')") && ov.text.includes('internal error'), `the overlay shows the panic: “${cut(ov.text, 160)}”`);
+  const answers = await page.evaluate(() => {
+    const lab = window.dpLab;
+    const out = {};
+    for (const [name, f] of Object.entries({
+      state: () => lab.state(),
+      set: () => lab.set('estimator.gain', '0.3'),
+      get: () => lab.get('estimator.gain'),
+      speed: () => lab.speed(1),
+      preset: () => lab.preset('paper2'),
+      step: () => lab.step(1),
+      reset: () => lab.reset(),
+      test_panic: () => lab.__test_panic('api'),
+    })) {
+      try {
+        out[name] = f();
+      } catch (e) {
+        out[name] = `THREW ${e}`;
+      }
+    }
+    return out;
+  });
+  const st = (() => {
+    try {
+      return JSON.parse(answers.state);
+    } catch {
+      return {};
+    }
+  })();
+  check(
+    typeof st.error === 'string' && st.error.startsWith('error: internal error: ') && st.error.includes('dpLab.restart()') && st.fault === true,
+    `after the panic, state() answers the internal error: ${cut(answers.state, 160)}`,
+  );
+  const others = Object.entries(answers).filter(([k]) => k !== 'state');
+  const notFault = others.filter(([, v]) => typeof v !== 'string' || !v.startsWith('error: internal error: ') || /busy/.test(v));
+  check(notFault.length === 0, `after the panic, set/get/speed/preset/step/reset/__test_panic answer the internal error, never "busy"${notFault.length ? ': ' + JSON.stringify(notFault).slice(0, 300) : ''}`);
+
+  const r = await api(page, 'restart');
+  check(r === '', `dpLab.restart() returns "" (${cut(r)})`);
+  const ov2 = await overlay(page);
+  check(!ov2.visible, 'the overlay is hidden after the restart');
+  await page.waitForTimeout(1500);
+  const s1 = await state(page);
+  check(!s1.error && !s1.fault && s1.speed === 10 && s1.scenario === 'paper1', `after the restart: no error, speed 10 kept, paper1 (${cut(JSON.stringify({ t: s1.t, speed: s1.speed, error: s1.error, scenario: s1.scenario }))})`);
+  const gain = await api(page, 'get', 'estimator.gain');
+  check(gain === '0.2', `after the restart the last valid settings are kept (estimator.gain = ${gain})`);
+  await checkAlive(page, 'after dpLab.restart()');
+
+  // A panic inside an app frame; the overlay's button restarts.
+  check((await api(page, '__test_panic', 'frame')) === '', "__test_panic('frame') arms the next frame");
+  const shown = await page
+    .waitForFunction(() => !document.getElementById('dp_fault').hidden, null, { timeout: 15_000 })
+    .then(() => true, () => false);
+  const ov3 = await overlay(page);
+  check(shown && ov3.text.includes("__test_panic('frame')"), `the frame panic shows the overlay: “${cut(ov3.text, 160)}”`);
+  const st3 = await state(page);
+  check(typeof st3.error === 'string' && st3.error.startsWith('error: internal error') && !/busy/.test(st3.error), `after the frame panic, state() answers the internal error (${cut(st3.error, 120)})`);
+  await page.waitForTimeout(500);
+  check((await state(page)).fault === true, 'the fault stays until a restart (nothing runs on by itself)');
+  let clicked = true;
+  await page.click('#dp_fault_restart', { timeout: 5000 }).catch(() => {
+    clicked = false;
+  });
+  check(clicked, 'the overlay button “Restart from the last valid settings” can be clicked');
+  await page.waitForTimeout(2000);
+  const ov4 = await overlay(page);
+  check(!ov4.visible, 'the overlay is hidden after the button restart');
+  const s4 = await state(page);
+  check(!s4.error && !s4.fault && s4.speed === 10, `after the button restart: no error, speed 10 kept (${cut(JSON.stringify({ t: s4.t, speed: s4.speed, error: s4.error }))})`);
+  await checkAlive(page, 'after the overlay button restart');
+  measured.recovery = {
+    api_throw: cut(thrown, 200),
+    overlay_text: cut(ov.text, 300),
+    wasm_bytes_before: mem0,
+    wasm_bytes_after: await api(page, 'memory_bytes'),
+  };
+  check((await api(page, 'preset', 'paper1')) === '' && (await api(page, 'speed', 1)) === '', 'recovery: back to paper1 at 1×');
+}
+
+// --- 8. soak ---------------------------------------------------------------------------------------
+async function soak(page) {
+  if (!(SOAK_S > 0)) {
+    log('soak: skipped (E2E_SOAK_S=0)');
+    return;
+  }
+  log(`soak: ${SOAK_S} s of wall time at maximum speed`);
+  check((await api(page, 'preset', 'paper1')) === '' && (await api(page, 'speed', Infinity)) === '', 'soak: paper1 at speed Infinity');
+  const sample = () =>
+    page.evaluate(() => {
+      if (typeof window.gc === 'function') window.gc();
+      const st = JSON.parse(window.dpLab.state());
+      return {
+        t: st.t,
+        error: st.error,
+        fault: st.fault,
+        wasm: window.dpLab.memory_bytes(),
+        heap: performance.memory ? performance.memory.usedJSHeapSize : null,
+        gc: typeof window.gc === 'function',
+      };
+    });
+  const t0 = Date.now();
+  const samples = [];
+  const first = await sample();
+  samples.push({ wall: 0, ...first });
+  while (Date.now() - t0 < SOAK_S * 1000) {
+    await page.waitForTimeout(Math.min(5000, Math.max(100, SOAK_S * 1000 - (Date.now() - t0))));
+    samples.push({ wall: (Date.now() - t0) / 1000, ...(await sample()) });
+  }
+  const n = samples.length;
+  const last = samples[n - 1];
+  const wall = last.wall;
+  const dt = 0.05;
+  const fullAt = HISTORY_SAMPLES * dt;
+  const errs = samples.filter((s) => s.error || s.fault);
+  check(errs.length === 0, `soak: no error in ${n} samples${errs.length ? ': ' + cut(errs[0].error, 160) : ''}`);
+  const stalls = samples.slice(1).filter((s, i) => !(s.t > samples[i].t));
+  check(stalls.length === 0, `soak: t advances between every two samples (${stalls.length} stalls)`);
+  const steady = samples.filter((s, i) => i >= n / 3 && s.t > fullAt);
+  const wasmGrowth = steady.length ? Math.max(...steady.map((s) => s.wasm)) - steady[0].wasm : NaN;
+  check(
+    steady.length >= 2 && wasmGrowth === 0,
+    `soak: the wasm memory does not grow once the history is full (t > ${fullAt} s; ${steady.length} samples from t = ${steady[0]?.t?.toFixed(0)} s: ${steady[0]?.wasm} → ${steady[steady.length - 1]?.wasm} bytes)`,
+  );
+  const third = Math.floor(n / 3);
+  const mid = samples.slice(third, 2 * third).map((s) => s.heap).filter((x) => typeof x === 'number');
+  const end = samples.slice(2 * third).map((s) => s.heap).filter((x) => typeof x === 'number');
+  const midMax = Math.max(...mid), endMax = Math.max(...end);
+  check(
+    mid.length > 0 && end.length > 0 && endMax <= 1.2 * midMax,
+    `soak: the JS heap does not grow (max ${(midMax / 1e6).toFixed(2)} MB in the middle third, ${(endMax / 1e6).toFixed(2)} MB in the last; ≤ +20 %; forced GC ${first.gc})`,
+  );
+  const heaps = samples.map((s) => s.heap).filter((x) => typeof x === 'number');
+  measured.soak = {
+    wall_s: wall,
+    sim_s: last.t - first.t,
+    t_last: last.t,
+    steps_per_s: (last.t - first.t) / dt / wall,
+    wasm_bytes_first: first.wasm,
+    wasm_bytes_last: last.wasm,
+    wasm_bytes_steady_first: steady[0]?.wasm ?? null,
+    heap_first: first.heap,
+    heap_last: last.heap,
+    heap_max: Math.max(...heaps),
+    heap_max_middle_third: midMax,
+    heap_max_last_third: endMax,
+    forced_gc: first.gc,
+    samples,
+  };
+  log(`soak: ${wall.toFixed(0)} s wall, ${(last.t - first.t).toFixed(0)} simulated s (${measured.soak.steps_per_s.toFixed(0)} steps/s); wasm ${first.wasm} → ${last.wasm} bytes; JS heap ${(first.heap / 1e6).toFixed(2)} → ${(last.heap / 1e6).toFixed(2)} MB (max ${(measured.soak.heap_max / 1e6).toFixed(2)})`);
+  check((await api(page, 'speed', 1)) === '', 'soak: back to 1×');
 }
 
 // 6. The page explains itself when it cannot run, and runs on WebGL 1 when WebGL 2 is missing
@@ -392,7 +1038,7 @@ async function fallbackChecks(browser) {
 
 async function main() {
   fs.mkdirSync(OUT, { recursive: true });
-  log(`${URL_} in ${CHROMIUM}`);
+  log(`${URL_} in ${CHROMIUM}; soak ${SOAK_S} s`);
   // Playwright's launch() starts Chromium on a fresh, empty temporary --user-data-dir of its own
   // (it refuses one in args) and deletes it on close; each check gets its own browser context.
   const browser = await chromium.launch({ executablePath: CHROMIUM, headless: true, args: CHROMIUM_ARGS });
@@ -408,9 +1054,17 @@ async function main() {
   }
   measured.wall_s = (Date.now() - t0) / 1000;
   measured.failures = failures;
+  measured.failed = failed;
   fs.writeFileSync(path.join(OUT, 'e2e.json'), JSON.stringify(measured, null, 2) + '\n');
-  log(`measured: ${JSON.stringify({ load_s: measured.load_s, fps: measured.fps, wasm_steps_per_s: measured.wasm_steps_per_s, t_advance: measured.t_advance, ratio: measured.ratio })}`);
-  log(failures === 0 ? `all checks passed in ${measured.wall_s.toFixed(1)} s` : `${failures} check(s) FAILED`);
+  const soak = measured.soak && { ...measured.soak, samples: measured.soak.samples.length };
+  log(`measured: ${JSON.stringify({ load_s: measured.load_s, raf_per_s: measured.raf_per_s, wasm_steps_per_s: measured.wasm_steps_per_s, t_advance: measured.t_advance, ratio: measured.ratio })}`);
+  if (measured.fuzz) {
+    const f = measured.fuzz;
+    log(`fuzz: ${JSON.stringify({ calls: f.calls, refusals: f.refusals, accepted: f.accepted, restarts: f.restarts, wall_s: f.wall_s, problems: Object.fromEntries(Object.entries(f.problems).map(([k, v]) => [k, v.length])) })}`);
+  }
+  if (measured.recovery) log(`recovery: ${JSON.stringify(measured.recovery)}`);
+  if (soak) log(`soak: ${JSON.stringify(soak)}`);
+  log(failures === 0 ? `all checks passed in ${measured.wall_s.toFixed(1)} s` : `${failures} check(s) FAILED in ${measured.wall_s.toFixed(1)} s:\n  ${failed.join('\n  ')}`);
   process.exit(failures === 0 ? 0 : 1);
 }
 
