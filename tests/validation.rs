@@ -51,8 +51,8 @@ fn wave_and_load_rules() {
     rejected("wave.amplitude", "1,1", "wave.amplitude", "3");
     rejected("wave.noise", "-0.1", "wave.noise", "must be in [0, 10]");
     rejected("wave.noise_hold", "0.07", "wave.noise_hold", "multiple of dt");
-    rejected("wave.omega", "0", "wave.schedule", "must be in [0.01, 10] rad/s");
-    rejected("wave.omega", "1e-320", "wave.schedule", "must be in [0.01, 10] rad/s");
+    rejected("wave.omega", "0", "wave.omega", "must be in [0.01, 10] rad/s");
+    rejected("wave.omega", "1e-320", "wave.omega", "must be in [0.01, 10] rad/s");
     rejected("wave.omega", "fast", "wave.omega", "number");
     rejected("wave.schedule", "[[0, 0.455], [300, 0.3], [200, 0.4]]", "wave.schedule", "strictly increasing");
     rejected("load.d0", "[nan, 0, 0]", "load.d0", "finite");
@@ -87,7 +87,7 @@ fn model_and_corrector_rules() {
         "eigenvalues must be in [1, 1e14]",
     );
     rejected("setpoints", "[[0, 0, 0, 1e300]]", "setpoints", "must be in [-360, 360] deg");
-    rejected("setpoint", "1e5,0,0", "setpoints", "must be in [-10000, 10000] m");
+    rejected("setpoint", "1e5,0,0", "setpoint", "must be in [-10000, 10000] m");
     rejected("setpoints", "[[0, 1, 2, 3], [0, 4, 5, 6]]", "setpoints", "strictly increasing");
     rejected("setpoints", "[]", "setpoints", "at least one row");
     rejected("seed", "-3", "seed", "non-negative integer");

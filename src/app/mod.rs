@@ -434,6 +434,9 @@ impl DpLabApp {
         if PANIC_NEXT_FRAME.with(|p| p.replace(false)) {
             panic!("test panic inside a frame (app::arm_test_panic)");
         }
+        // DP Lab web (web_api): marks the frame as running; `__test_panic('frame')` panics here.
+        #[cfg(target_arch = "wasm32")]
+        let _frame = crate::web_api::frame_begin();
         self.ui_state.sync_from(session);
         shortcuts_ui(ui, session, &mut self.ui_state);
         let wall_dt = f64::from(ui.input(|i| i.stable_dt)).min(MAX_WALL_DT_S);
@@ -504,6 +507,9 @@ impl DpLabApp {
         if config != &self.last_valid {
             self.last_valid = config.clone();
         }
+        // DP Lab web (web_api): the last valid settings, for a restart after an internal error.
+        #[cfg(target_arch = "wasm32")]
+        crate::web_api::remember(lab.session);
     }
 }
 

@@ -274,8 +274,23 @@ pub fn apply_all(c: &ScenarioConfig, edits: &[Edit]) -> Result<ScenarioConfig, C
     for e in edits {
         e.apply_to(&mut next);
     }
-    next.validate()?;
+    next.validate().map_err(|e| named_as_given(e, edits))?;
     Ok(next)
+}
+
+/// A refusal of the field behind a convenience key (`wave.schedule` behind `wave.omega`) names
+/// the key the user gave.
+fn named_as_given(e: ConfigError, edits: &[Edit]) -> ConfigError {
+    match e {
+        ConfigError::Invalid { field, rule, value } => {
+            let alias = [(Key::WaveSchedule, Key::WaveOmega), (Key::Setpoints, Key::Setpoint)]
+                .into_iter()
+                .find(|(under, given)| field == under.name() && edits.iter().any(|e| e.key() == *given));
+            let field = alias.map_or(field, |(_, given)| given.name().to_string());
+            ConfigError::Invalid { field, rule, value }
+        }
+        other => other,
+    }
 }
 
 /// A TOML value from user text: an integer, a number (also `.5`, `nan`, `inf`, which validation

@@ -83,7 +83,7 @@ impl ConfigError {
 /// A number for a message: plain between 0.001 and 10⁶, else with an exponent (never 300 digits).
 pub fn num(x: f64) -> String {
     let a = x.abs();
-    if x == 0.0 || (a >= 1e-3 && a < 1e6) || !x.is_finite() { format!("{x}") } else { format!("{x:e}") }
+    if x == 0.0 || (1e-3..1e6).contains(&a) || !x.is_finite() { format!("{x}") } else { format!("{x:e}") }
 }
 
 /// Text cut to at most `max` characters (with `…`), so that a hostile value cannot flood a message.

@@ -79,7 +79,7 @@ pub fn multiple_of(value: f64, dt: f64) -> Option<u64> {
         return None;
     }
     let n = (value / dt).round();
-    (n >= 1.0 && n < 1e15 && ((value / dt) - n).abs() <= 1e-9 * n.max(1.0)).then_some(n as u64)
+    ((1.0..1e15).contains(&n) && ((value / dt) - n).abs() <= 1e-9 * n.max(1.0)).then_some(n as u64)
 }
 
 fn rule(ok: bool, field: &str, rule: &str, value: &dyn std::fmt::Debug) -> Result<(), ConfigError> {
