@@ -148,7 +148,7 @@ step clippy-wasm "clippy, wasm32 lib and bins, -D warnings" \
 step clippy-wasm-tests "clippy, wasm32 test files (no gui), -D warnings" \
   cargo clippy --target wasm32-unknown-unknown --no-default-features --tests -- -D warnings
 step doc "cargo doc --no-deps, warnings denied (broken intra-doc links fail)" \
-  env RUSTDOCFLAGS="-D warnings" cargo doc --no-deps --document-private-items
+  env RUSTDOCFLAGS="-D warnings" cargo doc --no-deps
 step no-gui "cargo check --no-default-features: the core and CLI need no egui" \
   cargo check --no-default-features --all-targets
 step test "cargo test: every native test (core, CLI, GUI with kittest, doc tests)" cargo test

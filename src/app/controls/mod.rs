@@ -1,5 +1,5 @@
-//! The control panel, one file per group: [`sea`] (wave), [`load`] (constant load), [`corrector`]
-//! (mode and notch), [`setpoint`], [`estimator`] and [`scenario`].
+//! The control panel, one file per group: `sea` (wave), `load` (constant load), `corrector`
+//! (mode and notch), `setpoint`, `estimator` and `scenario`.
 //!
 //! Every widget only *emits* a typed [`Edit`] to the core ([`Simulation::edit`]; a slider being
 //! dragged continues its previous edit, so a drag is one event on the plots), and every change

@@ -4,7 +4,7 @@
 //! - [`presets`]: the paper's runs `paper1` and `paper2`;
 //! - [`validate`]: the rules every configuration must keep, with physical bounds that keep a run
 //!   meaningful and bounded in memory and time;
-//! - [`file`]: reading a TOML file laid over a preset, with errors that name the key and line.
+//! - [`file`](mod@file): reading a TOML file laid over a preset, with errors that name the key and line.
 //!
 //! The dotted-key vocabulary (`wave.omega`, `corrector.mode`, …) shared by the CLI's `--set`, the
 //! GUI, the browser API and files is [`super::edit`].
