@@ -198,3 +198,20 @@ fn a_diverging_run_stops_with_when_and_what_never_nan() {
     assert_eq!(sim.step().expect_err("stays stopped"), err);
     assert!(sim.state().iter().all(|x| x.is_finite()));
 }
+
+#[test]
+fn get_answers_for_the_schedule_row_active_now() {
+    let mut sim = Simulation::with_history(ScenarioConfig::paper2(), 4).expect("sim");
+    assert_eq!(sim.get("wave.omega").expect("key"), "0.455", "before 300 s the sea runs at 0.455");
+    assert_eq!(sim.get("setpoint").expect("key"), "[10.0, 20.0, 30.0]");
+    while sim.time() < 300.0 {
+        sim.step().expect("step");
+    }
+    assert_eq!(sim.get("wave.omega").expect("key"), "0.3");
+    assert_eq!(
+        ScenarioConfig::paper2().get("wave.omega").expect("key"),
+        "0.455",
+        "a configuration answers for t = 0"
+    );
+    assert!(sim.get("wave.omegaa").is_err());
+}

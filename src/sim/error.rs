@@ -80,10 +80,24 @@ impl ConfigError {
     }
 }
 
-/// A number for a message: plain between 0.001 and 10⁶, else with an exponent (never 300 digits).
+/// A number for a message: at most 6 significant digits, exponent form outside [1e-4, 1e6)
+/// (`10`, `0.05`, `1e300`, `1.23457e-7`): never 300 digits.
 pub fn num(x: f64) -> String {
-    let a = x.abs();
-    if x == 0.0 || (1e-3..1e6).contains(&a) || !x.is_finite() { format!("{x}") } else { format!("{x:e}") }
+    if !x.is_finite() || x == 0.0 {
+        return format!("{x}");
+    }
+    let sci = format!("{x:.5e}");
+    let Some((mantissa, exp)) = sci.split_once('e') else { return sci };
+    let exp: i32 = exp.parse().unwrap_or(0);
+    let trim = |s: String| {
+        if s.contains('.') { s.trim_end_matches('0').trim_end_matches('.').to_string() } else { s }
+    };
+    if (-4..6).contains(&exp) {
+        let decimals = usize::try_from(5 - exp).unwrap_or(0);
+        trim(format!("{x:.decimals$}"))
+    } else {
+        format!("{}e{exp}", trim(mantissa.to_string()))
+    }
 }
 
 /// Text cut to at most `max` characters (with `…`), so that a hostile value cannot flood a message.

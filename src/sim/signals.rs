@@ -173,4 +173,17 @@ mod tests {
         names.dedup();
         assert_eq!(names.len(), SIGNALS.len());
     }
+
+    #[test]
+    fn a_blow_up_is_named_by_its_own_column() {
+        let mut sim =
+            crate::sim::Simulation::with_history(crate::sim::ScenarioConfig::paper1(), 1).expect("sim");
+        let mut s = sim.step().expect("step");
+        assert!(first_out_of_bounds(&s).is_none());
+        s.tau.y = f64::NAN;
+        assert_eq!(first_out_of_bounds(&s).map(|(g, _)| g.name), Some("tau_Y_N"));
+        s.tau.y = 0.0;
+        s.nu.z = -2e3;
+        assert_eq!(first_out_of_bounds(&s).map(|(g, v)| (g.name, v)), Some(("nu_r_radps", -2e3)));
+    }
 }

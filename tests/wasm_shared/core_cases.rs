@@ -61,6 +61,6 @@ fn divergence_is_an_error_in_wasm() {
         }
         assert!(sim.time() < 1000.0, "must diverge");
     };
-    assert!(matches!(err, SimError::NonFinite { .. }));
+    assert!(matches!(err, SimError::OutOfBounds { .. }), "a blow-up, caught before it overflows: {err}");
     assert!(err.to_string().contains("diverged at t ="));
 }

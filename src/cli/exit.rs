@@ -1,0 +1,89 @@
+//! How `dp-sim` ends: exit codes, and writing to stdout and stderr without ever panicking (a
+//! closed pipe is a quiet success, any other write error a failure).
+
+use std::io::{self, BufWriter, Write};
+
+use anyhow::anyhow;
+
+/// How a command failed, and so its exit status.
+#[derive(Debug)]
+pub enum Failure {
+    /// Bad usage or configuration: nothing was run or written. Exit status 2.
+    Usage(anyhow::Error),
+    /// The run diverged or an output could not be written. Exit status 1.
+    Run(anyhow::Error),
+    /// The reader of stdout went away (`dp-sim keys | head -1`): a quiet exit 0.
+    BrokenPipe,
+}
+
+impl Failure {
+    /// The process exit status.
+    pub fn exit_code(&self) -> i32 {
+        match self {
+            Failure::Usage(_) => 2,
+            Failure::Run(_) => 1,
+            Failure::BrokenPipe => 0,
+        }
+    }
+
+    /// The error to print, if any.
+    pub fn error(&self) -> Option<&anyhow::Error> {
+        match self {
+            Failure::Usage(e) | Failure::Run(e) => Some(e),
+            Failure::BrokenPipe => None,
+        }
+    }
+}
+
+impl From<anyhow::Error> for Failure {
+    fn from(e: anyhow::Error) -> Self {
+        Failure::Usage(e)
+    }
+}
+
+impl std::fmt::Display for Failure {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self.error() {
+            Some(e) => write!(f, "{e:#}"),
+            None => f.write_str("broken pipe"),
+        }
+    }
+}
+
+/// A write error on stdout: a closed pipe is a quiet success, anything else a failure.
+pub(super) fn stdout_failure(e: io::Error) -> Failure {
+    if e.kind() == io::ErrorKind::BrokenPipe {
+        Failure::BrokenPipe
+    } else {
+        Failure::Run(anyhow!(e).context("writing to stdout"))
+    }
+}
+
+/// Writes to a locked, buffered stdout and flushes, with errors as [`Failure`]s.
+pub(super) fn to_stdout(f: impl FnOnce(&mut dyn Write) -> io::Result<()>) -> Result<(), Failure> {
+    let stdout = io::stdout();
+    let mut out = BufWriter::new(stdout.lock());
+    f(&mut out).and_then(|()| out.flush()).map_err(stdout_failure)
+}
+
+/// One line on stderr; a failure to write it is ignored (there is nowhere else to say it).
+pub fn say(line: &str) {
+    let _ = writeln!(io::stderr().lock(), "{line}");
+}
+
+/// Prints a clap error or help: help and version go to stdout (exit 0, or 1 if stdout cannot be
+/// written, 0 for a closed pipe), usage errors to stderr (exit 2).
+pub fn report_clap(e: &clap::Error) -> i32 {
+    let code = e.exit_code();
+    match e.print() {
+        Ok(()) => code,
+        Err(_) if code != 0 => code,
+        Err(io) => {
+            let f = stdout_failure(io);
+            if let Some(err) = f.error() {
+                say(&format!("error: {err:#}"));
+            }
+            f.exit_code()
+        }
+    }
+}

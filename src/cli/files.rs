@@ -1,0 +1,207 @@
+//! The files of a run: the `--config` file (a regular file of at most 1 MiB of UTF-8) and the
+//! outputs (regular files or new, neither each other nor the config file), written to temporary
+//! files beside their targets and renamed over them only when the run is over.
+
+use std::fs::{File, Metadata};
+use std::io::{self, BufWriter, Read};
+use std::path::{Path, PathBuf};
+
+use anyhow::{Context, Result, anyhow, bail};
+use tempfile::NamedTempFile;
+
+use super::exit::Failure;
+
+/// Largest configuration file `--config` reads.
+pub const CONFIG_CAP_BYTES: u64 = 1 << 20;
+
+/// What kind of file a non-regular path is, for messages.
+pub(super) fn kind(meta: &Metadata) -> &'static str {
+    let t = meta.file_type();
+    if t.is_dir() {
+        return "a directory";
+    }
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::FileTypeExt;
+        if t.is_fifo() {
+            return "a FIFO";
+        }
+        if t.is_char_device() {
+            return "a character device";
+        }
+        if t.is_block_device() {
+            return "a block device";
+        }
+        if t.is_socket() {
+            return "a socket";
+        }
+    }
+    "not a regular file"
+}
+
+/// `a` and `b` are the same file (device and inode on Unix).
+pub(super) fn same_file(a: &Metadata, b: &Metadata) -> bool {
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::MetadataExt;
+        a.dev() == b.dev() && a.ino() == b.ino()
+    }
+    #[cfg(not(unix))]
+    {
+        let _ = (a, b);
+        false
+    }
+}
+
+/// Reads a `--config` file: a regular file (not a FIFO, device or directory) of at most
+/// [`CONFIG_CAP_BYTES`], read through `take` so that a file growing under us stays bounded, in
+/// UTF-8.
+pub(super) fn read_config(path: &Path) -> Result<String> {
+    let name = path.display();
+    let meta = std::fs::metadata(path).with_context(|| format!("--config {name}"))?;
+    if !meta.is_file() {
+        bail!("--config {name}: {}, not a regular file", kind(&meta));
+    }
+    let file = File::open(path).with_context(|| format!("--config {name}"))?;
+    // The name may point elsewhere since `metadata`: check what was opened.
+    let meta = file.metadata().with_context(|| format!("--config {name}"))?;
+    if !meta.is_file() {
+        bail!("--config {name}: {}, not a regular file", kind(&meta));
+    }
+    let mut bytes = Vec::new();
+    file.take(CONFIG_CAP_BYTES + 1).read_to_end(&mut bytes).with_context(|| format!("--config {name}"))?;
+    if bytes.len() as u64 > CONFIG_CAP_BYTES {
+        bail!("--config {name}: larger than 1 MiB");
+    }
+    String::from_utf8(bytes).map_err(|e| {
+        let at = e.utf8_error().valid_up_to();
+        anyhow!("--config {name}: not valid UTF-8 (line {}, byte {at})", line_of_bytes(e.as_bytes(), at))
+    })
+}
+
+pub(super) fn line_of_bytes(bytes: &[u8], offset: usize) -> usize {
+    bytes[..offset.min(bytes.len())].iter().filter(|&&b| b == b'\n').count() + 1
+}
+
+/// An output file: where it will be, resolved before anything is written.
+#[derive(Debug)]
+pub(super) struct OutputPath {
+    /// `--csv` or `--summary`.
+    pub(super) option: &'static str,
+    /// As given, for messages.
+    pub(super) given: PathBuf,
+    /// The canonical directory joined with the file name (symbolic links resolved).
+    pub(super) target: PathBuf,
+    /// Metadata of the existing target, if there is one.
+    pub(super) existing: Option<Metadata>,
+}
+
+impl OutputPath {
+    pub(super) fn new(option: &'static str, given: &Path) -> Result<Self> {
+        let shown = given.display();
+        let name = given.file_name().ok_or_else(|| anyhow!("{option} {shown}: not a file name"))?;
+        let parent = match given.parent() {
+            Some(p) if !p.as_os_str().is_empty() => p,
+            _ => Path::new("."),
+        };
+        let dir = parent
+            .canonicalize()
+            .with_context(|| format!("{option} {shown}: directory {}", parent.display()))?;
+        let mut target = dir.join(name);
+        if std::fs::symlink_metadata(&target).is_ok_and(|m| m.file_type().is_symlink()) {
+            target = target
+                .canonicalize()
+                .with_context(|| format!("{option} {shown}: a symbolic link to nothing usable"))?;
+        }
+        let existing = match std::fs::metadata(&target) {
+            Ok(m) => Some(m),
+            Err(e) if e.kind() == io::ErrorKind::NotFound => None,
+            Err(e) => return Err(anyhow!(e).context(format!("{option} {shown}"))),
+        };
+        if let Some(m) = &existing {
+            if !m.is_file() {
+                bail!("{option} {shown}: {}, not a regular file (outputs go to regular files)", kind(m));
+            }
+            // It will be replaced, which File::create would refuse for a read-only file.
+            std::fs::OpenOptions::new()
+                .write(true)
+                .open(&target)
+                .with_context(|| format!("{option} {shown}: cannot write"))?;
+        }
+        Ok(Self { option, given: given.to_path_buf(), target, existing })
+    }
+
+    /// This output is the file at `path` with metadata `meta`.
+    pub(super) fn is(&self, path: &Path, meta: Option<&Metadata>) -> bool {
+        self.target == path || matches!((&self.existing, meta), (Some(a), Some(b)) if same_file(a, b))
+    }
+
+    /// A temporary file next to the target (so that the final rename stays on one file system),
+    /// with the target's permissions or those File::create would give.
+    pub(super) fn temporary(&self) -> Result<NamedTempFile> {
+        let dir = self.target.parent().unwrap_or(Path::new("."));
+        let name = self.target.file_name().map_or("out".into(), |n| n.to_string_lossy().into_owned());
+        let prefix = format!(".{name}.");
+        let mut builder = tempfile::Builder::new();
+        builder.prefix(&prefix).suffix(".tmp");
+        #[cfg(unix)]
+        {
+            use std::os::unix::fs::PermissionsExt;
+            let mode = self.existing.as_ref().map_or(0o666, |m| m.permissions().mode() & 0o777);
+            builder.permissions(std::fs::Permissions::from_mode(mode));
+        }
+        builder.tempfile_in(dir).with_context(|| {
+            format!(
+                "{} {}: creating a temporary file in {}",
+                self.option,
+                self.given.display(),
+                dir.display()
+            )
+        })
+    }
+
+    pub(super) fn write_error(&self, e: impl Into<anyhow::Error>) -> Failure {
+        Failure::Run(e.into().context(format!("writing {} {}", self.option, self.given.display())))
+    }
+
+    /// Flushes and renames the temporary file over the target.
+    pub(super) fn persist(&self, w: BufWriter<NamedTempFile>) -> Result<(), Failure> {
+        let tmp = w.into_inner().map_err(|e| self.write_error(e.into_error()))?;
+        tmp.as_file().sync_data().map_err(|e| self.write_error(e))?;
+        tmp.persist(&self.target).map_err(|e| self.write_error(e.error))?;
+        Ok(())
+    }
+}
+
+/// Refuses outputs that are each other or the configuration file (compared by canonical
+/// directory and name, and by device and inode when both exist).
+pub(super) fn check_clashes(outputs: &[&OutputPath], config: Option<&Path>) -> Result<()> {
+    for (i, a) in outputs.iter().enumerate() {
+        for b in &outputs[i + 1..] {
+            if a.is(&b.target, b.existing.as_ref()) {
+                bail!(
+                    "{} {} and {} {} are the same file",
+                    a.option,
+                    a.given.display(),
+                    b.option,
+                    b.given.display()
+                );
+            }
+        }
+    }
+    if let Some(config) = config {
+        let canonical = config.canonicalize().with_context(|| format!("--config {}", config.display()))?;
+        let meta = std::fs::metadata(&canonical).ok();
+        for o in outputs {
+            if o.is(&canonical, meta.as_ref()) {
+                bail!(
+                    "{} {} is the --config file {}: it would be overwritten",
+                    o.option,
+                    o.given.display(),
+                    config.display()
+                );
+            }
+        }
+    }
+    Ok(())
+}
