@@ -12,7 +12,8 @@
 # Then a second run at maximum speed (DP_LAB_SPEED=max, DP_LAB_FRAME_STATS=1): its frame-stats
 # lines must show simulated time advancing, and once the history ring is full (65 536 samples)
 # the process's resident memory (VmRSS) is sampled every 10 s for WINDOW_CHECK_SOAK_S seconds:
-# more than 10 % growth over the first sample fails. (About 75 s.)
+# more than 10 % growth of the steady state (the largest of the last three samples against the
+# largest of the first three) fails. (About 75 s.)
 #
 # Writes web/out/native.png, web/out/native.log (the app's stderr), web/out/native-max.log (the
 # second run's) and web/out/native-rss.tsv (seconds, VmRSS kB).
@@ -181,13 +182,16 @@ awk '
   }' "$OUT/native-max.log" >"$OUT/native-stats.txt" || fail "$(cat "$OUT/native-stats.txt")"
 say "$(cat "$OUT/native-stats.txt")"
 
-# Resident memory: at most 10 % over the first sample (taken with the history already full).
+# Resident memory: RSS swings by ~10 MiB as the allocator and the GL driver reuse buffers, so
+# compare the steady state, not one sample: the largest of the last three samples may exceed the
+# largest of the first three (all taken with the history already full) by at most 10 %.
 rss_report="$(awk '
-  NR == 1 { first = $2; max = $2 }
-  { line = line sprintf(" %ds:%.1f", $1, $2 / 1024); if ($2 > max) max = $2; last = $2 }
+  { n++; v[n] = $2; line = line sprintf(" %ds:%.1f", $1, $2 / 1024) }
   END {
-    growth = 100 * (max - first) / first
-    printf "VmRSS MiB at max speed, history full:%s; first %.1f, max %.1f, last %.1f MiB (%+.1f %%)\n", line, first / 1024, max / 1024, last / 1024, growth
+    k = (n >= 6) ? 3 : 1
+    for (i = 1; i <= k; i++) { if (v[i] > early) early = v[i]; if (v[n - i + 1] > late) late = v[n - i + 1] }
+    growth = 100 * (late - early) / early
+    printf "VmRSS MiB at max speed, history full:%s; max of the first %d %.1f, of the last %d %.1f MiB (%+.1f %%)\n", line, k, early / 1024, k, late / 1024, growth
     exit (growth > 10) ? 1 : 0
   }' "$OUT/native-rss.tsv")" || fail "resident memory grows by more than 10 %: $rss_report"
 say "$rss_report"
