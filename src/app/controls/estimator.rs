@@ -2,7 +2,7 @@
 
 use egui::{RichText, Ui};
 
-use super::{Edits, keyed_bool, keyed_number, number, term};
+use super::{Edits, keyed_bool, keyed_number, number, radio_pair, term};
 use crate::sim::{Edit, Key, Simulation};
 
 pub(super) fn estimator_ui(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits) {
@@ -75,20 +75,13 @@ pub(super) fn estimator_ui(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits)
                 Key::EstimatorNormalized,
                 e.normalized,
                 |b| {
-                    let mut changed = false;
-                    ui.horizontal(|ui| {
-                        changed |= ui
-                            .radio_value(b, true, "normalised")
-                            .on_hover_text(tip)
-                            .accessible_name("normalised gradient")
-                            .changed();
-                        changed |= ui
-                            .radio_value(b, false, "raw (44)")
-                            .on_hover_text(tip)
-                            .accessible_name("raw gradient")
-                            .changed();
-                    });
-                    changed
+                    radio_pair(
+                        ui,
+                        b,
+                        ("normalised", "normalised gradient"),
+                        ("raw (44)", "raw gradient"),
+                        tip,
+                    )
                 },
                 Edit::EstimatorNormalized,
             );

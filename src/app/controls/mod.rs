@@ -217,6 +217,18 @@ fn keyed_number(
     v
 }
 
+/// Two radio buttons for `true` and `false`, each `(label, accessible name)`; whether one was
+/// picked.
+fn radio_pair(ui: &mut Ui, b: &mut bool, yes: (&str, &str), no: (&str, &str), tip: &str) -> bool {
+    let mut changed = false;
+    ui.horizontal(|ui| {
+        for (value, (label, name)) in [(true, yes), (false, no)] {
+            changed |= ui.radio_value(b, value, label).on_hover_text(tip).accessible_name(name).changed();
+        }
+    });
+    changed
+}
+
 /// A yes/no control bound to one key.
 fn keyed_bool(
     sim: &mut Simulation,

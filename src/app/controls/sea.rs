@@ -4,7 +4,7 @@ use std::f64::consts::TAU;
 
 use egui::{RichText, Slider, SliderClamping, Ui};
 
-use super::{Edits, frequency_slider, keyed_bool, keyed_number, keyed_triplet, term};
+use super::{Edits, frequency_slider, keyed_bool, keyed_number, keyed_triplet, radio_pair, term};
 use crate::sim::{Edit, Key, Simulation};
 
 pub(super) fn sea_ui(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits) {
@@ -94,20 +94,13 @@ pub(super) fn sea_ui(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits) {
                 Key::WavePhaseContinuous,
                 sim.config().wave.phase_continuous,
                 |b| {
-                    let mut changed = false;
-                    ui.horizontal(|ui| {
-                        changed |= ui
-                            .radio_value(b, true, "continuous phase")
-                            .on_hover_text(tip)
-                            .accessible_name("continuous phase")
-                            .changed();
-                        changed |= ui
-                            .radio_value(b, false, "phase jump (paper)")
-                            .on_hover_text(tip)
-                            .accessible_name("phase jump (paper)")
-                            .changed();
-                    });
-                    changed
+                    radio_pair(
+                        ui,
+                        b,
+                        ("continuous phase", "continuous phase"),
+                        ("phase jump (paper)", "phase jump (paper)"),
+                        tip,
+                    )
                 },
                 Edit::WavePhaseContinuous,
             );
