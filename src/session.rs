@@ -9,7 +9,7 @@ use serde::Serialize;
 use std::collections::BTreeMap;
 
 use crate::sim::signals::SIGNALS;
-use crate::sim::{ConfigError, CorrectorMode, Edit, ScenarioConfig, SimError, Simulation, WaveThrust};
+use crate::sim::{ConfigError, CorrectorMode, ScenarioConfig, SimError, Simulation, WaveThrust};
 
 /// Speeds offered to the user: simulated seconds per wall-clock second. `f64::INFINITY` means as
 /// fast as the per-frame step budget allows.
@@ -152,11 +152,6 @@ impl Session {
     /// Sets one dotted configuration key from text (the CLI vocabulary).
     pub fn set(&mut self, key: &str, value: &str) -> Result<(), ConfigError> {
         self.sim.set(key, value)
-    }
-
-    /// Applies one typed edit.
-    pub fn edit(&mut self, edit: Edit) -> Result<(), ConfigError> {
-        self.sim.edit(edit)
     }
 
     /// Loads a preset and restarts on it; the speed is kept.

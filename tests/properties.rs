@@ -2,7 +2,7 @@
 //! finite or stops with a clean divergence error.
 #![cfg(not(target_arch = "wasm32"))]
 
-use dp_lab::sim::{ScenarioConfig, Schedule, Simulation};
+use dp_lab::sim::{Edit, ScenarioConfig, Schedule, Simulation};
 use proptest::prelude::*;
 
 fn config() -> impl Strategy<Value = ScenarioConfig> {
@@ -103,8 +103,11 @@ proptest! {
             .collect();
         let mut reversed = sets.clone();
         reversed.reverse();
-        let a = ScenarioConfig::from_layers("paper1", None, &sets);
-        let b = ScenarioConfig::from_layers("paper1", None, &reversed);
+        let layers = |sets: &[(String, String)]| {
+            let edits = sets.iter().map(|(k, v)| Edit::parse(k, v)).collect::<Result<Vec<_>, _>>()?;
+            ScenarioConfig::from_layers("paper1", &[], &edits)
+        };
+        let (a, b) = (layers(&sets), layers(&reversed));
         match (&a, &b) {
             (Ok(x), Ok(y)) => prop_assert_eq!(x, y),
             (Err(x), Err(y)) => prop_assert!(!x.to_string().is_empty() && !y.to_string().is_empty()),

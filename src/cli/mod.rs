@@ -99,7 +99,7 @@ struct ScenarioArgs {
 
 impl ScenarioArgs {
     /// The one place where a configuration is built: the preset, then the `--config` file, then
-    /// every `--set` in order. `run` and `config` both come through here (via
+    /// every `--set`, validated once. `run` and `config` both come through here (via
     /// [`ScenarioArgs::simulation`]), so they accept and reject the same things.
     fn build(&self) -> Result<ScenarioConfig> {
         let file = match &self.config {
@@ -111,20 +111,24 @@ impl ScenarioArgs {
         // Each layer is read on its own first, so that an error says which option it came from;
         // then the core applies all of them and validates once: the order of --set options never
         // matters, and a file's key is named with its line.
-        if let Some((name, text)) = &file {
-            edits_from_toml(text).with_context(|| format!("--config {name}"))?;
-        }
-        for (k, v) in &sets {
-            Edit::parse(k, v).with_context(|| format!("--set {}", clip_40(&format!("{k}={v}"))))?;
-        }
+        let file_edits = match &file {
+            Some((name, text)) => edits_from_toml(text).with_context(|| format!("--config {name}"))?,
+            None => Vec::new(),
+        };
+        let set_edits = sets
+            .iter()
+            .map(|(k, v)| {
+                Edit::parse(k, v).with_context(|| format!("--set {}", clip_40(&format!("{k}={v}"))))
+            })
+            .collect::<Result<Vec<_>>>()?;
         let context = match &file {
             Some((name, _)) => {
                 format!("--scenario {} with --config {name} and the --set options", clip_40(&self.scenario))
             }
             None => format!("--scenario {} with the --set options", clip_40(&self.scenario)),
         };
-        let c = ScenarioConfig::from_layers(&self.scenario, file.as_ref().map(|(_, t)| t.as_str()), &sets)
-            .with_context(|| context)?;
+        let c =
+            ScenarioConfig::from_layers(&self.scenario, &file_edits, &set_edits).with_context(|| context)?;
         Ok(c)
     }
 

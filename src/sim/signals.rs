@@ -126,11 +126,6 @@ const fn str_eq(a: &str, b: &str) -> bool {
     true
 }
 
-/// The signal of a name.
-pub fn signal(name: &str) -> Option<&'static Signal> {
-    SIGNALS.iter().find(|s| s.name == name)
-}
-
 /// The CSV header of spec §15.
 pub fn csv_header() -> String {
     SIGNALS.iter().map(|s| s.name).collect::<Vec<_>>().join(",")

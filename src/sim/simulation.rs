@@ -1,8 +1,8 @@
 //! The stepper: the closed loop of spec §8 advanced in fixed time by the schedule of spec §14.
 //!
 //! [`Simulation`] owns the 18 continuous states, the estimator, the waves and the tuned corrector.
-//! Every parameter can be changed between two steps with typed [`Edit`]s ([`Simulation::edit`],
-//! [`Simulation::edit_all`]; text through [`Simulation::set`]); an invalid change is refused with
+//! Every parameter can be changed between two steps with typed [`Edit`]s ([`Simulation::edit`];
+//! text through [`Simulation::set`]); an invalid change is refused with
 //! the field and the rule, and the run keeps its last valid setting. A step allocates nothing (the
 //! history and the event rings are pre-sized).
 
@@ -73,7 +73,6 @@ pub struct Simulation {
     events: EventLog,
     error: Option<SimError>,
     last: Option<Sample>,
-    generation: u64,
 }
 
 /// Default history length: 65 536 samples (54 min at dt = 0.05 s, about 23 MB).
@@ -123,7 +122,6 @@ impl Simulation {
             events: EventLog::default(),
             error: None,
             last: None,
-            generation: 0,
             model,
             config,
         })
@@ -132,24 +130,16 @@ impl Simulation {
     /// Back to t = 0 with the current configuration.
     pub fn reset(&mut self) {
         let capacity = self.history.capacity();
-        let generation = self.generation + 1;
         // The configuration was valid when it was accepted, so rebuilding cannot fail; keep the
         // current run if it somehow does.
         if let Ok(fresh) = Self::with_history(self.config.clone(), capacity) {
             *self = fresh;
-            self.generation = generation;
         }
     }
 
     /// The configuration in use.
     pub fn config(&self) -> &ScenarioConfig {
         &self.config
-    }
-
-    /// Counts accepted configuration changes and resets: a cheap way for a caller to notice that
-    /// the configuration is not the one it saw last.
-    pub fn generation(&self) -> u64 {
-        self.generation
     }
 
     /// The closed-loop parameters in use.
@@ -181,7 +171,6 @@ impl Simulation {
         // Gains, structure or set-points may have changed: recompute K_Δ and the tuning next step.
         self.eta_star = None;
         self.force_retune = true;
-        self.generation += 1;
         Ok(())
     }
 
@@ -200,18 +189,6 @@ impl Simulation {
         let next = edit::apply_all(&self.config, std::slice::from_ref(&edit))?;
         self.apply(next)?;
         self.events.push_edit(self.time(), edit, continuing);
-        Ok(())
-    }
-
-    /// Applies several edits at once, validated together (all or nothing; their order does not
-    /// matter).
-    pub fn edit_all(&mut self, edits: &[Edit]) -> Result<(), ConfigError> {
-        let next = edit::apply_all(&self.config, edits)?;
-        self.apply(next)?;
-        let t = self.time();
-        for e in edits {
-            self.events.push_edit(t, e.clone(), false);
-        }
         Ok(())
     }
 

@@ -124,23 +124,13 @@ impl ScenarioConfig {
         apply_all(self, &only).map_err(|e| with_file_line(e, &edits))
     }
 
-    /// A preset, then a file (a name for messages, its text), then `--set` pairs, validated once
-    /// at the end: the one way the CLI and a share link build a scenario.
-    pub fn from_layers(
-        preset: &str,
-        file: Option<&str>,
-        sets: &[(String, String)],
-    ) -> Result<Self, ConfigError> {
+    /// A preset, then a file's edits ([`edits_from_toml`], with their lines), then the `--set`
+    /// edits, validated once at the end: the one way the CLI (and later a share link) builds a
+    /// scenario. The caller parses each layer once, so that a parse error names its option.
+    pub fn from_layers(preset: &str, file: &[(usize, Edit)], sets: &[Edit]) -> Result<Self, ConfigError> {
         let base = Self::preset(preset)?;
-        let file_edits = match file {
-            Some(text) => edits_from_toml(text)?,
-            None => Vec::new(),
-        };
-        let mut edits: Vec<Edit> = file_edits.iter().map(|(_, e)| e.clone()).collect();
-        for (k, v) in sets {
-            edits.push(Edit::parse(k, v)?);
-        }
-        apply_all(&base, &edits).map_err(|e| with_file_line(e, &file_edits))
+        let edits: Vec<Edit> = file.iter().map(|(_, e)| e.clone()).chain(sets.iter().cloned()).collect();
+        apply_all(&base, &edits).map_err(|e| with_file_line(e, file))
     }
 
     /// The full TOML of this scenario, for a user to copy and edit.
@@ -184,11 +174,10 @@ mod tests {
 
     #[test]
     fn the_layers_are_validated_once_so_their_order_does_not_matter() {
-        let a =
-            [("estimator.w_hi".to_string(), "0.9".to_string()), ("estimator.h".to_string(), "3".to_string())];
+        let a = [Edit::EstimatorWHi(0.9), Edit::EstimatorH(3.0)];
         let mut b = a.clone();
         b.reverse();
-        let ca = ScenarioConfig::from_layers("paper1", None, &a).expect("valid together");
-        assert_eq!(ScenarioConfig::from_layers("paper1", None, &b).expect("either order"), ca);
+        let ca = ScenarioConfig::from_layers("paper1", &[], &a).expect("valid together");
+        assert_eq!(ScenarioConfig::from_layers("paper1", &[], &b).expect("either order"), ca);
     }
 }

@@ -56,17 +56,6 @@ impl ModeSetting {
             ModeSetting::Fixed => one(CorrectorMode::Fixed),
         }
     }
-
-    /// The configuration name (`switch`, `astatic`, …).
-    pub fn name(self) -> &'static str {
-        match self {
-            ModeSetting::Switch => "switch",
-            ModeSetting::Astatic => "astatic",
-            ModeSetting::Dynamical => "dynamical",
-            ModeSetting::Off => "off",
-            ModeSetting::Fixed => "fixed",
-        }
-    }
 }
 
 impl From<CorrectorMode> for ModeSetting {
@@ -258,11 +247,6 @@ impl ScenarioConfig {
     /// The wave frequency the schedule asks for at time t \[rad/s\].
     pub fn omega_at(&self, t_s: f64) -> f64 {
         *self.wave.schedule.at(t_s)
-    }
-
-    /// The corrector mode active at time t.
-    pub fn mode_at(&self, t_s: f64) -> CorrectorMode {
-        *self.corrector.mode.schedule(self.corrector.switch_time).at(t_s)
     }
 }
 
