@@ -53,6 +53,11 @@ pub struct StateReport {
     pub wave_thrust_amp: Option<[f64; 3]>,
     /// While the fit waits for a whole window after the newest event: when it will be ready \[s\].
     pub wave_thrust_ready_at: Option<f64>,
+    /// Wave-band thrust over the same window: the standard deviation of τ about its mean and
+    /// trend \[N, N, N·m\] (the measure of an irregular sea); `null` while settling.
+    pub wave_band_std: Option<[f64; 3]>,
+    /// `regular` (the paper's sinusoid) or `jonswap` (irregular sea around ω).
+    pub spectrum: &'static str,
     /// Simulation speed (simulated s per wall s; `null` = as fast as possible).
     pub speed: Option<f64>,
     /// Name of the scenario.
@@ -193,6 +198,8 @@ impl Session {
                 Some(WaveThrust::Settling { ready_at_s }) => Some(ready_at_s),
                 _ => None,
             },
+            wave_band_std: sim.wave_band(FIT_PERIODS).map(Into::into),
+            spectrum: sim.config().wave.spectrum.name(),
             speed: self.speed.is_finite().then_some(self.speed),
             scenario: sim.config().name.clone(),
             retunes: sim.stats().retunes,

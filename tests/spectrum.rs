@@ -72,6 +72,7 @@ fn analytic_linearisation_matches_the_nonlinear_rhs() {
     for mode in CorrectorMode::ALL {
         let held = Held {
             segment: WaveSegment { omega_rad_s: 0.455, phase_rad: 0.0 },
+            irregular: None,
             delta: Vector3::zeros(),
             eta_star,
             mode,

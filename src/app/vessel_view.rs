@@ -398,6 +398,27 @@ impl View for ReadoutsView {
                 }
             }
             ui.end_row();
+
+            ui.label("wave-band τ (std)").on_hover_text(format!(
+                "Standard deviation of the thrust about its mean and trend over the same \
+                 {fit_window_s:.0} s: all the thrust variation, whatever its frequency. In the \
+                 paper's regular sea it is the wave amplitude above over √2; in an irregular \
+                 (JONSWAP) sea it is the honest measure, because a notch at ω^ removes one \
+                 frequency, not the whole band."
+            ));
+            match sim.wave_band(FIT_PERIODS) {
+                Some(s) => {
+                    ui.label(format!("{}N", kilo(s.x)));
+                    ui.label(format!("{}N", kilo(s.y)));
+                    ui.label(format!("{}N·m", kilo(s.z)));
+                }
+                None => {
+                    for _ in 0..3 {
+                        ui.label("—").on_hover_text("Settling, or no step yet.");
+                    }
+                }
+            }
+            ui.end_row();
         });
         egui::Grid::new("readouts_modes").num_columns(2).spacing([10.0, 3.0]).show(ui, |ui| {
             ui.label("distance to η*");

@@ -284,6 +284,7 @@ fn run_scenario(
                     to_s: w.to_s,
                     samples: w.fit().len(),
                     wave_thrust_amp: w.fit().amplitude().map(Into::into),
+                    wave_band_std: w.band().std().map(Into::into),
                 })
                 .collect(),
         };

@@ -33,6 +33,9 @@ pub(super) struct WindowSummary {
     pub(super) samples: usize,
     /// Fitted amplitude of τ at the active wave frequency \[N, N, N·m\]; null if the window is too short.
     pub(super) wave_thrust_amp: Option<[f64; 3]>,
+    /// Wave-band thrust: the standard deviation of τ about its least-squares mean and linear
+    /// trend \[N, N, N·m\] (the measure of an irregular sea; amplitude/√2 in a regular one).
+    pub(super) wave_band_std: Option<[f64; 3]>,
 }
 
 /// The JSON summary.

@@ -12,11 +12,12 @@ use nalgebra::{Matrix3, SVector, Vector3};
 use super::controller::{PdGains, astatic_gain};
 use super::corrector::{self, CorrectorCoeffs, CorrectorMode, CorrectorStructure};
 use super::error::ConfigError;
+use super::jonswap::IrregularSea;
 use super::observer::ObserverGains;
 use super::scenario::ScenarioConfig;
 use super::tuning::WaveToThrust;
 use super::vessel::Vessel;
-use super::waves::{WaveSegment, sinusoid};
+use super::waves::{WaveSegment, wave_motion};
 
 /// The 18 continuous states `(ν, η, ν̂, η̂, x_f)`.
 pub type State = SVector<f64, 18>;
@@ -45,9 +46,11 @@ pub const STATE_NAMES: [&str; 18] = [
 
 /// What is held over one step (spec §14 steps 1–2).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Held {
-    /// The wave segment.
+pub struct Held<'a> {
+    /// The wave segment (for an irregular sea: its peak ω_p and that frequency's phase).
     pub segment: WaveSegment,
+    /// The irregular sea, or `None` for the paper's sinusoid.
+    pub irregular: Option<&'a IrregularSea>,
     /// The noise sample δ.
     pub delta: Vector3<f64>,
     /// η* (ψ in rad).
@@ -114,14 +117,14 @@ impl ClosedLoop {
     }
 
     /// The nonlinear right-hand side of spec §8 and its outputs at time t.
-    pub fn rhs(&self, held: &Held, t_s: f64, x: &State) -> (State, Outputs) {
+    pub fn rhs(&self, held: &Held<'_>, t_s: f64, x: &State) -> (State, Outputs) {
         let nu = x.fixed_rows::<3>(0).into_owned();
         let eta = x.fixed_rows::<3>(3).into_owned();
         let nu_hat = x.fixed_rows::<3>(6).into_owned();
         let eta_hat = x.fixed_rows::<3>(9).into_owned();
         let x_f = x.fixed_rows::<6>(12).into_owned();
 
-        let eta_w = sinusoid(&self.amplitude, &held.segment, t_s) + held.delta;
+        let eta_w = wave_motion(&self.amplitude, &held.segment, held.irregular, t_s) + held.delta;
         let y = eta + eta_w;
         let y_tilde = y - eta_hat;
         let tau_dp = self.pd.tau_dp(&nu_hat, &eta_hat, &held.eta_star, y.z);
@@ -157,7 +160,7 @@ impl ClosedLoop {
 
 /// One classical RK4 step of length `dt` from `(t, x)` with the held inputs; `k1` is the first
 /// stage, already evaluated for the step's logged outputs (spec §14 step 3).
-pub fn rk4_step(model: &ClosedLoop, held: &Held, t_s: f64, dt_s: f64, x: &State, k1: &State) -> State {
+pub fn rk4_step(model: &ClosedLoop, held: &Held<'_>, t_s: f64, dt_s: f64, x: &State, k1: &State) -> State {
     let h2 = 0.5 * dt_s;
     let (k2, _) = model.rhs(held, t_s + h2, &(x + k1 * h2));
     let (k3, _) = model.rhs(held, t_s + h2, &(x + k2 * h2));

@@ -13,7 +13,7 @@
 //! becomes one row).
 
 use super::error::{ConfigError, clip};
-use super::scenario::{ModeSetting, PsiA, RetunePolicy, ScenarioConfig};
+use super::scenario::{ModeSetting, PsiA, RetunePolicy, ScenarioConfig, SeaSpectrum};
 use super::schedule::Schedule;
 
 macro_rules! config_keys {
@@ -148,6 +148,14 @@ config_keys! {
     WaveNoise(f64) = "wave.noise", wave.noise, "a number (fraction of the amplitude), e.g. 0.2";
     /// `wave.noise_hold` \[s\].
     WaveNoiseHold(f64) = "wave.noise_hold", wave.noise_hold, "a number [s], a multiple of dt, e.g. 0.1";
+    /// `wave.spectrum`: regular (the paper) or jonswap.
+    WaveSpectrum(SeaSpectrum) = "wave.spectrum", wave.spectrum, "one of regular, jonswap";
+    /// `wave.gamma`: JONSWAP peak enhancement γ.
+    WaveGamma(f64) = "wave.gamma", wave.gamma, "a number in [1, 10], e.g. 3.3 (1 = Pierson–Moskowitz)";
+    /// `wave.components`: sinusoids of a JONSWAP sea.
+    WaveComponents(u32) = "wave.components", wave.components, "an integer in [1, 1000], e.g. 100";
+    /// `wave.band`: the JONSWAP band as multiples of the peak.
+    WaveBand([f64; 2]) = "wave.band", wave.band, "2 numbers lo, hi (multiples of ω_p), e.g. 0.3,3";
     /// `load.d0` \[N, N, N·m\].
     LoadD0([f64; 3]) = "load.d0", load.d0, "3 numbers X N, Y N, N N·m, e.g. 1e5,0,0";
     /// `corrector.mode`.

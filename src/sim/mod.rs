@@ -40,6 +40,7 @@ pub mod fit;
 pub mod frames;
 pub mod golden;
 pub mod history;
+pub mod jonswap;
 pub mod linear;
 pub mod observer;
 pub mod retune;

@@ -14,7 +14,7 @@ use super::edit::{self, Edit, Key};
 use super::error::{ConfigError, SimError, TuningError};
 use super::estimator::{EstimatorSettings, FrequencyEstimator};
 use super::events::{Event, EventKind, EventLog};
-use super::fit::WaveFit;
+use super::fit::{BandStd, WaveFit};
 use super::history::History;
 use super::retune::{RetuneInputs, retune_target};
 use super::sample::Sample;
@@ -22,7 +22,7 @@ use super::scenario::{ModeSetting, PsiA, RetunePolicy, ScenarioConfig, multiple_
 use super::schedule::Schedule;
 use super::signals::first_out_of_bounds;
 use super::tuning::{WaveToThrust, tune_at};
-use super::waves::{Noise, Waves, sinusoid};
+use super::waves::{Noise, Waves, wave_motion};
 
 /// Counters of a run.
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -103,7 +103,11 @@ impl Simulation {
             .map_err(|e| ConfigError::invalid("corrector", format!("initial tuning failed: {e}"), w0))?;
         let hold = multiple_of(config.wave.noise_hold, config.dt).unwrap_or(1);
         Ok(Self {
-            waves: Waves::new(config.wave.schedule.clone(), config.wave.phase_continuous),
+            waves: Waves::new(
+                config.wave.schedule.clone(),
+                config.wave.phase_continuous,
+                config.irregular_sea(),
+            ),
             noise: Noise::new(config.seed, hold),
             modes: config.corrector.mode.schedule(config.corrector.switch_time),
             x: State::zeros(),
@@ -163,7 +167,11 @@ impl Simulation {
         } else {
             self.noise.hold_steps = hold;
         }
-        self.waves.set_schedule(config.wave.schedule.clone(), config.wave.phase_continuous);
+        self.waves.set_schedule(
+            config.wave.schedule.clone(),
+            config.wave.phase_continuous,
+            config.irregular_sea(),
+        );
         self.estimator.reconfigure(settings);
         self.modes = config.corrector.mode.schedule(config.corrector.switch_time);
         self.model = model;
@@ -329,10 +337,39 @@ impl Simulation {
         fit.amplitude()
     }
 
+    /// The wave-band thrust over the samples with `t ≥ t_from`: the standard deviation of τ about
+    /// its least-squares mean and trend (see [`BandStd`]), the measure of an irregular sea.
+    pub fn wave_band_std_since(&self, t_from: f64) -> Option<Vector3<f64>> {
+        let mut band = BandStd::new(t_from);
+        for s in self.history.since(t_from) {
+            band.add(s.t, &s.tau);
+        }
+        band.std()
+    }
+
     /// The wave-frequency amplitude of τ over the last `periods` periods of the active wave, fitted
     /// only over samples after the newest event: a window that straddles an event would fit the
     /// event's transient, not the wave's response. `None` before the first step.
     pub fn wave_thrust(&self, periods: f64) -> Option<WaveThrust> {
+        let last = self.last.as_ref()?;
+        Some(match self.wave_window(periods)? {
+            Err(settling) => settling,
+            Ok(from) => match self.wave_thrust_amplitude_since(from) {
+                Some(a) => WaveThrust::Fitted(a),
+                None => WaveThrust::Settling { ready_at_s: last.t + self.config.dt },
+            },
+        })
+    }
+
+    /// The wave-band thrust (standard deviation about mean and trend) over the same window as
+    /// [`Simulation::wave_thrust`]; `None` while that one is settling.
+    pub fn wave_band(&self, periods: f64) -> Option<Vector3<f64>> {
+        self.wave_window(periods)?.ok().and_then(|from| self.wave_band_std_since(from))
+    }
+
+    /// The start of the live fit window (the last `periods` periods of the active wave), or
+    /// `Settling` when that window would reach back past the newest event.
+    fn wave_window(&self, periods: f64) -> Option<Result<f64, WaveThrust>> {
         let last = self.last.as_ref()?;
         let first_t = self.history.get(0).map_or(last.t, |s| s.t);
         let window = periods * std::f64::consts::TAU / last.w_true;
@@ -341,12 +378,9 @@ impl Simulation {
         let settled_since = self.events.last_time().map_or(first_t, |t| t.max(first_t));
         let tolerance = 1e-9 * window.max(1.0);
         if from < settled_since - tolerance {
-            return Some(WaveThrust::Settling { ready_at_s: settled_since + window - self.config.dt });
+            return Some(Err(WaveThrust::Settling { ready_at_s: settled_since + window - self.config.dt }));
         }
-        Some(match self.wave_thrust_amplitude_since(from - tolerance) {
-            Some(a) => WaveThrust::Fitted(a),
-            None => WaveThrust::Settling { ready_at_s: last.t + self.config.dt },
-        })
+        Some(Ok(from - tolerance))
     }
 
     fn push_event(&mut self, kind: EventKind) {
@@ -397,14 +431,24 @@ impl Simulation {
         };
         if let Some(w) = retune_target(&self.config.corrector, &inputs) {
             if self.config.corrector.psi_a == PsiA::Measured {
-                let y_psi = self.x[5] + sinusoid(&self.model.amplitude, &segment, t).z + delta.z;
+                let y_psi = self.x[5]
+                    + wave_motion(&self.model.amplitude, &segment, self.waves.irregular(), t).z
+                    + delta.z;
                 self.loop_ = self.model.wave_to_thrust(y_psi);
             }
             // A failure keeps the last good tuning; it is counted and reported by `tune`.
             let _ = self.tune(w);
         }
 
-        let held = Held { segment, delta, eta_star, mode, k_delta: self.k_delta, coeffs: self.coeffs };
+        let held = Held {
+            segment,
+            irregular: self.waves.irregular(),
+            delta,
+            eta_star,
+            mode,
+            k_delta: self.k_delta,
+            coeffs: self.coeffs,
+        };
 
         // 3. Outputs at t_k (the first RK4 stage evaluates exactly these).
         let (k1, out) = self.model.rhs(&held, t, &self.x);

@@ -3,9 +3,16 @@
 //! `η_w,i(t) = A_i sin(ω t + φ) + δ_i(t)`: one sinusoid with the same phase in all channels, a
 //! frequency schedule, and seeded uniform noise δ held for a chosen time. When ω changes, the
 //! phase either jumps (`A sin(ω1 t)`, as in (59)) or stays continuous.
+//!
+//! With `wave.spectrum = "jonswap"` the sinusoid is replaced by an irregular sea
+//! `η_w,i = A_i s(t)` ([`super::jonswap`]) whose peak is the scheduled ω: the schedule, the ω
+//! slider and the "true ω" keep their meaning as the peak, and the components are rebuilt from the
+//! same seed whenever the peak changes. The held segment still carries ω_p and its phase, which the
+//! wave-frequency fit uses.
 
 use nalgebra::Vector3;
 
+use super::jonswap::{IrregularSea, JonswapParams};
 use super::schedule::Schedule;
 
 /// The frequency and phase of the sinusoid over one step (held, spec §14 step 1).
@@ -24,26 +31,50 @@ impl WaveSegment {
     }
 }
 
-/// The sinusoid's schedule and the segment active now.
+/// The sinusoid's schedule and the segment active now; for an irregular sea, its realisation.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Waves {
-    /// ω over time \[rad/s\].
+    /// ω (the peak ω_p of an irregular sea) over time \[rad/s\].
     schedule: Schedule<f64>,
     /// Keep the phase continuous when ω changes (otherwise `A sin(ω_new t)`).
     pub phase_continuous: bool,
     active: Option<WaveSegment>,
+    /// `Some` for a JONSWAP sea.
+    irregular: Option<JonswapParams>,
+    /// The realisation for the active peak, valid when `built` says so.
+    sea: IrregularSea,
+    built: Option<(f64, JonswapParams)>,
 }
 
 impl Waves {
-    /// A schedule (validated: non-empty, increasing times, ω > 0).
-    pub fn new(schedule: Schedule<f64>, phase_continuous: bool) -> Self {
-        Self { schedule, phase_continuous, active: None }
+    /// A schedule (validated: non-empty, increasing times, ω > 0); `irregular` for a JONSWAP sea.
+    pub fn new(schedule: Schedule<f64>, phase_continuous: bool, irregular: Option<JonswapParams>) -> Self {
+        Self {
+            schedule,
+            phase_continuous,
+            active: None,
+            irregular,
+            sea: IrregularSea::default(),
+            built: None,
+        }
     }
 
-    /// Replaces the schedule while running; the current phase is kept as the starting point.
-    pub fn set_schedule(&mut self, schedule: Schedule<f64>, phase_continuous: bool) {
+    /// Replaces the schedule and the sea while running; the current phase is kept as the starting
+    /// point. An irregular sea is rebuilt at the next [`Waves::hold`] if its parameters changed.
+    pub fn set_schedule(
+        &mut self,
+        schedule: Schedule<f64>,
+        phase_continuous: bool,
+        irregular: Option<JonswapParams>,
+    ) {
         self.schedule = schedule;
         self.phase_continuous = phase_continuous;
+        self.irregular = irregular;
+    }
+
+    /// The irregular sea held now, `None` for the paper's sinusoid.
+    pub fn irregular(&self) -> Option<&IrregularSea> {
+        self.irregular.is_some().then_some(&self.sea)
     }
 
     /// The ω the schedule asks for at time t.
@@ -52,7 +83,20 @@ impl Waves {
     }
 
     /// Selects the segment to hold over the step starting at `t_k`; returns it and whether ω changed.
+    /// An irregular sea is (re)built here for the segment's peak.
     pub fn hold(&mut self, t_k: f64) -> (WaveSegment, bool) {
+        let held = self.hold_segment(t_k);
+        if let Some(p) = self.irregular {
+            let key = (held.0.omega_rad_s, p);
+            if self.built != Some(key) {
+                self.sea.rebuild(key.0, &p);
+                self.built = Some(key);
+            }
+        }
+        held
+    }
+
+    fn hold_segment(&mut self, t_k: f64) -> (WaveSegment, bool) {
         let omega = self.scheduled_omega(t_k);
         match self.active {
             Some(seg) if seg.omega_rad_s == omega => (seg, false),
@@ -81,6 +125,20 @@ pub fn sinusoid(amplitude: &Vector3<f64>, segment: &WaveSegment, t_s: f64) -> Ve
     amplitude * libm::sin(segment.phase_at(t_s))
 }
 
+/// The wave motion without noise at any (RK4 stage) time: the paper's sinusoid, or `A s(t)` of an
+/// irregular sea.
+pub fn wave_motion(
+    amplitude: &Vector3<f64>,
+    segment: &WaveSegment,
+    irregular: Option<&IrregularSea>,
+    t_s: f64,
+) -> Vector3<f64> {
+    match irregular {
+        None => sinusoid(amplitude, segment, t_s),
+        Some(sea) => amplitude * sea.unit_at(t_s),
+    }
+}
+
 /// SplitMix64: a tiny, seedable generator whose sequence is the same on every target.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SplitMix64 {
@@ -102,10 +160,14 @@ impl SplitMix64 {
         z ^ (z >> 31)
     }
 
+    /// Uniform in [0, 1), with 53 random bits.
+    pub fn next_unit(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
+    }
+
     /// Uniform in [−1, 1), with 53 random bits.
     pub fn next_symmetric(&mut self) -> f64 {
-        let unit = (self.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64);
-        2.0 * unit - 1.0
+        2.0 * self.next_unit() - 1.0
     }
 }
 
@@ -146,7 +208,7 @@ mod tests {
 
     #[test]
     fn phase_jump_restarts_the_sinusoid_as_in_eq_59() {
-        let mut w = Waves::new(Schedule::new(vec![(0.0, 0.455), (300.0, 0.3)]).expect("rows"), false);
+        let mut w = Waves::new(Schedule::new(vec![(0.0, 0.455), (300.0, 0.3)]).expect("rows"), false, None);
         w.hold(299.95);
         let (seg, changed) = w.hold(300.0);
         assert!(changed);
@@ -155,7 +217,7 @@ mod tests {
 
     #[test]
     fn continuous_phase_has_no_jump_at_the_switch() {
-        let mut w = Waves::new(Schedule::new(vec![(0.0, 0.455), (300.0, 0.3)]).expect("rows"), true);
+        let mut w = Waves::new(Schedule::new(vec![(0.0, 0.455), (300.0, 0.3)]).expect("rows"), true, None);
         let (before, _) = w.hold(299.95);
         let (after, _) = w.hold(300.0);
         assert!((before.phase_at(300.0) - after.phase_at(300.0)).abs() < 1e-12);

@@ -10,6 +10,7 @@ use nalgebra::{Complex, Matrix3};
 use wasm_bindgen_test::*;
 
 const GOLDEN: &str = include_str!("../golden/paper1_checkpoints.json");
+const GOLDEN_JONSWAP: &str = include_str!("../golden/jonswap_checkpoints.json");
 
 fn rel(a: &Matrix3<Complex<f64>>, b: &Matrix3<Complex<f64>>) -> f64 {
     let n = |m: &Matrix3<Complex<f64>>| m.iter().map(|z| z.norm_sqr()).sum::<f64>().sqrt();
@@ -38,6 +39,17 @@ fn paper1_in_wasm_matches_the_native_golden_run() {
     let got = checkpoints(ScenarioConfig::paper1(), &GOLDEN_TIMES).expect("paper1 runs in wasm");
     let diff = got.max_relative_difference(&want).expect("same checkpoint times");
     console_log!("paper1 wasm vs native: max relative difference {diff:e}");
+    assert!(diff <= 1e-9, "wasm differs from native by {diff:e}");
+}
+
+#[wasm_bindgen_test]
+fn the_irregular_sea_in_wasm_matches_the_native_run() {
+    // The sea's frequencies and phases come from the seed through SplitMix64 and libm: the same
+    // sea on every target.
+    let want: Checkpoints = serde_json::from_str(GOLDEN_JONSWAP).expect("golden file");
+    let got = checkpoints(ScenarioConfig::jonswap(), &GOLDEN_TIMES).expect("jonswap runs in wasm");
+    let diff = got.max_relative_difference(&want).expect("same checkpoint times");
+    console_log!("jonswap wasm vs native: max relative difference {diff:e}");
     assert!(diff <= 1e-9, "wasm differs from native by {diff:e}");
 }
 

@@ -5,15 +5,93 @@ use std::f64::consts::TAU;
 use egui::{RichText, Slider, SliderClamping, Ui};
 
 use super::{Edits, frequency_slider, keyed_bool, keyed_number, keyed_triplet, radio_pair, term};
+use crate::sim::scenario::SeaSpectrum;
 use crate::sim::{Edit, Key, Simulation};
 
 pub(super) fn sea_ui(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits) {
-    ui.label(RichText::new("The wave η_w = A sin(ωt) (57) added to the measured position.").weak().small());
+    let irregular = sim.config().wave.spectrum == SeaSpectrum::Jonswap;
+    let what = if irregular {
+        "An irregular JONSWAP sea η_w = A·s(t), s a sum of sinusoids around the peak ω, added to the \
+         measured position."
+    } else {
+        "The wave η_w = A sin(ωt) (57) added to the measured position."
+    };
+    ui.label(RichText::new(what).weak().small());
     egui::Grid::new("sea_grid").num_columns(2).spacing([8.0, 6.0]).show(ui, |ui| {
-        let tip = "Wave frequency ω of the sinusoidal sea disturbance (57). The dynamical corrector \
-                   must be tuned to it; the estimator (37)–(51) tracks it online as ω^. Editing \
-                   replaces the frequency schedule: from now on the sea has this single ω.";
-        term(ui, "Frequency ω", tip);
+        let tip = "Regular: the paper's single sinusoid (57). JONSWAP: a real, irregular sea whose \
+                   energy spreads around the peak ω (the spectrum of the North Sea measurements), \
+                   made of many sinusoids with random phases. A notch at ω^ removes one frequency, \
+                   not a band: watch how much wave thrust is left.";
+        term(ui, "Sea", tip);
+        ui.vertical(|ui| {
+            keyed_bool(
+                sim,
+                edits,
+                Key::WaveSpectrum,
+                irregular,
+                |b| radio_pair(ui, b, ("JONSWAP", "JONSWAP sea"), ("regular (paper)", "regular sea"), tip),
+                |b| Edit::WaveSpectrum(if b { SeaSpectrum::Jonswap } else { SeaSpectrum::Regular }),
+            );
+            edits.error_ui(ui, Key::WaveSpectrum);
+        });
+        ui.end_row();
+
+        if irregular {
+            let tip = "Peak enhancement γ of the JONSWAP spectrum: 1 is the broad Pierson–Moskowitz \
+                       sea, 3.3 the standard JONSWAP, up to 10 a narrow swell-like peak.";
+            term(ui, "Peak γ", tip);
+            ui.vertical(|ui| {
+                keyed_number(
+                    ui,
+                    sim,
+                    edits,
+                    Key::WaveGamma,
+                    sim.config().wave.gamma,
+                    |ui, v| {
+                        ui.add(Slider::new(v, 1.0..=10.0).clamping(SliderClamping::Never).max_decimals(2))
+                            .on_hover_text(tip)
+                            .accessible_name("Peak enhancement γ")
+                    },
+                    Edit::WaveGamma,
+                );
+                edits.error_ui(ui, Key::WaveGamma);
+            });
+            ui.end_row();
+
+            let tip = "Number of sinusoids that make up the irregular sea: one random frequency per \
+                       equal bin of the band [0.3, 3]·ω by default, random phases, from the run's seed. \
+                       Each costs one cosine per RK4 stage.";
+            term(ui, "Components", tip);
+            ui.vertical(|ui| {
+                keyed_number(
+                    ui,
+                    sim,
+                    edits,
+                    Key::WaveComponents,
+                    f64::from(sim.config().wave.components),
+                    |ui, v| {
+                        ui.add(
+                            Slider::new(v, 1.0..=400.0)
+                                .clamping(SliderClamping::Never)
+                                .integer()
+                                .logarithmic(true),
+                        )
+                        .on_hover_text(tip)
+                        .accessible_name("Sea components")
+                    },
+                    // Out of range or fractional values are refused by the core with the rule.
+                    |v| Edit::WaveComponents(if v.is_finite() && v >= 0.0 { v.round() as u32 } else { 0 }),
+                );
+                edits.error_ui(ui, Key::WaveComponents);
+            });
+            ui.end_row();
+        }
+
+        let tip = "Wave frequency ω of the sinusoidal sea disturbance (57); in a JONSWAP sea, its \
+                   peak frequency ω_p. The dynamical corrector must be tuned to it; the estimator \
+                   (37)–(51) tracks it online as ω^. Editing replaces the frequency schedule: from \
+                   now on the sea has this single ω.";
+        term(ui, if irregular { "Peak ω_p" } else { "Frequency ω" }, tip);
         ui.vertical(|ui| {
             let w = keyed_number(
                 ui,

@@ -19,6 +19,7 @@ pub mod validate;
 use serde::{Deserialize, Serialize};
 
 use super::corrector::CorrectorMode;
+use super::jonswap::JonswapParams;
 use super::schedule::Schedule;
 
 pub use presets::{PRESETS, force_equivalent_amplitude};
@@ -121,6 +122,37 @@ pub struct ControllerConfig {
     pub kp: [[f64; 3]; 3],
 }
 
+/// The kind of sea: the paper's sinusoid, or an irregular JONSWAP sea around the same ω (issue 9).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SeaSpectrum {
+    /// One sinusoid `A sin(ω t)` (57): the paper.
+    #[default]
+    Regular,
+    /// JONSWAP with peak ω_p = the scheduled ω, realised by `wave.components` sinusoids.
+    Jonswap,
+}
+
+impl SeaSpectrum {
+    /// The name used in files and keys.
+    pub fn name(self) -> &'static str {
+        match self {
+            SeaSpectrum::Regular => "regular",
+            SeaSpectrum::Jonswap => "jonswap",
+        }
+    }
+}
+
+fn default_gamma() -> f64 {
+    3.3
+}
+fn default_components() -> u32 {
+    100
+}
+fn default_band() -> [f64; 2] {
+    [0.3, 3.0]
+}
+
 /// The wave disturbance η_w (57), (59).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -135,6 +167,18 @@ pub struct WaveConfig {
     pub noise: f64,
     /// Time a noise sample is held \[s\], a positive multiple of dt.
     pub noise_hold: f64,
+    /// `regular` (the paper) or `jonswap` (irregular, peak = the scheduled ω).
+    #[serde(default)]
+    pub spectrum: SeaSpectrum,
+    /// JONSWAP peak enhancement γ, 1 ≤ γ ≤ 10 (1 = Pierson–Moskowitz).
+    #[serde(default = "default_gamma")]
+    pub gamma: f64,
+    /// Number of sinusoids of a JONSWAP sea.
+    #[serde(default = "default_components")]
+    pub components: u32,
+    /// The band of a JONSWAP sea as multiples of the peak, `[lo, hi]`.
+    #[serde(default = "default_band")]
+    pub band: [f64; 2],
 }
 
 /// A slowly varying load d (1).
@@ -247,6 +291,16 @@ impl ScenarioConfig {
     /// The wave frequency the schedule asks for at time t \[rad/s\].
     pub fn omega_at(&self, t_s: f64) -> f64 {
         *self.wave.schedule.at(t_s)
+    }
+
+    /// The parameters of the irregular sea, or `None` for the paper's sinusoid.
+    pub fn irregular_sea(&self) -> Option<JonswapParams> {
+        (self.wave.spectrum == SeaSpectrum::Jonswap).then_some(JonswapParams {
+            gamma: self.wave.gamma,
+            components: self.wave.components as usize,
+            band: self.wave.band,
+            seed: self.seed,
+        })
     }
 }
 

@@ -10,11 +10,11 @@ use super::super::schedule::Schedule;
 use super::super::vessel::{NORTHERN_CLIPPER_D, NORTHERN_CLIPPER_M};
 use super::{
     ControllerConfig, CorrectorConfig, EstimatorConfig, LoadConfig, ModeSetting, ObserverConfig, PsiA,
-    RetunePolicy, ScenarioConfig, VesselConfig, WaveConfig,
+    RetunePolicy, ScenarioConfig, SeaSpectrum, VesselConfig, WaveConfig,
 };
 
 /// Names of the presets.
-pub const PRESETS: [&str; 2] = ["paper1", "paper2"];
+pub const PRESETS: [&str; 3] = ["paper1", "paper2", "jonswap"];
 
 /// The force-equivalent motion amplitude `A_i = F_i/(ω0² M_ii)` of spec §10 (erratum E22), with the
 /// heading in degrees.
@@ -42,6 +42,10 @@ impl ScenarioConfig {
                 phase_continuous: false,
                 noise: 0.0,
                 noise_hold: 0.1,
+                spectrum: SeaSpectrum::Regular,
+                gamma: 3.3,
+                components: 100,
+                band: [0.3, 3.0],
             },
             load: LoadConfig { d0: [0.0; 3] },
             corrector: CorrectorConfig {
@@ -82,11 +86,22 @@ impl ScenarioConfig {
         c
     }
 
-    /// A preset by name (`paper1`, `paper2`).
+    /// `jonswap`: paper1's set-points and corrector schedule in an irregular JONSWAP sea with peak
+    /// ω_p = 0.455 rad/s, γ = 3.3, 100 components over [0.3, 3] ω_p (issue 9). The amplitudes are
+    /// paper1's: a significant wave (4σ = 2A) of the same size as paper1's sinusoid.
+    pub fn jonswap() -> Self {
+        let mut c = Self::paper1();
+        c.name = "jonswap".into();
+        c.wave.spectrum = SeaSpectrum::Jonswap;
+        c
+    }
+
+    /// A preset by name (`paper1`, `paper2`, `jonswap`).
     pub fn preset(name: &str) -> Result<Self, ConfigError> {
         match name {
             "paper1" => Ok(Self::paper1()),
             "paper2" => Ok(Self::paper2()),
+            "jonswap" => Ok(Self::jonswap()),
             other => Err(ConfigError::UnknownPreset(super::super::error::clip(other, 40))),
         }
     }

@@ -39,6 +39,12 @@ pub mod bounds {
     pub const NOISE_MAX: f64 = 10.0;
     /// Noise hold \[s\].
     pub const NOISE_HOLD_MAX_S: f64 = 1000.0;
+    /// JONSWAP peak enhancement γ (1 = Pierson–Moskowitz; measured seas stay below 10).
+    pub const JONSWAP_GAMMA: (f64, f64) = (1.0, 10.0);
+    /// Sinusoids of an irregular sea: each costs one cosine per RK4 stage.
+    pub const COMPONENTS: (u32, u32) = (1, 1000);
+    /// The JONSWAP band, as multiples of ω_p: below 0.1 ω_p the spectrum underflows to 0.
+    pub const BAND: (f64, f64) = (0.1, 10.0);
     /// Constant load: forces \[N\], moment \[N·m\].
     pub const LOAD: (f64, f64) = (1e8, 1e10);
     /// Estimator delay h \[s\] and its length in steps (the estimator keeps 2h/dt samples).
@@ -204,6 +210,35 @@ impl ScenarioConfig {
             within(f, *omega, OMEGA_RAD_S.0, OMEGA_RAD_S.1, "rad/s (ω)")?;
         }
         within("wave.noise", w.noise, 0.0, NOISE_MAX, "(a fraction of the amplitude)")?;
+        within("wave.gamma", w.gamma, JONSWAP_GAMMA.0, JONSWAP_GAMMA.1, "")?;
+        rule(
+            (COMPONENTS.0..=COMPONENTS.1).contains(&w.components),
+            "wave.components",
+            &format!("must be an integer in [{}, {}]", COMPONENTS.0, COMPONENTS.1),
+            &w.components,
+        )?;
+        all_within("wave.band", &w.band, BAND.0, BAND.1, "(multiples of ω_p)")?;
+        rule(
+            w.band[0] < w.band[1] && w.band[0] <= 1.0 && 1.0 <= w.band[1],
+            "wave.band",
+            "must be [lo, hi] with lo < hi and lo ≤ 1 ≤ hi (the band holds the peak ω_p)",
+            &w.band,
+        )?;
+        if w.spectrum == super::SeaSpectrum::Jonswap {
+            // A component above the Nyquist frequency of the step would alias in the measurement.
+            let top = w.schedule.rows().iter().map(|(_, omega)| *omega).fold(0.0, f64::max) * w.band[1];
+            rule(
+                top < std::f64::consts::PI / self.dt,
+                "wave.band",
+                &format!(
+                    "its top {} · max ω = {} rad/s must be below the Nyquist frequency π/dt = {} rad/s",
+                    num(w.band[1]),
+                    num(top),
+                    num(std::f64::consts::PI / self.dt)
+                ),
+                &w.band,
+            )?;
+        }
         within("wave.noise_hold", w.noise_hold, self.dt, NOISE_HOLD_MAX_S, "s")?;
         rule(
             multiple_of(w.noise_hold, self.dt).is_some(),
