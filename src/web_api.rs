@@ -195,7 +195,7 @@ impl DpLab {
         out.unwrap_or_else(|e| e)
     }
 
-    /// Loads a preset (`paper1`, `paper2`) and restarts on it; returns "" or the error message.
+    /// Loads a preset (`paper1`, `paper2`, `jonswap`) and restarts on it; returns "" or the error message.
     pub fn preset(&self, name: JsValue) -> String {
         let name = match text_arg(&name, "preset", "name") {
             Ok(n) => n,

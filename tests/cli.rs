@@ -122,7 +122,43 @@ fn config_prints_a_preset_that_reads_back_and_files_overlay_it() {
     assert_eq!(merged.corrector.mode, dp_lab::sim::scenario::ModeSetting::Off);
 
     let o = dp_sim(&["scenarios"]);
-    assert_eq!(String::from_utf8_lossy(&o.stdout), "paper1\npaper2\n");
+    assert_eq!(String::from_utf8_lossy(&o.stdout), "paper1\npaper2\njonswap\n");
+}
+
+#[test]
+fn the_jonswap_summary_reports_the_wave_band_thrust_of_every_window() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let summary = path(dir.path(), "s.json");
+    let o = dp_sim(&[
+        "run",
+        "--scenario",
+        "jonswap",
+        "--window",
+        "100:200",
+        "--window",
+        "400:500",
+        "--summary",
+        &summary,
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let s: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&summary).expect("summary")).expect("json");
+    let windows = s["windows"].as_array().expect("windows");
+    assert_eq!(windows.len(), 2);
+    let std = |w: &serde_json::Value| -> Vec<f64> {
+        w["wave_band_std"]
+            .as_array()
+            .expect("wave_band_std")
+            .iter()
+            .map(|v| v.as_f64().expect("number"))
+            .collect()
+    };
+    let (astatic, dynamical) = (std(&windows[0]), std(&windows[1]));
+    for j in 0..3 {
+        assert!(astatic[j] > 0.0 && dynamical[j] > 0.0);
+        assert!(astatic[j] > 2.0 * dynamical[j], "channel {j}: {} vs {}", astatic[j], dynamical[j]);
+    }
+    assert!(windows[0]["wave_thrust_amp"].is_array(), "the phase-locked fit is still reported");
 }
 
 #[test]

@@ -10,7 +10,7 @@ use std::rc::Rc;
 use dp_lab::app::{DpLabApp, SharedSession};
 use dp_lab::session::Session;
 use dp_lab::sim::CorrectorMode;
-use dp_lab::sim::scenario::ModeSetting;
+use dp_lab::sim::scenario::{ModeSetting, SeaSpectrum};
 use egui::Key;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
@@ -102,6 +102,34 @@ fn the_frequency_control_changes_omega_in_the_core() {
     drop(s);
     // The slider shows the core's value, and the period next to it.
     assert!(h.query_by_label_contains("period 2π/ω = 20.9 s").is_some());
+}
+
+#[test]
+fn the_sea_switches_to_jonswap_and_back_while_running() {
+    let mut h = paper1();
+    steps(&mut h, 4);
+    assert!(h.query_by_label("Peak enhancement γ").is_none(), "no γ in the paper's regular sea");
+    h.get_by_label("JONSWAP sea").click();
+    steps(&mut h, 4);
+    {
+        let s = h.state().session().borrow();
+        assert_eq!(s.sim().config().wave.spectrum, SeaSpectrum::Jonswap);
+        assert_eq!(s.state().spectrum, "jonswap");
+        assert!(s.sim().time() > 0.3, "the run went on");
+    }
+    // The JONSWAP parameters appear and act on the core.
+    h.get_by_label("Peak enhancement γ").set_value_accesskit(1.0);
+    h.get_by_label("Sea components").set_value_accesskit(20.0);
+    steps(&mut h, 2);
+    {
+        let s = h.state().session().borrow();
+        assert_eq!(s.sim().config().wave.gamma, 1.0);
+        assert_eq!(s.sim().config().wave.components, 20);
+    }
+    assert!(h.query_by_label_contains("Peak ω_p").is_some(), "ω reads as the peak");
+    h.get_by_label("regular sea").click();
+    steps(&mut h, 2);
+    assert_eq!(h.state().session().borrow().sim().config().wave.spectrum, SeaSpectrum::Regular);
 }
 
 #[test]

@@ -27,16 +27,24 @@ unsafe impl GlobalAlloc for Counting {
 #[global_allocator]
 static GLOBAL: Counting = Counting;
 
+// One test function: the counter is global, and a second test running in parallel would count
+// its allocations into this one's.
 #[test]
-fn steps_do_not_allocate_in_any_phase_of_paper2() {
-    // paper2 has every phase: astatic, switch, set-point change, ω change, noise, re-tuning.
-    let mut sim = Simulation::with_history(ScenarioConfig::paper2(), 4096).expect("sim");
-    sim.step().expect("first step");
-    let before = ALLOCATIONS.load(Ordering::Relaxed);
-    for _ in 1..20_000 {
-        sim.step().expect("step");
+fn steps_do_not_allocate_in_any_phase_of_paper2_regular_or_irregular() {
+    // The irregular case: paper2's schedule (0.455 → 0.3 at 300 s) in a JONSWAP sea, whose
+    // components are rebuilt for the new peak in the buffer they already have.
+    let irregular = ScenarioConfig::paper2().with_set("wave.spectrum", "jonswap").expect("valid");
+    for c in [ScenarioConfig::paper2(), irregular] {
+        let sea = c.wave.spectrum;
+        let mut sim = Simulation::with_history(c, 4096).expect("sim");
+        sim.step().expect("first step");
+        let before = ALLOCATIONS.load(Ordering::Relaxed);
+        for _ in 1..20_000 {
+            sim.step().expect("step");
+        }
+        let during = ALLOCATIONS.load(Ordering::Relaxed) - before;
+        assert_eq!(during, 0, "{sea:?}: {during} heap allocations in 19 999 steps");
+        assert!(sim.history().len() == 4096 && sim.stats().retunes > 19_000);
+        assert_eq!(sim.last_sample().map(|s| s.w_true), Some(0.3), "the sea (its peak) moved");
     }
-    let during = ALLOCATIONS.load(Ordering::Relaxed) - before;
-    assert_eq!(during, 0, "{during} heap allocations in 19 999 steps");
-    assert!(sim.history().len() == 4096 && sim.stats().retunes > 19_000);
 }

@@ -319,6 +319,7 @@ fn toolbar_ui(ui: &mut Ui, session: &mut Session, ui_state: &mut UiState, edits:
         for (name, tip) in [
             ("paper1", "The paper's first experiment: ω = 0.455 rad/s, no noise, astatic → dynamical at 200 s, new set-point at 500 s."),
             ("paper2", "The paper's second experiment: ω = 0.455 → 0.3 rad/s at 300 s (phase jump), 20 % noise, sway force 5·10⁶ N."),
+            ("jonswap", "paper1 in an irregular JONSWAP sea peaking at 0.455 rad/s (γ = 3.3, 100 components): a notch removes one frequency, not a band."),
         ] {
             let current = session.sim().config().name == name;
             if ui.selectable_label(current, name).on_hover_text(format!("{tip} Loads it and restarts.")).clicked() {
