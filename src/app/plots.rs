@@ -131,7 +131,7 @@ const PLOTS: [PlotSpec; 5] = [
         series: &[
             // Tuned first and dashed: with re-tuning at every step it lies under ω^.
             target("ω tuned", OMEGA_TUNED, GOLD),
-            target("ω true", OMEGA, GREY),
+            target("ω true (peak ω_p of an irregular sea)", OMEGA, GREY),
             line("ω^ estimate", OMEGA_HAT, PURPLE),
         ],
     },

@@ -86,7 +86,13 @@ pub const SIGNALS: [Signal; 35] = [
     real("eta_star_x_m", "m", "set-point x*", |s| s.eta_star.x, POSITION_BOUND_M),
     real("eta_star_y_m", "m", "set-point y*", |s| s.eta_star.y, POSITION_BOUND_M),
     real("eta_star_psi_rad", "rad", "set-point ψ*", |s| s.eta_star.z, HEADING_BOUND_RAD),
-    real("w_true", "rad/s", "true wave frequency ω", |s| s.w_true, FREQUENCY_BOUND),
+    real(
+        "w_true",
+        "rad/s",
+        "true wave frequency ω (the peak ω_p of an irregular sea)",
+        |s| s.w_true,
+        FREQUENCY_BOUND,
+    ),
     real("omega_hat", "rad/s", "estimated wave frequency ω̂ (37)–(51)", |s| s.omega_hat, FREQUENCY_BOUND),
     real("w_tuned", "rad/s", "frequency the corrector is tuned to", |s| s.w_tuned, FREQUENCY_BOUND),
     Signal {
