@@ -138,16 +138,22 @@ pub fn csv_header() -> String {
 }
 
 /// Appends one CSV row of spec §15 (SI units, 16 significant digits, newline-terminated).
+///
+/// Reals are written as the shortest text that reads back as the same `f64` (zmij, the formatter
+/// of serde_json): lossless, as spec §15's "at least 10 significant digits" asks, and about five
+/// times faster than `{:.15e}`, which was most of the CLI's time with `--csv`.
 pub fn write_csv_row(s: &Sample, out: &mut String) {
-    use std::fmt::Write;
+    let mut real = zmij::Buffer::new();
+    let mut code = itoa::Buffer::new();
     for (i, sig) in SIGNALS.iter().enumerate() {
+        if i > 0 {
+            out.push(',');
+        }
         let v = (sig.read)(s);
-        let sep = if i == 0 { "" } else { "," };
-        // Writing to a String cannot fail.
-        let _ = match sig.format {
-            Format::Real => write!(out, "{sep}{v:.15e}"),
-            Format::Code => write!(out, "{sep}{}", v as i64),
-        };
+        match sig.format {
+            Format::Real => out.push_str(real.format(v)),
+            Format::Code => out.push_str(code.format(v as i64)),
+        }
     }
     out.push('\n');
 }
@@ -186,5 +192,27 @@ mod tests {
         s.tau.y = 0.0;
         s.nu.z = -2e3;
         assert_eq!(first_out_of_bounds(&s).map(|(g, v)| (g.name, v)), Some(("nu_r_radps", -2e3)));
+    }
+
+    #[test]
+    fn a_csv_row_reads_back_to_the_same_bits() {
+        let mut sim =
+            crate::sim::Simulation::with_history(crate::sim::ScenarioConfig::paper2(), 1).expect("sim");
+        let mut line = String::new();
+        for _ in 0..500 {
+            let s = sim.step().expect("step");
+            line.clear();
+            write_csv_row(&s, &mut line);
+            let fields: Vec<&str> = line.trim_end().split(',').collect();
+            assert_eq!(fields.len(), SIGNALS.len());
+            for (sig, text) in SIGNALS.iter().zip(fields) {
+                let v = (sig.read)(&s);
+                let back: f64 = text.parse().expect("a number");
+                match sig.format {
+                    Format::Real => assert_eq!(back.to_bits(), v.to_bits(), "{}: {text}", sig.name),
+                    Format::Code => assert_eq!(back, v, "{}", sig.name),
+                }
+            }
+        }
     }
 }
