@@ -56,7 +56,7 @@ fn tuned_corrector_meets_both_conditions_to_machine_precision_eq_16_24() {
             let coeffs = tune_at(&lp, &m.structure, &k_delta, w).expect("tuning");
             let f0 = transfer(&m.structure, &coeffs, Complex::new(0.0, 0.0));
             let fw = transfer(&m.structure, &coeffs, Complex::new(0.0, w));
-            let f_star = lp.f_star(w).expect("F*");
+            let f_star = lp.f_star_from_loop(w).expect("F*");
             let e0 = rel_err(&f0, &complex(&k_delta));
             let ew = rel_err(&fw, &f_star);
             assert!(e0 < 1e-12, "F(0) vs K_Δ at ω0 = {w}, ψ = {psi_deg}°: {e0:e}");
@@ -71,10 +71,17 @@ fn f_star_from_the_loop_equals_the_closed_form_of_spec_6() {
     let psi = 30f64.to_radians();
     let lp = m.wave_to_thrust(psi);
     for w in OMEGAS {
-        let from_loop = lp.f_star(w).expect("F*");
+        let from_loop = lp.f_star_from_loop(w).expect("F*");
         let closed = f_star_closed_form(&m.vessel, &m.observer, &m.pd, psi, w).expect("closed form");
         let e = rel_err(&from_loop, &closed);
         assert!(e < 1e-12, "ω = {w}: {e:e}");
+        // What the corrector is tuned with (the closed form, precomputed per heading).
+        for psi_deg in [-170.0, 0.0, 15.0, 30.0, 90.0] {
+            let lp = m.wave_to_thrust(f64::to_radians(psi_deg));
+            let tuned_with = lp.f_star(w).expect("F*");
+            let e = rel_err(&lp.f_star_from_loop(w).expect("F*"), &tuned_with);
+            assert!(e < 1e-12, "ω = {w}, ψ = {psi_deg}°: {e:e}");
+        }
     }
 }
 

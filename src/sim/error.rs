@@ -123,6 +123,15 @@ pub enum TuningError {
         /// Frequency \[rad/s\].
         omega: f64,
     },
+    /// `jωM + D` is singular or ill-conditioned, so the closed form of F* (spec §6) is not
+    /// defined.
+    #[error("jωM + D is singular or ill-conditioned at ω = {omega} rad/s (condition number {cond:.3e})")]
+    SingularImpedance {
+        /// Frequency \[rad/s\].
+        omega: f64,
+        /// 1-norm condition number estimate.
+        cond: f64,
+    },
     /// `P2(jω)` of (20) is singular or ill-conditioned, so F* = −P2⁻¹P1 (23) is not defined.
     #[error("P2(jω) is singular or ill-conditioned at ω = {omega} rad/s (condition number {cond:.3e})")]
     SingularP2 {

@@ -40,6 +40,20 @@ pub struct WaveToThrust {
     pub c: SMatrix<f64, 3, 6>,
     /// The heading the loop is linearised at \[rad\].
     pub psi_a_rad: f64,
+    /// The real matrices of the closed form of F* (spec §6) at ψ_a.
+    closed: ClosedFormParts,
+}
+
+/// `M, D, Kd, RᵀKpR, RᵀK1, RᵀKpK2` at ψ_a: everything of the closed form of F* that does not
+/// depend on ω, computed once per heading.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct ClosedFormParts {
+    m: Matrix3<f64>,
+    d: Matrix3<f64>,
+    kd: Matrix3<f64>,
+    rt_kp_r: Matrix3<f64>,
+    rt_k1: Matrix3<f64>,
+    rt_kp_k2: Matrix3<f64>,
 }
 
 impl WaveToThrust {
@@ -58,7 +72,15 @@ impl WaveToThrust {
         let mut cm = SMatrix::<f64, 3, 6>::zeros();
         cm.fixed_view_mut::<3, 3>(0, 0).copy_from(&(-pd.kd));
         cm.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-rt * pd.kp));
-        Self { a, b, c: cm, psi_a_rad }
+        let closed = ClosedFormParts {
+            m: vessel.m,
+            d: vessel.d,
+            kd: pd.kd,
+            rt_kp_r: rt * pd.kp * r,
+            rt_k1: rt * observer.k1,
+            rt_kp_k2: rt * pd.kp * observer.k2,
+        };
+        Self { a, b, c: cm, psi_a_rad, closed }
     }
 
     /// `(P1(jω), P2(jω))` of (20).
@@ -75,8 +97,35 @@ impl WaveToThrust {
         Ok((p1, p2))
     }
 
-    /// `F*(ω) = −P2⁻¹(jω) P1(jω)` (23): the corrector value at jω that zeroes the wave thrust.
+    /// `F*(ω)` (23), the corrector value at jω that zeroes the wave thrust, by the closed form of
+    /// spec §6: `F* = (Kd + RᵀKpR/(jω)) (jωM + D)⁻¹ RᵀK1 + RᵀKpK2/(jω)`. This is what the
+    /// corrector is tuned with: one complex 3×3 inverse instead of the 6×6 complex LU with six
+    /// right-hand sides of [`WaveToThrust::f_star_from_loop`] (which the tests hold it to, to 1e-12).
     pub fn f_star(&self, omega_rad_s: f64) -> Result<Matrix3<C64>, TuningError> {
+        if !(omega_rad_s.is_finite() && omega_rad_s > 0.0) {
+            return Err(TuningError::BadFrequency(omega_rad_s));
+        }
+        let k = &self.closed;
+        let jw = Complex::new(0.0, omega_rad_s);
+        let z = Matrix3::from_fn(|i, j| Complex::new(k.d[(i, j)], omega_rad_s * k.m[(i, j)]));
+        let singular = |cond| TuningError::SingularImpedance { omega: omega_rad_s, cond };
+        let z_inv = z.try_inverse().ok_or(singular(f64::INFINITY))?;
+        let cond = norm1(&z) * norm1(&z_inv);
+        if !(cond.is_finite() && cond < MAX_CONDITION) {
+            return Err(singular(cond));
+        }
+        let inv_jw = jw.inv();
+        let left = Matrix3::from_fn(|i, j| c(k.kd[(i, j)]) + inv_jw * k.rt_kp_r[(i, j)]);
+        let f = left * z_inv * k.rt_k1.map(c) + k.rt_kp_k2.map(|x| inv_jw * x);
+        if f.iter().all(|z| z.re.is_finite() && z.im.is_finite()) {
+            Ok(f)
+        } else {
+            Err(TuningError::NonFinite { omega: omega_rad_s })
+        }
+    }
+
+    /// `F*(ω) = −P2⁻¹(jω) P1(jω)` (23) from the loop P(s) itself, the paper's definition.
+    pub fn f_star_from_loop(&self, omega_rad_s: f64) -> Result<Matrix3<C64>, TuningError> {
         if !(omega_rad_s.is_finite() && omega_rad_s > 0.0) {
             return Err(TuningError::BadFrequency(omega_rad_s));
         }

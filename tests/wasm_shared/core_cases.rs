@@ -28,7 +28,7 @@ fn tuning_identities_hold_in_wasm() {
         let f0 = transfer(&m.structure, &c, Complex::new(0.0, 0.0));
         let fw = transfer(&m.structure, &c, Complex::new(0.0, w));
         let e0 = rel(&f0, &k_delta.map(|x| Complex::new(x, 0.0)));
-        let ew = rel(&fw, &lp.f_star(w).expect("F*"));
+        let ew = rel(&fw, &lp.f_star_from_loop(w).expect("F*"));
         assert!(e0 < 1e-12 && ew < 1e-12, "ω0 = {w}: F(0) {e0:e}, F(jω0) {ew:e}");
     }
 }
