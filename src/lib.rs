@@ -11,6 +11,9 @@
 //!   GUI and the browser API share.
 //! - `cli` (native): the headless `dp-sim` runner and its CSV of spec §15.
 //! - `app` (feature `gui`): the egui/eframe app, a thin UI over a [`session::Session`].
+//! - [`link`], [`export`], [`experiments`]: the teacher's workflow — share links (a scenario in
+//!   a URL fragment), the exported CSV/TOML, the guided experiments — shared by the CLI, the
+//!   native app and `window.dpLab`.
 //!
 //! | paper | code |
 //! |---|---|
@@ -30,6 +33,9 @@
 pub mod app;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod cli;
+pub mod experiments;
+pub mod export;
+pub mod link;
 pub mod session;
 pub mod sim;
 #[cfg(target_arch = "wasm32")]

@@ -11,9 +11,12 @@ use std::collections::BTreeMap;
 use crate::sim::signals::SIGNALS;
 use crate::sim::{ConfigError, CorrectorMode, ScenarioConfig, SimError, Simulation, WaveThrust};
 
-/// Speeds offered to the user: simulated seconds per wall-clock second. `f64::INFINITY` means as
-/// fast as the per-frame step budget allows.
-pub const SPEEDS: [f64; 5] = [0.0, 1.0, 10.0, 100.0, f64::INFINITY];
+/// Speeds offered to the user: simulated seconds per wall-clock second, from slow motion (0.25×,
+/// for a classroom) up; `f64::INFINITY` means as fast as the per-frame step budget allows.
+pub const SPEEDS: [f64; 6] = [0.0, 0.25, 1.0, 10.0, 100.0, f64::INFINITY];
+
+/// The index of 1× in [`SPEEDS`], the default running speed.
+pub const SPEED_1X: usize = 2;
 
 /// Steps a single frame may take, whatever the speed: keeps a frame inside its budget
 /// (about 2 µs a step, so 4000 steps ≈ 8 ms natively).
@@ -65,6 +68,9 @@ pub struct StateReport {
     pub tuning_failures: u64,
     /// The last logged sample, every signal of the CSV by its column name (empty before a step).
     pub sample: BTreeMap<&'static str, f64>,
+    /// Empty, or a message for the user about how the session was opened (a share link that was
+    /// refused: it names the bad key and why).
+    pub notice: String,
 }
 
 /// A simulation with a speed and a step accumulator.
@@ -73,12 +79,14 @@ pub struct Session {
     sim: Simulation,
     speed: f64,
     carry_steps: f64,
+    /// See [`StateReport::notice`].
+    notice: String,
 }
 
 impl Session {
     /// A session on a validated configuration, running at 1×.
     pub fn new(config: ScenarioConfig) -> Result<Self, ConfigError> {
-        Ok(Self { sim: Simulation::new(config)?, speed: 1.0, carry_steps: 0.0 })
+        Ok(Self { sim: Simulation::new(config)?, speed: 1.0, carry_steps: 0.0, notice: String::new() })
     }
 
     /// A session on a preset (`paper1`, `paper2`).
@@ -200,6 +208,7 @@ impl Session {
             tuning_failures: sim.stats().tuning_failures,
             sample: last
                 .map_or_else(BTreeMap::new, |s| SIGNALS.iter().map(|g| (g.name, (g.read)(s))).collect()),
+            notice: self.notice.clone(),
         }
     }
 
@@ -211,6 +220,68 @@ impl Session {
     /// The active mode.
     pub fn mode(&self) -> CorrectorMode {
         self.sim.mode()
+    }
+}
+
+// --- share links (issue 11) ---------------------------------------------------------------------
+
+impl Session {
+    /// Opens a share link ([`crate::link::open`]): a fresh run on its configuration (its preset
+    /// with a notice when the link is bad), run to its `t=` and paused there, at its `speed=`.
+    /// Returns the notice (empty for a good link), which [`Session::state`] also reports.
+    pub fn open_link(&mut self, text: &str) -> String {
+        let opened = crate::link::open(text);
+        let cap = self.sim.history().capacity();
+        match Simulation::with_history(opened.config, cap) {
+            Ok(sim) => self.sim = sim,
+            // Validated by the link; a failure of the initial tuning keeps the current run.
+            Err(e) => {
+                self.notice = format!("The link was not used: {e}");
+                return self.notice.clone();
+            }
+        }
+        self.carry_steps = 0.0;
+        self.notice = opened.notice;
+        if let Some(t) = opened.t_s {
+            // Bounded by the link (at most `link::MAX_START_STEPS`); `as` saturates.
+            let n = (t / self.sim.config().dt).round() as usize;
+            self.speed = 0.0;
+            self.steps(n);
+        }
+        match opened.speed {
+            Some(s) => self.speed = s,
+            None if opened.t_s.is_some() => self.speed = 0.0,
+            None => {}
+        }
+        self.notice.clone()
+    }
+
+    /// The fragment of the share link of this session ([`crate::link::fragment`]): its
+    /// configuration, its speed when running at other than 1×, and the time if `with_time`.
+    pub fn link(&self, with_time: bool) -> String {
+        let speed = (self.speed > 0.0 && self.speed != 1.0).then_some(self.speed);
+        crate::link::fragment(self.sim.config(), with_time.then(|| self.sim.time()), speed)
+    }
+
+    /// Imports a TOML scenario (a full file as exported, or a partial one laid over `paper1`, as
+    /// `dp-sim run --config` reads it), validated; restarts at t = 0 on it, keeping the speed.
+    /// On error (naming the key and line) nothing changes.
+    pub fn import_toml(&mut self, text: &str) -> Result<(), ConfigError> {
+        let config = ScenarioConfig::from_toml(text)?;
+        self.sim = Simulation::with_history(config, self.sim.history().capacity())?;
+        self.carry_steps = 0.0;
+        self.notice.clear();
+        Ok(())
+    }
+
+    /// See [`StateReport::notice`].
+    pub fn notice(&self) -> &str {
+        &self.notice
+    }
+
+    /// Sets (or, with `""`, clears) the notice.
+    pub fn set_notice(&mut self, notice: impl Into<String>) {
+        self.notice = notice.into();
     }
 }
 
@@ -231,5 +302,25 @@ mod tests {
         assert_eq!(s.advance(1.0, 1000), 0);
         assert!(!s.state().running);
         assert!(s.set_speed(-1.0).is_err());
+    }
+
+    #[test]
+    fn a_link_opens_its_scenario_paused_at_its_time() {
+        let mut s = Session::preset("paper1").expect("preset");
+        let notice = s.open_link("#preset=paper2&wave.noise=0.3&t=2.5");
+        assert_eq!(notice, "");
+        assert_eq!((s.sim().config().name.as_str(), s.sim().config().wave.noise), ("paper2", 0.3));
+        assert_eq!((s.sim().step_index(), s.speed()), (50, 0.0));
+        assert_eq!(s.link(false), "preset=paper2&wave.noise=0.3");
+        assert_eq!(s.link(true), "preset=paper2&wave.noise=0.3&t=2.5");
+        s.open_link("preset=paper1&speed=10");
+        assert_eq!(
+            (s.sim().step_index(), s.speed(), s.link(false).as_str()),
+            (0, 10.0, "preset=paper1&speed=10")
+        );
+        let notice = s.open_link("preset=paper2&wave.noise=-1");
+        assert!(notice.contains("wave.noise"), "{notice}");
+        assert_eq!(s.state().notice, notice);
+        assert_eq!(s.sim().config(), &ScenarioConfig::paper2());
     }
 }

@@ -336,6 +336,14 @@ impl ScenarioConfig {
     }
 }
 
+// --- share links (issue 11): the value of a key as data, for `crate::link` ---------------------
+
+/// The value of `key` in `c` as a TOML value (`wave.omega`, `setpoint`: those of t = 0); `None`
+/// only for a value TOML cannot hold (a seed above 2⁶³). Share links compare and write these.
+pub fn value_of(c: &ScenarioConfig, key: Key) -> Option<toml::Value> {
+    Edit::read(c, key)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

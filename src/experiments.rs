@@ -1,0 +1,76 @@
+//! The guided experiments of the "Try this" panel (issue 11): each is a share link (so a teacher
+//! can also send it) and a few sentences of what to watch and why, in the paper's terms.
+//! `tests/teacher.rs` opens every link and checks that it sets up the state it claims, and that
+//! the effect it tells the student to watch is there in a run.
+
+/// One guided experiment.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Experiment {
+    /// A short stable name (tests, the browser API).
+    pub id: &'static str,
+    /// The button's text.
+    pub title: &'static str,
+    /// The share link that sets it up ([`crate::link`]).
+    pub link: &'static str,
+    /// What to watch, and why (2–3 sentences).
+    pub watch: &'static str,
+}
+
+/// The experiments, in the order of the panel.
+pub const EXPERIMENTS: [Experiment; 6] = [
+    Experiment {
+        id: "switch",
+        title: "The switch at 200 s",
+        link: "preset=paper1&t=150&speed=10",
+        watch: "Until 200 s the astatic corrector (58) only removes constant loads: the thrust τ follows every \
+                wave at ω = 0.455 rad/s (millions of N). At 200 s the dynamical corrector, tuned so that \
+                F(jω0) = F*(ω0), takes over: within a few wave periods the wave-frequency thrust all but vanishes \
+                while the ship stays on its set-point.",
+    },
+    Experiment {
+        id: "load-off",
+        title: "Corrector off under a constant load",
+        link: "preset=paper1&corrector.mode=off&load.d0=100000,50000,0&speed=10",
+        watch: "A constant load d0 (current, wind) pushes the ship; the PD law (7) alone only balances it with a \
+                steady offset from the set-point (metres, on the map). Switch the corrector to Astatic or \
+                Dynamical: F(0) = K_Δ (14) adds the missing static gain and the offset goes away.",
+    },
+    Experiment {
+        id: "wrong-notch",
+        title: "A fixed notch at the wrong frequency",
+        link: "preset=paper2&wave.noise=0&corrector.mode=fixed&corrector.fixed_omega=0.455&speed=10",
+        watch: "The corrector is a fixed notch tuned to 0.455 rad/s. Until 300 s that is the sea's frequency and \
+                the thrusters stay calm; at 300 s the sea changes to 0.3 rad/s and the wave-frequency thrust \
+                comes back, because F(jω) = F*(ω) holds only at the tuned frequency. Compare with Dynamical, \
+                which follows the estimate ω̂.",
+    },
+    Experiment {
+        id: "sea-change",
+        title: "The sea changes: the estimator follows",
+        link: "preset=paper2&wave.noise=0&t=280&speed=10",
+        watch: "At 300 s the wave frequency drops from 0.455 to 0.3 rad/s. Watch the frequency plot: the estimate \
+                ω̂ (37)–(51) moves to the new ω within a few periods and the corrector is re-tuned with it \
+                (ω_tuned), so the burst of wave-frequency thrust after the change dies out again.",
+    },
+    Experiment {
+        id: "noise-bias",
+        title: "Noise biases the frequency estimate",
+        link: "preset=paper2&wave.noise=0.5&speed=100",
+        watch: "With 50 % measurement noise the gradient estimator settles above the true frequency (about \
+                0.37 instead of 0.3 rad/s after 300 s): the noise adds power at high frequencies to the residual \
+                ỹ. The corrector is then tuned to the wrong ω and wave-frequency thrust leaks through.",
+    },
+    Experiment {
+        id: "band-pass",
+        title: "The band-pass cure",
+        link: "preset=paper2&wave.noise=0.5&estimator.prefilter=true&speed=100",
+        watch: "The same noisy sea, with the band-pass pre-filter on ỹ turned on: it keeps the wave band and \
+                drops most of the noise. Now ω̂ settles within 1 % of 0.3 rad/s, and the wave-frequency thrust is \
+                about 20 times smaller than without the filter.",
+    },
+];
+
+/// The experiment with this id.
+pub fn experiment(id: &str) -> Option<&'static Experiment> {
+    EXPERIMENTS.iter().find(|e| e.id == id)
+}

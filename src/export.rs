@@ -1,0 +1,103 @@
+//! What the app exports for a lab report (issue 11), as text: the history shown as the CSV of
+//! spec §15 (the very rows `dp-sim run --csv` writes), the scenario as TOML that
+//! `dp-sim run --config` runs, a caption for a figure, and file names. No IO here: the native
+//! app writes these to files, the page hands them to the browser as downloads.
+
+use crate::sim::ScenarioConfig;
+use crate::sim::error::num;
+use crate::sim::history::History;
+use crate::sim::signals::{SIGNALS, csv_header, write_csv_row};
+
+/// Bytes of one CSV row, about (35 columns of `-1.234567890123457e+05,`): for the size shown
+/// before an export.
+pub const CSV_ROW_BYTES: usize = SIGNALS.len() * 23;
+
+/// The CSV of spec §15 (header and one row per sample, oldest first) of the samples with
+/// `t ≥ from_s` (all of them for `None`).
+pub fn history_csv(history: &History, from_s: Option<f64>) -> String {
+    let rows = match from_s {
+        Some(t) => history.since(t).count(),
+        None => history.len(),
+    };
+    let mut out = String::with_capacity((rows + 1) * CSV_ROW_BYTES);
+    out.push_str(&csv_header());
+    out.push('\n');
+    let samples: Box<dyn Iterator<Item = _>> = match from_s {
+        Some(t) => Box::new(history.since(t)),
+        None => Box::new(history.iter()),
+    };
+    for s in samples {
+        write_csv_row(s, &mut out);
+    }
+    out
+}
+
+/// The scenario as a TOML file that `dp-sim run --config FILE` runs, with a comment saying so and
+/// the share link it came from.
+pub fn scenario_toml(c: &ScenarioConfig, link: &str) -> String {
+    format!(
+        "# DP Lab scenario \"{}\", exported from the app.\n\
+         # Run it headless: dp-sim run --config THIS_FILE --csv out.csv --summary out.json\n\
+         # (same seed and settings: the CLI's rows equal the app's history from t = 0).\n\
+         # Share link: {}\n\n{}",
+        c.name.replace(['\n', '\r'], " "),
+        link.replace(['\n', '\r'], " "),
+        c.to_toml()
+    )
+}
+
+/// The one-line caption of a figure: scenario, time, the settings a reader needs, the link.
+pub fn caption(c: &ScenarioConfig, t_s: f64, link: &str) -> String {
+    format!(
+        "DP Lab (Vedyakova 2020) — {} at t = {} s; ω = {} rad/s, noise {} %, corrector {:?}; {}",
+        c.name,
+        num(t_s),
+        num(c.omega_at(t_s)),
+        num(100.0 * c.wave.noise),
+        c.corrector.mode,
+        link
+    )
+}
+
+/// A file name `dp-lab-<scenario>-t<time>s.<ext>` made of safe characters only.
+pub fn file_name(c: &ScenarioConfig, t_s: f64, what: &str, ext: &str) -> String {
+    let name: String = c
+        .name
+        .chars()
+        .map(|ch| if ch.is_ascii_alphanumeric() || ch == '-' || ch == '_' { ch } else { '_' })
+        .take(40)
+        .collect();
+    let t = format!("{:.0}", t_s.max(0.0));
+    let what = if what.is_empty() { String::new() } else { format!("-{what}") };
+    format!("dp-lab-{name}-t{t}s{what}.{ext}")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sim::Simulation;
+
+    #[test]
+    fn the_csv_is_the_history_from_a_time_on() {
+        let mut sim = Simulation::with_history(ScenarioConfig::paper1(), 1000).expect("sim");
+        for _ in 0..100 {
+            sim.step().expect("step");
+        }
+        let all = history_csv(sim.history(), None);
+        assert_eq!(all.lines().count(), 101);
+        assert_eq!(all.lines().next(), Some(csv_header().as_str()));
+        let tail = history_csv(sim.history(), Some(4.0));
+        assert_eq!(tail.lines().count(), 1 + 20, "t = 4.00 … 4.95 s");
+        assert!(all.ends_with(tail.split_once('\n').map_or("", |(_, rows)| rows)));
+    }
+
+    #[test]
+    fn the_toml_reads_back_as_the_scenario_and_names_are_safe() {
+        let mut c = ScenarioConfig::paper2();
+        c.name = "Lab 3: wrong/notch".into();
+        c.wave.noise = 0.3;
+        let text = scenario_toml(&c, "#preset=paper2&wave.noise=0.3");
+        assert_eq!(ScenarioConfig::from_toml(&text).expect("parses"), c);
+        assert_eq!(file_name(&c, 249.6, "plots", "png"), "dp-lab-Lab_3__wrong_notch-t250s-plots.png");
+    }
+}
