@@ -1,15 +1,82 @@
 //! DP Lab, the GUI: boots the eframe app natively or in the browser. Nothing else lives here; the
 //! app is [`dp_lab::app::DpLabApp`].
 //!
-//! Native only, for measurements and demos: `DP_LAB_SPEED` (`0`, `1`, `10`, `100`, `max`),
+//! Natively it opens what the command line asks for (issue 11), the same as a share link:
+//!
+//! ```text
+//! dp-lab --scenario paper2 --set wave.noise=0.2 --set corrector.mode=fixed
+//! dp-lab 'https://…/#preset=paper2&wave.omega=0.3&t=250'      (or just '#preset=…', 'preset=…')
+//! ```
+//!
+//! A bad `--scenario`/`--set` stops with a message naming the key (exit 2); a bad link opens its
+//! preset with a notice in the window (as in the browser), also printed on stderr.
+//!
+//! Native only, for measurements and demos: `DP_LAB_SPEED` (`0`, `0.25`, `1`, `10`, `100`, `max`),
 //! `DP_LAB_WINDOW` (`30`, `100`, `300`, `all`), `DP_LAB_PRESET` (`paper1`, `paper2`) override the
 //! saved state at start-up, and `DP_LAB_FRAME_STATS=1` prints frame times to stderr.
 
 #![cfg_attr(not(debug_assertions), windows_subsystem = "windows")] // no console window on Windows
 
+/// The command line of `dp-lab` (native).
+#[cfg(not(target_arch = "wasm32"))]
+#[derive(Debug, clap::Parser)]
+#[command(
+    name = "dp-lab",
+    version,
+    about = "DP Lab: dynamic positioning under sea waves (Vedyakova 2020), the interactive app",
+    after_help = "Exit status 2 for a bad --scenario or --set (nothing opens). A bad LINK opens its preset with a \
+                  notice naming the bad key."
+)]
+struct Args {
+    /// A share link to open: a whole URL, '#preset=paper2&wave.noise=0.2…' or 'preset=…'.
+    #[arg(value_name = "LINK", conflicts_with_all = ["scenario", "sets"])]
+    link: Option<String>,
+    /// Preset to start from (paper1, paper2); the saved scenario otherwise.
+    #[arg(long)]
+    scenario: Option<String>,
+    /// Set one dotted key, e.g. --set wave.noise=0.2 (the keys of `dp-sim keys`); repeatable.
+    #[arg(long = "set", value_name = "KEY=VALUE", allow_hyphen_values = true)]
+    sets: Vec<String>,
+}
+
+/// What the command line opens: a share link's text, checked here when it comes from
+/// `--scenario`/`--set` (so that a mistake stops with its message).
+#[cfg(not(target_arch = "wasm32"))]
+fn start_link(args: &Args) -> Result<Option<String>, String> {
+    if let Some(link) = &args.link {
+        return Ok(Some(link.clone()));
+    }
+    if args.scenario.is_none() && args.sets.is_empty() {
+        return Ok(None);
+    }
+    let preset = args.scenario.as_deref().unwrap_or("paper1");
+    let edits = args
+        .sets
+        .iter()
+        .map(|kv| {
+            let (k, v) = kv
+                .split_once('=')
+                .ok_or_else(|| format!("--set {kv}: expected KEY=VALUE, e.g. --set wave.noise=0.2"))?;
+            dp_lab::sim::Edit::parse(k.trim(), v).map_err(|e| format!("--set {kv}: {e}"))
+        })
+        .collect::<Result<Vec<_>, String>>()?;
+    let config = dp_lab::sim::ScenarioConfig::from_layers(preset, &[], &edits)
+        .map_err(|e| format!("--scenario {preset} with the --set options: {e}"))?;
+    Ok(Some(dp_lab::link::fragment(&config, None, None)))
+}
+
 #[cfg(not(target_arch = "wasm32"))]
 fn main() -> eframe::Result {
+    use clap::Parser as _;
     env_logger::Builder::from_env(env_logger::Env::default().default_filter_or("info")).init();
+    let args = Args::parse();
+    let link = match start_link(&args) {
+        Ok(link) => link,
+        Err(e) => {
+            eprintln!("error: {e}");
+            std::process::exit(2);
+        }
+    };
 
     let native_options = eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default()
@@ -24,6 +91,12 @@ fn main() -> eframe::Result {
         Box::new(|cc| {
             let mut app = dp_lab::app::DpLabApp::new(cc);
             native_overrides(&mut app);
+            if let Some(link) = &link {
+                let notice = app.open_link(link);
+                if !notice.is_empty() {
+                    eprintln!("warning: {notice}");
+                }
+            }
             Ok(Box::new(app))
         }),
     )
@@ -51,7 +124,7 @@ fn native_overrides(app: &mut dp_lab::app::DpLabApp) {
                 app.ui_state_mut().paused = false;
                 app.ui_state_mut().speed_index = i;
             }
-            None => log::warn!("DP_LAB_SPEED={v}: use one of 0, 1, 10, 100, max"),
+            None => log::warn!("DP_LAB_SPEED={v}: use one of 0, 0.25, 1, 10, 100, max"),
         }
         app.apply_speed();
     }

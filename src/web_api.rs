@@ -12,6 +12,10 @@
 //! dpLab.reset()                      // back to t = 0; "" or an error
 //! dpLab.restart()                    // after an internal error: a fresh app on the last valid settings
 //! dpLab.memory_bytes()               // the wasm linear memory, in bytes
+//! dpLab.link()                       // the share link of the current scenario (page address + #fragment)
+//! dpLab.open("#preset=paper2&t=250") // opens a share link; "" or the notice naming the bad key
+//! dpLab.export("csv")                // the app exports as its Share menu does: csv | csv_all | toml | png
+//! dpLab.import_toml(text)            // imports a TOML scenario; "" or the error naming key and line
 //! ```
 //!
 //! **Hostile calls.** Every argument is taken as a `JsValue` and its type checked here, so that no
@@ -324,6 +328,90 @@ impl DpLab {
             }
             _ => format!("error: __test_panic: where must be \"api\" or \"frame\", got {}", describe(&place)),
         }
+    }
+}
+
+// --- the teacher's workflow (issue 11): share links, exports, imports -----------------------------
+
+/// The export kinds `dpLab.export` takes (the app's Share menu).
+pub const EXPORT_KINDS: [&str; 4] = ["csv", "csv_all", "toml", "png"];
+
+thread_local! {
+    /// Exports asked for by `dpLab.export`, done by the app at its next frame.
+    static EXPORTS: RefCell<Vec<String>> = const { RefCell::new(Vec::new()) };
+}
+
+/// The exports `dpLab.export` asked for since the last call (the app does them in its frame).
+#[cfg(feature = "gui")]
+pub fn take_export_requests() -> Vec<crate::app::share::ExportKind> {
+    EXPORTS
+        .try_with(|e| e.try_borrow_mut().map(|mut e| std::mem::take(&mut *e)).unwrap_or_default())
+        .unwrap_or_default()
+        .iter()
+        .filter_map(|k| crate::app::share::ExportKind::parse(k))
+        .collect()
+}
+
+#[wasm_bindgen]
+impl DpLab {
+    /// The share link of the current scenario: the page's address and `#fragment` (only the keys
+    /// that differ from the preset, and the speed when it is not 1×); with `true`, also `t=`.
+    pub fn link(&self, with_time: JsValue) -> String {
+        let with_time = with_time.as_bool().unwrap_or(false);
+        let out = self.with(|s| s.link(with_time));
+        match out {
+            Ok(fragment) => {
+                let base = web_sys::window()
+                    .and_then(|w| w.location().href().ok())
+                    .map(|h| h.split('#').next().unwrap_or_default().to_string())
+                    .unwrap_or_default();
+                format!("{base}#{fragment}")
+            }
+            Err(e) => e,
+        }
+    }
+
+    /// Opens a share link (a whole URL, `#fragment` or a bare fragment) in the running page;
+    /// returns "" or the notice (the link's preset is then open as it is).
+    pub fn open(&self, text: JsValue) -> String {
+        let text = match text_arg(&text, "open", "link") {
+            Ok(t) => t,
+            Err(e) => return e,
+        };
+        let out = self.with(|s| s.open_link(&text));
+        tidy(out.unwrap_or_else(|e| e), &[&text])
+    }
+
+    /// Asks the app to export as its Share menu does (`csv` the plotted window, `csv_all`, `toml`,
+    /// `png`): the browser downloads the file at the next frame. Returns "" or the error.
+    pub fn export(&self, kind: JsValue) -> String {
+        let kind = match text_arg(&kind, "export", "kind") {
+            Ok(k) => k,
+            Err(e) => return e,
+        };
+        if !EXPORT_KINDS.contains(&kind.as_str()) {
+            return format!(
+                "error: export: kind must be one of {}, got {:?}",
+                EXPORT_KINDS.join(", "),
+                short(&kind)
+            );
+        }
+        if let Some(f) = fault() {
+            return fault_text(&f);
+        }
+        let _ = EXPORTS.try_with(|e| e.try_borrow_mut().map(|mut e| e.push(kind)));
+        String::new()
+    }
+
+    /// Imports a TOML scenario (as exported, or partial over paper1) and restarts on it; returns
+    /// "" or the error naming the key and line.
+    pub fn import_toml(&self, text: JsValue) -> String {
+        let text = match text_arg(&text, "import_toml", "text") {
+            Ok(t) => t,
+            Err(e) => return e,
+        };
+        let out = self.with(|s| s.import_toml(&text).err().map(|e| e.to_string()).unwrap_or_default());
+        cut(&out.unwrap_or_else(|e| e), MAX_MESSAGE_CHARS)
     }
 }
 

@@ -271,16 +271,18 @@ fn shortcuts_are_left_to_a_focused_text_field() {
 }
 
 #[test]
-fn reset_to_defaults_restores_paper1_at_1x() {
+fn reset_all_restores_paper1_at_1x() {
     let mut h = harness_on(Session::preset("paper2").expect("preset"));
     steps(&mut h, 1);
     h.get_by_label("speed 100×").click();
     steps(&mut h, 2);
-    h.get_by_label("Reset to defaults").click();
+    h.state().session().borrow_mut().set_notice("a notice from a link");
+    h.get_by_label("Reset all").click();
     steps(&mut h, 1);
     let s = h.state().session().borrow();
     assert_eq!(s.sim().config().name, "paper1");
     assert_eq!(s.speed(), 1.0);
+    assert_eq!(s.notice(), "", "reset all also forgets the link notice");
 }
 
 /// An in-memory `eframe::Storage`, as the native file or the browser's local storage would be.

@@ -16,7 +16,9 @@
 
 pub mod controls;
 pub mod decimate;
+pub mod experiments;
 pub mod plots;
+pub mod share;
 pub mod state;
 pub mod vessel_view;
 
@@ -73,6 +75,8 @@ pub struct DpLabApp {
     last_valid: ScenarioConfig,
     #[cfg(not(target_arch = "wasm32"))]
     stats: Option<FrameStats>,
+    /// Share link, exports and imports (issue 11).
+    share: share::Share,
 }
 
 thread_local! {
@@ -109,6 +113,10 @@ impl DpLabApp {
         let mut app = Self::build(Rc::new(RefCell::new(session)), ui_state);
         app.apply_speed();
         app.notice = notice;
+        // The teacher's workflow (issue 11): a link in the page's address beats the saved settings.
+        if let Some(link) = share::start_link() {
+            app.open_link(&link);
+        }
         app
     }
 
@@ -138,11 +146,35 @@ impl DpLabApp {
             side_views: vec![
                 Box::new(vessel_view::VesselView::default()),
                 Box::new(vessel_view::ReadoutsView),
+                Box::new(experiments::TryThisView::default()),
             ],
             notice: None,
             #[cfg(not(target_arch = "wasm32"))]
             stats: None,
+            share: share::Share::default(),
         }
+    }
+
+    /// Opens a share link ([`Session::open_link`]): its scenario, time and speed, or its preset
+    /// with a notice naming the bad key. Returns the notice (empty for a good link).
+    pub fn open_link(&mut self, text: &str) -> String {
+        let Ok(mut s) = self.session.try_borrow_mut() else {
+            return "the session is busy".into();
+        };
+        let notice = s.open_link(text);
+        self.edits.clear();
+        self.ui_state.sync_from(&s);
+        notice
+    }
+
+    /// Share link, exports and imports.
+    pub fn share(&self) -> &share::Share {
+        &self.share
+    }
+
+    /// Share link, exports and imports, to drive them (tests).
+    pub fn share_mut(&mut self) -> &mut share::Share {
+        &mut self.share
     }
 
     /// The shared session.
@@ -193,7 +225,8 @@ pub fn install_fonts(ctx: &egui::Context) {
     ctx.set_fonts(fonts);
 }
 
-/// Back to the defaults: `paper1`, 1×, default UI state, no refused edits.
+/// Reset all (PhET's reset-all): `paper1`, 1×, default UI state, no refused edits, no notice.
+/// The saved state follows at the next save, and on the web the address bar at the next frame.
 fn reset_to_defaults(
     session: &mut Session,
     ui_state: &mut UiState,
@@ -202,6 +235,7 @@ fn reset_to_defaults(
     session.load_preset(state::DEFAULT_PRESET)?;
     *ui_state = UiState::default();
     edits.clear();
+    session.set_notice("");
     session.set_speed(ui_state.run_speed())
 }
 
@@ -241,7 +275,13 @@ fn single_step(session: &mut Session) {
     session.steps(1);
 }
 
-fn toolbar_ui(ui: &mut Ui, session: &mut Session, ui_state: &mut UiState, edits: &mut Edits) {
+fn toolbar_ui(
+    ui: &mut Ui,
+    session: &mut Session,
+    ui_state: &mut UiState,
+    edits: &mut Edits,
+    share: &mut share::Share,
+) {
     ui.horizontal_wrapped(|ui| {
         ui.heading(RichText::new("DP Lab").strong())
             .on_hover_text("Dynamic positioning under sea waves — Vedyakova (2020).");
@@ -314,6 +354,16 @@ fn toolbar_ui(ui: &mut Ui, session: &mut Session, ui_state: &mut UiState, edits:
         ui.separator();
         ui.label(RichText::new(format!("t = {:.1} s", session.sim().time())).monospace())
             .on_hover_text("Simulated time.");
+        // Issue 11: a paused run says so where a class can see it.
+        if !running && !diverged {
+            ui.label(
+                RichText::new("‖ PAUSED")
+                    .strong()
+                    .color(egui::Color32::BLACK)
+                    .background_color(egui::Color32::from_rgb(0xff, 0xd0, 0x40)),
+            )
+            .on_hover_text("The simulation is paused: press Run (space) to go on.");
+        }
         ui.separator();
         ui.label("Scenario:");
         for (name, tip) in [
@@ -329,14 +379,30 @@ fn toolbar_ui(ui: &mut Ui, session: &mut Session, ui_state: &mut UiState, edits:
             }
         }
         if ui
-            .button("Reset to defaults")
-            .on_hover_text("Back to paper1 at 1×, with the default plot window and panels; forgets refused edits.")
+            .button("↺ Reset all")
+            .on_hover_text(
+                "Back to paper1 at 1×, with the default plot window and panels; forgets every edit, refused edits \
+                 and the saved settings.",
+            )
+            .accessible_name("Reset all")
             .clicked()
             && let Err(e) = reset_to_defaults(session, ui_state, edits)
         {
             log::error!("cannot reset to defaults: {e}");
         }
+        // Issue 11: share link, exports and imports.
+        ui.separator();
+        let from = window_from(session, ui_state);
+        share.toolbar_ui(ui, session, from);
     });
+}
+
+/// The start of the plots' time window (`None`: the whole history), for the CSV export.
+fn window_from(session: &Session, ui_state: &UiState) -> Option<f64> {
+    ui_state.window.seconds()?;
+    let h = session.sim().history();
+    let first = h.get(0).map_or(0.0, |s| s.t);
+    Some(ui_state.window.x_range(first, session.sim().time()).0)
 }
 
 fn status_ui(ui: &mut Ui, session: &mut Session, notice: &mut Option<String>) {
@@ -363,6 +429,16 @@ fn status_ui(ui: &mut Ui, session: &mut Session, notice: &mut Option<String>) {
             ui.label(RichText::new(n).color(controls::ERROR_RED));
             if ui.small_button("dismiss").clicked() {
                 *notice = None;
+            }
+        });
+    }
+    // Issue 11: why a share link was not used.
+    if !session.notice().is_empty() {
+        let n = session.notice().to_string();
+        ui.horizontal_wrapped(|ui| {
+            ui.label(RichText::new(n).color(controls::ERROR_RED)).accessible_name("link notice");
+            if ui.small_button("dismiss").accessible_name("dismiss link notice").clicked() {
+                session.set_notice("");
             }
         });
     }
@@ -442,9 +518,14 @@ impl DpLabApp {
         let wall_dt = f64::from(ui.input(|i| i.stable_dt)).min(MAX_WALL_DT_S);
         let steps = session.advance(wall_dt, MAX_STEPS_PER_FRAME);
 
+        // Issue 11: dropped files, background reads, screenshots, the address bar.
+        let from = window_from(session, &self.ui_state);
+        self.share.frame(ui.ctx(), session, &mut self.edits, from);
+        self.share.windows_ui(ui.ctx(), session, &mut self.edits);
         egui::Panel::top("toolbar").show(ui, |ui| {
-            toolbar_ui(ui, session, &mut self.ui_state, &mut self.edits);
+            toolbar_ui(ui, session, &mut self.ui_state, &mut self.edits, &mut self.share);
             status_ui(ui, session, &mut self.notice);
+            self.share.message_ui(ui);
         });
         egui::Panel::bottom("help").show(ui, |ui| {
             ui.horizontal_wrapped(|ui| {
@@ -489,7 +570,15 @@ impl DpLabApp {
                 });
             });
         }
-        egui::CentralPanel::default().show(ui, |ui| self.plots.ui(ui, &mut lab));
+        let share = &mut self.share;
+        egui::CentralPanel::default().show(ui, |ui| {
+            // Issue 11: the PNG export is cut to this rectangle, captioned while it waits.
+            share.plots_rect = Some(ui.max_rect());
+            if let Some(caption) = share.png_pending() {
+                ui.label(RichText::new(caption).small().strong());
+            }
+            self.plots.ui(ui, &mut lab);
+        });
 
         if lab.session.running() {
             ui.ctx().request_repaint();

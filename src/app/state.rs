@@ -3,7 +3,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::session::{SPEEDS, Session};
+use crate::session::{SPEED_1X, SPEEDS, Session};
 use crate::sim::ScenarioConfig;
 
 /// Storage key of [`UiState`].
@@ -101,7 +101,12 @@ pub struct UiState {
 
 impl Default for UiState {
     fn default() -> Self {
-        Self { speed_index: 1, paused: false, window: TimeWindow::default(), panels: PanelToggles::default() }
+        Self {
+            speed_index: SPEED_1X,
+            paused: false,
+            window: TimeWindow::default(),
+            panels: PanelToggles::default(),
+        }
     }
 }
 

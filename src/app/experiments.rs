@@ -1,0 +1,48 @@
+//! The "Try this" panel: the guided experiments of [`crate::experiments`], each a button that
+//! opens its share link, with what to watch and why.
+
+use egui::{RichText, Ui};
+
+use super::{Lab, View};
+use crate::experiments::EXPERIMENTS;
+
+/// The "Try this" view of the right-hand column.
+#[derive(Debug, Default)]
+pub struct TryThisView {
+    /// The experiment opened last (its text is shown open).
+    open: Option<&'static str>,
+}
+
+impl View for TryThisView {
+    fn title(&self) -> &'static str {
+        "Try this: guided experiments"
+    }
+
+    fn ui(&mut self, ui: &mut Ui, lab: &mut Lab<'_>) {
+        ui.label(
+            RichText::new("Each button sets up an experiment (it is a share link: Copy link sends it on).")
+                .weak()
+                .small(),
+        );
+        for e in &EXPERIMENTS {
+            let current = self.open == Some(e.id);
+            ui.horizontal_wrapped(|ui| {
+                if ui
+                    .add(egui::Button::new(e.title).selected(current))
+                    .on_hover_text(e.watch)
+                    .accessible_name(format!("Try: {}", e.title))
+                    .clicked()
+                {
+                    let notice = lab.session.open_link(e.link);
+                    lab.edits.clear();
+                    if notice.is_empty() {
+                        self.open = Some(e.id);
+                    }
+                }
+            });
+            if current {
+                ui.label(RichText::new(e.watch).small());
+            }
+        }
+    }
+}

@@ -1,0 +1,385 @@
+//! The teacher's workflow (issue 11): share links opened by the session and the app, the exports
+//! (the app's CSV equals the CLI's rows for the same scenario and seed; the TOML runs in the CLI;
+//! the PNG), the import by drag-and-drop, the guided experiments (each link opens the state it
+//! claims, and the effect it tells the student to watch is there), and `dp-lab`'s command line.
+#![cfg(not(target_arch = "wasm32"))]
+
+use std::path::Path;
+use std::process::Command;
+
+use dp_lab::experiments::{EXPERIMENTS, experiment};
+use dp_lab::session::Session;
+use dp_lab::sim::fit::FitWindow;
+use dp_lab::sim::scenario::ModeSetting;
+use dp_lab::sim::{ScenarioConfig, Simulation};
+
+/// A session on an experiment's link, checked to open without a notice.
+fn opened(id: &str) -> Session {
+    let e = experiment(id).unwrap_or_else(|| panic!("no experiment {id}"));
+    let mut s = Session::preset("paper1").expect("preset");
+    let notice = s.open_link(e.link);
+    assert_eq!(notice, "", "{id}: {}", e.link);
+    s
+}
+
+/// Runs `c` from t = 0 to `t_end_s`; the fitted wave-frequency thrust amplitude over [from, to)
+/// and the mean of ω̂ over it.
+fn run_window(c: &ScenarioConfig, t_end_s: f64, from_s: f64, to_s: f64) -> ([f64; 3], f64) {
+    let mut sim = Simulation::with_history(c.clone(), 1).expect("valid");
+    let mut w = FitWindow::new(from_s, to_s);
+    let (mut sum, mut n) = (0.0, 0.0);
+    while sim.time() < t_end_s {
+        let s = sim.step().expect("no divergence");
+        w.add(&s);
+        if s.t >= from_s && s.t < to_s {
+            sum += s.omega_hat;
+            n += 1.0;
+        }
+    }
+    (w.fit().amplitude().expect("fitted").into(), sum / n)
+}
+
+/// Largest distance from the set-point over [from, to) \[m\].
+fn max_offset_m(c: &ScenarioConfig, from_s: f64, to_s: f64) -> f64 {
+    let mut sim = Simulation::with_history(c.clone(), 1).expect("valid");
+    let mut worst: f64 = 0.0;
+    while sim.time() < to_s {
+        let s = sim.step().expect("no divergence");
+        if s.t >= from_s {
+            worst = worst.max((s.eta.x - s.eta_star.x).hypot(s.eta.y - s.eta_star.y));
+        }
+    }
+    worst
+}
+
+#[test]
+fn every_experiment_is_a_good_link_with_words_to_watch() {
+    assert!((5..=8).contains(&EXPERIMENTS.len()));
+    for e in &EXPERIMENTS {
+        let link = dp_lab::link::parse(e.link).unwrap_or_else(|err| panic!("{}: {err}", e.id));
+        assert!(link.config.validate().is_ok());
+        let sentences = e.watch.matches(". ").count() + 1;
+        assert!((2..=4).contains(&sentences), "{}: {sentences} sentences", e.id);
+        assert!(e.link.len() < dp_lab::link::LONG_LINK_CHARS);
+    }
+}
+
+#[test]
+fn the_switch_experiment_opens_before_the_switch_and_the_thrust_calms_after_it() {
+    let s = opened("switch");
+    assert_eq!(s.sim().config(), &ScenarioConfig::paper1());
+    assert_eq!((s.sim().time(), s.speed()), (150.0, 10.0));
+    assert_eq!(s.state().mode, "astatic");
+    let (before, _) = run_window(s.sim().config(), 200.0, 100.0, 200.0);
+    let (after, _) = run_window(s.sim().config(), 500.0, 300.0, 500.0);
+    for i in [0, 2] {
+        assert!(before[i] > 100.0 * after[i], "channel {i}: {before:?} vs {after:?}");
+    }
+}
+
+#[test]
+fn the_load_experiment_leaves_an_offset_that_the_corrector_removes() {
+    let s = opened("load-off");
+    let c = s.sim().config().clone();
+    assert_eq!((c.corrector.mode, c.load.d0), (ModeSetting::Off, [1e5, 5e4, 0.0]));
+    let off = max_offset_m(&c, 150.0, 200.0);
+    let mut with = c.clone();
+    with.corrector.mode = ModeSetting::Astatic;
+    let astatic = max_offset_m(&with, 150.0, 200.0);
+    assert!(off > 5.0 && off > 5.0 * astatic, "off {off} m, astatic {astatic} m");
+}
+
+#[test]
+fn the_wrong_notch_lets_the_wave_thrust_through_after_the_sea_changes() {
+    let s = opened("wrong-notch");
+    let c = s.sim().config().clone();
+    assert_eq!((c.corrector.mode, c.corrector.fixed_omega, c.wave.noise), (ModeSetting::Fixed, 0.455, 0.0));
+    assert_eq!(c.wave.schedule.rows(), ScenarioConfig::paper2().wave.schedule.rows());
+    let (fixed, _) = run_window(&c, 1000.0, 700.0, 1000.0);
+    let (fixed_before, _) = run_window(&c, 300.0, 200.0, 300.0);
+    let mut dynamical = c.clone();
+    dynamical.corrector.mode = ModeSetting::Dynamical;
+    let (dynamic, _) = run_window(&dynamical, 1000.0, 700.0, 1000.0);
+    for i in [0, 2] {
+        assert!(fixed[i] > 100.0 * dynamic[i], "channel {i}: fixed {fixed:?} vs dynamical {dynamic:?}");
+        assert!(fixed[i] > 10.0 * fixed_before[i], "channel {i}: after {fixed:?} vs before {fixed_before:?}");
+    }
+}
+
+#[test]
+fn the_estimator_follows_the_sea_change() {
+    let s = opened("sea-change");
+    assert_eq!((s.sim().time(), s.sim().config().wave.noise), (280.0, 0.0));
+    assert!((s.sim().omega_hat() - 0.455).abs() < 1e-3, "ω̂ = {} before the change", s.sim().omega_hat());
+    let (_, w_hat) = run_window(s.sim().config(), 600.0, 500.0, 600.0);
+    assert!((w_hat - 0.3).abs() < 0.003, "ω̂ = {w_hat} after the change");
+}
+
+#[test]
+fn noise_biases_the_estimate_and_the_band_pass_cures_it() {
+    let biased = opened("noise-bias");
+    let cured = opened("band-pass");
+    assert_eq!(biased.sim().config().wave.noise, 0.5);
+    assert!(!biased.sim().config().estimator.prefilter && cured.sim().config().estimator.prefilter);
+    let (amp_biased, w_biased) = run_window(biased.sim().config(), 1000.0, 700.0, 1000.0);
+    let (amp_cured, w_cured) = run_window(cured.sim().config(), 1000.0, 700.0, 1000.0);
+    assert!(w_biased > 0.33, "ω̂ = {w_biased} with noise (true 0.3)");
+    assert!((w_cured - 0.3).abs() < 0.003, "ω̂ = {w_cured} with the band-pass");
+    for i in 0..3 {
+        assert!(amp_biased[i] > 10.0 * amp_cured[i], "channel {i}: {amp_biased:?} vs {amp_cured:?}");
+    }
+}
+
+fn dp_sim(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_dp-sim")).args(args).output().expect("dp-sim runs")
+}
+
+/// The CSV rows of `text` (no header).
+fn rows(text: &str) -> Vec<&str> {
+    text.lines().skip(1).collect()
+}
+
+/// Same scenario (from a link), same seed: the rows the session logged are the CLI's rows.
+fn check_against_cli(csv: &str, toml: &str, dir: &Path) {
+    let config = dir.join("scenario.toml");
+    let out = dir.join("cli.csv");
+    std::fs::write(&config, toml).expect("write toml");
+    let o = dp_sim(&["run", "--config", &config.to_string_lossy(), "--csv", &out.to_string_lossy()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let cli = std::fs::read_to_string(&out).expect("cli csv");
+    assert_eq!(csv.lines().next(), cli.lines().next(), "same header");
+    let (app, cli) = (rows(csv), rows(&cli));
+    assert!(app.len() >= 600, "{} rows", app.len());
+    assert_eq!(app[..], cli[..app.len()], "the app's history equals the CLI's rows");
+}
+
+#[test]
+fn the_exported_history_equals_the_cli_rows_for_the_exported_scenario() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let mut s = Session::preset("paper1").expect("preset");
+    assert_eq!(s.open_link("#preset=paper2&wave.noise=0.3&corrector.mode=fixed&speed=100"), "");
+    // Advanced as the app does: wall time per frame, whole steps, the frame budget.
+    for _ in 0..20 {
+        s.advance(0.016, dp_lab::session::MAX_STEPS_PER_FRAME);
+    }
+    assert!(s.sim().time() > 30.0);
+    let csv = dp_lab::export::history_csv(s.sim().history(), None);
+    let toml = dp_lab::export::scenario_toml(s.sim().config(), &s.link(false));
+    check_against_cli(&csv, &toml, dir.path());
+}
+
+#[cfg(feature = "gui")]
+mod app {
+    use std::cell::RefCell;
+    use std::path::PathBuf;
+    use std::rc::Rc;
+    use std::sync::Arc;
+
+    use dp_lab::app::share::{ExportKind, png_bytes};
+    use dp_lab::app::{DpLabApp, SharedSession};
+    use dp_lab::session::Session;
+    use dp_lab::sim::ScenarioConfig;
+    use egui_kittest::Harness;
+    use egui_kittest::kittest::Queryable as _;
+
+    fn harness_on(session: Session) -> Harness<'static, DpLabApp> {
+        let shared: SharedSession = Rc::new(RefCell::new(session));
+        Harness::builder()
+            .with_size([1280.0, 800.0])
+            .with_step_dt(0.25)
+            .build_eframe(move |cc| DpLabApp::from_session(cc, shared))
+    }
+
+    fn steps(h: &mut Harness<'_, DpLabApp>, n: usize) {
+        for _ in 0..n {
+            h.step();
+        }
+    }
+
+    #[derive(Debug)]
+    struct Dropped {
+        path: PathBuf,
+        bytes: Vec<u8>,
+    }
+
+    impl egui::DroppedFile for Dropped {
+        fn path(&self) -> &std::path::Path {
+            &self.path
+        }
+        fn bytes(&self) -> Result<Vec<u8>, String> {
+            Ok(self.bytes.clone())
+        }
+    }
+
+    fn drop_file(h: &mut Harness<'_, DpLabApp>, name: &str, text: &str) {
+        let file = Dropped { path: PathBuf::from(name), bytes: text.as_bytes().to_vec() };
+        h.input_mut().dropped_files.push(Arc::new(file));
+        steps(h, 1);
+    }
+
+    #[test]
+    fn a_link_opens_in_the_app_and_a_bad_one_shows_its_notice() {
+        let mut h = harness_on(Session::preset("paper1").expect("preset"));
+        steps(&mut h, 1);
+        let notice = h.state_mut().open_link("#preset=paper2&wave.omega=0.3&t=10");
+        assert_eq!(notice, "");
+        steps(&mut h, 2);
+        {
+            let s = h.state().session().borrow();
+            assert_eq!(s.sim().config().omega_at(0.0), 0.3);
+            assert_eq!((s.sim().time(), s.speed()), (10.0, 0.0), "paused at t = 10 s");
+        }
+        assert!(h.query_by_label_contains("PAUSED").is_some(), "a visible paused state");
+        let notice = h.state_mut().open_link("#preset=paper2&wave.omega=banana");
+        assert!(notice.contains("wave.omega"), "{notice}");
+        steps(&mut h, 1);
+        assert!(h.query_by_label_contains("The link was not used").is_some(), "the notice is shown");
+        assert_eq!(h.state().session().borrow().sim().config(), &ScenarioConfig::paper2());
+        h.get_by_label("dismiss link notice").click();
+        steps(&mut h, 1);
+        assert_eq!(h.state().session().borrow().notice(), "");
+    }
+
+    #[test]
+    fn a_try_this_button_opens_its_experiment() {
+        let mut h = harness_on(Session::preset("paper1").expect("preset"));
+        steps(&mut h, 1);
+        h.get_by_label("Try: A fixed notch at the wrong frequency").click();
+        steps(&mut h, 1);
+        let s = h.state().session().borrow();
+        let want = dp_lab::link::parse(dp_lab::experiments::EXPERIMENTS[2].link).expect("link").config;
+        assert_eq!(s.sim().config(), &want);
+        assert_eq!(s.speed(), 10.0);
+    }
+
+    #[test]
+    fn the_app_exports_its_history_and_scenario_and_the_cli_gives_the_same_rows() {
+        let dir = tempfile::tempdir().expect("tmp");
+        let mut h = harness_on(Session::preset("paper1").expect("preset"));
+        h.state_mut().open_link("preset=paper2&wave.noise=0.3&estimator.prefilter=true&speed=100");
+        steps(&mut h, 20);
+        h.state_mut().share_mut().folder = dir.path().to_string_lossy().into_owned();
+        let shared = Rc::clone(h.state().session());
+        let ctx = h.ctx.clone();
+        for kind in [ExportKind::CsvAll, ExportKind::Toml, ExportKind::CsvWindow] {
+            h.state_mut().share_mut().export(&ctx, &shared.borrow(), kind, Some(20.0));
+            let (msg, error) = h.state().share().message().expect("a message");
+            assert!(!error && msg.starts_with("Saved "), "{msg}");
+        }
+        steps(&mut h, 1);
+        assert!(h.query_by_label_contains("Saved ").is_some(), "the app says where the file went");
+        let files: Vec<PathBuf> =
+            std::fs::read_dir(dir.path()).expect("dir").map(|e| e.expect("entry").path()).collect();
+        let find = |what: &str| {
+            files
+                .iter()
+                .find(|p| p.to_string_lossy().contains(what))
+                .cloned()
+                .unwrap_or_else(|| panic!("{what}: {files:?}"))
+        };
+        let csv = std::fs::read_to_string(find("history.csv")).expect("csv");
+        let window = std::fs::read_to_string(find("window.csv")).expect("window csv");
+        let toml = std::fs::read_to_string(find(".toml")).expect("toml");
+        assert!(
+            window.lines().count() < csv.lines().count()
+                && csv.ends_with(&window[window.find('\n').unwrap_or(0) + 1..])
+        );
+        let cli_dir = tempfile::tempdir().expect("tmp");
+        super::check_against_cli(&csv, &toml, cli_dir.path());
+    }
+
+    #[test]
+    fn a_dropped_toml_file_is_imported_and_a_bad_one_is_named() {
+        let mut h = harness_on(Session::preset("paper1").expect("preset"));
+        steps(&mut h, 2);
+        let mut c = ScenarioConfig::paper2();
+        c.name = "lab3".into();
+        c.wave.noise = 0.05;
+        drop_file(&mut h, "lab3.toml", &dp_lab::export::scenario_toml(&c, "#"));
+        {
+            let s = h.state().session().borrow();
+            assert_eq!(s.sim().config(), &c);
+            assert!(s.sim().time() < 1.0, "restarted at t = 0");
+        }
+        drop_file(&mut h, "broken.toml", "[wave]\nnoise = 0.1\namplitude = [1, 2]\n");
+        let (msg, error) = h.state().share().message().expect("message");
+        assert!(
+            error && msg.contains("broken.toml") && msg.contains("line 3") && msg.contains("wave.amplitude"),
+            "{msg}"
+        );
+        assert_eq!(h.state().session().borrow().sim().config(), &c, "nothing changed");
+        drop_file(&mut h, "binary.toml", "\u{0}\u{1}");
+        assert!(h.state().share().message().is_some_and(|(m, e)| e && m.contains("binary.toml")));
+    }
+
+    #[test]
+    fn the_copy_link_button_copies_and_warns_about_long_links() {
+        let mut h = harness_on(Session::preset("paper2").expect("preset"));
+        steps(&mut h, 1);
+        h.get_by_label("Copy link").click();
+        steps(&mut h, 1);
+        let (msg, error) = h.state().share().message().expect("message");
+        assert!(!error && msg.starts_with("Link copied"), "{msg}");
+        let rows: Vec<String> =
+            (0..300).map(|i| format!("[{i}, {}, 2, 3]", f64::from(i) * 0.123_456_789)).collect();
+        let long = format!("setpoints=[{}]", rows.join(","));
+        h.state()
+            .session()
+            .borrow_mut()
+            .set("setpoints", long.trim_start_matches("setpoints="))
+            .expect("valid");
+        h.get_by_label("Copy link").click();
+        steps(&mut h, 1);
+        let (msg, error) = h.state().share().message().expect("message");
+        assert!(error && msg.contains("long") && msg.contains("2000"), "{msg}");
+    }
+
+    #[test]
+    fn the_png_of_the_plots_is_cut_to_them_and_captioned() {
+        let mut image = egui::ColorImage::filled([200, 100], egui::Color32::from_rgb(10, 20, 30));
+        image.pixels[50 * 200 + 100] = egui::Color32::RED;
+        let crop = egui::Rect::from_min_max(egui::pos2(90.0, 40.0), egui::pos2(150.0, 90.0));
+        let bytes = png_bytes(&image, Some(crop), "DP Lab — paper2 at t = 250 s; ω").expect("png");
+        let decoder = png::Decoder::new(std::io::Cursor::new(bytes));
+        let mut reader = decoder.read_info().expect("png header");
+        let info = reader.info();
+        assert_eq!((info.width, info.height), (60, 50));
+        assert!(
+            info.utf8_text
+                .iter()
+                .any(|t| t.keyword == "Description" && t.get_text().is_ok_and(|s| s.contains("paper2")))
+        );
+        let mut buf = vec![0; reader.output_buffer_size().expect("size")];
+        reader.next_frame(&mut buf).expect("pixels");
+        let at = |x: usize, y: usize| &buf[(y * 60 + x) * 4..(y * 60 + x) * 4 + 4];
+        assert_eq!(at(10, 10), &[255, 0, 0, 255], "the red pixel, moved by the crop");
+        assert_eq!(at(0, 0), &[10, 20, 30, 255]);
+        let outside = egui::Rect::from_min_max(egui::pos2(500.0, 500.0), egui::pos2(600.0, 600.0));
+        assert!(
+            png_bytes(&image, Some(outside), "x").is_err(),
+            "a crop off the image is an error, not a panic"
+        );
+    }
+}
+
+#[cfg(feature = "gui")]
+#[test]
+fn dp_lab_stops_on_a_bad_set_naming_the_key() {
+    for (args, needle) in [
+        (&["--set", "wave.noise=loud"][..], "wave.noise"),
+        (&["--scenario", "paper3"][..], "paper3"),
+        (&["--set", "wave.noise"][..], "KEY=VALUE"),
+        (&["--set", "estimator.h=4.01"][..], "estimator.h"),
+        (&["#preset=paper2", "--set", "wave.noise=0.1"][..], "cannot be used with"),
+    ] {
+        let o = Command::new(env!("CARGO_BIN_EXE_dp-lab"))
+            .args(args)
+            .env_remove("DISPLAY")
+            .env_remove("WAYLAND_DISPLAY")
+            .output()
+            .expect("dp-lab runs");
+        assert_eq!(o.status.code(), Some(2), "{args:?}");
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(err.contains(needle), "{args:?}: {err}");
+    }
+}
