@@ -403,6 +403,13 @@ impl DpLab {
         String::new()
     }
 
+    /// What the app's last frame laid out, as JSON: `{layout: "wide" | "landscape" | "portrait",
+    /// window, run_button: [x, y, w, h], plots: [x, y, w, h]}` in CSS px (the tablet checks).
+    #[cfg(feature = "gui")]
+    pub fn layout(&self) -> String {
+        crate::app::layout::report_json()
+    }
+
     /// Imports a TOML scenario (as exported, or partial over paper1) and restarts on it; returns
     /// "" or the error naming the key and line.
     pub fn import_toml(&self, text: JsValue) -> String {

@@ -335,6 +335,38 @@ mod app {
     }
 
     #[test]
+    fn tablet_layouts_collapse_the_panels_into_a_drawer_with_touch_sized_targets() {
+        for (size, drawer_below) in [([1024.0, 768.0], false), ([768.0, 1024.0], true)] {
+            let shared: SharedSession = Rc::new(RefCell::new(Session::preset("paper1").expect("preset")));
+            let mut h = Harness::builder()
+                .with_size(size)
+                .with_step_dt(0.25)
+                .build_eframe(move |cc| DpLabApp::from_session(cc, shared));
+            steps(&mut h, 3);
+            for name in ["Run", "Pause", "Copy link", "tab Controls", "tab Vessel", "speed 10×"] {
+                if let Some(w) = h.query_by_label(name) {
+                    let r = w.rect();
+                    assert!(r.height() >= 40.0 - 0.5, "{size:?}: {name} is {} px high", r.height());
+                }
+            }
+            // Every part is one tab away: the map, the readouts, the experiments, the controls.
+            h.get_by_label("tab Try this").click();
+            steps(&mut h, 2);
+            h.get_by_label("Try: The switch at 200 s").click();
+            steps(&mut h, 1);
+            assert_eq!(h.state().session().borrow().sim().time(), 150.0, "{size:?}: the experiment opened");
+            h.get_by_label("tab Controls").click();
+            steps(&mut h, 2);
+            let omega = h.get_by_label("Wave frequency ω");
+            assert!(omega.rect().height() >= 40.0 - 0.5, "{size:?}: slider {:?}", omega.rect());
+            let tab = h.get_by_label("tab Controls").rect();
+            let run = h.get_by_label_contains("Pause").rect();
+            assert!((tab.min.y > 0.5 * size[1]) == drawer_below, "{size:?}: drawer at y = {}", tab.min.y);
+            assert!(run.min.y < 100.0, "{size:?}: the toolbar stays on top");
+        }
+    }
+
+    #[test]
     fn the_png_of_the_plots_is_cut_to_them_and_captioned() {
         let mut image = egui::ColorImage::filled([200, 100], egui::Color32::from_rgb(10, 20, 30));
         image.pixels[50 * 200 + 100] = egui::Color32::RED;

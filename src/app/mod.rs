@@ -17,6 +17,7 @@
 pub mod controls;
 pub mod decimate;
 pub mod experiments;
+pub mod layout;
 pub mod plots;
 pub mod share;
 pub mod state;
@@ -77,6 +78,9 @@ pub struct DpLabApp {
     stats: Option<FrameStats>,
     /// Share link, exports and imports (issue 11).
     share: share::Share,
+    /// The layout of the last frame, and the drawer's tab in the compact ones (issue 11).
+    layout: Option<layout::Layout>,
+    drawer_tab: usize,
 }
 
 thread_local! {
@@ -152,6 +156,8 @@ impl DpLabApp {
             #[cfg(not(target_arch = "wasm32"))]
             stats: None,
             share: share::Share::default(),
+            layout: None,
+            drawer_tab: 0,
         }
     }
 
@@ -302,12 +308,12 @@ fn toolbar_ui(
         } else {
             ("▶ Run", "Run", "Run the simulation at the chosen speed (space).")
         };
-        if ui
+        let run = ui
             .add_enabled(!diverged, egui::Button::new(text).min_size(egui::vec2(72.0, 0.0)))
             .on_hover_text(tip)
-            .accessible_name(name)
-            .clicked()
-        {
+            .accessible_name(name);
+        layout::report(|r| r.run_button = layout::xywh(run.rect));
+        if run.clicked() {
             toggle_run(session, ui_state);
         }
         if ui
@@ -546,7 +552,20 @@ impl DpLabApp {
                 }
             });
         });
-        if self.ui_state.panels.controls {
+        // Issue 11: tablets and narrow windows get one drawer with tabs instead of two side panels,
+        // and touch-sized targets.
+        let window = ui.ctx().content_rect().size();
+        let layout = layout::Layout::of(window);
+        if self.layout != Some(layout) {
+            layout::set_touch_style(ui.ctx(), layout != layout::Layout::Wide);
+            self.layout = Some(layout);
+        }
+        let wide = layout == layout::Layout::Wide;
+        layout::report(|r| {
+            r.layout = layout.name();
+            r.window = window.into();
+        });
+        if wide && self.ui_state.panels.controls {
             egui::Panel::left("controls").resizable(true).default_size(300.0).min_size(260.0).show(
                 ui,
                 |ui| {
@@ -559,7 +578,9 @@ impl DpLabApp {
         let show_side = self.ui_state.panels.side;
         let mut lab = Lab { session, ui: &mut self.ui_state, edits: &mut self.edits };
         let views = &mut self.side_views;
-        if show_side {
+        if !wide && (show_side || lab.ui.panels.controls) {
+            layout::drawer_ui(ui, layout, &mut self.drawer_tab, views, &mut lab);
+        } else if wide && show_side {
             egui::Panel::right("side").resizable(true).default_size(310.0).min_size(260.0).show(ui, |ui| {
                 egui::ScrollArea::vertical().show(ui, |ui| {
                     for view in views.iter_mut() {
@@ -574,6 +595,7 @@ impl DpLabApp {
         egui::CentralPanel::default().show(ui, |ui| {
             // Issue 11: the PNG export is cut to this rectangle, captioned while it waits.
             share.plots_rect = Some(ui.max_rect());
+            layout::report(|r| r.plots = layout::xywh(ui.max_rect()));
             if let Some(caption) = share.png_pending() {
                 ui.label(RichText::new(caption).small().strong());
             }

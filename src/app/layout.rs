@@ -1,0 +1,168 @@
+//! Classroom screens (issue 11): on a tablet or a narrow window the two side panels collapse into
+//! one drawer with tabs — on the left in landscape (1024×768), below the plots in portrait
+//! (768×1024) so that the plots keep the whole width — and every button and slider gets a touch
+//! target at least [`TOUCH_TARGET`] points (CSS px) high.
+
+use std::cell::RefCell;
+
+use egui::Ui;
+
+use super::{Lab, View, controls};
+
+/// Below this window width \[points\] the side panels collapse into the drawer.
+pub const COMPACT_WIDTH: f32 = 1100.0;
+/// The height of buttons, sliders and fields in the compact layouts \[points = CSS px\].
+pub const TOUCH_TARGET: f32 = 40.0;
+
+/// How the window is laid out.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Layout {
+    /// Controls on the left, views on the right, plots between (a desktop window).
+    Wide,
+    /// One drawer with tabs on the left (a tablet in landscape).
+    Landscape,
+    /// One drawer with tabs below the plots (a tablet in portrait, a phone).
+    Portrait,
+}
+
+impl Layout {
+    /// The layout for a window of this size \[points\].
+    pub fn of(size: egui::Vec2) -> Self {
+        if size.x >= COMPACT_WIDTH {
+            Layout::Wide
+        } else if size.y > size.x {
+            Layout::Portrait
+        } else {
+            Layout::Landscape
+        }
+    }
+
+    /// Its name in `dpLab.layout()`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Layout::Wide => "wide",
+            Layout::Landscape => "landscape",
+            Layout::Portrait => "portrait",
+        }
+    }
+}
+
+/// Sets touch-sized spacing (or egui's defaults back); call when the layout changes.
+pub fn set_touch_style(ctx: &egui::Context, touch: bool) {
+    let normal = egui::style::Spacing::default();
+    ctx.all_styles_mut(|s| {
+        let sp = &mut s.spacing;
+        if touch {
+            sp.interact_size.y = TOUCH_TARGET;
+            sp.button_padding = egui::vec2(10.0, 6.0);
+            sp.item_spacing = egui::vec2(8.0, 6.0);
+            sp.icon_width = 22.0;
+            sp.icon_width_inner = 12.0;
+            sp.slider_width = normal.slider_width.max(160.0);
+        } else {
+            sp.interact_size = normal.interact_size;
+            sp.button_padding = normal.button_padding;
+            sp.item_spacing = normal.item_spacing;
+            sp.icon_width = normal.icon_width;
+            sp.icon_width_inner = normal.icon_width_inner;
+            sp.slider_width = normal.slider_width;
+        }
+    });
+}
+
+/// The drawer of the compact layouts: a tab row (the controls, then each view) and the chosen
+/// tab's content, scrollable.
+pub fn drawer_ui(
+    ui: &mut Ui,
+    layout: Layout,
+    tab: &mut usize,
+    views: &mut [Box<dyn View>],
+    lab: &mut Lab<'_>,
+) {
+    let content = |ui: &mut Ui, tab: &mut usize, views: &mut [Box<dyn View>], lab: &mut Lab<'_>| {
+        ui.horizontal_wrapped(|ui| {
+            if ui.selectable_label(*tab == 0, "Controls").accessible_name("tab Controls").clicked() {
+                *tab = 0;
+            }
+            for (i, view) in views.iter().enumerate() {
+                let title = short_title(view.title());
+                if ui
+                    .selectable_label(*tab == i + 1, title)
+                    .on_hover_text(view.title())
+                    .accessible_name(format!("tab {title}"))
+                    .clicked()
+                {
+                    *tab = i + 1;
+                }
+            }
+        });
+        ui.separator();
+        egui::ScrollArea::vertical().auto_shrink([false, false]).show(ui, |ui| match tab.checked_sub(1) {
+            None => controls::controls_ui(ui, lab.session, lab.edits),
+            Some(i) => match views.get_mut(i) {
+                Some(view) => {
+                    ui.heading(view.title());
+                    view.ui(ui, lab);
+                }
+                None => *tab = 0,
+            },
+        });
+    };
+    match layout {
+        Layout::Portrait => {
+            let h = ui.ctx().content_rect().height();
+            egui::Panel::bottom("drawer").resizable(true).default_size(0.42 * h).min_size(160.0).show(
+                ui,
+                |ui| {
+                    content(ui, tab, views, lab);
+                },
+            );
+        }
+        Layout::Landscape | Layout::Wide => {
+            egui::Panel::left("drawer").resizable(true).default_size(320.0).min_size(260.0).show(ui, |ui| {
+                content(ui, tab, views, lab);
+            });
+        }
+    }
+}
+
+/// A tab's label: the view's title up to a colon or bracket ("Vessel (top-down, north up)" → "Vessel").
+fn short_title(title: &str) -> &str {
+    title.split([':', '(']).next().map_or(title, str::trim)
+}
+
+/// What the last frame laid out, for `dpLab.layout()` (the browser check taps the Run button).
+#[derive(Debug, Clone, Default, serde::Serialize)]
+pub struct LayoutReport {
+    /// `wide`, `landscape` or `portrait`.
+    pub layout: &'static str,
+    /// The window \[points\].
+    pub window: [f32; 2],
+    /// The Run/Pause button: x, y, width, height \[points\].
+    pub run_button: [f32; 4],
+    /// The plots' area: x, y, width, height \[points\].
+    pub plots: [f32; 4],
+}
+
+thread_local! {
+    static REPORT: RefCell<LayoutReport> = RefCell::new(LayoutReport::default());
+}
+
+/// Updates the layout report.
+pub fn report(f: impl FnOnce(&mut LayoutReport)) {
+    let _ = REPORT.try_with(|r| r.try_borrow_mut().map(|mut r| f(&mut r)));
+}
+
+/// The layout report as JSON.
+pub fn report_json() -> String {
+    REPORT
+        .try_with(|r| r.try_borrow().ok().and_then(|r| serde_json::to_string(&*r).ok()))
+        .ok()
+        .flatten()
+        .unwrap_or_else(|| "{}".into())
+}
+
+/// A rectangle as `[x, y, width, height]`.
+pub fn xywh(r: egui::Rect) -> [f32; 4] {
+    [r.min.x, r.min.y, r.width(), r.height()]
+}
