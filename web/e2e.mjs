@@ -26,7 +26,17 @@
 //     the wasm memory does not grow once the history ring is full, the JS heap's max in the last
 //     third is ≤ 1.2 × that of the middle third (after a forced GC), t keeps advancing, no error;
 //  9. with WebGL or WebAssembly taken away, or the wasm file blocked, the page says so in
-//     words; with WebGL 2 taken away (WebGL 1 left) the app still runs.
+//     words; with WebGL 2 taken away (WebGL 1 left) the app still runs;
+// 10. the teacher's workflow (issue 11, `teacherChecks`): a share link opens the same set-up in a
+//     fresh browser context (every key of dpLab.get and the state compared), the address bar
+//     follows an edit without new history entries, a link beats the saved settings, a bad link
+//     opens its preset with a notice naming the keys and a working page, a link typed into the
+//     address bar of the open page is opened; CSV/TOML/PNG exports arrive as downloads (the CSV has
+//     the spec §15 header, the TOML imports back, the PNG is a picture); a TOML file dropped on the
+//     canvas is imported;
+// 11. tablets (`tabletChecks`): at 1024×768 and 768×1024 with touch emulation the layout is the
+//     compact one, the Run/Pause button is ≥ 40 px high and a touch tap on it pauses and resumes,
+//     the plots are redrawn while running (web/out/tablet-*.png).
 //
 // Timings are reported, never checked. Writes web/out/web.png, web/out/web-dynamical.png and
 // web/out/e2e.json (every figure, the fuzz refusals and failures, the soak samples); with
@@ -1036,6 +1046,183 @@ async function fallbackChecks(browser) {
   await context.close();
 }
 
+// --- 10. the teacher's workflow: links, exports, imports ------------------------------------------
+const BASE = URL_.split('#')[0];
+
+async function openPage(browser, url, options = {}) {
+  const context = options.context || (await browser.newContext({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1, acceptDownloads: true, ...options.contextOptions }));
+  const page = await context.newPage();
+  const errors = [];
+  watchErrors(page, errors);
+  await page.goto(url, { waitUntil: 'load' });
+  await page.waitForFunction(() => typeof window.dpLab === 'object' && window.dpLab !== null && !document.getElementById('loading_text'), null, { timeout: LOAD_TIMEOUT });
+  return { context, page, errors };
+}
+
+// Every key's value as dpLab.get answers it.
+const allKeys = (page) => page.evaluate(() => Object.fromEntries(JSON.parse(window.dpLab.keys()).map((k) => [k, window.dpLab.get(k)])));
+
+function sameKeys(a, b) {
+  const diff = Object.keys(a).filter((k) => a[k] !== b[k]);
+  return { ok: diff.length === 0 && Object.keys(a).length === Object.keys(b).length, diff: diff.map((k) => `${k}: ${cut(a[k], 40)} vs ${cut(b[k], 40)}`) };
+}
+
+async function download(page, kind) {
+  const [dl, answer] = await Promise.all([page.waitForEvent('download', { timeout: 20_000 }), api(page, 'export', kind)]);
+  const file = await dl.path();
+  return { answer, name: dl.suggestedFilename(), bytes: fs.readFileSync(file) };
+}
+
+async function teacherChecks(browser) {
+  log('teacher: share links, exports, imports');
+  const fragment = 'preset=paper2&wave.omega=0.3&wave.noise=0.2&corrector.mode=fixed&corrector.fixed_omega=0.455&speed=10';
+  const A = await openPage(browser, `${BASE}#${fragment}`);
+  const sA = await state(A.page);
+  check(sA.scenario === 'paper2' && sA.speed === 10 && sA.notice === '' && sA.running, `a link opens its set-up: paper2 at 10×, no notice (scenario ${sA.scenario}, speed ${sA.speed}, notice ${JSON.stringify(sA.notice)})`);
+  const modeA = await api(A.page, 'get', 'corrector.mode');
+  const omegaA = await api(A.page, 'get', 'wave.omega');
+  check(modeA === '"fixed"' && omegaA === '0.3', `the link's keys are set (corrector.mode ${modeA}, wave.omega ${omegaA})`);
+  const histLen0 = await A.page.evaluate(() => history.length);
+  check((await api(A.page, 'set', 'estimator.gain', '0.2')) === '', "an edit: set('estimator.gain', '0.2')");
+  const followed = await A.page.waitForFunction(() => location.hash.includes('estimator.gain=0.2'), null, { timeout: 10_000 }).then(() => true, () => false);
+  const hashA = await A.page.evaluate(() => location.hash);
+  const histLen1 = await A.page.evaluate(() => history.length);
+  check(followed && histLen1 === histLen0, `the address bar follows the edit without new history entries (${cut(hashA, 200)}; history ${histLen0} → ${histLen1})`);
+  const link = await api(A.page, 'link');
+  check(link.startsWith(BASE) && link.includes('#preset=paper2') && link.includes('estimator.gain=0.2'), `dpLab.link() is the page address with the fragment: ${cut(link, 200)}`);
+  measured.link = link;
+  check(link.length < 2000, `the link is short (${link.length} characters)`);
+  const keysA = await allKeys(A.page);
+
+  // The same link in a fresh context (another browser profile: no saved settings).
+  const B = await openPage(browser, link);
+  const sB = await state(B.page);
+  const keysB = await allKeys(B.page);
+  const same = sameKeys(keysA, keysB);
+  check(same.ok, `the link opens the same set-up in a fresh browser context (${Object.keys(keysB).length} keys compared${same.diff.length ? ': ' + same.diff.slice(0, 5).join('; ') : ''})`);
+  check(sB.scenario === sA.scenario && sB.speed === sA.speed && sB.mode === sA.mode && sB.notice === '', `… and the same state (scenario ${sB.scenario}, speed ${sB.speed}, mode ${sB.mode})`);
+  await checkAlive(B.page, 'the page opened from the link');
+
+  // A link beats the saved settings: save other settings (eframe saves every 30 s), then open the link.
+  check((await api(B.page, 'preset', 'paper1')) === '' && (await api(B.page, 'set', 'estimator.gain', '0.3')) === '', 'other settings: paper1 with estimator.gain 0.3');
+  const saved = await B.page
+    .waitForFunction(() => /gain:\s*0\.3\b/.test(localStorage.getItem('dp_lab.scenario') || ''), null, { timeout: 50_000, polling: 1000 })
+    .then(() => true, () => false);
+  check(saved, 'the app saved those settings (localStorage dp_lab.scenario)');
+  await B.page.goto('about:blank');
+  await B.page.goto(link, { waitUntil: 'load' });
+  await B.page.waitForFunction(() => window.dpLab && !document.getElementById('loading_text'), null, { timeout: LOAD_TIMEOUT });
+  const keysB2 = await allKeys(B.page);
+  const beats = sameKeys(keysA, keysB2);
+  check(beats.ok, `a link beats the saved settings${beats.diff.length ? ': ' + beats.diff.slice(0, 3).join('; ') : ''}`);
+  await B.page.goto('about:blank');
+  await B.page.goto(BASE, { waitUntil: 'load' });
+  await B.page.waitForFunction(() => window.dpLab && !document.getElementById('loading_text'), null, { timeout: LOAD_TIMEOUT });
+  const restored = await state(B.page);
+  const gain = await api(B.page, 'get', 'estimator.gain');
+  const hashB = await B.page.waitForFunction(() => location.hash.length > 1, null, { timeout: 10_000 }).then(() => B.page.evaluate(() => location.hash), () => '');
+  check(saved && restored.scenario === 'paper1' && gain === '0.3', `without a link the saved settings are restored (scenario ${restored.scenario}, gain ${gain})`);
+  check(hashB.includes('preset=paper1') && hashB.includes('estimator.gain=0.3'), `… and the address bar shows their link (${cut(hashB, 120)})`);
+  check(B.errors.length === 0, `no console error in the link pages${B.errors.length ? ': ' + B.errors.slice(0, 5).join('; ') : ''}`);
+  await B.context.close();
+
+  // A bad link: the preset, a notice naming each bad key, a working page; the link stays in the bar.
+  const bad = 'preset=paper2&wave.omega=99&corrector.mode=sideways';
+  const C = await openPage(browser, `${BASE}#${bad}`);
+  const sC = await state(C.page);
+  check(sC.scenario === 'paper2' && sC.notice.includes('wave.omega') && sC.notice.includes('corrector.mode'), `a bad link opens paper2 with a notice naming the keys: “${cut(sC.notice, 200)}”`);
+  const keysC = await allKeys(C.page);
+  check((await api(C.page, 'preset', 'paper2')) === '', 'preset paper2 (to compare)');
+  const p2 = sameKeys(keysC, await allKeys(C.page));
+  check(p2.ok, `… it is paper2 as it is${p2.diff.length ? ': ' + p2.diff.slice(0, 3).join('; ') : ''}`);
+  const alive = await checkAlive(C.page, 'the page opened from a bad link');
+  check(alive.ok, 'a bad link leaves a working page');
+  // A link typed into the address bar of the open page.
+  await C.page.evaluate(() => (location.hash = '#preset=paper1&wave.noise=0.1&speed=100'));
+  const opened = await C.page.waitForFunction(() => JSON.parse(window.dpLab.state()).speed === 100, null, { timeout: 10_000 }).then(() => true, () => false);
+  const noise = await api(C.page, 'get', 'wave.noise');
+  const sC2 = await state(C.page);
+  check(opened && sC2.scenario === 'paper1' && noise === '0.1' && sC2.notice === '', `a link typed into the address bar is opened (scenario ${sC2.scenario}, noise ${noise}, speed ${sC2.speed})`);
+  check(C.errors.length === 0, `no console error after the bad link${C.errors.length ? ': ' + C.errors.slice(0, 5).join('; ') : ''}`);
+  await C.context.close();
+
+  // Exports: downloads through a Blob, as the Share menu does them.
+  check((await api(A.page, 'speed', 0)) === '', 'exports: paused');
+  const csv = await download(A.page, 'csv');
+  const csvText = csv.bytes.toString('utf8');
+  const csvLines = csvText.trim().split('\n');
+  check(csv.answer === '' && csv.name.endsWith('.csv') && csvLines[0].startsWith('t,eta_x_m,eta_y_m,eta_psi_rad') && csvLines[0].endsWith(',mode') && csvLines.length > 10, `the CSV export downloads ${csv.name}: ${csvLines.length - 1} rows, spec §15 header`);
+  const cols = csvLines[0].split(',').length;
+  check(csvLines.slice(1).every((l) => l.split(',').length === cols), `every CSV row has the ${cols} columns`);
+  const toml = await download(A.page, 'toml');
+  const tomlText = toml.bytes.toString('utf8');
+  check(toml.name.endsWith('.toml') && tomlText.includes('dp-sim run --config') && tomlText.includes('[wave]'), `the TOML export downloads ${toml.name} (${tomlText.length} bytes)`);
+  const png = await download(A.page, 'png');
+  let pngOk = false;
+  let pngInfo = '';
+  try {
+    const st = imageStats(png.bytes);
+    pngOk = st.width > 200 && st.height > 200 && st.colours >= 16;
+    pngInfo = `${st.width}×${st.height}, ${st.colours} colours`;
+  } catch (e) {
+    pngInfo = String(e);
+  }
+  check(png.name.endsWith('.png') && pngOk && png.bytes.includes(Buffer.from('Description')), `the PNG export downloads ${png.name}, a captioned picture of the plots (${pngInfo})`);
+  fs.writeFileSync(path.join(OUT, 'export-plots.png'), png.bytes);
+  check((await api(A.page, 'export', 'pdf')).includes('csv, csv_all, toml, png'), 'export("pdf") is refused naming the kinds');
+  // The TOML imports back: the same keys.
+  check((await api(A.page, 'preset', 'paper1')) === '', 'paper1 before the import');
+  const imported = await api(A.page, 'import_toml', tomlText);
+  const keysImported = await allKeys(A.page);
+  const back = sameKeys(Object.fromEntries(Object.entries(keysA).filter(([k]) => k !== 'estimator.gain')), Object.fromEntries(Object.entries(keysImported).filter(([k]) => k !== 'estimator.gain')));
+  check(imported === '' && back.ok && keysImported['estimator.gain'] === '0.2', `the exported TOML imports back to the same set-up (${imported || 'ok'}${back.diff.length ? ': ' + back.diff.slice(0, 3).join('; ') : ''})`);
+  const badImport = await api(A.page, 'import_toml', '[wave]\nnoise = 0.1\namplitude = [1, 2]\n');
+  check(badImport.includes('line 3') && badImport.includes('wave.amplitude'), `a bad TOML is refused naming key and line: ${cut(badImport, 160)}`);
+  // A file dropped on the canvas (the drag-and-drop path of eframe and the app).
+  const dropped = tomlText.replace(/^name = .*$/m, 'name = "dropped-lab"');
+  await A.page.evaluate((text) => {
+    const dt = new DataTransfer();
+    dt.items.add(new File([text], 'lab.toml', { type: 'application/toml' }));
+    const canvas = document.getElementById('the_canvas_id');
+    canvas.dispatchEvent(new DragEvent('dragover', { dataTransfer: dt, bubbles: true, cancelable: true }));
+    canvas.dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true, cancelable: true }));
+  }, dropped);
+  const droppedOk = await A.page.waitForFunction(() => JSON.parse(window.dpLab.state()).scenario === 'dropped-lab', null, { timeout: 10_000 }).then(() => true, () => false);
+  check(droppedOk, `a TOML file dropped on the canvas is imported (scenario ${(await state(A.page)).scenario})`);
+  check(A.errors.length === 0, `no console error in the teacher checks${A.errors.length ? ': ' + A.errors.slice(0, 5).join('; ') : ''}`);
+  await A.context.close();
+}
+
+// --- 11. tablets ------------------------------------------------------------------------------------
+async function tabletChecks(browser) {
+  for (const [w, h, want] of [[1024, 768, 'landscape'], [768, 1024, 'portrait']]) {
+    const T = await openPage(browser, BASE, { contextOptions: { viewport: { width: w, height: h }, hasTouch: true, isMobile: true } });
+    const lay = JSON.parse(await api(T.page, 'layout'));
+    check(lay.layout === want, `${w}×${h} (touch): the ${want} layout (${JSON.stringify(lay)})`);
+    const [bx, by, bw, bh] = lay.run_button || [0, 0, 0, 0];
+    check(bh >= 40 && bw >= 40, `${w}×${h}: the Run/Pause button is a touch target ≥ 40 px (${bw.toFixed(0)}×${bh.toFixed(0)})`);
+    const [px, py, pw, ph] = lay.plots || [0, 0, 0, 0];
+    check(pw >= 0.6 * w && ph >= 0.4 * h, `${w}×${h}: the plots keep ${pw.toFixed(0)}×${ph.toFixed(0)} px`);
+    const s0 = await state(T.page);
+    await T.page.touchscreen.tap(bx + bw / 2, by + bh / 2);
+    const paused = await T.page.waitForFunction(() => JSON.parse(window.dpLab.state()).running === false, null, { timeout: 5000 }).then(() => true, () => false);
+    await T.page.touchscreen.tap(bx + bw / 2, by + bh / 2);
+    const resumed = await T.page.waitForFunction(() => JSON.parse(window.dpLab.state()).running === true, null, { timeout: 5000 }).then(() => true, () => false);
+    check(s0.running && paused && resumed, `${w}×${h}: a touch tap on the button pauses and a second resumes (${s0.running} → ${paused} → ${resumed})`);
+    const clip = { x: px + 5, y: py + 5, width: Math.max(10, pw - 10), height: Math.max(10, ph - 10) };
+    const shot1 = await T.page.screenshot({ type: 'png', clip });
+    await T.page.waitForTimeout(2000);
+    const shot2 = await T.page.screenshot({ type: 'png', clip });
+    const changed = changedPixels(shot1, shot2);
+    check(changed >= MIN_CHANGED_PIXELS, `${w}×${h}: the plots are redrawn while running (${changed} pixels changed)`);
+    const file = path.join(OUT, `tablet-${w}x${h}.png`);
+    fs.writeFileSync(file, await T.page.screenshot({ type: 'png' }));
+    if (process.env.UPDATE_SCREENSHOTS === '1') fs.copyFileSync(file, path.join(ROOT, 'assets', `screenshot-tablet-${w}x${h}.png`));
+    check(T.errors.length === 0, `${w}×${h}: no console error${T.errors.length ? ': ' + T.errors.slice(0, 5).join('; ') : ''}`);
+    await T.context.close();
+  }
+}
+
 async function main() {
   fs.mkdirSync(OUT, { recursive: true });
   log(`${URL_} in ${CHROMIUM}; soak ${SOAK_S} s`);
@@ -1046,6 +1233,8 @@ async function main() {
   const t0 = Date.now();
   try {
     await mainCheck(browser);
+    await teacherChecks(browser);
+    await tabletChecks(browser);
     await fallbackChecks(browser);
   } catch (e) {
     check(false, `unexpected: ${e.stack || e}`);
