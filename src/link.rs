@@ -195,11 +195,16 @@ pub fn parse(text: &str) -> Result<Link, LinkError> {
         }
     }
     let preset = preset.unwrap_or_else(|| PRESETS[0].to_string());
-    if !problems.is_empty() {
-        return Err(fail(&preset, problems));
+    // The edits that could be read are validated together even when others could not, so that
+    // the notice names every bad key at once (the first rule each batch breaks).
+    let config = ScenarioConfig::from_layers(&preset, &[], &edits);
+    if let Err(e) = &config {
+        problems.push(short_message(e));
     }
-    let config = ScenarioConfig::from_layers(&preset, &[], &edits)
-        .map_err(|e| fail(&preset, vec![short_message(&e)]))?;
+    let config = match config {
+        Ok(c) if problems.is_empty() => c,
+        _ => return Err(fail(&preset, problems)),
+    };
     if let Some(t) = t_s {
         let max_t = MAX_START_STEPS as f64 * config.dt;
         if t > max_t {
@@ -497,7 +502,7 @@ mod tests {
 
         let o = open("preset=paper2&corrector.mode=sideways&no.such.key=1&estimator.h=4.01&t=5");
         assert_eq!(o.config.name, "paper2");
-        for named in ["corrector.mode", "no.such.key"] {
+        for named in ["corrector.mode", "no.such.key", "estimator.h"] {
             assert!(o.notice.contains(named), "{named}: {}", o.notice);
         }
         assert!(o.notice.len() < 600, "short: {}", o.notice);

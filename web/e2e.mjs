@@ -1103,26 +1103,27 @@ async function teacherChecks(browser) {
   check(sB.scenario === sA.scenario && sB.speed === sA.speed && sB.mode === sA.mode && sB.notice === '', `… and the same state (scenario ${sB.scenario}, speed ${sB.speed}, mode ${sB.mode})`);
   await checkAlive(B.page, 'the page opened from the link');
 
-  // A link beats the saved settings: save other settings (eframe saves every 30 s), then open the link.
+  // Saved settings come back without a link, and a link beats them. eframe saves every 30 s.
   check((await api(B.page, 'preset', 'paper1')) === '' && (await api(B.page, 'set', 'estimator.gain', '0.3')) === '', 'other settings: paper1 with estimator.gain 0.3');
   const saved = await B.page
     .waitForFunction(() => /gain:\s*0\.3\b/.test(localStorage.getItem('dp_lab.scenario') || ''), null, { timeout: 50_000, polling: 1000 })
     .then(() => true, () => false);
   check(saved, 'the app saved those settings (localStorage dp_lab.scenario)');
-  await B.page.goto('about:blank');
-  await B.page.goto(link, { waitUntil: 'load' });
-  await B.page.waitForFunction(() => window.dpLab && !document.getElementById('loading_text'), null, { timeout: LOAD_TIMEOUT });
-  const keysB2 = await allKeys(B.page);
-  const beats = sameKeys(keysA, keysB2);
-  check(beats.ok, `a link beats the saved settings${beats.diff.length ? ': ' + beats.diff.slice(0, 3).join('; ') : ''}`);
-  await B.page.goto('about:blank');
-  await B.page.goto(BASE, { waitUntil: 'load' });
-  await B.page.waitForFunction(() => window.dpLab && !document.getElementById('loading_text'), null, { timeout: LOAD_TIMEOUT });
+  const reload = async (url) => {
+    await B.page.goto('about:blank');
+    await B.page.goto(url, { waitUntil: 'load' });
+    await B.page.waitForFunction(() => window.dpLab && !document.getElementById('loading_text'), null, { timeout: LOAD_TIMEOUT });
+  };
+  await reload(BASE);
   const restored = await state(B.page);
   const gain = await api(B.page, 'get', 'estimator.gain');
   const hashB = await B.page.waitForFunction(() => location.hash.length > 1, null, { timeout: 10_000 }).then(() => B.page.evaluate(() => location.hash), () => '');
   check(saved && restored.scenario === 'paper1' && gain === '0.3', `without a link the saved settings are restored (scenario ${restored.scenario}, gain ${gain})`);
   check(hashB.includes('preset=paper1') && hashB.includes('estimator.gain=0.3'), `… and the address bar shows their link (${cut(hashB, 120)})`);
+  await reload(link);
+  const keysB2 = await allKeys(B.page);
+  const beats = sameKeys(keysA, keysB2);
+  check(beats.ok, `a link beats the saved settings${beats.diff.length ? ': ' + beats.diff.slice(0, 3).join('; ') : ''}`);
   check(B.errors.length === 0, `no console error in the link pages${B.errors.length ? ': ' + B.errors.slice(0, 5).join('; ') : ''}`);
   await B.context.close();
 
@@ -1202,7 +1203,7 @@ async function tabletChecks(browser) {
     const [bx, by, bw, bh] = lay.run_button || [0, 0, 0, 0];
     check(bh >= 40 && bw >= 40, `${w}×${h}: the Run/Pause button is a touch target ≥ 40 px (${bw.toFixed(0)}×${bh.toFixed(0)})`);
     const [px, py, pw, ph] = lay.plots || [0, 0, 0, 0];
-    check(pw >= 0.6 * w && ph >= 0.4 * h, `${w}×${h}: the plots keep ${pw.toFixed(0)}×${ph.toFixed(0)} px`);
+    check(pw >= 500 && ph >= 0.4 * h, `${w}×${h}: the plots keep ${pw.toFixed(0)}×${ph.toFixed(0)} px (≥ 500 wide, ≥ 40 % of the height)`);
     const s0 = await state(T.page);
     await T.page.touchscreen.tap(bx + bw / 2, by + bh / 2);
     const paused = await T.page.waitForFunction(() => JSON.parse(window.dpLab.state()).running === false, null, { timeout: 5000 }).then(() => true, () => false);
