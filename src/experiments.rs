@@ -17,7 +17,7 @@ pub struct Experiment {
 }
 
 /// The experiments, in the order of the panel.
-pub const EXPERIMENTS: [Experiment; 6] = [
+pub const EXPERIMENTS: [Experiment; 7] = [
     Experiment {
         id: "switch",
         title: "The switch at 200 s",
@@ -67,6 +67,15 @@ pub const EXPERIMENTS: [Experiment; 6] = [
         watch: "The same noisy sea, with the band-pass pre-filter on ỹ turned on: it keeps the wave band and \
                 drops most of the noise. Now ω̂ settles within 1 % of 0.3 rad/s, and the wave-frequency thrust is \
                 about 20 times smaller than without the filter.",
+    },
+    Experiment {
+        id: "real-sea",
+        title: "And in a real sea?",
+        link: "preset=jonswap&t=150&speed=10",
+        watch: "paper1 again, but in an irregular JONSWAP sea whose energy spreads around the peak ω_p = 0.455 \
+                rad/s. After the switch at 200 s the wave-band thrust (the std readout) drops about twenty-fold, \
+                not ten-thousand-fold: a notch removes one frequency, not a band. Watch ω̂ too: it wanders \
+                around 0.5 rad/s, above the peak, where the delay regression finds the spread sea's centre.",
     },
 ];
 

@@ -78,6 +78,28 @@ fn the_switch_experiment_opens_before_the_switch_and_the_thrust_calms_after_it()
 }
 
 #[test]
+fn the_real_sea_experiment_is_jonswap_and_the_notch_helps_less_than_in_a_regular_sea() {
+    let s = opened("real-sea");
+    assert_eq!(s.sim().config(), &ScenarioConfig::jonswap());
+    assert_eq!((s.sim().time(), s.speed()), (150.0, 10.0));
+    let band = |c: &ScenarioConfig, from: f64, to: f64| {
+        let mut sim = dp_lab::sim::Simulation::with_history(c.clone(), 1).expect("valid");
+        let mut w = dp_lab::sim::fit::FitWindow::new(from, to);
+        while sim.time() < to {
+            w.add(&sim.step().expect("step"));
+        }
+        w.band().std().expect("std")
+    };
+    let (before, after) = (band(s.sim().config(), 100.0, 200.0), band(s.sim().config(), 400.0, 500.0));
+    for i in 0..3 {
+        let ratio = before[i] / after[i];
+        // "about twenty-fold" in surge and yaw, less in sway; never the regular sea's 10⁴.
+        assert!(ratio > 3.0 && ratio < 100.0, "channel {i}: ×{ratio}");
+    }
+    assert!(before[0] / after[0] > 10.0 && before[2] / after[2] > 10.0);
+}
+
+#[test]
 fn the_load_experiment_leaves_an_offset_that_the_corrector_removes() {
     let s = opened("load-off");
     let c = s.sim().config().clone();
