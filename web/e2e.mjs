@@ -209,6 +209,9 @@ const BOUNDS = {
   'wave.omega, wave.schedule ω': [0.01, 10],
   'wave.noise': [0, 10],
   'wave.noise_hold': ['(0', '1000]', 'multiple of dt'],
+  'wave.gamma': [1, 10],
+  'wave.components': [1, 1000],
+  'wave.band': ['each in [0.1, 10]', 'lo < hi', 'lo ≤ 1 ≤ hi', 'jonswap: hi·max ω < π/dt'],
   'load.d0 |X|, |Y|': 1e8,
   'load.d0 |N|': 1e10,
   'corrector.switch_time': [0, 1e7],
@@ -319,6 +322,16 @@ function boundsViolations(c) {
   const hold = c['wave.noise_hold'];
   if (!(fin(hold) && hold > 0 && hold <= 1000)) v.push(`wave.noise_hold = ${hold} is outside (0, 1000]`);
   else multiple('wave.noise_hold', hold, dt);
+  if (!['regular', 'jonswap'].includes(String(c['wave.spectrum']).replace(/"/g, ''))) v.push(`wave.spectrum = ${c['wave.spectrum']}`);
+  inR('wave.gamma', c['wave.gamma'], 1, 10);
+  const nc = c['wave.components'];
+  if (!(Number.isInteger(nc) && nc >= 1 && nc <= 1000)) v.push(`wave.components = ${nc} is not an integer in [1, 1000]`);
+  const band = vec('wave.band', 2);
+  if (band) {
+    inR('wave.band lo', band[0], 0.1, 1);
+    inR('wave.band hi', band[1], 1, 10);
+    if (!(band[0] < band[1])) v.push(`wave.band = ${band} has lo ≥ hi`);
+  }
   const d0 = vec('load.d0', 3);
   if (d0) {
     inR('load.d0 X', d0[0], -1e8, 1e8);
@@ -559,6 +572,24 @@ async function mainCheck(browser) {
   if (process.env.UPDATE_SCREENSHOTS === '1') {
     fs.copyFileSync(path.join(OUT, 'web.png'), path.join(ROOT, 'assets', 'screenshot-web.png'));
     log('updated assets/screenshot-web.png');
+  }
+
+  // 4a. The sea switches to JONSWAP and back while running, without a restart (issue 9).
+  {
+    const before = await state(page);
+    const toIrregular = await api(page, 'set', 'wave.spectrum', 'jonswap');
+    check(toIrregular === '', `dpLab.set('wave.spectrum', 'jonswap') returns "" (got ${JSON.stringify(toIrregular)})`);
+    await api(page, 'step', 400);
+    const irregular = await state(page);
+    check(
+      irregular.spectrum === 'jonswap' && irregular.t > before.t && irregular.error === null,
+      `the sea is JONSWAP and the run went on without a restart (t ${before.t.toFixed(1)} → ${irregular.t.toFixed(1)} s)`,
+    );
+    const aw = irregular.sample.eta_w_x / JSON.parse(await api(page, 'get', 'wave.amplitude'))[0];
+    check(Number.isFinite(aw), `the irregular wave is finite (η_w,x/A = ${aw})`);
+    const back = await api(page, 'set', 'wave.spectrum', 'regular');
+    await api(page, 'step', 1);
+    check(back === '' && (await state(page)).spectrum === 'regular', 'and back to the regular sea');
   }
 
   // 4. A bad key and a bad value; the page stays alive.
