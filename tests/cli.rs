@@ -5,7 +5,7 @@ use std::path::Path;
 use std::process::{Command, Output};
 
 use dp_lab::sim::ScenarioConfig;
-use dp_lab::sim::signals::csv_header;
+use dp_lab::sim::signals::{SPEC_15_COLUMNS, csv_header, signal_index};
 
 fn dp_sim(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_dp-sim")).args(args).output().expect("dp-sim runs")
@@ -60,10 +60,18 @@ fn run_writes_the_spec_csv_and_a_summary() {
     let columns = csv_header().split(',').count();
     assert!(rows.iter().all(|r| r.len() == columns));
     assert_eq!(rows[1][0], 0.5, "t of the second logged row");
+    // The spec §15 columns come first, in their order; the thrusts are appended after them.
+    let header = csv_header();
+    let names: Vec<&str> = header.split(',').collect();
+    assert_eq!(names[SPEC_15_COLUMNS - 1], "mode");
+    assert_eq!(names[SPEC_15_COLUMNS..], ["u1_N", "u2_N", "u3_N", "u4_N", "u5_N", "u6_N"]);
     // Mode column: astatic before 200 s, dynamical after; ψ* in radians.
-    let mode = columns - 1;
+    let mode = signal_index("mode");
     assert!(rows.iter().all(|r| (r[mode] == 0.0) == (r[0] < 200.0)));
     assert!((rows[0][30] - 30f64.to_radians()).abs() < 1e-12);
+    // The thrusts reproduce τ: τ_X = u5 + u6 (the tunnels push along body y only).
+    let (tau_x, u5) = (signal_index("tau_X_N"), signal_index("u5_N"));
+    assert!(rows.iter().all(|r| (r[u5] + r[u5 + 1] - r[tau_x]).abs() <= 1e-9 * r[tau_x].abs().max(1.0)));
     // At least 10 significant digits.
     let first_value = text.lines().nth(2).and_then(|l| l.split(',').nth(1)).expect("value");
     assert!(first_value.trim_start_matches('-').replace('.', "").split('e').next().map_or(0, str::len) >= 10);
@@ -77,6 +85,23 @@ fn run_writes_the_spec_csv_and_a_summary() {
     assert_eq!(summary["retunes"], 6001);
     let amp = |i: usize| summary["windows"][i]["wave_thrust_amp"][0].as_f64().expect("amplitude");
     assert!(amp(0) > 100.0 * amp(1), "astatic window {} vs dynamical {}", amp(0), amp(1));
+    // Thruster measures per window, six each, next to the wave-thrust amplitude: the astatic
+    // window wears the thrusters and burns power far more than the dynamical one.
+    let total = |i: usize, key: &str| -> f64 {
+        let a = summary["windows"][i][key].as_array().unwrap_or_else(|| panic!("{key} array"));
+        assert_eq!(a.len(), 6, "{key}");
+        a.iter().map(|v| v.as_f64().expect("number")).sum()
+    };
+    for key in
+        ["thruster_wear_N_per_s", "thruster_power_kW", "thruster_energy_kWh", "thruster_saturation_pct"]
+    {
+        assert!(total(0, key) >= 0.0 && total(1, key) >= 0.0, "{key}");
+    }
+    assert!(total(0, "thruster_wear_N_per_s") > 10.0 * total(1, "thruster_wear_N_per_s"));
+    assert!(total(0, "thruster_power_kW") > 2.0 * total(1, "thruster_power_kW"));
+    // Energy = mean power × window length (100 s and 50 s).
+    let e = total(0, "thruster_energy_kWh");
+    assert!((e - total(0, "thruster_power_kW") * 100.0 / 3600.0).abs() < 1e-9 * e);
 }
 
 #[test]

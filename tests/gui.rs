@@ -434,3 +434,38 @@ fn the_wave_thrust_readout_settles_after_an_edit() {
     steps(&mut h, 2);
     assert!(h.query_by_label("settling…").is_none(), "four periods later the fit is shown");
 }
+
+// --- Thrusters (issue 10) ---
+
+#[test]
+fn the_thruster_panel_shows_bars_and_counters_and_toggles_the_model() {
+    use dp_lab::sim::thrusters::ThrusterModel;
+    let mut h = paper1();
+    steps(&mut h, 8);
+    for name in ["u1 bow tunnel load", "u5 main stbd load", "u6 main port load"] {
+        assert!(h.query_by_label(name).is_some(), "bar {name}");
+    }
+    assert!(h.query_by_label_contains("wear Σ|Δu|").is_some(), "the running counter");
+    assert_eq!(h.state().session().borrow().sim().config().thrusters.model, ThrusterModel::Ideal);
+
+    h.get_by_label("thrusters limited").click();
+    steps(&mut h, 4);
+    {
+        let s = h.state().session().borrow();
+        assert_eq!(s.sim().config().thrusters.model, ThrusterModel::Limited);
+        let th = &s.sim().model().thrusters;
+        let last = s.sim().last_sample().expect("sample");
+        assert!(last.u.iter().zip(th.max_n.iter()).all(|(u, m)| u.abs() <= *m), "steps use the limits");
+    }
+    // The toggle starts a new segment: the old one becomes "last mode".
+    assert!(h.query_by_label_contains("astatic, limited").is_some());
+    assert!(h.query_by_label_contains("astatic, ideal").is_some());
+    assert!(
+        h.query_by_label_contains("limited: in paper1 the astatic phase").is_some(),
+        "explained next to it"
+    );
+
+    h.get_by_label("thrusters ideal").click();
+    steps(&mut h, 2);
+    assert_eq!(h.state().session().borrow().sim().config().thrusters.model, ThrusterModel::Ideal);
+}

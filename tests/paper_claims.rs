@@ -192,3 +192,52 @@ fn threshold_and_oracle_policies_retune_rarely_and_still_notch() {
         assert!(ratio > 100.0, "{policy}: surge ratio {ratio}");
     }
 }
+
+// --- Thrusters (issue 10) ---
+
+/// `ideal` thrusters apply τ exactly: whatever the layout, limits, weights or diameters, paper1
+/// is bit-identical (the golden test pins the default one against the file).
+#[test]
+fn ideal_thrusters_leave_paper1_bit_identical_whatever_the_layout() {
+    let base = run(ScenarioConfig::paper1());
+    let mut other = ScenarioConfig::paper1();
+    other.thrusters.weights = [1.0, 2.0, 3.0, 4.0, 5.0, 6.0];
+    other.thrusters.max_n = [1.0; 6];
+    other.thrusters.diameter_m = [1.0; 6];
+    other.thrusters.x = [35.0, 10.0, -10.0, -35.0, -30.0, -30.0];
+    let changed = run(other);
+    assert_eq!(base.len(), changed.len());
+    for (a, b) in base.iter().zip(&changed) {
+        assert_eq!(
+            (a.eta, a.nu, a.tau, a.eta_hat, a.omega_hat),
+            (b.eta, b.nu, b.tau, b.eta_hat, b.omega_hat)
+        );
+    }
+    // The demand is the allocation of τ; with 1 N maxima every sample is "saturated" in ideal.
+    assert!(changed.iter().skip(1).all(|s| s.u.iter().all(|u| u.abs() >= 1.0)));
+}
+
+/// `limited` in paper1: the astatic phase asks more surge than the two mains (2 × 799 kN) give,
+/// so they clip; the vessel then follows the wave less well but the loop stays bounded (the
+/// observer gets the achieved τ, so ỹ is still exogenous) and settles once the dynamical
+/// corrector stops asking for wave-frequency thrust.
+#[test]
+fn limited_paper1_saturates_in_the_astatic_phase_and_does_not_diverge() {
+    use dp_lab::sim::thrusters::{ThrusterModel, Thrusters, measure};
+    let mut c = ScenarioConfig::paper1();
+    c.thrusters.model = ThrusterModel::Limited;
+    let th = Thrusters::from_config(&c.thrusters).expect("layout");
+    let s = run(c);
+    assert_eq!(s.len(), 20_000, "the whole run, no divergence");
+    assert!(s.iter().all(|s| s.u.iter().zip(th.max_n.iter()).all(|(u, m)| u.abs() <= *m)));
+    let astatic = measure(&th, &s, 100.0, 200.0, 0.05);
+    let dynamical = measure(&th, &s, 400.0, 500.0, 0.05);
+    assert!(astatic.saturation_pct[4] > 10.0 && astatic.saturation_pct[5] > 10.0, "{astatic:?}");
+    assert!(dynamical.saturation_pct.iter().all(|&p| p == 0.0), "{dynamical:?}");
+    // Settled at the second set-point by the end.
+    for (from, to, x, y) in [(900.0, 1000.0, 30.0, 30.0)] {
+        let ex = mean(&s, from, to, |s| s.eta.x) - x;
+        let ey = mean(&s, from, to, |s| s.eta.y) - y;
+        assert!(ex.abs() < 0.5 && ey.abs() < 0.5, "[{from}, {to}): error ({ex}, {ey})");
+    }
+}

@@ -215,3 +215,27 @@ fn get_answers_for_the_schedule_row_active_now() {
     );
     assert!(sim.get("wave.omegaa").is_err());
 }
+
+#[test]
+fn thruster_rules() {
+    rejected("thrusters.model", "perfect", "thrusters.model", "`ideal`");
+    rejected("thrusters.max_N", "0,2e5,2e5,2e5,7.99e5,7.99e5", "thrusters.max_N", "must be in [1, 1e9] N");
+    rejected("thrusters.max_N", "-1,2e5,2e5,2e5,7.99e5,7.99e5", "thrusters.max_N", "must be in [1, 1e9] N");
+    rejected("thrusters.x", "nan,22,-22,-30,-38.1,-38.1", "thrusters.x", "finite");
+    rejected("thrusters.y", "0,0,0,0,8,inf", "thrusters.y", "finite");
+    rejected("thrusters.x", "1e5,22,-22,-30,-38.1,-38.1", "thrusters.x", "must be in [-1000, 1000] m");
+    rejected("thrusters.diameter_m", "0,2,2,2,4,4", "thrusters.diameter_m", "must be in [0.01, 100] m");
+    rejected("thrusters.weights", "1,1,1,1,1,0", "thrusters.weights", "must be in [1e-6, 1e6]");
+    rejected("thrusters.weights", "1,1,1", "thrusters.weights", "6 numbers");
+    // Every force along body y: no surge force, T has rank 2; the message names the layout.
+    rejected("thrusters.direction", "90,90,90,90,90,90", "thrusters.direction", "full row rank 3");
+    rejected("thrusters.direction", "90,90,90,90,90,90", "thrusters.direction", "x = [30.0, 22.0, -22.0");
+    // Every force along body x: no sway force.
+    rejected("thrusters.direction", "0,0,0,0,0,0", "thrusters.direction", "full row rank 3");
+    // An old file without a [thrusters] table still reads, with the supply vessel's layout.
+    let old = ScenarioConfig::paper1().to_toml();
+    let cut = old.find("[thrusters]").map_or(old.as_str(), |i| &old[..i]);
+    assert!(!cut.contains("thrusters"));
+    let parsed: ScenarioConfig = toml::from_str(cut).expect("serde reads a file without thrusters");
+    assert_eq!(parsed, ScenarioConfig::paper1());
+}

@@ -7,6 +7,7 @@
 //! - [`plots`]: the stacked time plots on one time axis, decimated by [`decimate`].
 //! - [`vessel_view`]: the top-down map and the readouts.
 //! - [`state`]: the persisted UI state (no physics) and the validated restore of the scenario.
+//! - [`thrusters_view`]: the thruster panel (bars, wear and energy counters, ideal/limited).
 //!
 //! Views implement [`View`]; the right-hand column is a list of them, so that a new one (a Bode plot
 //! of the corrector F(jω), thruster meters) is one more entry in [`DpLabApp::side_views`].
@@ -18,6 +19,7 @@ pub mod controls;
 pub mod decimate;
 pub mod plots;
 pub mod state;
+pub mod thrusters_view;
 pub mod vessel_view;
 
 use std::cell::RefCell;
@@ -138,6 +140,7 @@ impl DpLabApp {
             side_views: vec![
                 Box::new(vessel_view::VesselView::default()),
                 Box::new(vessel_view::ReadoutsView),
+                Box::new(thrusters_view::ThrustersView::default()),
             ],
             notice: None,
             #[cfg(not(target_arch = "wasm32"))]

@@ -2,18 +2,21 @@
 //! right, heading ψ clockwise from north. The hull is drawn to scale (Northern Clipper, L = 76.2 m,
 //! beam ≈ 18 m) at η = (x, y, ψ), with the set-point η*, the recent track, arrows for the surge and
 //! sway thrust τ_X, τ_Y (body frame, turned onto the map by R(ψ)) and an arc for the yaw moment τ_N.
-//! A click on the map moves the set-point's x, y there and keeps ψ*.
+//! A click on the map moves the set-point's x, y there and keeps ψ*. The six thrusters sit at
+//! their positions with an arrow for each force, coloured by the percent of its maximum (issue 10).
 //!
 //! Also the readouts beside it ([`ReadoutsView`]): position error, thrust, and the wave-frequency
 //! thrust amplitude that the dynamical corrector is meant to remove.
 
 use egui::{Align2, Color32, FontId, Pos2, Rect, RichText, Sense, Shape, Stroke, Ui, Vec2, pos2, vec2};
 
+use super::thrusters_view::load_colour;
 use super::{Lab, View};
 use crate::session::FIT_PERIODS;
 use crate::sim::CorrectorMode;
 use crate::sim::WaveThrust;
 use crate::sim::simulation::setpoint_at;
+use crate::sim::thrusters::N_THRUSTERS;
 
 /// Length between perpendiculars of the Northern Clipper \[m\].
 pub const HULL_LENGTH_M: f64 = 76.2;
@@ -23,6 +26,8 @@ pub const HULL_BEAM_M: f64 = 18.0;
 const THRUST_REF_N: f64 = 5e6;
 /// Yaw moment drawn as a quarter turn [N·m]: the paper's wave moment is 2·10⁷ N·m.
 const MOMENT_REF_NM: f64 = 2e7;
+/// Length of a thruster's force arrow at its maximum thrust \[px\].
+const THRUSTER_ARROW_PX: f64 = 24.0;
 /// Track drawn behind the ship \[s\].
 const TRACK_S: f64 = 300.0;
 
@@ -230,6 +235,21 @@ impl View for VesselView {
                 .collect();
         painter.add(Shape::convex_polygon(bridge, HULL_EDGE, Stroke::NONE));
 
+        // The thrusters at their positions: an arrow for each one's force along its direction
+        // (full length at its maximum), coloured by the percent of its maximum, red when saturated.
+        if let Some(last) = sim.last_sample() {
+            let th = &sim.model().thrusters;
+            for i in 0..N_THRUSTERS {
+                let at = to_map(th.x_m[i], th.y_m[i]);
+                let fraction = last.u[i] / th.max_n[i];
+                let colour = load_colour(fraction.abs(), th.saturated(&last.u, i));
+                let force = bearing(eta.z + th.direction_rad[i])
+                    * (fraction.clamp(-1.5, 1.5) * THRUSTER_ARROW_PX) as f32;
+                painter.circle_filled(at, 3.5, colour);
+                painter.arrow(at, force, Stroke::new(2.0, colour));
+            }
+        }
+
         // Thrust: τ_X along the hull, τ_Y across it, both in the body frame.
         if let Some(last) = sim.last_sample() {
             let centre = tf.screen(eta.x, eta.y);
@@ -299,6 +319,14 @@ impl View for VesselView {
             ui.label(RichText::new("◯").color(SETPOINT));
             ui.label(RichText::new("set-point").small());
         });
+        ui.horizontal_wrapped(|ui| {
+            ui.label(RichText::new("●→").color(load_colour(0.2, false)));
+            ui.label(RichText::new("thrust u_i (full arrow = its maximum), green → orange = % of max,").small());
+            ui.label(RichText::new("red").color(super::thrusters_view::SATURATED).small());
+            ui.label(RichText::new("= saturated").small());
+        })
+        .response
+        .on_hover_text("The six thrusters of the supply vessel: four tunnels push across the hull, two main propellers along it.");
     }
 }
 

@@ -25,6 +25,7 @@ use crate::sim::fit::FitWindow;
 use crate::sim::scenario::PRESETS;
 use crate::sim::scenario::file::edits_from_toml;
 use crate::sim::signals::{csv_header, write_csv_row};
+use crate::sim::thrusters::ThrusterWindow;
 use crate::sim::{Edit, ScenarioConfig, SimError, Simulation, TuningError};
 
 use exit::to_stdout;
@@ -185,6 +186,10 @@ fn run_scenario(
             .map(|w| parse_window(w, t_end).map(|(a, b)| FitWindow::new(a, b)))
             .collect::<Result<_>>()?
     };
+    let mut thruster_windows: Vec<ThrusterWindow> = fits
+        .iter()
+        .map(|f| ThrusterWindow::new(&sim.model().thrusters, f.from_s, f.to_s, sim.config().dt))
+        .collect();
     let csv_path = csv.map(|p| OutputPath::new("--csv", p)).transpose()?;
     let summary_path = summary.map(|p| OutputPath::new("--summary", p)).transpose()?;
     let outputs: Vec<&OutputPath> = csv_path.iter().chain(summary_path.iter()).collect();
@@ -241,6 +246,9 @@ fn run_scenario(
         for w in fits.iter_mut() {
             w.add(&s);
         }
+        for w in thruster_windows.iter_mut() {
+            w.add(&s);
+        }
         if k % every == 0 {
             if let Some((o, w)) = csv_out.as_mut() {
                 line.clear();
@@ -277,15 +285,7 @@ fn run_scenario(
             final_eta: [eta[0], eta[1], eta[2]],
             final_omega_hat: sim.omega_hat(),
             final_w_true: last.map_or(0.0, |s| s.w_true),
-            windows: fits
-                .iter()
-                .map(|w| WindowSummary {
-                    from_s: w.from_s,
-                    to_s: w.to_s,
-                    samples: w.fit().len(),
-                    wave_thrust_amp: w.fit().amplitude().map(Into::into),
-                })
-                .collect(),
+            windows: fits.iter().zip(&thruster_windows).map(|(f, t)| WindowSummary::new(f, t)).collect(),
         };
         let mut w = BufWriter::new(tmp);
         serde_json::to_writer_pretty(&mut w, &report).map_err(|e| o.write_error(e))?;

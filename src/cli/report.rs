@@ -5,7 +5,9 @@ use serde::Serialize;
 
 use crate::sim::ScenarioConfig;
 use crate::sim::error::{clip, num};
+use crate::sim::fit::FitWindow;
 use crate::sim::scenario::multiple_of;
+use crate::sim::thrusters::ThrusterWindow;
 
 /// The length of a headless run: `n` steps, logging samples t_0 … t_{n−1} and ending at
 /// t_n = n·dt ≤ t_end (to 1e-9 relative, the tolerance of [`crate::sim::scenario::multiple_of`]).
@@ -33,6 +35,36 @@ pub(super) struct WindowSummary {
     pub(super) samples: usize,
     /// Fitted amplitude of τ at the active wave frequency \[N, N, N·m\]; null if the window is too short.
     pub(super) wave_thrust_amp: Option<[f64; 3]>,
+    // Thrusters (issue 10), arrays in thruster order u1…u6; null if the window has no sample.
+    /// Σ|u_i(k+1) − u_i(k)| over consecutive pairs inside the window, per second of window \[N/s\].
+    #[serde(rename = "thruster_wear_N_per_s")]
+    pub(super) thruster_wear_n_per_s: Option<[f64; 6]>,
+    /// Mean momentum-theory power \[kW\].
+    #[serde(rename = "thruster_power_kW")]
+    pub(super) thruster_power_kw: Option<[f64; 6]>,
+    /// Energy \[kWh\].
+    #[serde(rename = "thruster_energy_kWh")]
+    pub(super) thruster_energy_kwh: Option<[f64; 6]>,
+    /// Share of the window's samples at or beyond the maximum thrust \[%\].
+    pub(super) thruster_saturation_pct: Option<[f64; 6]>,
+}
+
+impl WindowSummary {
+    /// The summary of one window: the wave-thrust fit and the thruster measures.
+    pub(super) fn new(fit: &FitWindow, thrusters: &ThrusterWindow) -> Self {
+        let m = thrusters.measures();
+        let some = |a: [f64; 6]| (m.samples > 0).then_some(a);
+        Self {
+            from_s: fit.from_s,
+            to_s: fit.to_s,
+            samples: fit.fit().len(),
+            wave_thrust_amp: fit.fit().amplitude().map(Into::into),
+            thruster_wear_n_per_s: some(m.wear_n_per_s),
+            thruster_power_kw: some(m.power_kw),
+            thruster_energy_kwh: some(m.energy_kwh),
+            thruster_saturation_pct: some(m.saturation_pct),
+        }
+    }
 }
 
 /// The JSON summary.

@@ -14,6 +14,7 @@ use super::corrector::{self, CorrectorCoeffs, CorrectorMode, CorrectorStructure}
 use super::error::ConfigError;
 use super::observer::ObserverGains;
 use super::scenario::ScenarioConfig;
+use super::thrusters::{Thrusters, Thrusts};
 use super::tuning::WaveToThrust;
 use super::vessel::Vessel;
 use super::waves::{WaveSegment, sinusoid};
@@ -71,8 +72,11 @@ pub struct Outputs {
     pub y_tilde: Vector3<f64>,
     /// τ_f.
     pub tau_f: Vector3<f64>,
-    /// τ.
+    /// τ, as commanded by the law (7).
     pub tau: Vector3<f64>,
+    /// The thrusts u1…u6 \[N\]: the allocated demand (`ideal`) or the achieved, clipped thrust
+    /// (`limited`).
+    pub u: Thrusts,
 }
 
 /// The parameters of the closed loop, in SI units (ψ in rad), derived from a configuration.
@@ -90,6 +94,8 @@ pub struct ClosedLoop {
     pub load: Vector3<f64>,
     /// Wave amplitudes (m, m, rad).
     pub amplitude: Vector3<f64>,
+    /// The thrusters: allocation, and in `limited` the τ the vessel actually receives.
+    pub thrusters: Thrusters,
 }
 
 impl ClosedLoop {
@@ -110,6 +116,7 @@ impl ClosedLoop {
             structure: CorrectorStructure::new(c.corrector.alpha, c.corrector.gamma),
             load: Vector3::from(c.load.d0),
             amplitude: Vector3::new(a[0], a[1], a[2].to_radians()),
+            thrusters: Thrusters::from_config(&c.thrusters)?,
         })
     }
 
@@ -128,11 +135,15 @@ impl ClosedLoop {
         let tau_f =
             corrector::output(held.mode, &self.structure, &held.coeffs, &held.k_delta, &x_f, &y_tilde);
         let tau = tau_dp + tau_f;
+        // The vessel and the observer get what the thrusters give: τ itself in `ideal`, T u with
+        // each thrust clipped in `limited` (the same τ for both, so it still cancels in spec §2).
+        let (u, tau_applied) = self.thrusters.apply(&tau);
 
         let mut dx = State::zeros();
-        dx.fixed_rows_mut::<3>(0).copy_from(&self.vessel.acceleration(&nu, &tau, &self.load));
+        dx.fixed_rows_mut::<3>(0).copy_from(&self.vessel.acceleration(&nu, &tau_applied, &self.load));
         dx.fixed_rows_mut::<3>(3).copy_from(&Vessel::kinematics(eta.z, &nu));
-        let (nu_hat_dot, eta_hat_dot) = self.observer.derivatives(&self.vessel, &nu_hat, y.z, &tau, &y_tilde);
+        let (nu_hat_dot, eta_hat_dot) =
+            self.observer.derivatives(&self.vessel, &nu_hat, y.z, &tau_applied, &y_tilde);
         dx.fixed_rows_mut::<3>(6).copy_from(&nu_hat_dot);
         dx.fixed_rows_mut::<3>(9).copy_from(&eta_hat_dot);
         dx.fixed_rows_mut::<6>(12).copy_from(&corrector::state_derivative(
@@ -141,7 +152,7 @@ impl ClosedLoop {
             &x_f,
             &y_tilde,
         ));
-        (dx, Outputs { eta_w, y, y_tilde, tau_f, tau })
+        (dx, Outputs { eta_w, y, y_tilde, tau_f, tau, u })
     }
 
     /// K_Δ(ψ*) (14).

@@ -13,7 +13,7 @@
 //! becomes one row).
 
 use super::error::{ConfigError, clip};
-use super::scenario::{ModeSetting, PsiA, RetunePolicy, ScenarioConfig};
+use super::scenario::{ModeSetting, PsiA, RetunePolicy, ScenarioConfig, ThrusterModel};
 use super::schedule::Schedule;
 
 macro_rules! config_keys {
@@ -189,6 +189,22 @@ config_keys! {
     EstimatorPrefilterZeta(f64) = "estimator.prefilter_zeta", estimator.prefilter_zeta, "a number, e.g. 0.5";
     /// `estimator.channels`: x, y, ψ used.
     EstimatorChannels([bool; 3]) = "estimator.channels", estimator.channels, "3 booleans, e.g. true,true,false";
+
+    // --- Thrusters (issue 10): u1…u6 = four tunnels, two main propellers by default ---
+    /// `thrusters.model`: `ideal` (τ exact, the paper) or `limited` (each thrust clipped).
+    ThrusterModel(ThrusterModel) = "thrusters.model", thrusters.model, "one of ideal, limited";
+    /// `thrusters.weights`: allocation weights w_i (W = diag w).
+    ThrusterWeights([f64; 6]) = "thrusters.weights", thrusters.weights, "6 numbers > 0, e.g. 1,1,1,1,1,1";
+    /// `thrusters.x` \[m\]: positions along the body x-axis.
+    ThrusterX([f64; 6]) = "thrusters.x", thrusters.x, "6 numbers [m], e.g. 30,22,-22,-30,-38.1,-38.1";
+    /// `thrusters.y` \[m\]: positions along the body y-axis.
+    ThrusterY([f64; 6]) = "thrusters.y", thrusters.y, "6 numbers [m], e.g. 0,0,0,0,8,-8";
+    /// `thrusters.direction` \[deg\]: force directions (0 forward, 90 starboard).
+    ThrusterDirection([f64; 6]) = "thrusters.direction", thrusters.direction, "6 numbers [deg], e.g. 90,90,90,90,0,0";
+    /// `thrusters.max_N` \[N\]: maximum thrusts.
+    ThrusterMaxN([f64; 6]) = "thrusters.max_N", thrusters.max_n, "6 numbers [N], e.g. 2e5,2e5,2e5,2e5,7.99e5,7.99e5";
+    /// `thrusters.diameter_m` \[m\]: disc diameters (momentum-theory power).
+    ThrusterDiameter([f64; 6]) = "thrusters.diameter_m", thrusters.diameter_m, "6 numbers [m], e.g. 2,2,2,2,4,4";
 }
 
 /// Longest text accepted for one value (a schedule of 1000 rows fits).

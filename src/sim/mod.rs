@@ -25,6 +25,7 @@
 //! | linearisation, spectrum (spec §8) | [`linear`] |
 //! | bounded history | [`history`] |
 //! | wave-frequency thrust amplitude | [`fit`] |
+//! | thrusters: allocation, limits, wear and power (issue 10) | [`thrusters`] |
 
 // No clock, no file, no process in the core (the bans are listed in clippy.toml).
 #![deny(clippy::disallowed_methods, clippy::disallowed_types)]
@@ -48,6 +49,7 @@ pub mod scenario;
 pub mod schedule;
 pub mod signals;
 pub mod simulation;
+pub mod thrusters;
 pub mod tuning;
 pub mod vessel;
 pub mod waves;

@@ -53,8 +53,9 @@ const fn real(
     Signal { name, unit, description, read, bound, format: Format::Real }
 }
 
-/// Every logged signal, in the column order of spec §15.
-pub const SIGNALS: [Signal; 35] = [
+/// Every logged signal: the columns of spec §15 in its order, then the appended ones (the
+/// thrusts of issue 10), so that readers of the spec §15 columns keep working.
+pub const SIGNALS: [Signal; 41] = [
     real("t", "s", "simulated time t_k", |s| s.t, f64::INFINITY),
     real("eta_x_m", "m", "north position x of η", |s| s.eta.x, POSITION_BOUND_M),
     real("eta_y_m", "m", "east position y of η", |s| s.eta.y, POSITION_BOUND_M),
@@ -97,7 +98,17 @@ pub const SIGNALS: [Signal; 35] = [
         bound: f64::INFINITY,
         format: Format::Code,
     },
+    // --- Appended after spec §15: thrusts u1…u6 (issue 10) ---
+    real("u1_N", "N", "thrust u1, bow tunnel (x = 30 m, along body y)", |s| s.u[0], FORCE_BOUND),
+    real("u2_N", "N", "thrust u2, bow tunnel (x = 22 m, along body y)", |s| s.u[1], FORCE_BOUND),
+    real("u3_N", "N", "thrust u3, stern tunnel (x = −22 m, along body y)", |s| s.u[2], FORCE_BOUND),
+    real("u4_N", "N", "thrust u4, stern tunnel (x = −30 m, along body y)", |s| s.u[3], FORCE_BOUND),
+    real("u5_N", "N", "thrust u5, starboard main propeller (y = 8 m, along body x)", |s| s.u[4], FORCE_BOUND),
+    real("u6_N", "N", "thrust u6, port main propeller (y = −8 m, along body x)", |s| s.u[5], FORCE_BOUND),
 ];
+
+/// Number of columns of spec §15 (the first ones of [`SIGNALS`]).
+pub const SPEC_15_COLUMNS: usize = 35;
 
 /// The index in [`SIGNALS`] of a name; usable in constants, where a wrong name is a compile error.
 pub const fn signal_index(name: &str) -> usize {
@@ -162,7 +173,9 @@ mod tests {
     fn names_are_unique_and_the_header_is_spec_15() {
         let header = csv_header();
         assert!(header.starts_with("t,eta_x_m,eta_y_m,eta_psi_rad,eta_hat_x_m"));
-        assert!(header.ends_with("eta_star_psi_rad,w_true,omega_hat,w_tuned,mode"));
+        let spec: Vec<&str> = SIGNALS[..SPEC_15_COLUMNS].iter().map(|s| s.name).collect();
+        assert!(spec.join(",").ends_with("eta_star_psi_rad,w_true,omega_hat,w_tuned,mode"));
+        assert!(header.ends_with(",mode,u1_N,u2_N,u3_N,u4_N,u5_N,u6_N"), "appended after spec §15");
         let mut names: Vec<_> = SIGNALS.iter().map(|s| s.name).collect();
         names.sort_unstable();
         names.dedup();

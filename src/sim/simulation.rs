@@ -426,6 +426,7 @@ impl Simulation {
             w_tuned: self.coeffs.omega_rad_s,
             mode,
             wave_phase: segment.phase_at(t),
+            u: out.u,
         };
         if let Some((signal, value)) = first_out_of_bounds(&sample) {
             let e = if value.is_finite() {

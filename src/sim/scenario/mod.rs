@@ -20,6 +20,7 @@ use serde::{Deserialize, Serialize};
 
 use super::corrector::CorrectorMode;
 use super::schedule::Schedule;
+pub use super::thrusters::{ThrusterModel, ThrustersConfig};
 
 pub use presets::{PRESETS, force_equivalent_amplitude};
 pub use validate::multiple_of;
@@ -223,6 +224,9 @@ pub struct ScenarioConfig {
     pub corrector: CorrectorConfig,
     /// The frequency estimator.
     pub estimator: EstimatorConfig,
+    /// The thrusters (issue 10); absent in older files, which get the supply vessel's layout.
+    #[serde(default)]
+    pub thrusters: ThrustersConfig,
 }
 
 impl ScenarioConfig {

@@ -10,7 +10,7 @@ use super::super::schedule::Schedule;
 use super::super::vessel::{NORTHERN_CLIPPER_D, NORTHERN_CLIPPER_M};
 use super::{
     ControllerConfig, CorrectorConfig, EstimatorConfig, LoadConfig, ModeSetting, ObserverConfig, PsiA,
-    RetunePolicy, ScenarioConfig, VesselConfig, WaveConfig,
+    RetunePolicy, ScenarioConfig, ThrustersConfig, VesselConfig, WaveConfig,
 };
 
 /// Names of the presets.
@@ -67,6 +67,7 @@ impl ScenarioConfig {
                 prefilter_zeta: 0.5,
                 channels: [true; 3],
             },
+            thrusters: ThrustersConfig::default(),
         }
     }
 

@@ -71,6 +71,18 @@ pub mod bounds {
     pub const RETUNE_THRESHOLD_MAX: f64 = 10.0;
     /// Length of a scenario name.
     pub const NAME_MAX: usize = 64;
+
+    // Thrusters (issue 10).
+    /// Thruster positions x, y \[m\] (1 km around the origin of the body frame).
+    pub const THRUSTER_POSITION_M: f64 = 1e3;
+    /// Thruster force directions \[deg\].
+    pub const THRUSTER_DIRECTION_DEG: f64 = 360.0;
+    /// Maximum thrust of one thruster \[N\].
+    pub const THRUSTER_MAX_N: (f64, f64) = (1.0, 1e9);
+    /// Disc diameter \[m\].
+    pub const THRUSTER_DIAMETER_M: (f64, f64) = (0.01, 100.0);
+    /// Allocation weights.
+    pub const THRUSTER_WEIGHT: (f64, f64) = (1e-6, 1e6);
 }
 
 /// `Some(n)` if `value = n·dt` for an integer n ≥ 1 (to 1e-9 relative).
@@ -143,7 +155,24 @@ impl ScenarioConfig {
         self.validate_model()?;
         self.validate_wave()?;
         self.validate_corrector()?;
-        self.validate_estimator()
+        self.validate_estimator()?;
+        self.validate_thrusters()
+    }
+
+    /// Thrusters (issue 10): finite positions and directions, positive maxima, diameters and
+    /// weights, and a layout of full row rank.
+    fn validate_thrusters(&self) -> Result<(), ConfigError> {
+        use bounds::*;
+        let t = &self.thrusters;
+        let p = THRUSTER_POSITION_M;
+        all_within("thrusters.x", &t.x, -p, p, "m")?;
+        all_within("thrusters.y", &t.y, -p, p, "m")?;
+        let d = THRUSTER_DIRECTION_DEG;
+        all_within("thrusters.direction", &t.direction, -d, d, "deg")?;
+        all_within("thrusters.max_N", &t.max_n, THRUSTER_MAX_N.0, THRUSTER_MAX_N.1, "N")?;
+        all_within("thrusters.diameter_m", &t.diameter_m, THRUSTER_DIAMETER_M.0, THRUSTER_DIAMETER_M.1, "m")?;
+        all_within("thrusters.weights", &t.weights, THRUSTER_WEIGHT.0, THRUSTER_WEIGHT.1, "")?;
+        super::super::thrusters::Thrusters::from_config(t).map(|_| ())
     }
 
     fn validate_setpoints(&self) -> Result<(), ConfigError> {

@@ -1,0 +1,332 @@
+//! The thruster panel (issue 10): bars of |u_i| / max for the six thrusters, running counters of
+//! wear and energy since the last reset or mode change, "this mode vs the last mode" per simulated
+//! minute, and the ideal/limited toggle. The measures are the core's
+//! ([`crate::sim::thrusters::ThrusterWindow`], the same code as the CLI summary); this file only
+//! keeps the segments and draws them.
+
+use egui::{Color32, ProgressBar, RichText, Ui};
+
+use super::{Lab, View};
+use crate::sim::thrusters::{N_THRUSTERS, ThrusterModel, ThrusterWindow, Thrusters};
+use crate::sim::{CorrectorMode, Edit, Key, Simulation};
+
+/// Short names of u1…u6 in the default layout's order.
+pub const NAMES: [&str; N_THRUSTERS] =
+    ["u1 bow tunnel", "u2 bow tunnel", "u3 stern tunnel", "u4 stern tunnel", "u5 main stbd", "u6 main port"];
+
+/// The red of a saturated thruster.
+pub const SATURATED: Color32 = Color32::from_rgb(0xe0, 0x30, 0x30);
+
+/// The colour of a thruster working at `fraction` of its maximum: green (idle) through yellow to
+/// orange (near the limit); red at or beyond it.
+pub fn load_colour(fraction: f64, saturated: bool) -> Color32 {
+    if saturated || !fraction.is_finite() {
+        return SATURATED;
+    }
+    let f = fraction.clamp(0.0, 1.0) as f32;
+    // Green (60, 180, 90) → yellow (230, 200, 40) at 0.5 → orange (240, 130, 30) at 1.
+    let lerp = |a: f32, b: f32, t: f32| (a + (b - a) * t).round() as u8;
+    if f < 0.5 {
+        let t = f / 0.5;
+        Color32::from_rgb(lerp(60.0, 230.0, t), lerp(180.0, 200.0, t), lerp(90.0, 40.0, t))
+    } else {
+        let t = (f - 0.5) / 0.5;
+        Color32::from_rgb(lerp(230.0, 240.0, t), lerp(200.0, 130.0, t), lerp(40.0, 30.0, t))
+    }
+}
+
+/// One stretch of constant corrector mode and thruster model, measured from `from_s` on.
+#[derive(Debug, Clone)]
+pub struct Segment {
+    /// The corrector mode.
+    pub mode: CorrectorMode,
+    /// The thruster model.
+    pub model: ThrusterModel,
+    /// The measures since the segment began (an open-ended window).
+    pub window: ThrusterWindow,
+}
+
+impl Segment {
+    fn new(th: &Thrusters, mode: CorrectorMode, from_s: f64, dt_s: f64) -> Self {
+        Self { mode, model: th.model, window: ThrusterWindow::new(th, from_s, f64::INFINITY, dt_s) }
+    }
+
+    /// Total thrust variation Σ_i Σ_k |Δu_i| \[N\] and energy Σ_i E_i \[kWh\] so far.
+    pub fn totals(&self) -> (f64, f64) {
+        let m = self.window.measures();
+        (m.variation_n.iter().sum(), m.energy_kwh.iter().sum())
+    }
+
+    /// Total wear \[kN per simulated minute\] and energy \[kWh per simulated minute\]; `None` before
+    /// two samples.
+    pub fn per_minute(&self) -> Option<(f64, f64)> {
+        let covered = self.window.covered_s();
+        (self.window.samples() >= 2 && covered > 0.0).then(|| {
+            let (wear_n, energy_kwh) = self.totals();
+            (wear_n / 1e3 / covered * 60.0, energy_kwh / covered * 60.0)
+        })
+    }
+
+    /// "astatic, ideal".
+    pub fn label(&self) -> String {
+        format!("{}, {}", self.mode.name(), self.model.name())
+    }
+}
+
+/// Running counters since the last reset or mode change, and the segment before it; fed from the
+/// history each frame.
+#[derive(Debug, Clone, Default)]
+pub struct Counters {
+    /// The segment now running.
+    pub current: Option<Segment>,
+    /// The one before the last mode change.
+    pub last: Option<Segment>,
+    /// Samples with t below this are counted already \[s\].
+    next_t: f64,
+}
+
+impl Counters {
+    /// Forgets everything (the reset button); counting starts again from the next sample.
+    pub fn reset(&mut self, sim: &Simulation) {
+        self.current = None;
+        self.last = None;
+        self.next_t = sim.time();
+    }
+
+    /// Counts the samples logged since the last call. A restart (time going back) starts over; a
+    /// change of corrector mode or thruster model closes the segment and starts a new one.
+    pub fn update(&mut self, sim: &Simulation) {
+        let dt = sim.config().dt;
+        if sim.time() + 0.5 * dt < self.next_t {
+            *self = Self::default();
+        }
+        let th = &sim.model().thrusters;
+        for s in sim.history().since(self.next_t) {
+            let same = self.current.as_ref().is_some_and(|c| c.mode == s.mode && c.model == th.model);
+            if !same {
+                let fresh = Segment::new(th, s.mode, s.t, dt);
+                if let Some(old) = self.current.replace(fresh) {
+                    self.last = Some(old);
+                }
+            }
+            if let Some(c) = self.current.as_mut() {
+                c.window.add(s);
+            }
+            self.next_t = s.t + 0.5 * dt;
+        }
+    }
+}
+
+/// The thruster panel.
+#[derive(Debug, Default)]
+pub struct ThrustersView {
+    counters: Counters,
+}
+
+impl ThrustersView {
+    /// The counters (tests).
+    pub fn counters(&self) -> &Counters {
+        &self.counters
+    }
+}
+
+fn model_ui(ui: &mut Ui, lab: &mut Lab<'_>) {
+    let current = lab.session.sim().config().thrusters.model;
+    let mut chosen = current;
+    ui.horizontal(|ui| {
+        ui.label("Thrusters:");
+        for (model, label, tip) in [
+            (
+                ThrusterModel::Ideal,
+                "ideal",
+                "The paper: the vessel receives τ exactly; a thrust above its maximum is only counted \
+                 as saturation (what a real thruster could not give).",
+            ),
+            (
+                ThrusterModel::Limited,
+                "limited",
+                "Each thrust is clipped at its maximum and the vessel and observer receive the \
+                 achieved τ = T u. Clipping per thruster changes the direction of τ: the saturated \
+                 thrusters' share is lost.",
+            ),
+        ] {
+            ui.radio_value(&mut chosen, model, label)
+                .on_hover_text(tip)
+                .accessible_name(format!("thrusters {label}"));
+        }
+    });
+    if chosen != current {
+        lab.edits.apply(lab.session.sim_mut(), vec![], Edit::ThrusterModel(chosen), false);
+    }
+    if let Some(e) = lab.edits.error(Key::ThrusterModel) {
+        ui.label(RichText::new(e).color(super::controls::ERROR_RED).small());
+    }
+    let explain = match chosen {
+        ThrusterModel::Ideal => {
+            "ideal: τ applied exactly, as in the paper; red bars mark demand a real thruster could not give."
+        }
+        ThrusterModel::Limited => {
+            "limited: in paper1 the astatic phase asks the mains for more than 2 × 799 kN, so they clip \
+             and the ship swings further with the wave in surge; after the switch to the dynamical \
+             corrector the demand drops below the limits and the position settles."
+        }
+    };
+    ui.label(RichText::new(explain).small().weak());
+}
+
+fn bars_ui(ui: &mut Ui, sim: &Simulation) {
+    let th = &sim.model().thrusters;
+    let Some(last) = sim.last_sample() else {
+        ui.label(RichText::new("No step yet.").weak());
+        return;
+    };
+    egui::Grid::new("thruster_bars").num_columns(2).spacing([8.0, 3.0]).show(ui, |ui| {
+        for i in 0..N_THRUSTERS {
+            let u = last.u[i];
+            let max = th.max_n[i];
+            let fraction = u.abs() / max;
+            let saturated = th.saturated(&last.u, i);
+            ui.label(RichText::new(NAMES[i]).small()).on_hover_text(format!(
+                "Thruster {} at x = {:.1} m, y = {:.1} m, pushing along {:.0}° in the body frame; \
+                 maximum {:.0} kN.",
+                i + 1,
+                th.x_m[i],
+                th.y_m[i],
+                th.direction_rad[i].to_degrees(),
+                max / 1e3
+            ));
+            let text = format!(
+                "{:+.0} kN  {:.0} %{}",
+                u / 1e3,
+                100.0 * fraction,
+                if saturated { "  SAT" } else { "" }
+            );
+            ui.add(
+                ProgressBar::new(fraction.clamp(0.0, 1.0) as f32)
+                    .desired_width(170.0)
+                    .fill(load_colour(fraction, saturated))
+                    .text(RichText::new(text).small().color(Color32::BLACK)),
+            )
+            .on_hover_text(
+                "|u_i| / max: the thrust this thruster gives now (ideal: the demand). Red: at or beyond \
+                 its maximum.",
+            )
+            .accessible_name(format!("{} load", NAMES[i]));
+            ui.end_row();
+        }
+    });
+}
+
+fn counters_ui(ui: &mut Ui, counters: &Counters) {
+    let row = |ui: &mut Ui, name: &str, seg: Option<&Segment>| {
+        ui.label(RichText::new(name).small());
+        match seg.and_then(|s| s.per_minute().map(|p| (s, p))) {
+            Some((s, (wear, energy))) => {
+                ui.label(RichText::new(s.label()).small());
+                ui.label(format!("{wear:.0} kN/min"));
+                ui.label(format!("{energy:.2} kWh/min"));
+            }
+            None => {
+                ui.label(RichText::new("—").small());
+                ui.label("—");
+                ui.label("—");
+            }
+        }
+        ui.end_row();
+    };
+    if let Some(c) = &counters.current {
+        let (wear, energy) = c.totals();
+        ui.label(format!(
+            "since t = {:.0} s ({}): wear Σ|Δu| = {:.0} kN, energy = {:.2} kWh",
+            c.window.from_s,
+            c.label(),
+            wear / 1e3,
+            energy
+        ))
+        .on_hover_text(
+            "Running counters since the last reset or mode change. Wear: the thrust variation \
+             Σ_i Σ_k |u_i(k+1) − u_i(k)| the thrusters had to produce. Energy: momentum-theory power \
+             P_i = |u_i|^1.5 / √(2ρA_i) integrated over time.",
+        )
+        .accessible_name("thruster counters");
+    }
+    egui::Grid::new("thruster_modes").num_columns(4).striped(true).spacing([8.0, 2.0]).show(ui, |ui| {
+        ui.label("");
+        ui.label(RichText::new("mode").strong());
+        ui.label(RichText::new("wear").strong())
+            .on_hover_text("Σ|Δu| of all six thrusters per simulated minute.");
+        ui.label(RichText::new("energy").strong()).on_hover_text("Energy of all six per simulated minute.");
+        ui.end_row();
+        row(ui, "this mode", counters.current.as_ref());
+        row(ui, "last mode", counters.last.as_ref());
+    });
+}
+
+impl View for ThrustersView {
+    fn title(&self) -> &'static str {
+        "Thrusters (wear and power)"
+    }
+
+    fn ui(&mut self, ui: &mut Ui, lab: &mut Lab<'_>) {
+        ui.label(
+            RichText::new(
+                "τ = T u: four tunnels and two main propellers share τ by the least-squares allocation. \
+                 The wave part of τ makes them vary thrust for nothing; the dynamical corrector removes it.",
+            )
+            .small()
+            .weak(),
+        );
+        model_ui(ui, lab);
+        self.counters.update(lab.session.sim());
+        bars_ui(ui, lab.session.sim());
+        counters_ui(ui, &self.counters);
+        if ui
+            .button("Reset counters")
+            .on_hover_text("Start the wear and energy counters again from now.")
+            .accessible_name("Reset thruster counters")
+            .clicked()
+        {
+            self.counters.reset(lab.session.sim());
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sim::ScenarioConfig;
+
+    #[test]
+    fn counters_split_at_the_mode_switch_and_count_each_sample_once() {
+        let mut c = ScenarioConfig::paper1();
+        c.corrector.switch_time = 20.0;
+        let mut sim = Simulation::with_history(c, 4096).expect("sim");
+        let mut counters = Counters::default();
+        for _ in 0..800 {
+            sim.step().expect("step");
+            counters.update(&sim);
+        }
+        let (current, last) =
+            (counters.current.as_ref().expect("current"), counters.last.as_ref().expect("last"));
+        assert_eq!((last.mode, current.mode), (CorrectorMode::Astatic, CorrectorMode::Dynamical));
+        assert_eq!(last.window.samples(), 400, "[0, 20) s at dt = 0.05 s");
+        assert_eq!(current.window.samples(), 400);
+        // Counted once each, although update runs every step over `since`.
+        let direct =
+            crate::sim::thrusters::measure(&sim.model().thrusters, sim.history().iter(), 0.0, 20.0, 0.05);
+        assert_eq!(last.window.measures().variation_n, direct.variation_n);
+        // A restart starts over.
+        sim.reset();
+        sim.step().expect("step");
+        counters.update(&sim);
+        assert!(counters.last.is_none() && counters.current.as_ref().map(|c| c.window.samples()) == Some(1));
+    }
+
+    #[test]
+    fn saturated_is_red_and_load_goes_green_to_orange() {
+        assert_eq!(load_colour(0.3, true), SATURATED);
+        assert_eq!(load_colour(0.0, false), Color32::from_rgb(60, 180, 90));
+        assert_eq!(load_colour(1.0, false), Color32::from_rgb(240, 130, 30));
+        assert_ne!(load_colour(0.99, false), SATURATED);
+    }
+}
