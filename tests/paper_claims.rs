@@ -205,6 +205,7 @@ fn ideal_thrusters_leave_paper1_bit_identical_whatever_the_layout() {
     other.thrusters.max_n = [1.0; 6];
     other.thrusters.diameter_m = [1.0; 6];
     other.thrusters.x = [35.0, 10.0, -10.0, -35.0, -30.0, -30.0];
+    let th = dp_lab::sim::thrusters::Thrusters::from_config(&other.thrusters).expect("layout");
     let changed = run(other);
     assert_eq!(base.len(), changed.len());
     for (a, b) in base.iter().zip(&changed) {
@@ -213,8 +214,10 @@ fn ideal_thrusters_leave_paper1_bit_identical_whatever_the_layout() {
             (b.eta, b.nu, b.tau, b.eta_hat, b.omega_hat)
         );
     }
-    // The demand is the allocation of τ; with 1 N maxima every sample is "saturated" in ideal.
-    assert!(changed.iter().skip(1).all(|s| s.u.iter().all(|u| u.abs() >= 1.0)));
+    // The logged thrusts are the allocation of the commanded τ (T u = τ), beyond the 1 N maxima:
+    // counted as saturation, not applied.
+    assert!(changed.iter().all(|s| (th.t * s.u - s.tau).norm() <= 1e-9 * s.tau.norm().max(1.0)));
+    assert!(changed.iter().skip(1).all(|s| (0..6).any(|i| th.saturated(&s.u, i))));
 }
 
 /// `limited` in paper1: the astatic phase asks more surge than the two mains (2 × 799 kN) give,
