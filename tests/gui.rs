@@ -458,8 +458,8 @@ fn the_thruster_panel_shows_bars_and_counters_and_toggles_the_model() {
         assert!(last.u.iter().zip(th.max_n.iter()).all(|(u, m)| u.abs() <= *m), "steps use the limits");
     }
     // The toggle starts a new segment: the old one becomes "last mode".
-    assert!(h.query_by_label_contains("astatic, limited").is_some());
-    assert!(h.query_by_label_contains("astatic, ideal").is_some());
+    assert!(h.query_all_by_label_contains("astatic, limited").next().is_some(), "this mode");
+    assert!(h.query_all_by_label_contains("astatic, ideal").next().is_some(), "last mode");
     assert!(
         h.query_by_label_contains("limited: in paper1 the astatic phase").is_some(),
         "explained next to it"
