@@ -221,9 +221,11 @@ fn ideal_thrusters_leave_paper1_bit_identical_whatever_the_layout() {
 }
 
 /// `limited` in paper1: the astatic phase asks more surge than the two mains (2 × 799 kN) give,
-/// so they clip; the vessel then follows the wave less well but the loop stays bounded (the
-/// observer gets the achieved τ, so ỹ is still exogenous) and settles once the dynamical
-/// corrector stops asking for wave-frequency thrust.
+/// so they clip. The loop stays bounded (the observer gets the achieved τ, so ỹ is still
+/// exogenous), and because the wave enters only the measurement (spec §2) the ship's
+/// wave-frequency motion is the thrusters' own response to it: clipping makes the surge swing
+/// smaller, not larger. Once the dynamical corrector stops asking for wave-frequency thrust nothing
+/// saturates and the ship settles.
 #[test]
 fn limited_paper1_saturates_in_the_astatic_phase_and_does_not_diverge() {
     use dp_lab::sim::thrusters::{ThrusterModel, Thrusters, measure};
@@ -231,6 +233,14 @@ fn limited_paper1_saturates_in_the_astatic_phase_and_does_not_diverge() {
     c.thrusters.model = ThrusterModel::Limited;
     let th = Thrusters::from_config(&c.thrusters).expect("layout");
     let s = run(c);
+    let ideal = run(ScenarioConfig::paper1());
+    let swing = |s: &[dp_lab::sim::Sample]| {
+        s.iter()
+            .filter(|s| (100.0..200.0).contains(&s.t))
+            .map(|s| (s.eta.x - s.eta_star.x).abs())
+            .fold(0.0, f64::max)
+    };
+    assert!(swing(&s) < 0.9 * swing(&ideal), "surge swing limited {} vs ideal {}", swing(&s), swing(&ideal));
     assert_eq!(s.len(), 20_000, "the whole run, no divergence");
     assert!(s.iter().all(|s| s.u.iter().zip(th.max_n.iter()).all(|(u, m)| u.abs() <= *m)));
     let astatic = measure(&th, &s, 100.0, 200.0, 0.05);

@@ -166,9 +166,11 @@ fn model_ui(ui: &mut Ui, lab: &mut Lab<'_>) {
             "ideal: τ applied exactly, as in the paper; red bars mark demand a real thruster could not give."
         }
         ThrusterModel::Limited => {
-            "limited: in paper1 the astatic phase asks the mains for more than 2 × 799 kN, so they clip \
-             and the ship swings further with the wave in surge; after the switch to the dynamical \
-             corrector the demand drops below the limits and the position settles."
+            "limited: in paper1 the astatic phase asks the two mains for more than 799 kN each, so they \
+             clip. The wave enters only the measurement here (spec §2): the ship's wave-frequency motion \
+             is the thrusters' own response to it, so clipping makes the ship swing less in surge \
+             (±1.5 m instead of ±2.1 m). After the switch to the dynamical corrector nothing saturates \
+             and the run is the ideal one."
         }
     };
     ui.label(RichText::new(explain).small().weak());
