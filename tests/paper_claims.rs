@@ -248,9 +248,7 @@ fn limited_paper1_saturates_in_the_astatic_phase_and_does_not_diverge() {
     assert!(astatic.saturation_pct[4] > 10.0 && astatic.saturation_pct[5] > 10.0, "{astatic:?}");
     assert!(dynamical.saturation_pct.iter().all(|&p| p == 0.0), "{dynamical:?}");
     // Settled at the second set-point by the end.
-    for (from, to, x, y) in [(900.0, 1000.0, 30.0, 30.0)] {
-        let ex = mean(&s, from, to, |s| s.eta.x) - x;
-        let ey = mean(&s, from, to, |s| s.eta.y) - y;
-        assert!(ex.abs() < 0.5 && ey.abs() < 0.5, "[{from}, {to}): error ({ex}, {ey})");
-    }
+    let ex = mean(&s, 900.0, 1000.0, |s| s.eta.x) - 30.0;
+    let ey = mean(&s, 900.0, 1000.0, |s| s.eta.y) - 30.0;
+    assert!(ex.abs() < 0.5 && ey.abs() < 0.5, "[900, 1000): error ({ex}, {ey})");
 }

@@ -183,12 +183,12 @@ fn bars_ui(ui: &mut Ui, sim: &Simulation) {
         return;
     };
     egui::Grid::new("thruster_bars").num_columns(2).spacing([8.0, 3.0]).show(ui, |ui| {
-        for i in 0..N_THRUSTERS {
+        for (i, name) in NAMES.iter().enumerate() {
             let u = last.u[i];
             let max = th.max_n[i];
             let fraction = u.abs() / max;
             let saturated = th.saturated(&last.u, i);
-            ui.label(RichText::new(NAMES[i]).small()).on_hover_text(format!(
+            ui.label(RichText::new(*name).small()).on_hover_text(format!(
                 "Thruster {} at x = {:.1} m, y = {:.1} m, pushing along {:.0}° in the body frame; \
                  maximum {:.0} kN.",
                 i + 1,
@@ -213,7 +213,7 @@ fn bars_ui(ui: &mut Ui, sim: &Simulation) {
                 "|u_i| / max: the thrust this thruster gives now (ideal: the demand). Red: at or beyond \
                  its maximum.",
             )
-            .accessible_name(format!("{} load", NAMES[i]));
+            .accessible_name(format!("{name} load"));
             ui.end_row();
         }
     });
@@ -278,8 +278,9 @@ impl View for ThrustersView {
             .small()
             .weak(),
         );
-        model_ui(ui, lab);
+        // Count this frame's steps (taken before any view ran) before a toggle can change the model.
         self.counters.update(lab.session.sim());
+        model_ui(ui, lab);
         bars_ui(ui, lab.session.sim());
         counters_ui(ui, &self.counters);
         if ui
