@@ -465,6 +465,10 @@ fn the_thruster_panel_shows_bars_and_counters_and_toggles_the_model() {
         "explained next to it"
     );
 
+    h.get_by_label("Thrust lag time constant").set_value_accesskit(2.0);
+    steps(&mut h, 2);
+    assert_eq!(h.state().session().borrow().sim().config().thrusters.time_constant, 2.0, "the lag field");
+
     h.get_by_label("thrusters ideal").click();
     steps(&mut h, 2);
     assert_eq!(h.state().session().borrow().sim().config().thrusters.model, ThrusterModel::Ideal);

@@ -39,4 +39,18 @@ fn steps_do_not_allocate_in_any_phase_of_paper2() {
     let during = ALLOCATIONS.load(Ordering::Relaxed) - before;
     assert_eq!(during, 0, "{during} heap allocations in 19 999 steps");
     assert!(sim.history().len() == 4096 && sim.stats().retunes > 19_000);
+
+    // The same with the limited thrusters and their lag (in this test, not a second one: the
+    // counter is global and tests run in parallel).
+    let mut c = ScenarioConfig::paper2();
+    c.thrusters.model = dp_lab::sim::thrusters::ThrusterModel::Limited;
+    c.thrusters.time_constant = 2.0;
+    let mut sim = Simulation::with_history(c, 4096).expect("sim");
+    sim.step().expect("first step");
+    let before = ALLOCATIONS.load(Ordering::Relaxed);
+    for _ in 1..20_000 {
+        sim.step().expect("step");
+    }
+    let during = ALLOCATIONS.load(Ordering::Relaxed) - before;
+    assert_eq!(during, 0, "limited with lag: {during} heap allocations in 19 999 steps");
 }

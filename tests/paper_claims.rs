@@ -252,3 +252,28 @@ fn limited_paper1_saturates_in_the_astatic_phase_and_does_not_diverge() {
     let ey = mean(&s, 900.0, 1000.0, |s| s.eta.y) - 30.0;
     assert!(ex.abs() < 0.5 && ey.abs() < 0.5, "[900, 1000): error ({ex}, {ey})");
 }
+
+/// With `thrusters.time_constant` T the limited thrusts follow their clipped command through the
+/// first-order lag, step by step: u_0 = 0, u_{k+1} = u_k + (1 − e^{−dt/T})(c_k − u_k), with c_k the
+/// clipped allocation of the logged τ_k; paper1 still runs to the end.
+#[test]
+fn a_thrust_lag_follows_the_clipped_command_and_paper1_still_settles() {
+    use dp_lab::sim::thrusters::{ThrusterModel, Thrusters};
+    let mut c = ScenarioConfig::paper1();
+    c.thrusters.model = ThrusterModel::Limited;
+    c.thrusters.time_constant = 2.0;
+    let th = Thrusters::from_config(&c.thrusters).expect("layout");
+    let s = run(c);
+    assert_eq!(s.len(), 20_000, "no divergence");
+    let a = 1.0 - (-0.05f64 / 2.0).exp();
+    assert_eq!(s[0].u, dp_lab::sim::thrusters::Thrusts::zeros(), "idle at t = 0");
+    for w in s.windows(2) {
+        let command = th.achieve(&th.allocate(&w[0].tau));
+        let want = w[0].u + (command - w[0].u) * a;
+        assert!((w[1].u - want).norm() <= 1e-9 * want.norm().max(1.0), "t = {}", w[1].t);
+        assert!(w[1].u.iter().zip(th.max_n.iter()).all(|(u, m)| u.abs() <= *m));
+    }
+    let ex = mean(&s, 900.0, 1000.0, |s| s.eta.x) - 30.0;
+    let ey = mean(&s, 900.0, 1000.0, |s| s.eta.y) - 30.0;
+    assert!(ex.abs() < 0.5 && ey.abs() < 0.5, "[900, 1000): error ({ex}, {ey})");
+}

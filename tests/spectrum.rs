@@ -77,6 +77,7 @@ fn analytic_linearisation_matches_the_nonlinear_rhs() {
             mode,
             k_delta,
             coeffs,
+            thrust: None,
         };
         let mut x0 = State::zeros();
         x0.fixed_rows_mut::<3>(3).copy_from(&eta_star);

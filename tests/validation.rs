@@ -227,6 +227,7 @@ fn thruster_rules() {
     rejected("thrusters.diameter_m", "0,2,2,2,4,4", "thrusters.diameter_m", "must be in [0.01, 100] m");
     rejected("thrusters.weights", "1,1,1,1,1,0", "thrusters.weights", "must be in [1e-6, 1e6]");
     rejected("thrusters.weights", "1,1,1", "thrusters.weights", "6 numbers");
+    rejected("thrusters.time_constant", "-1", "thrusters.time_constant", "must be in [0, 1000] s");
     // Every force along body y: no surge force, T has rank 2; the message names the layout.
     rejected("thrusters.direction", "90,90,90,90,90,90", "thrusters.direction", "full row rank 3");
     rejected("thrusters.direction", "90,90,90,90,90,90", "thrusters.direction", "x = [30.0, 22.0, -22.0");

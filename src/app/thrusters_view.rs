@@ -158,6 +158,31 @@ fn model_ui(ui: &mut Ui, lab: &mut Lab<'_>) {
     if chosen != current {
         lab.edits.apply(lab.session.sim_mut(), vec![], Edit::ThrusterModel(chosen), false);
     }
+    if chosen == ThrusterModel::Limited {
+        let current_t = lab.session.sim().config().thrusters.time_constant;
+        let mut t = current_t;
+        ui.horizontal(|ui| {
+            let tip = "Time constant T of a first-order lag of each thrust, T u' = c − u (c: the clipped \
+                       command) [s]; 0 = the thrusters follow at once.";
+            ui.label("lag T").on_hover_text(tip);
+            ui.add(
+                egui::DragValue::new(&mut t)
+                    .speed(0.1)
+                    .range(0.0..=60.0)
+                    .suffix(" s")
+                    .max_decimals(2)
+                    .update_while_editing(false),
+            )
+            .on_hover_text(tip)
+            .accessible_name("Thrust lag time constant");
+        });
+        if t != current_t {
+            lab.edits.apply(lab.session.sim_mut(), vec![t], Edit::ThrusterTimeConstant(t), false);
+        }
+        if let Some(e) = lab.edits.error(Key::ThrusterTimeConstant) {
+            ui.label(RichText::new(e).color(super::controls::ERROR_RED).small());
+        }
+    }
     if let Some(e) = lab.edits.error(Key::ThrusterModel) {
         ui.label(RichText::new(e).color(super::controls::ERROR_RED).small());
     }

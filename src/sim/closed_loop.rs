@@ -14,7 +14,7 @@ use super::corrector::{self, CorrectorCoeffs, CorrectorMode, CorrectorStructure}
 use super::error::ConfigError;
 use super::observer::ObserverGains;
 use super::scenario::ScenarioConfig;
-use super::thrusters::{Thrusters, Thrusts};
+use super::thrusters::{ThrusterModel, Thrusters, Thrusts};
 use super::tuning::WaveToThrust;
 use super::vessel::Vessel;
 use super::waves::{WaveSegment, sinusoid};
@@ -59,6 +59,9 @@ pub struct Held {
     pub k_delta: Matrix3<f64>,
     /// β, μ.
     pub coeffs: CorrectorCoeffs,
+    /// The lagged thrusts held over the step (`limited` with a time constant), else `None`: the
+    /// thrusts follow τ within the step.
+    pub thrust: Option<Thrusts>,
 }
 
 /// Outputs of the loop at one instant.
@@ -77,6 +80,8 @@ pub struct Outputs {
     /// The thrusts u1…u6 \[N\]: the allocated demand (`ideal`) or the achieved, clipped thrust
     /// (`limited`).
     pub u: Thrusts,
+    /// The thrusters' command: the allocation of τ, clipped in `limited` (the lag's input).
+    pub demand: Thrusts,
 }
 
 /// The parameters of the closed loop, in SI units (ψ in rad), derived from a configuration.
@@ -137,7 +142,12 @@ impl ClosedLoop {
         let tau = tau_dp + tau_f;
         // The vessel and the observer get what the thrusters give: τ itself in `ideal`, T u with
         // each thrust clipped in `limited` (the same τ for both, so it still cancels in spec §2).
-        let (u, tau_applied) = self.thrusters.apply(&tau);
+        let demand = self.thrusters.achieve(&self.thrusters.allocate(&tau));
+        let (u, tau_applied) = match (held.thrust, self.thrusters.model) {
+            (Some(u), _) => (u, self.thrusters.tau_of(&u)),
+            (None, ThrusterModel::Ideal) => (demand, tau),
+            (None, ThrusterModel::Limited) => (demand, self.thrusters.tau_of(&demand)),
+        };
 
         let mut dx = State::zeros();
         dx.fixed_rows_mut::<3>(0).copy_from(&self.vessel.acceleration(&nu, &tau_applied, &self.load));
@@ -152,7 +162,7 @@ impl ClosedLoop {
             &x_f,
             &y_tilde,
         ));
-        (dx, Outputs { eta_w, y, y_tilde, tau_f, tau, u })
+        (dx, Outputs { eta_w, y, y_tilde, tau_f, tau, u, demand })
     }
 
     /// K_Δ(ψ*) (14).

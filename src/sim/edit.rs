@@ -205,6 +205,8 @@ config_keys! {
     ThrusterMaxN([f64; 6]) = "thrusters.max_N", thrusters.max_n, "6 numbers [N], e.g. 2e5,2e5,2e5,2e5,7.99e5,7.99e5";
     /// `thrusters.diameter_m` \[m\]: disc diameters (momentum-theory power).
     ThrusterDiameter([f64; 6]) = "thrusters.diameter_m", thrusters.diameter_m, "6 numbers [m], e.g. 2,2,2,2,4,4";
+    /// `thrusters.time_constant` \[s\]: first-order thrust lag in `limited` (0: none).
+    ThrusterTimeConstant(f64) = "thrusters.time_constant", thrusters.time_constant, "a number [s] (0: no lag), e.g. 2";
 }
 
 /// Longest text accepted for one value (a schedule of 1000 rows fits).

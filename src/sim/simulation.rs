@@ -21,6 +21,7 @@ use super::sample::Sample;
 use super::scenario::{ModeSetting, PsiA, RetunePolicy, ScenarioConfig, multiple_of};
 use super::schedule::Schedule;
 use super::signals::first_out_of_bounds;
+use super::thrusters::Thrusts;
 use super::tuning::{WaveToThrust, tune_at};
 use super::waves::{Noise, Waves, sinusoid};
 
@@ -73,6 +74,10 @@ pub struct Simulation {
     events: EventLog,
     error: Option<SimError>,
     last: Option<Sample>,
+    /// The lagged thrusts of the last step (`limited` with a time constant), and the thrusters'
+    /// command of the last step (the lag's input).
+    thrust_lag: Option<Thrusts>,
+    last_demand: Option<Thrusts>,
 }
 
 /// Default history length: 65 536 samples (54 min at dt = 0.05 s, about 23 MB).
@@ -122,6 +127,8 @@ impl Simulation {
             events: EventLog::default(),
             error: None,
             last: None,
+            thrust_lag: None,
+            last_demand: None,
             model,
             config,
         })
@@ -404,7 +411,9 @@ impl Simulation {
             let _ = self.tune(w);
         }
 
-        let held = Held { segment, delta, eta_star, mode, k_delta: self.k_delta, coeffs: self.coeffs };
+        let thrust = self.lagged_thrust(dt);
+        let held =
+            Held { segment, delta, eta_star, mode, k_delta: self.k_delta, coeffs: self.coeffs, thrust };
 
         // 3. Outputs at t_k (the first RK4 stage evaluates exactly these).
         let (k1, out) = self.model.rhs(&held, t, &self.x);
@@ -453,10 +462,24 @@ impl Simulation {
             return Err(self.fail(e));
         }
         self.x = next;
+        self.thrust_lag = thrust;
+        self.last_demand = Some(out.demand);
         self.step += 1;
         self.history.push(sample);
         self.last = Some(sample);
         Ok(sample)
+    }
+
+    /// The thrusts of this step through the first-order lag (see [`super::thrusters`]), or `None`
+    /// without one: the last step's command c through `u + (1 − e^{−dt/T})(c − u)`; idle at t = 0,
+    /// and, if the lag was switched on during the run, starting from the thrust being given.
+    fn lagged_thrust(&self, dt: f64) -> Option<Thrusts> {
+        let a = self.model.thrusters.lag_gain(dt)?;
+        Some(match (self.thrust_lag, self.last_demand) {
+            (Some(u), Some(c)) => u + (c - u) * a,
+            (None, Some(c)) => c,
+            (_, None) => Thrusts::zeros(),
+        })
     }
 
     fn fail(&mut self, e: SimError) -> SimError {

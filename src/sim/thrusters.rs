@@ -28,6 +28,12 @@
 //! thrusters' share, including the small yaw moment of the mains' difference). Because the
 //! observer gets the same achieved τ as the vessel, τ still cancels in its error system (spec §2):
 //! the cascade, and with it the corrector's input ỹ, are untouched by the saturation.
+//!
+//! **Lag** (`limited` with `thrusters.time_constant` T > 0): each thrust follows its clipped command
+//! c through a first-order lag, `T u' = c − u`. It is discrete, so the 18-state RK4 stays as it
+//! is: the command of step k−1, held over [t_{k−1}, t_k), gives exactly
+//! `u_k = u_{k−1} + (1 − e^{−dt/T}) (c_{k−1} − u_{k−1})`, and u_k is held over the step (a delay of
+//! at most dt = 0.05 s against a T of seconds). The thrusters start idle, u_0 = 0.
 
 use nalgebra::{SMatrix, SVector, Vector3};
 use serde::{Deserialize, Serialize};
@@ -105,6 +111,8 @@ pub struct ThrustersConfig {
     pub max_n: [f64; 6],
     /// Disc diameters \[m\], > 0 (momentum-theory power).
     pub diameter_m: [f64; 6],
+    /// Time constant T of the first-order thrust lag in `limited` \[s\]; 0 = none.
+    pub time_constant: f64,
 }
 
 impl Default for ThrustersConfig {
@@ -117,6 +125,7 @@ impl Default for ThrustersConfig {
             direction: SUPPLY_DIRECTION_DEG,
             max_n: SUPPLY_MAX_N,
             diameter_m: SUPPLY_DIAMETER_M,
+            time_constant: 0.0,
         }
     }
 }
@@ -141,6 +150,8 @@ pub struct Thrusters {
     pub y_m: [f64; 6],
     /// α_i \[rad\].
     pub direction_rad: [f64; 6],
+    /// Time constant of the thrust lag \[s\] (0: none).
+    pub time_constant_s: f64,
 }
 
 /// Column i of T for a force along α at (x, y): (cos α, sin α, x sin α − y cos α).
@@ -197,7 +208,14 @@ impl Thrusters {
             x_m: c.x,
             y_m: c.y,
             direction_rad,
+            time_constant_s: c.time_constant,
         })
+    }
+
+    /// The gain 1 − e^{−dt/T} of one step of the thrust lag, if there is one (`limited`, T > 0).
+    pub fn lag_gain(&self, dt_s: f64) -> Option<f64> {
+        (self.model == ThrusterModel::Limited && self.time_constant_s > 0.0)
+            .then(|| 1.0 - libm::exp(-dt_s / self.time_constant_s))
     }
 
     /// The allocated thrusts of a commanded τ: u = W⁻¹Tᵀ(T W⁻¹Tᵀ)⁻¹ τ (T u = τ exactly).

@@ -83,6 +83,8 @@ pub mod bounds {
     pub const THRUSTER_DIAMETER_M: (f64, f64) = (0.01, 100.0);
     /// Allocation weights.
     pub const THRUSTER_WEIGHT: (f64, f64) = (1e-6, 1e6);
+    /// Time constant of the thrust lag \[s\].
+    pub const THRUSTER_TIME_CONSTANT_MAX_S: f64 = 1000.0;
 }
 
 /// `Some(n)` if `value = n·dt` for an integer n ≥ 1 (to 1e-9 relative).
@@ -172,6 +174,7 @@ impl ScenarioConfig {
         all_within("thrusters.max_N", &t.max_n, THRUSTER_MAX_N.0, THRUSTER_MAX_N.1, "N")?;
         all_within("thrusters.diameter_m", &t.diameter_m, THRUSTER_DIAMETER_M.0, THRUSTER_DIAMETER_M.1, "m")?;
         all_within("thrusters.weights", &t.weights, THRUSTER_WEIGHT.0, THRUSTER_WEIGHT.1, "")?;
+        within("thrusters.time_constant", t.time_constant, 0.0, THRUSTER_TIME_CONSTANT_MAX_S, "s")?;
         super::super::thrusters::Thrusters::from_config(t).map(|_| ())
     }
 
