@@ -207,7 +207,7 @@ fn bars_ui(ui: &mut Ui, sim: &Simulation) {
         ui.label(RichText::new("No step yet.").weak());
         return;
     };
-    egui::Grid::new("thruster_bars").num_columns(2).spacing([8.0, 3.0]).show(ui, |ui| {
+    egui::Grid::new("thruster_bars").num_columns(3).spacing([8.0, 3.0]).show(ui, |ui| {
         for (i, name) in NAMES.iter().enumerate() {
             let u = last.u[i];
             let max = th.max_n[i];
@@ -230,15 +230,16 @@ fn bars_ui(ui: &mut Ui, sim: &Simulation) {
             );
             ui.add(
                 ProgressBar::new(fraction.clamp(0.0, 1.0) as f32)
-                    .desired_width(170.0)
-                    .fill(load_colour(fraction, saturated))
-                    .text(RichText::new(text).small().color(Color32::BLACK)),
+                    .desired_width(110.0)
+                    .fill(load_colour(fraction, saturated)),
             )
             .on_hover_text(
                 "|u_i| / max: the thrust this thruster gives now (ideal: the demand). Red: at or beyond \
                  its maximum.",
             )
             .accessible_name(format!("{name} load"));
+            let colour = if saturated { SATURATED } else { ui.visuals().text_color() };
+            ui.label(RichText::new(text).small().monospace().color(colour));
             ui.end_row();
         }
     });
