@@ -34,8 +34,12 @@ fn steps_do_not_allocate_in_any_phase_of_paper2_regular_or_irregular() {
     // The irregular case: paper2's schedule (0.455 → 0.3 at 300 s) in a JONSWAP sea, whose
     // components are rebuilt for the new peak in the buffer they already have.
     let irregular = ScenarioConfig::paper2().with_set("wave.spectrum", "jonswap").expect("valid");
-    for c in [ScenarioConfig::paper2(), irregular] {
-        let sea = c.wave.spectrum;
+    // The limited thrusters with their lag.
+    let mut limited = ScenarioConfig::paper2();
+    limited.thrusters.model = dp_lab::sim::thrusters::ThrusterModel::Limited;
+    limited.thrusters.time_constant = 2.0;
+    for c in [ScenarioConfig::paper2(), irregular, limited] {
+        let sea = (c.wave.spectrum, c.thrusters.model);
         let mut sim = Simulation::with_history(c, 4096).expect("sim");
         sim.step().expect("first step");
         let before = ALLOCATIONS.load(Ordering::Relaxed);

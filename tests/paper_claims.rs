@@ -192,3 +192,88 @@ fn threshold_and_oracle_policies_retune_rarely_and_still_notch() {
         assert!(ratio > 100.0, "{policy}: surge ratio {ratio}");
     }
 }
+
+// --- Thrusters (issue 10) ---
+
+/// `ideal` thrusters apply τ exactly: whatever the layout, limits, weights or diameters, paper1
+/// is bit-identical (the golden test pins the default one against the file).
+#[test]
+fn ideal_thrusters_leave_paper1_bit_identical_whatever_the_layout() {
+    let base = run(ScenarioConfig::paper1());
+    let mut other = ScenarioConfig::paper1();
+    other.thrusters.weights = [1.0, 2.0, 3.0, 4.0, 5.0, 6.0];
+    other.thrusters.max_n = [1.0; 6];
+    other.thrusters.diameter_m = [1.0; 6];
+    other.thrusters.x = [35.0, 10.0, -10.0, -35.0, -30.0, -30.0];
+    let th = dp_lab::sim::thrusters::Thrusters::from_config(&other.thrusters).expect("layout");
+    let changed = run(other);
+    assert_eq!(base.len(), changed.len());
+    for (a, b) in base.iter().zip(&changed) {
+        assert_eq!(
+            (a.eta, a.nu, a.tau, a.eta_hat, a.omega_hat),
+            (b.eta, b.nu, b.tau, b.eta_hat, b.omega_hat)
+        );
+    }
+    // The logged thrusts are the allocation of the commanded τ (T u = τ), beyond the 1 N maxima:
+    // counted as saturation, not applied.
+    assert!(changed.iter().all(|s| (th.t * s.u - s.tau).norm() <= 1e-9 * s.tau.norm().max(1.0)));
+    assert!(changed.iter().skip(1).all(|s| (0..6).any(|i| th.saturated(&s.u, i))));
+}
+
+/// `limited` in paper1: the astatic phase asks more surge than the two mains (2 × 799 kN) give,
+/// so they clip. The loop stays bounded (the observer gets the achieved τ, so ỹ is still
+/// exogenous), and because the wave enters only the measurement (spec §2) the ship's
+/// wave-frequency motion is the thrusters' own response to it: clipping makes the surge swing
+/// smaller, not larger. Once the dynamical corrector stops asking for wave-frequency thrust nothing
+/// saturates and the ship settles.
+#[test]
+fn limited_paper1_saturates_in_the_astatic_phase_and_does_not_diverge() {
+    use dp_lab::sim::thrusters::{ThrusterModel, Thrusters, measure};
+    let mut c = ScenarioConfig::paper1();
+    c.thrusters.model = ThrusterModel::Limited;
+    let th = Thrusters::from_config(&c.thrusters).expect("layout");
+    let s = run(c);
+    let ideal = run(ScenarioConfig::paper1());
+    let swing = |s: &[dp_lab::sim::Sample]| {
+        s.iter()
+            .filter(|s| (100.0..200.0).contains(&s.t))
+            .map(|s| (s.eta.x - s.eta_star.x).abs())
+            .fold(0.0, f64::max)
+    };
+    assert!(swing(&s) < 0.9 * swing(&ideal), "surge swing limited {} vs ideal {}", swing(&s), swing(&ideal));
+    assert_eq!(s.len(), 20_000, "the whole run, no divergence");
+    assert!(s.iter().all(|s| s.u.iter().zip(th.max_n.iter()).all(|(u, m)| u.abs() <= *m)));
+    let astatic = measure(&th, &s, 100.0, 200.0, 0.05);
+    let dynamical = measure(&th, &s, 400.0, 500.0, 0.05);
+    assert!(astatic.saturation_pct[4] > 10.0 && astatic.saturation_pct[5] > 10.0, "{astatic:?}");
+    assert!(dynamical.saturation_pct.iter().all(|&p| p == 0.0), "{dynamical:?}");
+    // Settled at the second set-point by the end.
+    let ex = mean(&s, 900.0, 1000.0, |s| s.eta.x) - 30.0;
+    let ey = mean(&s, 900.0, 1000.0, |s| s.eta.y) - 30.0;
+    assert!(ex.abs() < 0.5 && ey.abs() < 0.5, "[900, 1000): error ({ex}, {ey})");
+}
+
+/// With `thrusters.time_constant` T the limited thrusts follow their clipped command through the
+/// first-order lag, step by step: u_0 = 0, u_{k+1} = u_k + (1 − e^{−dt/T})(c_k − u_k), with c_k the
+/// clipped allocation of the logged τ_k; paper1 still runs to the end.
+#[test]
+fn a_thrust_lag_follows_the_clipped_command_and_paper1_still_settles() {
+    use dp_lab::sim::thrusters::{ThrusterModel, Thrusters};
+    let mut c = ScenarioConfig::paper1();
+    c.thrusters.model = ThrusterModel::Limited;
+    c.thrusters.time_constant = 2.0;
+    let th = Thrusters::from_config(&c.thrusters).expect("layout");
+    let s = run(c);
+    assert_eq!(s.len(), 20_000, "no divergence");
+    let a = 1.0 - (-0.05f64 / 2.0).exp();
+    assert_eq!(s[0].u, dp_lab::sim::thrusters::Thrusts::zeros(), "idle at t = 0");
+    for w in s.windows(2) {
+        let command = th.achieve(&th.allocate(&w[0].tau));
+        let want = w[0].u + (command - w[0].u) * a;
+        assert!((w[1].u - want).norm() <= 1e-9 * want.norm().max(1.0), "t = {}", w[1].t);
+        assert!(w[1].u.iter().zip(th.max_n.iter()).all(|(u, m)| u.abs() <= *m));
+    }
+    let ex = mean(&s, 900.0, 1000.0, |s| s.eta.x) - 30.0;
+    let ey = mean(&s, 900.0, 1000.0, |s| s.eta.y) - 30.0;
+    assert!(ex.abs() < 0.5 && ey.abs() < 0.5, "[900, 1000): error ({ex}, {ey})");
+}

@@ -15,6 +15,7 @@ use super::error::ConfigError;
 use super::jonswap::IrregularSea;
 use super::observer::ObserverGains;
 use super::scenario::ScenarioConfig;
+use super::thrusters::{ThrusterModel, Thrusters, Thrusts};
 use super::tuning::WaveToThrust;
 use super::vessel::Vessel;
 use super::waves::{WaveSegment, wave_motion};
@@ -61,6 +62,9 @@ pub struct Held<'a> {
     pub k_delta: Matrix3<f64>,
     /// β, μ.
     pub coeffs: CorrectorCoeffs,
+    /// The lagged thrusts held over the step (`limited` with a time constant), else `None`: the
+    /// thrusts follow τ within the step.
+    pub thrust: Option<Thrusts>,
 }
 
 /// Outputs of the loop at one instant.
@@ -74,8 +78,13 @@ pub struct Outputs {
     pub y_tilde: Vector3<f64>,
     /// τ_f.
     pub tau_f: Vector3<f64>,
-    /// τ.
+    /// τ, as commanded by the law (7).
     pub tau: Vector3<f64>,
+    /// The thrusts u1…u6 \[N\]: the allocated demand (`ideal`) or the achieved, clipped thrust
+    /// (`limited`).
+    pub u: Thrusts,
+    /// The thrusters' command: the allocation of τ, clipped in `limited` (the lag's input).
+    pub demand: Thrusts,
 }
 
 /// The parameters of the closed loop, in SI units (ψ in rad), derived from a configuration.
@@ -93,6 +102,8 @@ pub struct ClosedLoop {
     pub load: Vector3<f64>,
     /// Wave amplitudes (m, m, rad).
     pub amplitude: Vector3<f64>,
+    /// The thrusters: allocation, and in `limited` the τ the vessel actually receives.
+    pub thrusters: Thrusters,
 }
 
 impl ClosedLoop {
@@ -113,6 +124,7 @@ impl ClosedLoop {
             structure: CorrectorStructure::new(c.corrector.alpha, c.corrector.gamma),
             load: Vector3::from(c.load.d0),
             amplitude: Vector3::new(a[0], a[1], a[2].to_radians()),
+            thrusters: Thrusters::from_config(&c.thrusters)?,
         })
     }
 
@@ -131,11 +143,20 @@ impl ClosedLoop {
         let tau_f =
             corrector::output(held.mode, &self.structure, &held.coeffs, &held.k_delta, &x_f, &y_tilde);
         let tau = tau_dp + tau_f;
+        // The vessel and the observer get what the thrusters give: τ itself in `ideal`, T u with
+        // each thrust clipped in `limited` (the same τ for both, so it still cancels in spec §2).
+        let demand = self.thrusters.achieve(&self.thrusters.allocate(&tau));
+        let (u, tau_applied) = match (held.thrust, self.thrusters.model) {
+            (Some(u), _) => (u, self.thrusters.tau_of(&u)),
+            (None, ThrusterModel::Ideal) => (demand, tau),
+            (None, ThrusterModel::Limited) => (demand, self.thrusters.tau_of(&demand)),
+        };
 
         let mut dx = State::zeros();
-        dx.fixed_rows_mut::<3>(0).copy_from(&self.vessel.acceleration(&nu, &tau, &self.load));
+        dx.fixed_rows_mut::<3>(0).copy_from(&self.vessel.acceleration(&nu, &tau_applied, &self.load));
         dx.fixed_rows_mut::<3>(3).copy_from(&Vessel::kinematics(eta.z, &nu));
-        let (nu_hat_dot, eta_hat_dot) = self.observer.derivatives(&self.vessel, &nu_hat, y.z, &tau, &y_tilde);
+        let (nu_hat_dot, eta_hat_dot) =
+            self.observer.derivatives(&self.vessel, &nu_hat, y.z, &tau_applied, &y_tilde);
         dx.fixed_rows_mut::<3>(6).copy_from(&nu_hat_dot);
         dx.fixed_rows_mut::<3>(9).copy_from(&eta_hat_dot);
         dx.fixed_rows_mut::<6>(12).copy_from(&corrector::state_derivative(
@@ -144,7 +165,7 @@ impl ClosedLoop {
             &x_f,
             &y_tilde,
         ));
-        (dx, Outputs { eta_w, y, y_tilde, tau_f, tau })
+        (dx, Outputs { eta_w, y, y_tilde, tau_f, tau, u, demand })
     }
 
     /// K_Δ(ψ*) (14).
