@@ -478,6 +478,9 @@ fn the_thruster_panel_shows_bars_and_counters_and_toggles_the_model() {
     assert!(h.query_by_label_contains("wear Σ|Δu|").is_some(), "the running counter");
     assert_eq!(h.state().session().borrow().sim().config().thrusters.model, ThrusterModel::Ideal);
 
+    // The panel may be below the fold of the side column: scroll to it as a user would.
+    h.get_by_label("thrusters limited").scroll_to_me();
+    h.step();
     h.get_by_label("thrusters limited").click();
     steps(&mut h, 4);
     {

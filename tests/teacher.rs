@@ -266,6 +266,9 @@ mod app {
     fn a_try_this_button_opens_its_experiment() {
         let mut h = harness_on(Session::preset("paper1").expect("preset"));
         steps(&mut h, 1);
+        // Below the fold of the side column: scroll to it as a user would (the scroll animates).
+        h.get_by_label("Try: A fixed notch at the wrong frequency").scroll_to_me();
+        h.run_steps(10);
         h.get_by_label("Try: A fixed notch at the wrong frequency").click();
         steps(&mut h, 1);
         let s = h.state().session().borrow();

@@ -152,8 +152,8 @@ impl DpLabApp {
             side_views: vec![
                 Box::new(vessel_view::VesselView::default()),
                 Box::new(vessel_view::ReadoutsView),
-                Box::new(experiments::TryThisView::default()),
                 Box::new(thrusters_view::ThrustersView::default()),
+                Box::new(experiments::TryThisView::default()),
             ],
             notice: None,
             #[cfg(not(target_arch = "wasm32"))]
