@@ -1,20 +1,31 @@
-//! A simulation step does not touch the heap (the history ring and event queue are pre-sized).
+//! A simulation step does not touch the heap (the history ring and event queue are pre-sized), nor
+//! does an evaluation of the frequency response G(jω). Allocations are counted per thread, so that
+//! the test harness' own (it records a finished test while another one runs) do not count.
 #![cfg(not(target_arch = "wasm32"))]
 
 use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::cell::Cell;
 
-use dp_lab::sim::{ScenarioConfig, Simulation};
+use dp_lab::sim::closed_loop::ClosedLoop;
+use dp_lab::sim::frequency_response::WaveToThrustResponse;
+use dp_lab::sim::{CorrectorMode, ScenarioConfig, Simulation};
 
 struct Counting;
 
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+thread_local! {
+    /// Allocations made by this thread (const-initialised, no destructor: usable in the allocator).
+    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
+}
+
+fn allocations() -> usize {
+    ALLOCATIONS.with(Cell::get)
+}
 
 // SAFETY: forwards to the system allocator; only counts.
 #[allow(unsafe_code)]
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        let _ = ALLOCATIONS.try_with(|n| n.set(n.get() + 1));
         // SAFETY: same contract as the caller's.
         unsafe { System.alloc(layout) }
     }
@@ -32,11 +43,25 @@ fn steps_do_not_allocate_in_any_phase_of_paper2() {
     // paper2 has every phase: astatic, switch, set-point change, ω change, noise, re-tuning.
     let mut sim = Simulation::with_history(ScenarioConfig::paper2(), 4096).expect("sim");
     sim.step().expect("first step");
-    let before = ALLOCATIONS.load(Ordering::Relaxed);
+    let before = allocations();
     for _ in 1..20_000 {
         sim.step().expect("step");
     }
-    let during = ALLOCATIONS.load(Ordering::Relaxed) - before;
+    let during = allocations() - before;
     assert_eq!(during, 0, "{during} heap allocations in 19 999 steps");
     assert!(sim.history().len() == 4096 && sim.stats().retunes > 19_000);
+}
+
+#[test]
+fn the_frequency_response_does_not_allocate_per_frequency() {
+    let model = ClosedLoop::from_config(&ScenarioConfig::paper1()).expect("model");
+    let g = WaveToThrustResponse::for_mode(&model, CorrectorMode::Dynamical, 0.455, 0.5).expect("G");
+    let before = allocations();
+    let mut sum = 0.0;
+    for k in 0..200 {
+        sum += g.at(0.05 + 0.01 * f64::from(k)).map_or(0.0, |m| m[(0, 0)].norm());
+    }
+    let during = allocations() - before;
+    assert_eq!(during, 0, "{during} heap allocations in 200 evaluations of G(jω)");
+    assert!(sum > 0.0);
 }

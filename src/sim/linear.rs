@@ -19,6 +19,18 @@ pub fn closed_loop_linear(
     k_delta: &Matrix3<f64>,
     psi_star_rad: f64,
 ) -> SMatrix<f64, 18, 18> {
+    linearise(model, mode, coeffs, k_delta, psi_star_rad).0
+}
+
+/// `(A_cl, dτ/dX)`: the linearisation of [`closed_loop_linear`] together with the thrust's
+/// Jacobian (3×18) in the same states, which [`super::frequency_response`] needs as its output map.
+pub fn linearise(
+    model: &ClosedLoop,
+    mode: CorrectorMode,
+    coeffs: &CorrectorCoeffs,
+    k_delta: &Matrix3<f64>,
+    psi_star_rad: f64,
+) -> (SMatrix<f64, 18, 18>, SMatrix<f64, 3, 18>) {
     let r = ned_from_body(psi_star_rad);
     let rt = r.transpose();
     let v = &model.vessel;
@@ -70,5 +82,5 @@ pub fn closed_loop_linear(
     a.fixed_view_mut::<6, 6>(12, 12).copy_from(&model.structure.alpha);
     a.fixed_view_mut::<6, 3>(12, 3).copy_from(&coeffs.beta);
     a.fixed_view_mut::<6, 3>(12, 9).copy_from(&(-coeffs.beta));
-    a
+    (a, dtau)
 }

@@ -23,6 +23,7 @@
 //! | events (markers, fit windows) | [`events`] |
 //! | one logged step; the signal table and CSV of spec §15 | [`sample`], [`signals`] |
 //! | linearisation, spectrum (spec §8) | [`linear`] |
+//! | wave-to-thrust frequency response G(jω) (spec §6, §8) | [`frequency_response`] |
 //! | bounded history | [`history`] |
 //! | wave-frequency thrust amplitude | [`fit`] |
 
@@ -38,6 +39,7 @@ pub mod estimator;
 pub mod events;
 pub mod fit;
 pub mod frames;
+pub mod frequency_response;
 pub mod golden;
 pub mod history;
 pub mod linear;
