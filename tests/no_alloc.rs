@@ -1,5 +1,5 @@
 //! A simulation step does not touch the heap (the history ring and event queue are pre-sized), nor
-//! does an evaluation of the frequency response G(jω). Allocations are counted per thread, so that
+//! does an evaluation of the frequency response G(jω) or a Welch PSD with its buffers made. Allocations are counted per thread, so that
 //! the test harness' own (it records a finished test while another one runs) do not count.
 #![cfg(not(target_arch = "wasm32"))]
 
@@ -8,6 +8,7 @@ use std::cell::Cell;
 
 use dp_lab::sim::closed_loop::ClosedLoop;
 use dp_lab::sim::frequency_response::WaveToThrustResponse;
+use dp_lab::sim::psd::Welch;
 use dp_lab::sim::{CorrectorMode, ScenarioConfig, Simulation};
 
 struct Counting;
@@ -64,4 +65,16 @@ fn the_frequency_response_does_not_allocate_per_frequency() {
     let during = allocations() - before;
     assert_eq!(during, 0, "{during} heap allocations in 200 evaluations of G(jω)");
     assert!(sum > 0.0);
+}
+
+#[test]
+fn a_welch_psd_does_not_allocate_once_planned() {
+    let mut welch = Welch::new(2048, 0.05).expect("welch");
+    let x: Vec<f64> = (0..8192).map(|n| (0.02 * f64::from(n)).sin()).collect();
+    let mut out = vec![0.0; welch.bins()];
+    let before = allocations();
+    let segments = welch.psd(&x, &mut out);
+    let during = allocations() - before;
+    assert_eq!(during, 0, "{during} heap allocations in one PSD");
+    assert_eq!(segments, 7);
 }

@@ -23,6 +23,7 @@
 //! | events (markers, fit windows) | [`events`] |
 //! | one logged step; the signal table and CSV of spec §15 | [`sample`], [`signals`] |
 //! | linearisation, spectrum (spec §8) | [`linear`] |
+//! | measured spectra: Welch PSD of η_w and τ | [`psd`] |
 //! | wave-to-thrust frequency response G(jω) (spec §6, §8) | [`frequency_response`] |
 //! | bounded history | [`history`] |
 //! | wave-frequency thrust amplitude | [`fit`] |
@@ -44,6 +45,7 @@ pub mod golden;
 pub mod history;
 pub mod linear;
 pub mod observer;
+pub mod psd;
 pub mod retune;
 pub mod sample;
 pub mod scenario;
