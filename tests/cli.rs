@@ -159,3 +159,96 @@ fn a_diverging_run_exits_1_saying_when_and_what() {
     }
     assert!(e.contains("exceeds") || e.contains("is not finite"), "names the blow-up: {e}");
 }
+
+/// Parses a CSV of `dp-sim response` or `sweep`: (ω, mode, the numbers after the mode).
+fn response_rows(path: &str, header: &str) -> Vec<(f64, String, Vec<f64>)> {
+    let text = std::fs::read_to_string(path).expect("csv");
+    let mut lines = text.lines();
+    assert_eq!(lines.next(), Some(header));
+    lines
+        .map(|l| {
+            let f: Vec<&str> = l.split(',').collect();
+            let nums = f[2..].iter().map(|x| x.parse::<f64>().expect("number")).collect();
+            (f[0].parse().expect("ω"), f[1].to_string(), nums)
+        })
+        .collect()
+}
+
+#[test]
+fn sweep_measures_the_response_within_two_percent_away_from_the_notch() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let omegas = "0.15,0.3,0.455,0.7,1.2";
+    // Small waves: the linear regime (0.1 m, 0.1 m, 0.1°).
+    let small = "wave.amplitude=0.1,0.1,0.1";
+    let resp = path(dir.path(), "response.csv");
+    let o = dp_sim(&[
+        "response",
+        "--scenario",
+        "paper1",
+        "--set",
+        small,
+        "--omega",
+        omegas,
+        "--tuned",
+        "0.455",
+        "--csv",
+        &resp,
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let linear = response_rows(&resp, "omega_radps,mode,g11,g22,g33,phase11_deg,phase22_deg,phase33_deg");
+    assert_eq!(linear.len(), 15, "5 frequencies × astatic, dynamical, off");
+    let astatic_at = |w: f64| linear.iter().find(|r| r.0 == w && r.1 == "astatic").map(|r| r.2.clone());
+    for mode in ["astatic", "dynamical", "off"] {
+        let out = path(dir.path(), &format!("sweep-{mode}.csv"));
+        let o = dp_sim(&[
+            "sweep",
+            "--scenario",
+            "paper1",
+            "--set",
+            small,
+            "--omega",
+            omegas,
+            "--mode",
+            mode,
+            "--tuned",
+            "0.455",
+            "--csv",
+            &out,
+        ]);
+        assert!(o.status.success(), "{mode}: {}", stderr(&o));
+        let measured = response_rows(&out, "omega_radps,mode,g11,g22,g33,g12,g13,g21,g23,g31,g32");
+        assert_eq!(measured.len(), 5);
+        for (w, m, g) in &measured {
+            assert_eq!(m, mode);
+            let lin = linear.iter().find(|r| r.0 == *w && r.1 == mode).expect("same ω in both");
+            let ga = astatic_at(*w).expect("astatic row");
+            for i in 0..3 {
+                let (got, want) = (g[i], lin.2[i]);
+                if mode == "dynamical" && *w == 0.455 {
+                    // In the notch both are ~0: the run leaves only a trace of the nonlinearity.
+                    assert!(got < 1e-3 * ga[i], "notch G_{i}{i}: measured {got:e} vs astatic {:e}", ga[i]);
+                    assert!(want < 1e-9 * ga[i], "notch G_{i}{i}: linear {want:e}");
+                } else {
+                    let e = (got - want).abs() / want;
+                    assert!(
+                        e < 0.02,
+                        "{mode}, ω = {w}, G_{i}{i}: sweep {got:e} vs response {want:e} ({e:.2e})"
+                    );
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn response_and_sweep_refuse_bad_arguments() {
+    fails_with(&["response", "--from", "2", "--to", "1"], &["--to 1", "above --from"]);
+    fails_with(&["response", "--omega", "0.3,nan"], &["--omega NaN", "frequency"]);
+    fails_with(&["response", "--points", "1"], &["--points 1"]);
+    fails_with(&["response", "--tuned", "0"], &["--tuned 0"]);
+    fails_with(&["sweep", "--omega", "0.3", "--mode", "bogus"], &["--mode bogus", "astatic, dynamical"]);
+    fails_with(
+        &["sweep", "--omega", "0.3", "--mode", "off", "--set", "wave.amplitude=1,0,1"],
+        &["wave.amplitude", "DOF 2"],
+    );
+}

@@ -1,6 +1,8 @@
 //! The headless runner `dp-sim`: runs any scenario and streams the CSV of spec §15.
 //!
-//! `dp-sim run --scenario paper1 --set corrector.mode=off --csv out.csv --summary out.json`
+//! `dp-sim run --scenario paper1 --set corrector.mode=off --csv out.csv --summary out.json`;
+//! `dp-sim response` and `dp-sim sweep` compute and measure the frequency response G(jω)
+//! (module `response`).
 //!
 //! Hostile input is refused before anything is written: the configuration file must be a regular
 //! file of at most 1 MiB of UTF-8, outputs must be regular files (or not exist yet) that are
@@ -12,6 +14,7 @@
 mod exit;
 mod files;
 mod report;
+mod response;
 
 use std::io::{self, BufWriter, IsTerminal, Write};
 use std::path::{Path, PathBuf};
@@ -81,6 +84,15 @@ enum Command {
     Scenarios,
     /// List every key that --set accepts.
     Keys,
+    /// The closed-loop frequency response G(jω) from the wave η_w (added to the measurement) to the
+    /// thrust τ, linearised at the first set-point heading, for the astatic, dynamical (tuned at
+    /// --tuned) and off correctors: |G_ii| [N/m, N/m, N·m/rad] and phase [deg] per row.
+    Response(response::ResponseArgs),
+    /// Measure |G(jω)| with the nonlinear simulation: for each ω and each DOF j one run with a
+    /// constant wave at ω in DOF j only (noise off, the first set-point held), the amplitude of
+    /// each τ_i fitted over the last third of the run [from, t_end), divided by A_j. The runs are
+    /// independent and run in parallel on all cores.
+    Sweep(response::SweepArgs),
 }
 
 #[derive(Debug, clap::Args)]
@@ -159,6 +171,8 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
         Command::Run { scenario, csv, summary, every, windows } => {
             run_scenario(&scenario, csv.as_deref(), summary.as_deref(), every, &windows)
         }
+        Command::Response(args) => response::response(&args),
+        Command::Sweep(args) => response::sweep(&args),
     }
 }
 

@@ -1,0 +1,281 @@
+//! `dp-sim response` and `dp-sim sweep`: the closed-loop frequency response `G(jω)` from the wave
+//! η_w (added to the measurement) to the thrust τ, computed on the linearisation
+//! ([`crate::sim::frequency_response`]) and measured by nonlinear runs, so that one checks the other.
+
+use std::io::{BufWriter, IsTerminal, Write};
+use std::path::PathBuf;
+
+use anyhow::{Result, anyhow, bail};
+use rayon::prelude::*;
+
+use super::exit::{Failure, to_stdout};
+use super::files::{OutputPath, check_clashes};
+use super::report::run_length;
+use super::{ScenarioArgs, clip_40};
+use crate::sim::error::num;
+use crate::sim::fit::FitWindow;
+use crate::sim::frequency_response::{WaveToThrustResponse, log_spaced, magnitude, phase_deg};
+use crate::sim::scenario::ModeSetting;
+use crate::sim::simulation::setpoint_at;
+use crate::sim::{CorrectorMode, ScenarioConfig, Schedule, Simulation};
+
+/// The most frequencies one command computes (bounds time and output size).
+pub const MAX_FREQUENCIES: usize = 10_000;
+/// The highest frequency accepted \[rad/s\].
+pub const MAX_OMEGA_RAD_S: f64 = 1e4;
+
+/// `dp-sim response`.
+#[derive(Debug, clap::Args)]
+pub(super) struct ResponseArgs {
+    #[command(flatten)]
+    scenario: ScenarioArgs,
+    /// Frequency the dynamical corrector is tuned to [rad/s] (F(jω0) = F*(ω0)); default: the
+    /// scenario's first wave ω.
+    #[arg(long, allow_negative_numbers = true)]
+    tuned: Option<f64>,
+    /// Lowest frequency [rad/s] of the log-spaced axis.
+    #[arg(long, default_value_t = 0.05, allow_negative_numbers = true)]
+    from: f64,
+    /// Highest frequency [rad/s] of the log-spaced axis.
+    #[arg(long, default_value_t = 2.0, allow_negative_numbers = true)]
+    to: f64,
+    /// Number of log-spaced frequencies (2 … 10000).
+    #[arg(long, default_value_t = 200)]
+    points: usize,
+    /// An explicit list of frequencies [rad/s] instead of --from/--to/--points, e.g. 0.3,0.455,0.8.
+    #[arg(long, value_delimiter = ',', allow_negative_numbers = true, conflicts_with_all = ["from", "to", "points"])]
+    omega: Option<Vec<f64>>,
+    /// CSV output file (a regular file, replaced only at the end); default: stdout.
+    #[arg(long)]
+    csv: Option<PathBuf>,
+}
+
+/// `dp-sim sweep`.
+#[derive(Debug, clap::Args)]
+pub(super) struct SweepArgs {
+    #[command(flatten)]
+    scenario: ScenarioArgs,
+    /// Wave frequencies [rad/s], e.g. 0.2,0.3,0.455,0.7.
+    #[arg(long, value_delimiter = ',', required = true, allow_negative_numbers = true)]
+    omega: Vec<f64>,
+    /// Corrector mode: astatic, dynamical, off or fixed. `dynamical` runs the fixed notch at
+    /// --tuned (corrector.mode = fixed, corrector.fixed_omega = --tuned): the same corrector as the
+    /// dynamical one tuned at that frequency, but it does not follow ω̂, which would otherwise
+    /// re-tune to each swept sea and measure a notch that moves with the wave.
+    #[arg(long)]
+    mode: String,
+    /// Frequency the notch is held at [rad/s]; default: the scenario's first wave ω (for `fixed`:
+    /// corrector.fixed_omega).
+    #[arg(long, allow_negative_numbers = true)]
+    tuned: Option<f64>,
+    /// CSV output file (a regular file, replaced only at the end); default: stdout.
+    #[arg(long)]
+    csv: Option<PathBuf>,
+}
+
+/// The modes `response` writes, in this order.
+const RESPONSE_MODES: [CorrectorMode; 3] =
+    [CorrectorMode::Astatic, CorrectorMode::Dynamical, CorrectorMode::Off];
+
+fn check_omega(what: &str, w: f64) -> Result<f64> {
+    if !(w.is_finite() && w > 0.0 && w <= MAX_OMEGA_RAD_S) {
+        bail!("{what} {}: must be a frequency in (0, {}] rad/s", num(w), num(MAX_OMEGA_RAD_S));
+    }
+    Ok(w)
+}
+
+fn check_list(list: &[f64]) -> Result<Vec<f64>> {
+    if list.is_empty() {
+        bail!("--omega: give at least one frequency, e.g. --omega 0.3,0.455");
+    }
+    if list.len() > MAX_FREQUENCIES {
+        bail!("--omega: at most {MAX_FREQUENCIES} frequencies (got {})", list.len());
+    }
+    list.iter().map(|&w| check_omega("--omega", w)).collect()
+}
+
+fn parse_mode(text: &str) -> Result<CorrectorMode> {
+    CorrectorMode::ALL
+        .into_iter()
+        .find(|m| m.name() == text.trim())
+        .ok_or_else(|| anyhow!("--mode {}: must be one of astatic, dynamical, off, fixed", clip_40(text)))
+}
+
+/// Where the CSV goes: a checked output file, or stdout.
+fn write_csv(csv: Option<&PathBuf>, config: Option<&std::path::Path>, text: &str) -> Result<(), Failure> {
+    match csv {
+        Some(p) => {
+            let o = OutputPath::new("--csv", p)?;
+            check_clashes(&[&o], config)?;
+            let mut w = BufWriter::new(o.temporary()?);
+            w.write_all(text.as_bytes()).map_err(|e| o.write_error(e))?;
+            o.persist(w)
+        }
+        None => to_stdout(|out| out.write_all(text.as_bytes())),
+    }
+}
+
+/// `dp-sim response`: G(jω) of astatic, dynamical (tuned at --tuned) and off, linearised at the
+/// scenario's first set-point heading.
+pub(super) fn response(args: &ResponseArgs) -> Result<(), Failure> {
+    let sim = args.scenario.simulation()?;
+    let config = sim.config();
+    let tuned = check_omega("--tuned", args.tuned.unwrap_or(*config.wave.schedule.first()))?;
+    let omegas: Vec<f64> = match &args.omega {
+        Some(list) => check_list(list)?,
+        None => {
+            let from = check_omega("--from", args.from)?;
+            let to = check_omega("--to", args.to)?;
+            if to <= from {
+                return Err(anyhow!("--to {}: must be above --from {}", num(to), num(from)).into());
+            }
+            if !(2..=MAX_FREQUENCIES).contains(&args.points) {
+                return Err(anyhow!("--points {}: must be in [2, {MAX_FREQUENCIES}]", args.points).into());
+            }
+            log_spaced(from, to, args.points).collect()
+        }
+    };
+    let psi = setpoint_at(config, 0.0).z;
+    let mut text = String::from("omega_radps,mode,g11,g22,g33,phase11_deg,phase22_deg,phase33_deg\n");
+    for mode in RESPONSE_MODES {
+        let r = WaveToThrustResponse::for_mode(sim.model(), mode, tuned, psi)
+            .map_err(|e| anyhow!("--tuned {}: the corrector cannot be tuned there: {e}", num(tuned)))?;
+        for &w in &omegas {
+            let g = r.at(w).ok_or_else(|| anyhow!("G(jω) is singular at ω = {} rad/s", num(w)))?;
+            let d = [0, 1, 2].map(|i| g[(i, i)]);
+            text.push_str(&format!(
+                "{w:.10e},{},{:.10e},{:.10e},{:.10e},{:.6},{:.6},{:.6}\n",
+                mode.name(),
+                magnitude(d[0]),
+                magnitude(d[1]),
+                magnitude(d[2]),
+                phase_deg(d[0]),
+                phase_deg(d[1]),
+                phase_deg(d[2])
+            ));
+        }
+    }
+    write_csv(args.csv.as_ref(), args.scenario.config.as_deref(), &text)
+}
+
+/// The scenario of one sweep run: a constant wave at ω in DOF j only (amplitude A_j of the
+/// scenario), no noise, the first set-point held, the corrector in `mode` with the notch held at
+/// `tuned`.
+pub(super) fn sweep_config(
+    base: &ScenarioConfig,
+    mode: CorrectorMode,
+    tuned: f64,
+    omega: f64,
+    j: usize,
+) -> ScenarioConfig {
+    let mut c = base.clone();
+    c.wave.schedule = Schedule::constant(omega);
+    c.wave.amplitude = [0.0; 3];
+    c.wave.amplitude[j] = base.wave.amplitude[j];
+    c.wave.noise = 0.0;
+    c.setpoints = Schedule::constant(base.setpoint_at(0.0));
+    c.corrector.mode = match mode {
+        CorrectorMode::Astatic => ModeSetting::Astatic,
+        CorrectorMode::Off => ModeSetting::Off,
+        CorrectorMode::Dynamical | CorrectorMode::Fixed => ModeSetting::Fixed,
+    };
+    if matches!(mode, CorrectorMode::Dynamical | CorrectorMode::Fixed) {
+        c.corrector.fixed_omega = tuned;
+    }
+    c
+}
+
+/// One sweep run: the fitted amplitudes of τ at ω over the last third of the run, `[from, end)`.
+fn sweep_run(c: ScenarioConfig, progress: &indicatif::ProgressBar) -> Result<[f64; 3]> {
+    let length = run_length(&c);
+    let mut fit = FitWindow::new(length.end_s - length.end_s / 3.0, length.end_s);
+    let mut sim = Simulation::with_history(c, 1)?;
+    let mut k = 0u64;
+    sim.run(|s| {
+        fit.add(s);
+        k += 1;
+        if k % 1000 == 0 {
+            progress.inc(1000);
+        }
+    })?;
+    progress.inc(k % 1000);
+    fit.fit()
+        .amplitude()
+        .map(Into::into)
+        .ok_or_else(|| anyhow!("the last third of the run is too short to fit"))
+}
+
+/// `dp-sim sweep`: the measured |G(jω)|, one nonlinear run per frequency and wave DOF, in parallel.
+pub(super) fn sweep(args: &SweepArgs) -> Result<(), Failure> {
+    let base = args.scenario.build()?;
+    let mode = parse_mode(&args.mode)?;
+    let omegas = check_list(&args.omega)?;
+    let default_tuned = match mode {
+        CorrectorMode::Fixed => base.corrector.fixed_omega,
+        _ => *base.wave.schedule.first(),
+    };
+    let tuned = check_omega("--tuned", args.tuned.unwrap_or(default_tuned))?;
+    // A_j in SI units (the heading amplitude is configured in degrees).
+    let a = base.wave.amplitude;
+    let a_si = [a[0], a[1], a[2].to_radians()];
+    if let Some(j) = (0..3).find(|&j| !(a_si[j] > 0.0)) {
+        return Err(anyhow!(
+            "wave.amplitude: must be > 0 in every DOF for a sweep (got {} in DOF {}): G's column j is τ per unit A_j",
+            num(a[j]),
+            j + 1
+        )
+        .into());
+    }
+    // Every run is checked (validation, the initial tuning) before any of them starts.
+    let jobs: Vec<(usize, usize, ScenarioConfig)> = omegas
+        .iter()
+        .enumerate()
+        .flat_map(|(k, &w)| (0..3).map(move |j| (k, j, w)))
+        .map(|(k, j, w)| (k, j, sweep_config(&base, mode, tuned, w, j)))
+        .collect();
+    for (_, j, c) in &jobs {
+        Simulation::with_history(c.clone(), 1).map_err(|e| {
+            anyhow!("the run at ω = {} rad/s, wave in DOF {}: {e}", num(c.omega_at(0.0)), j + 1)
+        })?;
+    }
+    if let Some(p) = &args.csv {
+        let o = OutputPath::new("--csv", p)?;
+        check_clashes(&[&o], args.scenario.config.as_deref())?;
+    }
+    let total: u64 = jobs.iter().map(|(_, _, c)| c.steps()).sum();
+    let progress = if std::io::stderr().is_terminal() {
+        let bar = indicatif::ProgressBar::new(total);
+        if let Ok(style) = indicatif::ProgressStyle::with_template(
+            "{bar:40} {percent:>3}% of {len} steps ({msg}), eta {eta}",
+        ) {
+            bar.set_style(style);
+        }
+        bar.set_message(format!("{} runs on {} threads", jobs.len(), rayon::current_num_threads()));
+        bar
+    } else {
+        indicatif::ProgressBar::hidden()
+    };
+    let results: Vec<Result<[f64; 3]>> =
+        jobs.par_iter().map(|(_, _, c)| sweep_run(c.clone(), &progress)).collect();
+    progress.finish_and_clear();
+
+    // g[k][i][j] = amplitude of τ_i in the run with the wave in DOF j, per unit A_j.
+    let mut g = vec![[[0.0; 3]; 3]; omegas.len()];
+    for ((k, j, c), r) in jobs.iter().zip(results) {
+        let amp = r.map_err(|e| {
+            Failure::Run(anyhow!("the run at ω = {} rad/s, wave in DOF {}: {e}", num(c.omega_at(0.0)), j + 1))
+        })?;
+        for i in 0..3 {
+            g[*k][i][*j] = amp[i] / a_si[*j];
+        }
+    }
+    let mut text = String::from("omega_radps,mode,g11,g22,g33,g12,g13,g21,g23,g31,g32\n");
+    for (w, g) in omegas.iter().zip(&g) {
+        text.push_str(&format!("{w:.10e},{}", mode.name()));
+        for (i, j) in [(0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 0), (1, 2), (2, 0), (2, 1)] {
+            text.push_str(&format!(",{:.10e}", g[i][j]));
+        }
+        text.push('\n');
+    }
+    write_csv(args.csv.as_ref(), args.scenario.config.as_deref(), &text)
+}
