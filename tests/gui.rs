@@ -434,3 +434,77 @@ fn the_wave_thrust_readout_settles_after_an_edit() {
     steps(&mut h, 2);
     assert!(h.query_by_label("settling…").is_none(), "four periods later the fit is shown");
 }
+
+// --- the frequency-response view (issue 8) ---
+
+fn running_at(speed: f64) -> Harness<'static, DpLabApp> {
+    let mut s = Session::preset("paper1").expect("preset");
+    s.set_speed(speed).expect("speed");
+    harness_on(s)
+}
+
+#[test]
+fn the_frequency_response_view_shows_with_its_markers_and_spectra() {
+    let mut h = running_at(10.0);
+    steps(&mut h, 2);
+    assert!(h.state().ui_state().panels.response, "open by default");
+    assert!(h.query_by_label_contains("bold: astatic (active)").is_some(), "paper1 starts astatic");
+    assert!(h.query_by_label_contains("G(jω): thrust τ per unit wave").is_some(), "the explanation");
+    let m = h.state().response_view().markers().expect("markers drawn");
+    assert_eq!(m.true_rad_s, 0.455);
+    // 102.4 s of history make the first Welch segment: the PSD note says so.
+    assert!(h.query_by_label_contains("PSD: collecting").is_some());
+    steps(&mut h, 44);
+    assert!(h.query_by_label_contains("PSD: Welch, Hann").is_some(), "after {} s", time(&h));
+
+    // Closing it from its checkbox removes it (the checkbox is drawn after the panel: one frame
+    // more).
+    h.get_by_label("frequency response view").click();
+    steps(&mut h, 2);
+    assert!(!h.state().ui_state().panels.response);
+    assert!(h.query_by_label_contains("bold: astatic").is_none());
+}
+
+#[test]
+fn the_markers_follow_the_estimate_and_the_notch_follows_the_tuning() {
+    let mut h = running_at(10.0);
+    steps(&mut h, 1);
+    let first = h.state().response_view().markers().expect("markers");
+    let computed_first = h.state().response_view().recomputations();
+    // 10× at 0.25 s a frame: 25 s, past the estimator's first adaptation at t = 2h = 8 s.
+    steps(&mut h, 10);
+    let later = h.state().response_view().markers().expect("markers");
+    let s = h.state().session().borrow();
+    assert_eq!(later.hat_rad_s, s.sim().omega_hat(), "the marker is the core's ω^ of this frame");
+    assert_eq!(later.tuned_rad_s, s.sim().coeffs().omega_rad_s);
+    drop(s);
+    assert!((later.hat_rad_s - first.hat_rad_s).abs() > 1e-3, "ω^ moved: {first:?} → {later:?}");
+    assert!(h.state().response_view().recomputations() > computed_first, "the notch curve was re-tuned");
+
+    // Paused, nothing changes and nothing is recomputed, frame after frame.
+    h.get_by_label("Pause").click();
+    steps(&mut h, 2);
+    let n = h.state().response_view().recomputations();
+    steps(&mut h, 5);
+    assert_eq!(h.state().response_view().recomputations(), n, "cached while nothing changes");
+}
+
+#[test]
+fn changing_the_mode_changes_the_bold_curve() {
+    use dp_lab::app::response_view::Curve;
+    let mut h = running_at(1.0);
+    steps(&mut h, 2);
+    assert_eq!(h.state().response_view().bold(), Some(Curve::Astatic));
+    let n = h.state().response_view().recomputations();
+    h.get_by_label("Off").click();
+    steps(&mut h, 2);
+    assert_eq!(h.state().response_view().bold(), Some(Curve::Off));
+    assert!(h.query_by_label_contains("bold: off (active)").is_some());
+    h.get_by_label("Fixed notch").click();
+    steps(&mut h, 2);
+    assert_eq!(h.state().response_view().bold(), Some(Curve::Notch));
+    assert!(h.query_by_label_contains("bold: fixed notch at").is_some());
+    // A mode switch only restyles: the astatic and off curves are not recomputed (the notch curve
+    // follows the fixed notch's frequency).
+    assert!(h.state().response_view().recomputations() <= n + 1);
+}

@@ -6,6 +6,8 @@
 //! - [`controls`]: the control panel; widgets emit changes to the core and show its refusals.
 //! - [`plots`]: the stacked time plots on one time axis, decimated by [`decimate`].
 //! - [`vessel_view`]: the top-down map and the readouts.
+//! - [`response_view`]: the frequency response G(jω) from the wave to the thrust and the measured
+//!   spectra, in a resizable panel below the time plots (View ▸ Frequency response).
 //! - [`state`]: the persisted UI state (no physics) and the validated restore of the scenario.
 //!
 //! Views implement [`View`]; the right-hand column is a list of them, so that a new one (a Bode plot
@@ -17,6 +19,7 @@
 pub mod controls;
 pub mod decimate;
 pub mod plots;
+pub mod response_view;
 pub mod state;
 pub mod vessel_view;
 
@@ -62,6 +65,7 @@ pub struct DpLabApp {
     ui_state: UiState,
     edits: Edits,
     plots: plots::PlotsView,
+    response: response_view::ResponseView,
     /// The right-hand column, top to bottom.
     pub side_views: Vec<Box<dyn View>>,
     notice: Option<String>,
@@ -135,6 +139,7 @@ impl DpLabApp {
             ui_state,
             edits: Edits::default(),
             plots: plots::PlotsView,
+            response: response_view::ResponseView::default(),
             side_views: vec![
                 Box::new(vessel_view::VesselView::default()),
                 Box::new(vessel_view::ReadoutsView),
@@ -158,6 +163,11 @@ impl DpLabApp {
     /// The UI state, to change it (the session's speed follows at the next [`Self::apply_speed`]).
     pub fn ui_state_mut(&mut self) -> &mut UiState {
         &mut self.ui_state
+    }
+
+    /// The frequency-response view (what it drew last).
+    pub fn response_view(&self) -> &response_view::ResponseView {
+        &self.response
     }
 
     /// Edits the core refused.
@@ -251,6 +261,7 @@ fn toolbar_ui(ui: &mut Ui, session: &mut Session, ui_state: &mut UiState, edits:
             ui.checkbox(&mut p.side, "Vessel map and readouts");
             ui.checkbox(&mut p.markers, "Event markers on the plots");
             ui.checkbox(&mut p.frequency_plot, "Frequency plot");
+            ui.checkbox(&mut p.response, "Frequency response");
         })
         .response
         .on_hover_text("Show or hide parts of the window.");
@@ -488,6 +499,15 @@ impl DpLabApp {
                     }
                 });
             });
+        }
+        if lab.ui.panels.response {
+            let response = &mut self.response;
+            egui::Panel::bottom("response").resizable(true).default_size(330.0).min_size(200.0).show(
+                ui,
+                |ui| {
+                    response.ui(ui, &mut lab);
+                },
+            );
         }
         egui::CentralPanel::default().show(ui, |ui| self.plots.ui(ui, &mut lab));
 

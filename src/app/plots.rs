@@ -57,11 +57,11 @@ fn signals(s: &crate::sim::Sample) -> [f64; N_SIGNALS] {
 pub(super) const BLUE: Color32 = Color32::from_rgb(0x3d, 0x8b, 0xe6);
 pub(super) const ORANGE: Color32 = Color32::from_rgb(0xf0, 0x8c, 0x2a);
 pub(super) const GREEN: Color32 = Color32::from_rgb(0x3c, 0xb3, 0x71);
-const PURPLE: Color32 = Color32::from_rgb(0xb0, 0x6c, 0xe8);
-const GREY: Color32 = Color32::from_rgb(0x9a, 0x9a, 0x9a);
+pub(super) const PURPLE: Color32 = Color32::from_rgb(0xb0, 0x6c, 0xe8);
+pub(super) const GREY: Color32 = Color32::from_rgb(0x9a, 0x9a, 0x9a);
 const RED: Color32 = Color32::from_rgb(0xe0, 0x40, 0x40);
 const TEAL: Color32 = Color32::from_rgb(0x2a, 0xb7, 0xb0);
-const GOLD: Color32 = Color32::from_rgb(0xd4, 0xb0, 0x2a);
+pub(super) const GOLD: Color32 = Color32::from_rgb(0xd4, 0xb0, 0x2a);
 
 /// One line of a plot.
 struct Series {
@@ -218,7 +218,8 @@ impl View for PlotsView {
     }
 
     fn ui(&mut self, ui: &mut Ui, lab: &mut Lab<'_>) {
-        ui.horizontal(|ui| {
+        // Wrapped: with the control panel and the side column open the row is wider than the plots.
+        ui.horizontal_wrapped(|ui| {
             ui.label("Window:").on_hover_text("How much of the run the plots show; y follows the data.");
             for w in TimeWindow::ALL {
                 ui.selectable_value(&mut lab.ui.window, w, w.label())
@@ -234,6 +235,12 @@ impl View for PlotsView {
             ui.checkbox(&mut lab.ui.panels.frequency_plot, "ω^ plot")
                 .on_hover_text("Show the frequency estimate plot.")
                 .accessible_name("frequency plot");
+            ui.checkbox(&mut lab.ui.panels.response, "G(jω) and spectra")
+                .on_hover_text(
+                    "Show the frequency response from the wave to the thrust and the measured spectra \
+                     below the plots.",
+                )
+                .accessible_name("frequency response view");
         });
 
         let sim = lab.session.sim();
@@ -260,7 +267,7 @@ impl View for PlotsView {
             PLOTS.iter().filter(|p| lab.ui.panels.frequency_plot || p.id != "plot_frequency").collect();
         let spacing = ui.spacing().item_spacing.y;
         let height =
-            ((ui.available_height() - spacing * (shown.len() as f32 - 1.0)) / shown.len() as f32).max(90.0);
+            ((ui.available_height() - spacing * (shown.len() as f32 - 1.0)) / shown.len() as f32).max(60.0);
         let group = Id::unique("dp_lab_time_axis");
         for (i, spec) in shown.iter().enumerate() {
             let last = i + 1 == shown.len();

@@ -77,11 +77,13 @@ pub struct PanelToggles {
     pub markers: bool,
     /// The plot of the estimated wave frequency.
     pub frequency_plot: bool,
+    /// The frequency-response view (G(jω) and the measured spectra) below the time plots.
+    pub response: bool,
 }
 
 impl Default for PanelToggles {
     fn default() -> Self {
-        Self { controls: true, side: true, markers: true, frequency_plot: true }
+        Self { controls: true, side: true, markers: true, frequency_plot: true, response: true }
     }
 }
 
