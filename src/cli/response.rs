@@ -194,7 +194,7 @@ fn sweep_run(c: ScenarioConfig, progress: &indicatif::ProgressBar) -> Result<[f6
     sim.run(|s| {
         fit.add(s);
         k += 1;
-        if k % 1000 == 0 {
+        if k.is_multiple_of(1000) {
             progress.inc(1000);
         }
     })?;
@@ -218,7 +218,7 @@ pub(super) fn sweep(args: &SweepArgs) -> Result<(), Failure> {
     // A_j in SI units (the heading amplitude is configured in degrees).
     let a = base.wave.amplitude;
     let a_si = [a[0], a[1], a[2].to_radians()];
-    if let Some(j) = (0..3).find(|&j| !(a_si[j] > 0.0)) {
+    if let Some(j) = (0..3).find(|&j| a_si[j].is_nan() || a_si[j] <= 0.0) {
         return Err(anyhow!(
             "wave.amplitude: must be > 0 in every DOF for a sweep (got {} in DOF {}): G's column j is τ per unit A_j",
             num(a[j]),
