@@ -70,25 +70,28 @@ pub fn set_touch_style(ctx: &egui::Context, touch: bool) {
     });
 }
 
-/// The drawer of the compact layouts: a tab row (the controls, then each view) and the chosen
-/// tab's content, scrollable.
+/// The drawer of the compact layouts: a tab row (the controls, then each view, then `last`, the
+/// frequency response that has a panel of its own in the wide layout) and the chosen tab's
+/// content, scrollable.
 pub fn drawer_ui(
     ui: &mut Ui,
     layout: Layout,
     tab: &mut usize,
     views: &mut [Box<dyn View>],
+    last: &mut dyn View,
     lab: &mut Lab<'_>,
 ) {
-    let content = |ui: &mut Ui, tab: &mut usize, views: &mut [Box<dyn View>], lab: &mut Lab<'_>| {
+    let mut content = |ui: &mut Ui, tab: &mut usize, views: &mut [Box<dyn View>], lab: &mut Lab<'_>| {
         ui.horizontal_wrapped(|ui| {
             if ui.selectable_label(*tab == 0, "Controls").accessible_name("tab Controls").clicked() {
                 *tab = 0;
             }
-            for (i, view) in views.iter().enumerate() {
-                let title = short_title(view.title());
+            let all = views.iter().map(|v| v.title()).chain(std::iter::once(last.title()));
+            for (i, full) in all.enumerate() {
+                let title = short_title(full);
                 if ui
                     .selectable_label(*tab == i + 1, title)
-                    .on_hover_text(view.title())
+                    .on_hover_text(full)
                     .accessible_name(format!("tab {title}"))
                     .clicked()
                 {
@@ -99,6 +102,10 @@ pub fn drawer_ui(
         ui.separator();
         egui::ScrollArea::vertical().auto_shrink([false, false]).show(ui, |ui| match tab.checked_sub(1) {
             None => controls::controls_ui(ui, lab.session, lab.edits),
+            Some(i) if i == views.len() => {
+                ui.heading(last.title());
+                last.ui(ui, lab);
+            }
             Some(i) => match views.get_mut(i) {
                 Some(view) => {
                     ui.heading(view.title());

@@ -6,6 +6,8 @@
 //! - [`controls`]: the control panel; widgets emit changes to the core and show its refusals.
 //! - [`plots`]: the stacked time plots on one time axis, decimated by [`decimate`].
 //! - [`vessel_view`]: the top-down map and the readouts.
+//! - [`response_view`]: the frequency response G(jω) from the wave to the thrust and the measured
+//!   spectra, in a resizable panel below the time plots (View ▸ Frequency response).
 //! - [`state`]: the persisted UI state (no physics) and the validated restore of the scenario.
 //! - [`thrusters_view`]: the thruster panel (bars, wear and energy counters, ideal/limited).
 //!
@@ -20,6 +22,7 @@ pub mod decimate;
 pub mod experiments;
 pub mod layout;
 pub mod plots;
+pub mod response_view;
 pub mod share;
 pub mod state;
 pub mod thrusters_view;
@@ -67,6 +70,7 @@ pub struct DpLabApp {
     ui_state: UiState,
     edits: Edits,
     plots: plots::PlotsView,
+    response: response_view::ResponseView,
     /// The right-hand column, top to bottom.
     pub side_views: Vec<Box<dyn View>>,
     notice: Option<String>,
@@ -149,6 +153,7 @@ impl DpLabApp {
             ui_state,
             edits: Edits::default(),
             plots: plots::PlotsView,
+            response: response_view::ResponseView::default(),
             side_views: vec![
                 Box::new(vessel_view::VesselView::default()),
                 Box::new(vessel_view::ReadoutsView),
@@ -199,6 +204,11 @@ impl DpLabApp {
     /// The UI state, to change it (the session's speed follows at the next [`Self::apply_speed`]).
     pub fn ui_state_mut(&mut self) -> &mut UiState {
         &mut self.ui_state
+    }
+
+    /// The frequency-response view (what it drew last).
+    pub fn response_view(&self) -> &response_view::ResponseView {
+        &self.response
     }
 
     /// Edits the core refused.
@@ -300,6 +310,7 @@ fn toolbar_ui(
             ui.checkbox(&mut p.side, "Vessel map and readouts");
             ui.checkbox(&mut p.markers, "Event markers on the plots");
             ui.checkbox(&mut p.frequency_plot, "Frequency plot");
+            ui.checkbox(&mut p.response, "Frequency response");
         })
         .response
         .on_hover_text("Show or hide parts of the window.");
@@ -583,7 +594,7 @@ impl DpLabApp {
         let mut lab = Lab { session, ui: &mut self.ui_state, edits: &mut self.edits };
         let views = &mut self.side_views;
         if !wide && (show_side || lab.ui.panels.controls) {
-            layout::drawer_ui(ui, layout, &mut self.drawer_tab, views, &mut lab);
+            layout::drawer_ui(ui, layout, &mut self.drawer_tab, views, &mut self.response, &mut lab);
         } else if wide && show_side {
             egui::Panel::right("side").resizable(true).default_size(310.0).min_size(260.0).show(ui, |ui| {
                 egui::ScrollArea::vertical().show(ui, |ui| {
@@ -594,6 +605,16 @@ impl DpLabApp {
                     }
                 });
             });
+        }
+        // In the compact layouts the frequency response is the drawer's last tab instead.
+        if wide && lab.ui.panels.response {
+            let response = &mut self.response;
+            egui::Panel::bottom("response").resizable(true).default_size(330.0).min_size(200.0).show(
+                ui,
+                |ui| {
+                    response.ui(ui, &mut lab);
+                },
+            );
         }
         let share = &mut self.share;
         egui::CentralPanel::default().show(ui, |ui| {

@@ -23,6 +23,8 @@
 //! | events (markers, fit windows) | [`events`] |
 //! | one logged step; the signal table and CSV of spec §15 | [`sample`], [`signals`] |
 //! | linearisation, spectrum (spec §8) | [`linear`] |
+//! | measured spectra: Welch PSD of η_w and τ | [`psd`] |
+//! | wave-to-thrust frequency response G(jω) (spec §6, §8) | [`frequency_response`] |
 //! | bounded history | [`history`] |
 //! | wave-frequency thrust amplitude | [`fit`] |
 //! | thrusters: allocation, limits, wear and power (issue 10) | [`thrusters`] |
@@ -39,11 +41,13 @@ pub mod estimator;
 pub mod events;
 pub mod fit;
 pub mod frames;
+pub mod frequency_response;
 pub mod golden;
 pub mod history;
 pub mod jonswap;
 pub mod linear;
 pub mod observer;
+pub mod psd;
 pub mod retune;
 pub mod sample;
 pub mod scenario;
