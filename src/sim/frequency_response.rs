@@ -217,6 +217,8 @@ mod tests {
             x0.fixed_rows_mut::<3>(9).copy_from(&eta_star);
             let held = |delta: Vector3<f64>| Held {
                 segment: WaveSegment { omega_rad_s: 0.455, phase_rad: 0.0 },
+                irregular: None,
+                thrust: None,
                 delta,
                 eta_star,
                 mode,
