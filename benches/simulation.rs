@@ -14,7 +14,7 @@ fn tuning(c: &mut Criterion) {
     let psi = 30f64.to_radians();
     let k_delta = m.k_delta(psi);
     let lp = m.wave_to_thrust(psi);
-    c.bench_function("tuning (F* = -P2^-1 P1, then beta, mu)", |b| {
+    c.bench_function("tuning (F* by its closed form, then beta, mu)", |b| {
         b.iter(|| tune_at(&lp, &m.structure, &k_delta, black_box(0.455)).expect("tuning"))
     });
 }
