@@ -1183,7 +1183,7 @@ async function teacherChecks(browser) {
   const csv = await download(A.page, 'csv');
   const csvText = csv.bytes.toString('utf8');
   const csvLines = csvText.trim().split('\n');
-  check(csv.answer === '' && csv.name.endsWith('.csv') && csvLines[0].startsWith('t,eta_x_m,eta_y_m,eta_psi_rad') && csvLines[0].endsWith(',mode') && csvLines.length > 10, `the CSV export downloads ${csv.name}: ${csvLines.length - 1} rows, spec §15 header`);
+  check(csv.answer === '' && csv.name.endsWith('.csv') && csvLines[0].startsWith('t,eta_x_m,eta_y_m,eta_psi_rad') && csvLines[0].includes(',w_tuned,mode,') && csvLines[0].endsWith(',u6_N') && csvLines.length > 10, `the CSV export downloads ${csv.name}: ${csvLines.length - 1} rows, the spec §15 header then the thrusts u1_N … u6_N`);
   const cols = csvLines[0].split(',').length;
   check(csvLines.slice(1).every((l) => l.split(',').length === cols), `every CSV row has the ${cols} columns`);
   const toml = await download(A.page, 'toml');

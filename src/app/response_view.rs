@@ -426,11 +426,15 @@ impl View for ResponseView {
                 p.set_auto_bounds([false, true]);
                 for (c, b) in bode_curves {
                     for (i, (name, color)) in CHANNELS.iter().enumerate() {
-                        p.line(styled(
-                            Line::new(format!("G{0}{0} {name} · {1}", i + 1, c.label()), &b.db[i][..]),
-                            *color,
-                            c == bold,
-                        ));
+                        // Only the active mode's curves are named, so the legend lists three
+                        // channels, not eighteen curves over the plot; the faint ones are told
+                        // apart by the "bold: …" line above.
+                        let label = if c == bold {
+                            format!("G{0}{0} {name}, {1}", i + 1, c.label())
+                        } else {
+                            String::new()
+                        };
+                        p.line(styled(Line::new(label, &b.db[i][..]), *color, c == bold));
                     }
                 }
                 for v in vlines(true) {
@@ -443,11 +447,9 @@ impl View for ResponseView {
                 p.set_auto_bounds([false, true]);
                 for (c, b) in bode_curves {
                     for (i, (name, color)) in CHANNELS.iter().enumerate() {
-                        p.line(styled(
-                            Line::new(format!("∠G{0}{0} {name} · {1}", i + 1, c.label()), &b.phase[i][..]),
-                            *color,
-                            c == bold,
-                        ));
+                        let label =
+                            if c == bold { format!("∠G{0}{0} {name}", i + 1) } else { String::new() };
+                        p.line(styled(Line::new(label, &b.phase[i][..]), *color, c == bold));
                     }
                 }
                 for v in vlines(false) {
