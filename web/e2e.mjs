@@ -1241,6 +1241,35 @@ async function tabletChecks(browser) {
     await T.page.touchscreen.tap(bx + bw / 2, by + bh / 2);
     const resumed = await T.page.waitForFunction(() => JSON.parse(window.dpLab.state()).running === true, null, { timeout: 5000 }).then(() => true, () => false);
     check(s0.running && paused && resumed, `${w}×${h}: a touch tap on the button pauses and a second resumes (${s0.running} → ${paused} → ${resumed})`);
+    // A touch drag on the wave-frequency slider (the Controls tab) moves ω, as a finger would.
+    const lay2 = JSON.parse(await api(T.page, 'layout'));
+    const [sx, sy, sw, sh] = lay2.omega_slider || [0, 0, 0, 0];
+    const w0 = Number(await api(T.page, 'get', 'wave.omega'));
+    const handle = sx + (sw * (w0 - 0.05)) / (1.5 - 0.05);
+    const cdp = await T.context.newCDPSession(T.page);
+    const touch = (type, x) => cdp.send('Input.dispatchTouchEvent', { type, touchPoints: type === 'touchEnd' ? [] : [{ x, y: sy + sh / 2 }] });
+    await touch('touchStart', handle);
+    for (let k = 1; k <= 8; k++) {
+      await touch('touchMove', handle + 10 * k);
+      await T.page.waitForTimeout(50);
+    }
+    await touch('touchEnd', handle + 80);
+    await T.page.waitForTimeout(300);
+    const w1 = Number(await api(T.page, 'get', 'wave.omega'));
+    check(sw > 0 && w1 > w0 + 0.05, `${w}×${h}: a touch drag of 80 px on the ω slider (${sw.toFixed(0)} px wide) moves ω ${w0} → ${w1} rad/s`);
+    // A touch tap on the vessel map (its drawer tab first) moves the set-point there.
+    const vesselTab = (lay2.tabs || []).find(([name]) => name.startsWith('tab Vessel'));
+    if (vesselTab) {
+      const [tx, ty, tw, th] = vesselTab[1];
+      await T.page.touchscreen.tap(tx + tw / 2, ty + th / 2);
+      await T.page.waitForTimeout(500);
+    }
+    const [mx, my, mw, mh] = JSON.parse(await api(T.page, 'layout')).map || [0, 0, 0, 0];
+    const sp0 = await api(T.page, 'get', 'setpoint');
+    await T.page.touchscreen.tap(mx + mw * 0.75, my + mh * 0.25);
+    await T.page.waitForTimeout(500);
+    const sp1 = await api(T.page, 'get', 'setpoint');
+    check(Boolean(vesselTab) && mw > 0 && sp1 !== sp0, `${w}×${h}: a touch tap on the map (tab ${vesselTab ? vesselTab[0] : 'missing'}) moves the set-point ${sp0} → ${sp1}`);
     const clip = { x: px + 5, y: py + 5, width: Math.max(10, pw - 10), height: Math.max(10, ph - 10) };
     const shot1 = await T.page.screenshot({ type: 'png', clip });
     await T.page.waitForTimeout(2000);

@@ -83,18 +83,21 @@ pub fn drawer_ui(
 ) {
     let mut content = |ui: &mut Ui, tab: &mut usize, views: &mut [Box<dyn View>], lab: &mut Lab<'_>| {
         ui.horizontal_wrapped(|ui| {
-            if ui.selectable_label(*tab == 0, "Controls").accessible_name("tab Controls").clicked() {
+            report(|r| r.tabs.clear());
+            let controls = ui.selectable_label(*tab == 0, "Controls").accessible_name("tab Controls");
+            report(|r| r.tabs.push(("tab Controls".into(), xywh(controls.rect))));
+            if controls.clicked() {
                 *tab = 0;
             }
             let all = views.iter().map(|v| v.title()).chain(std::iter::once(last.title()));
             for (i, full) in all.enumerate() {
                 let title = short_title(full);
-                if ui
+                let r = ui
                     .selectable_label(*tab == i + 1, title)
                     .on_hover_text(full)
-                    .accessible_name(format!("tab {title}"))
-                    .clicked()
-                {
+                    .accessible_name(format!("tab {title}"));
+                report(|rep| rep.tabs.push((format!("tab {title}"), xywh(r.rect))));
+                if r.clicked() {
                     *tab = i + 1;
                 }
             }
@@ -149,6 +152,12 @@ pub struct LayoutReport {
     pub run_button: [f32; 4],
     /// The plots' area: x, y, width, height \[points\].
     pub plots: [f32; 4],
+    /// The wave-frequency slider when it was last drawn (the touch-drag check).
+    pub omega_slider: [f32; 4],
+    /// The vessel map when it was last drawn (the touch-tap check).
+    pub map: [f32; 4],
+    /// The drawer's tabs in the compact layouts: accessible name and rectangle.
+    pub tabs: Vec<(String, [f32; 4])>,
 }
 
 thread_local! {

@@ -300,6 +300,7 @@ impl View for VesselView {
             visuals.weak_text_color(),
         );
 
+        super::layout::report(|r| r.map = super::layout::xywh(rect));
         if response.clicked()
             && let Some(p) = response.interact_pointer_pos()
             && rect.contains(p)

@@ -99,7 +99,11 @@ pub(super) fn sea_ui(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits) {
                 edits,
                 Key::WaveOmega,
                 sim.config().omega_at(sim.time()),
-                |ui, v| frequency_slider(ui, v, "Wave frequency ω", tip),
+                |ui, v| {
+                    let r = frequency_slider(ui, v, "Wave frequency ω", tip);
+                    crate::app::layout::report(|rep| rep.omega_slider = crate::app::layout::xywh(r.rect));
+                    r
+                },
                 Edit::WaveOmega,
             );
             let period = if w > 0.0 { format!("period 2π/ω = {:.1} s", TAU / w) } else { "—".into() };
