@@ -148,11 +148,11 @@ pub fn csv_header() -> String {
     SIGNALS.iter().map(|s| s.name).collect::<Vec<_>>().join(",")
 }
 
-/// Appends one CSV row of spec §15 (SI units, 16 significant digits, newline-terminated).
+/// Appends one CSV row of spec §15 (SI units, newline-terminated).
 ///
 /// Reals are written as the shortest text that reads back as the same `f64` (zmij, the formatter
-/// of serde_json): lossless, as spec §15's "at least 10 significant digits" asks, and about five
-/// times faster than `{:.15e}`, which was most of the CLI's time with `--csv`.
+/// of serde_json): lossless, as spec §15's "at least 10 significant digits" asks. `{:.15e}` was
+/// about 85 of the CLI's 115 ms with `--csv` (issue 12); with zmij the whole process takes 64 ms (median).
 pub fn write_csv_row(s: &Sample, out: &mut String) {
     let mut real = zmij::Buffer::new();
     let mut code = itoa::Buffer::new();
