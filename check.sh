@@ -108,7 +108,7 @@ trunk_build() {
 # dp-sim on a preset, then a sanity check of its JSON summary and CSV.
 cli_preset() {
   local preset="$1"
-  cargo run --release --no-default-features --bin dp-sim -- \
+  cargo run --profile test --no-default-features --bin dp-sim -- \
     run --scenario "$preset" --csv "target/ci/$preset.csv" --summary "target/ci/$preset.json"
   python3 - "$preset" <<'EOF'
 import json, math, sys
@@ -152,8 +152,6 @@ step doc "cargo doc --no-deps, warnings denied (broken intra-doc links fail)" \
 step no-gui "cargo check --no-default-features: the core and CLI need no egui" \
   cargo check --no-default-features --all-targets
 step test "cargo test: every native test (core, CLI, GUI with kittest, doc tests)" cargo test
-step test-no-gui "cargo test --no-default-features: core unit tests and the CLI built without egui" \
-  cargo test --no-default-features --lib --bins --test cli
 step cli-paper1 "dp-sim run --scenario paper1 + summary sanity check" cli_preset paper1
 step cli-paper2 "dp-sim run --scenario paper2 + summary sanity check" cli_preset paper2
 
@@ -172,8 +170,14 @@ step wasm-chrome "wasm-pack test --headless --chrome (tests/wasm_api.rs, wasm_co
 step wasm-node "wasm-pack test --node (tests/wasm_node.rs)" \
   wasm-pack test --node -- --no-default-features --test 'wasm_*'
 step trunk "trunk build --release (dist/) and the size of the .wasm" trunk_build
-step e2e "browser end-to-end check of the page (web/run-e2e.sh)" env E2E_SKIP_BUILD=1 web/run-e2e.sh
-step window "native window under Xvfb (scripts/window-check.sh)" scripts/window-check.sh
+# The memory soaks are shorter here than when the scripts run alone (60 s in the page, 30 s in
+# the window, instead of 180 s and 60 s): the history ring is full after 3–4 s of wall time at
+# maximum speed, so a minute of steady state still shows any growth, and a warm run stays short.
+# E2E_SOAK_S=180 WINDOW_CHECK_SOAK_S=60 ./check.sh soaks as long as before.
+step e2e "browser end-to-end check of the page (web/run-e2e.sh)" \
+  env E2E_SKIP_BUILD=1 E2E_SOAK_S="${E2E_SOAK_S:-60}" web/run-e2e.sh
+step window "native window under Xvfb (scripts/window-check.sh)" \
+  env WINDOW_CHECK_SOAK_S="${WINDOW_CHECK_SOAK_S:-30}" scripts/window-check.sh
 
 [ "$LIST" = 1 ] && exit 0
 summary

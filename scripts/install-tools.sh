@@ -81,6 +81,19 @@ for component in rustfmt clippy; do
 done
 
 # --- cargo-installed tools ---------------------------------------------------------------------
+# These are build tools, not the product: they are compiled for a short build, not for speed.
+# One shared target directory lets the three installs reuse their common crates (serde, tokio,
+# clap, walrus, …), and the release profile is overridden for them only (cargo's environment
+# config beats each package's own [profile.release]): no LTO, 16 codegen units, opt-level 1, no
+# debug info. Measured cold on 2 cores: see README "Performance". The directory is removed after.
+TOOLS_TARGET="${TMPDIR:-/tmp}/dp-lab-tools-target"
+cargo_install() {
+  run env CARGO_TARGET_DIR="$TOOLS_TARGET" \
+    CARGO_PROFILE_RELEASE_LTO=false CARGO_PROFILE_RELEASE_CODEGEN_UNITS=16 \
+    CARGO_PROFILE_RELEASE_OPT_LEVEL=1 CARGO_PROFILE_RELEASE_DEBUG=false \
+    CARGO_PROFILE_RELEASE_INCREMENTAL=false \
+    cargo install "$@"
+}
 # `has_version TOOL VERSION`: TOOL is on PATH and `TOOL --version` prints exactly VERSION as a word.
 has_version() {
   command -v "$1" >/dev/null 2>&1 && "$1" --version 2>/dev/null | grep -qw -- "$2"
@@ -91,22 +104,24 @@ if has_version wasm-bindgen "$WASM_BINDGEN_VERSION" && has_version wasm-bindgen-
 else
   say "installing wasm-bindgen-cli $WASM_BINDGEN_VERSION (3–8 min cold on 2 cores)"
   # Not --locked: a dependency that its lock file pins is missing from the registry mirror.
-  run cargo install wasm-bindgen-cli --version "$WASM_BINDGEN_VERSION" --force
+  cargo_install wasm-bindgen-cli --version "$WASM_BINDGEN_VERSION" --force
 fi
 
 if has_version wasm-pack "$WASM_PACK_VERSION"; then
   say "wasm-pack $WASM_PACK_VERSION present"
 else
   say "installing wasm-pack $WASM_PACK_VERSION (about 2 min cold)"
-  run cargo install --locked wasm-pack --version "$WASM_PACK_VERSION" --force
+  cargo_install --locked wasm-pack --version "$WASM_PACK_VERSION" --force
 fi
 
 if has_version trunk "$TRUNK_VERSION"; then
   say "trunk $TRUNK_VERSION present"
 else
   say "installing trunk $TRUNK_VERSION (7–10 min cold)"
-  run cargo install --locked trunk --version "$TRUNK_VERSION" --force
+  cargo_install --locked trunk --version "$TRUNK_VERSION" --force
 fi
+
+if [ -d "$TOOLS_TARGET" ] && [ "$DRY_RUN" != 1 ]; then rm -rf "$TOOLS_TARGET"; fi
 
 # --- node packages -----------------------------------------------------------------------------
 installed_pw="$(node -p "try { require('./web/node_modules/playwright-core/package.json').version } catch (e) { '' }" 2>/dev/null || true)"

@@ -3,7 +3,8 @@
 # software OpenGL (llvmpipe), takes a screenshot of the whole screen and checks that a window was
 # drawn (not a blank screen). Kills the app and the X server at the end, whatever happens.
 #
-#   scripts/window-check.sh                       build target/release/dp-lab (if stale), check
+#   scripts/window-check.sh                       build target/debug/dp-lab (if stale), check
+#   WINDOW_CHECK_PROFILE=release ...              check the release build instead
 #   UPDATE_SCREENSHOTS=1 scripts/window-check.sh  also write assets/screenshot-native.png
 #   WINDOW_CHECK_WAIT=8 ...                       seconds to let the app run before the shot
 #   WINDOW_CHECK_SPEED=100 ...                    simulation speed (DP_LAB_SPEED: 0, 1, 10, 100, max)
@@ -27,7 +28,15 @@ fail() {
 }
 
 WAIT="${WINDOW_CHECK_WAIT:-8}"
-BIN="${CARGO_TARGET_DIR:-target}/release/dp-lab"
+# The test profile by default (opt-level 3, no LTO; its output directory is `debug`): `cargo test`
+# has just built this very binary for the integration tests, so CI pays no second, LTO build of
+# the whole egui stack (6 min cold on 2 cores) for the same code.
+PROFILE="${WINDOW_CHECK_PROFILE:-test}"
+case "$PROFILE" in
+  test | dev) PROFILE_DIR=debug ;;
+  *) PROFILE_DIR="$PROFILE" ;;
+esac
+BIN="${CARGO_TARGET_DIR:-target}/$PROFILE_DIR/dp-lab"
 OUT=web/out
 mkdir -p "$OUT"
 
@@ -36,8 +45,8 @@ for tool in Xvfb import identify; do
 done
 
 # Cargo rebuilds only what changed (a second or so when the binary is up to date).
-say "cargo build --release --bin dp-lab"
-cargo build --release --bin dp-lab
+say "cargo build --profile $PROFILE --bin dp-lab"
+cargo build --profile "$PROFILE" --bin dp-lab
 
 # A free display: the first :N from 99 up with no X lock file and no socket.
 display=""

@@ -168,6 +168,11 @@ impl OutputPath {
     pub(super) fn persist(&self, w: BufWriter<NamedTempFile>) -> Result<(), Failure> {
         let tmp = w.into_inner().map_err(|e| self.write_error(e.into_error()))?;
         tmp.as_file().sync_data().map_err(|e| self.write_error(e))?;
+        self.persist_synced(tmp)
+    }
+
+    /// Renames a temporary file that is already on the disk (synced) over the target.
+    pub(super) fn persist_synced(&self, tmp: NamedTempFile) -> Result<(), Failure> {
         tmp.persist(&self.target).map_err(|e| self.write_error(e.error))?;
         Ok(())
     }

@@ -11,6 +11,7 @@
 //! rejected run never truncates an existing file. Exit status: 0 success, 1 the run diverged or an
 //! output could not be written, 2 bad usage or configuration (nothing written).
 
+mod csv_sink;
 mod exit;
 mod files;
 mod report;
@@ -27,10 +28,10 @@ use crate::sim::error::{clip, num};
 use crate::sim::fit::FitWindow;
 use crate::sim::scenario::PRESETS;
 use crate::sim::scenario::file::edits_from_toml;
-use crate::sim::signals::{csv_header, write_csv_row};
 use crate::sim::thrusters::ThrusterWindow;
 use crate::sim::{Edit, ScenarioConfig, SimError, Simulation, TuningError};
 
+use csv_sink::CsvSink;
 use exit::to_stdout;
 pub use exit::{Failure, report_clap, say};
 use files::{OutputPath, check_clashes, read_config};
@@ -211,11 +212,7 @@ fn run_scenario(
 
     // --- the run: outputs go to temporary files, renamed over the targets at the end ---
     let mut csv_out = match &csv_path {
-        Some(o) => {
-            let mut w = BufWriter::with_capacity(1 << 16, o.temporary()?);
-            writeln!(w, "{}", csv_header()).map_err(|e| o.write_error(e))?;
-            Some((o, w))
-        }
+        Some(o) => Some((o, CsvSink::start(o.temporary()?).map_err(|e| o.write_error(e))?)),
         None => None,
     };
     let summary_tmp = summary_path.as_ref().map(|o| o.temporary().map(|t| (o, t))).transpose()?;
@@ -236,7 +233,6 @@ fn run_scenario(
         indicatif::ProgressBar::hidden()
     };
     let started = Instant::now();
-    let mut line = String::with_capacity(1024);
     let mut rows = 0u64;
     let mut csv_last_t: Option<f64> = None;
     let mut failures_seen = 0u64;
@@ -264,11 +260,17 @@ fn run_scenario(
             w.add(&s);
         }
         if k % every == 0 {
-            if let Some((o, w)) = csv_out.as_mut() {
-                line.clear();
-                write_csv_row(&s, &mut line);
-                w.write_all(line.as_bytes()).map_err(|e| o.write_error(e))?;
-                csv_last_t = Some(s.t);
+            match csv_out.as_mut().map(|(_, sink)| sink.push(&s)) {
+                Some(Ok(())) => csv_last_t = Some(s.t),
+                Some(Err(_)) => {
+                    // The writer stopped: its error is the one to report.
+                    if let Some((o, sink)) = csv_out.take() {
+                        let e =
+                            sink.finish().err().unwrap_or_else(|| io::Error::other("the CSV writer stopped"));
+                        return Err(o.write_error(e));
+                    }
+                }
+                None => {}
             }
             rows += 1;
         }
@@ -304,12 +306,12 @@ fn run_scenario(
         let mut w = BufWriter::new(tmp);
         serde_json::to_writer_pretty(&mut w, &report).map_err(|e| o.write_error(e))?;
         writeln!(w).map_err(|e| o.write_error(e))?;
-        if let Some((c, csv_w)) = csv_out.take() {
-            c.persist(csv_w)?;
+        if let Some((c, sink)) = csv_out.take() {
+            c.persist_synced(sink.finish().map_err(|e| c.write_error(e))?)?;
         }
         o.persist(w)?;
-    } else if let Some((c, csv_w)) = csv_out.take() {
-        c.persist(csv_w)?;
+    } else if let Some((c, sink)) = csv_out.take() {
+        c.persist_synced(sink.finish().map_err(|e| c.write_error(e))?)?;
     }
 
     let failures = sim.stats().tuning_failures;

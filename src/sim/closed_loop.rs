@@ -12,6 +12,7 @@ use nalgebra::{Matrix3, SVector, Vector3};
 use super::controller::{PdGains, astatic_gain};
 use super::corrector::{self, CorrectorCoeffs, CorrectorMode, CorrectorStructure};
 use super::error::ConfigError;
+use super::frames::Rotation;
 use super::jonswap::IrregularSea;
 use super::observer::ObserverGains;
 use super::scenario::ScenarioConfig;
@@ -130,33 +131,60 @@ impl ClosedLoop {
 
     /// The nonlinear right-hand side of spec §8 and its outputs at time t.
     pub fn rhs(&self, held: &Held<'_>, t_s: f64, x: &State) -> (State, Outputs) {
+        self.evaluate::<true>(held, &self.wave_at(held, t_s), x)
+    }
+
+    /// η_w at time t, the noise sample included.
+    fn wave_at(&self, held: &Held<'_>, t_s: f64) -> Vector3<f64> {
+        wave_motion(&self.amplitude, &held.segment, held.irregular, t_s) + held.delta
+    }
+
+    /// The right-hand side for a given η_w. Without `OUTPUTS` (the RK4 stages after the first,
+    /// whose outputs are not logged) the `ideal` thrusters' allocation, which does not change the
+    /// derivative, is skipped and `u`, `demand` are zero; the derivative is the same bits.
+    fn evaluate<const OUTPUTS: bool>(
+        &self,
+        held: &Held<'_>,
+        eta_w: &Vector3<f64>,
+        x: &State,
+    ) -> (State, Outputs) {
         let nu = x.fixed_rows::<3>(0).into_owned();
         let eta = x.fixed_rows::<3>(3).into_owned();
         let nu_hat = x.fixed_rows::<3>(6).into_owned();
         let eta_hat = x.fixed_rows::<3>(9).into_owned();
         let x_f = x.fixed_rows::<6>(12).into_owned();
 
-        let eta_w = wave_motion(&self.amplitude, &held.segment, held.irregular, t_s) + held.delta;
+        let eta_w = *eta_w;
         let y = eta + eta_w;
         let y_tilde = y - eta_hat;
-        let tau_dp = self.pd.tau_dp(&nu_hat, &eta_hat, &held.eta_star, y.z);
+        let r_y = Rotation::new(y.z);
+        let tau_dp = self.pd.tau_dp(&nu_hat, &eta_hat, &held.eta_star, &r_y);
         let tau_f =
             corrector::output(held.mode, &self.structure, &held.coeffs, &held.k_delta, &x_f, &y_tilde);
         let tau = tau_dp + tau_f;
         // The vessel and the observer get what the thrusters give: τ itself in `ideal`, T u with
         // each thrust clipped in `limited` (the same τ for both, so it still cancels in spec §2).
-        let demand = self.thrusters.achieve(&self.thrusters.allocate(&tau));
-        let (u, tau_applied) = match (held.thrust, self.thrusters.model) {
-            (Some(u), _) => (u, self.thrusters.tau_of(&u)),
-            (None, ThrusterModel::Ideal) => (demand, tau),
-            (None, ThrusterModel::Limited) => (demand, self.thrusters.tau_of(&demand)),
+        let (u, demand, tau_applied) = match (held.thrust, self.thrusters.model) {
+            (Some(u), _) => {
+                let demand = if OUTPUTS { self.demand(&tau) } else { Thrusts::zeros() };
+                (u, demand, self.thrusters.tau_of(&u))
+            }
+            (None, ThrusterModel::Ideal) if !OUTPUTS => (Thrusts::zeros(), Thrusts::zeros(), tau),
+            (None, ThrusterModel::Ideal) => {
+                let demand = self.demand(&tau);
+                (demand, demand, tau)
+            }
+            (None, ThrusterModel::Limited) => {
+                let demand = self.demand(&tau);
+                (demand, demand, self.thrusters.tau_of(&demand))
+            }
         };
 
         let mut dx = State::zeros();
         dx.fixed_rows_mut::<3>(0).copy_from(&self.vessel.acceleration(&nu, &tau_applied, &self.load));
         dx.fixed_rows_mut::<3>(3).copy_from(&Vessel::kinematics(eta.z, &nu));
         let (nu_hat_dot, eta_hat_dot) =
-            self.observer.derivatives(&self.vessel, &nu_hat, y.z, &tau_applied, &y_tilde);
+            self.observer.derivatives(&self.vessel, &nu_hat, &r_y, &tau_applied, &y_tilde);
         dx.fixed_rows_mut::<3>(6).copy_from(&nu_hat_dot);
         dx.fixed_rows_mut::<3>(9).copy_from(&eta_hat_dot);
         dx.fixed_rows_mut::<6>(12).copy_from(&corrector::state_derivative(
@@ -166,6 +194,11 @@ impl ClosedLoop {
             &y_tilde,
         ));
         (dx, Outputs { eta_w, y, y_tilde, tau_f, tau, u, demand })
+    }
+
+    /// The thrusters' command for τ: its allocation, clipped in `limited`.
+    fn demand(&self, tau: &Vector3<f64>) -> Thrusts {
+        self.thrusters.achieve(&self.thrusters.allocate(tau))
     }
 
     /// K_Δ(ψ*) (14).
@@ -183,8 +216,11 @@ impl ClosedLoop {
 /// stage, already evaluated for the step's logged outputs (spec §14 step 3).
 pub fn rk4_step(model: &ClosedLoop, held: &Held<'_>, t_s: f64, dt_s: f64, x: &State, k1: &State) -> State {
     let h2 = 0.5 * dt_s;
-    let (k2, _) = model.rhs(held, t_s + h2, &(x + k1 * h2));
-    let (k3, _) = model.rhs(held, t_s + h2, &(x + k2 * h2));
-    let (k4, _) = model.rhs(held, t_s + dt_s, &(x + k3 * dt_s));
+    // Stages 2 and 3 are at the same time: one η_w for both (an irregular sea's sum of sines is
+    // most of its step).
+    let wave_mid = model.wave_at(held, t_s + h2);
+    let (k2, _) = model.evaluate::<false>(held, &wave_mid, &(x + k1 * h2));
+    let (k3, _) = model.evaluate::<false>(held, &wave_mid, &(x + k2 * h2));
+    let (k4, _) = model.evaluate::<false>(held, &model.wave_at(held, t_s + dt_s), &(x + k3 * dt_s));
     x + (k1 + (k2 + k3) * 2.0 + k4) * (dt_s / 6.0)
 }

@@ -7,7 +7,7 @@
 
 use nalgebra::{Matrix3, Vector3};
 
-use super::frames::{body_from_ned, ned_from_body};
+use super::frames::{Rotation, ned_from_body};
 use super::observer::ObserverGains;
 use super::vessel::Vessel;
 
@@ -27,15 +27,15 @@ pub struct PdGains {
 }
 
 impl PdGains {
-    /// `τ_dp` of (7). The heading used in the rotation is the measured one, `y₃`.
+    /// `τ_dp` of (7). The heading used in the rotation is the measured one, `y₃`: `r_y` = R(y₃).
     pub fn tau_dp(
         &self,
         nu_hat: &Vector3<f64>,
         eta_hat: &Vector3<f64>,
         eta_star: &Vector3<f64>,
-        y_psi_rad: f64,
+        r_y: &Rotation,
     ) -> Vector3<f64> {
-        -(self.kd * nu_hat) - body_from_ned(y_psi_rad, &(self.kp * (eta_hat - eta_star)))
+        -(self.kd * nu_hat) - r_y.body_from_ned(&(self.kp * (eta_hat - eta_star)))
     }
 }
 

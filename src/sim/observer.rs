@@ -11,7 +11,7 @@
 
 use nalgebra::{Matrix3, SMatrix, Vector3};
 
-use super::frames::{body_from_ned, ned_from_body, ned_from_body_vec};
+use super::frames::{Rotation, ned_from_body};
 use super::vessel::Vessel;
 
 /// Observer gains of the paper (§5): `K1 = diag(0.1, 0.1, 0.01)` (erratum E27: negligible in SI
@@ -38,18 +38,19 @@ impl ObserverGains {
         }
     }
 
-    /// `(ν̂', η̂')` of (5) for the measured heading `y₃`, the applied thrust τ and innovation ỹ.
+    /// `(ν̂', η̂')` of (5) for the measured heading `y₃` (`r_y` = R(y₃)), the applied thrust τ and
+    /// innovation ỹ.
     pub fn derivatives(
         &self,
         vessel: &Vessel,
         nu_hat: &Vector3<f64>,
-        y_psi_rad: f64,
+        r_y: &Rotation,
         tau: &Vector3<f64>,
         y_tilde: &Vector3<f64>,
     ) -> (Vector3<f64>, Vector3<f64>) {
-        let injection = body_from_ned(y_psi_rad, &(self.k1 * y_tilde));
+        let injection = r_y.body_from_ned(&(self.k1 * y_tilde));
         let nu_hat_dot = vessel.m_inv * (tau - vessel.d * nu_hat + injection);
-        let eta_hat_dot = ned_from_body_vec(y_psi_rad, nu_hat) + self.k2 * y_tilde;
+        let eta_hat_dot = r_y.ned_from_body(nu_hat) + self.k2 * y_tilde;
         (nu_hat_dot, eta_hat_dot)
     }
 

@@ -1,5 +1,4 @@
 //! The `dp-sim` binary: the CSV of spec §15, the JSON summary, determinism, and error exits.
-#![cfg(not(target_arch = "wasm32"))]
 
 use std::path::Path;
 use std::process::{Command, Output};

@@ -2,7 +2,6 @@
 //! observer-error (6), controller-loop A (18) and corrector α (33) spectra, all in the left
 //! half-plane, whatever β and μ (hence ω̂) are; and the analytic linearisation matches a
 //! finite-difference Jacobian of the nonlinear right-hand side.
-#![cfg(not(target_arch = "wasm32"))]
 
 use dp_lab::sim::CorrectorMode;
 use dp_lab::sim::closed_loop::{ClosedLoop, Held, State};

@@ -1,6 +1,5 @@
 //! Property tests over random but valid configurations: a run never panics; it either stays
 //! finite or stops with a clean divergence error.
-#![cfg(not(target_arch = "wasm32"))]
 
 use dp_lab::sim::{Edit, ScenarioConfig, Schedule, Simulation};
 use proptest::prelude::*;

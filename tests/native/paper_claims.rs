@@ -1,9 +1,6 @@
 //! The paper's scenarios behave as the paper and spec §10–§13 say.
-#![cfg(not(target_arch = "wasm32"))]
 
-mod common;
-
-use common::{mean, run, wave_thrust};
+use crate::common::{mean, run, wave_thrust};
 use dp_lab::sim::{CorrectorMode, ScenarioConfig};
 
 #[test]

@@ -2,7 +2,6 @@
 //! driven like a user would; the assertions read the core's state through the shared session.
 //! Time is driven by the harness' frames (0.25 s of wall time each at 1×, i.e. 5 steps of
 //! dt = 0.05 s), never by the clock.
-#![cfg(all(feature = "gui", not(target_arch = "wasm32")))]
 
 use std::cell::RefCell;
 use std::rc::Rc;

@@ -1,11 +1,8 @@
 //! The irregular JONSWAP sea (issue 9): the preset runs in every corrector mode, the sea is a
 //! function of its seed, the regular default is untouched, and the wave-band thrust agrees with
 //! the amplitude fit where both apply.
-#![cfg(not(target_arch = "wasm32"))]
 
-mod common;
-
-use common::run;
+use crate::common::run;
 use dp_lab::sim::fit::FitWindow;
 use dp_lab::sim::jonswap::UNIT_STD;
 use dp_lab::sim::scenario::SeaSpectrum;
@@ -118,7 +115,7 @@ fn the_dynamical_corrector_cuts_the_wave_band_thrust_of_an_irregular_sea_less_th
     let irregular = ratio(ScenarioConfig::jonswap());
     // In the regular sea the wave-frequency amplitude is the measure (×440 … ×69 000).
     let s = run(ScenarioConfig::paper1());
-    let (a, d) = (common::wave_thrust(&s, 100.0, 200.0), common::wave_thrust(&s, 400.0, 500.0));
+    let (a, d) = (crate::common::wave_thrust(&s, 100.0, 200.0), crate::common::wave_thrust(&s, 400.0, 500.0));
     for j in 0..3 {
         let regular = a[j] / d[j];
         assert!(irregular[j] > 2.0, "channel {j}: the notch still helps ({})", irregular[j]);

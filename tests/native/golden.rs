@@ -1,8 +1,7 @@
 //! The native run of `paper1` at checkpoint times, pinned in `tests/golden/paper1_checkpoints.json`,
 //! and of the irregular-sea preset `jonswap` in `tests/golden/jonswap_checkpoints.json`.
 //! The same file is checked by the wasm32 build in a browser (`tests/wasm_core.rs`), so both
-//! targets are held to the same numbers. `UPDATE_GOLDEN=1 cargo test --test golden` rewrites it.
-#![cfg(not(target_arch = "wasm32"))]
+//! targets are held to the same numbers. `UPDATE_GOLDEN=1 cargo test --test native golden::` rewrites it.
 
 use dp_lab::sim::ScenarioConfig;
 use dp_lab::sim::golden::{Checkpoints, GOLDEN_TIMES, checkpoints};

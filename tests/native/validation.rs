@@ -1,6 +1,5 @@
 //! Every validation rule of the configuration: the error names the field and the rule, and an
 //! invalid change leaves a running simulation untouched.
-#![cfg(not(target_arch = "wasm32"))]
 
 use dp_lab::sim::{ConfigError, ScenarioConfig, SimError, Simulation};
 

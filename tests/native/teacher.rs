@@ -2,7 +2,6 @@
 //! (the app's CSV equals the CLI's rows for the same scenario and seed; the TOML runs in the CLI;
 //! the PNG), the import by drag-and-drop, the guided experiments (each link opens the state it
 //! claims, and the effect it tells the student to watch is there), and `dp-lab`'s command line.
-#![cfg(not(target_arch = "wasm32"))]
 
 use std::path::Path;
 use std::process::Command;

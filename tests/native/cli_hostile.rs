@@ -5,7 +5,6 @@
 //!
 //! Tests marked `// needs core: …` state the intended behaviour of changes the core is getting
 //! (`ScenarioConfig::from_layers`, more validation); they fail until then.
-#![cfg(not(target_arch = "wasm32"))]
 
 use std::io::Read;
 use std::path::{Path, PathBuf};

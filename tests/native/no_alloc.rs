@@ -1,7 +1,6 @@
 //! A simulation step does not touch the heap (the history ring and event queue are pre-sized), nor
 //! does an evaluation of the frequency response G(jω) or a Welch PSD with its buffers made. Allocations are counted per thread, so that
 //! the test harness' own (it records a finished test while another one runs) do not count.
-#![cfg(not(target_arch = "wasm32"))]
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;

@@ -1,6 +1,5 @@
 //! The tuning identities of spec §5–§7: K_Δ (14), F(0) = K_Δ and F(jω0) = F*(ω0) (24), (16),
 //! F* = −P2⁻¹P1 (23) against its closed form, and the zero wave-thrust condition P1 + P2F = 0 (22).
-#![cfg(not(target_arch = "wasm32"))]
 
 use dp_lab::sim::closed_loop::ClosedLoop;
 use dp_lab::sim::corrector::transfer;

@@ -1,7 +1,6 @@
 //! G(jω) of `sim::frequency_response` against the nonlinear closed loop in the time domain: a small
 //! sinusoidal wave in one DOF, integrated with the simulation's own RK4 of `ClosedLoop::rhs` from
 //! the set-point, and the complex amplitude of each τ_i fitted after the transient (spec §8).
-#![cfg(not(target_arch = "wasm32"))]
 
 use dp_lab::sim::CorrectorMode;
 use dp_lab::sim::closed_loop::{ClosedLoop, Held, State, rk4_step};

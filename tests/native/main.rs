@@ -1,0 +1,23 @@
+//! The native integration tests, in one test binary: each binary links the whole library with
+//! egui, so one binary instead of thirteen saves a link per file on every build (issue 12). Each
+//! module is one concern, named as the file it was; `cargo test --test native <module>::` runs
+//! one of them (e.g. `cargo test --test native gui::`). The wasm tests stay in `tests/wasm_*.rs`,
+//! one binary per runner (Chromium or Node.js).
+#![cfg(not(target_arch = "wasm32"))]
+
+mod common;
+
+mod cli;
+mod cli_hostile;
+mod frequency_response;
+mod golden;
+#[cfg(feature = "gui")]
+mod gui;
+mod irregular_sea;
+mod no_alloc;
+mod paper_claims;
+mod properties;
+mod spectrum;
+mod teacher;
+mod tuning;
+mod validation;
