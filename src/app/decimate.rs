@@ -4,6 +4,18 @@
 //! pixel column the decimator keeps the smallest and the largest value (in the order they occurred),
 //! so that a drawn line looks exactly like the full one — peaks and the envelope of the
 //! wave-frequency oscillation are never lost — while at most `2 × columns` points are drawn.
+//!
+//! Going through 65 536 samples every frame was most of a frame with the whole-run window (issue
+//! 12: 45 % of it). [`Blocks`] therefore keeps, incrementally, the extremes of every
+//! [`BLOCK`] consecutive samples; when a column holds many blocks the decimator takes the blocks
+//! instead of the samples. The extremes are the same values; only a block that straddles two
+//! columns lands whole in the first one, which moves a point by less than a block (8 samples) in
+//! time, a fraction of a pixel at that zoom.
+
+use std::collections::VecDeque;
+
+use crate::sim::Sample;
+use crate::sim::history::History;
 
 /// Decimates `N` signals sampled at the same, increasing times in one pass.
 #[derive(Debug)]
@@ -62,6 +74,29 @@ impl<const N: usize> Decimator<N> {
         }
     }
 
+    /// Adds a block of samples starting at time `t`, by each signal's extremes (with their
+    /// times). Same rules as [`push`](Self::push): the block belongs to the column of `t`.
+    pub fn push_block(&mut self, t: f64, min: &[[f64; 2]; N], max: &[[f64; 2]; N]) {
+        let c = ((t - self.lo) * self.per_column).floor();
+        let c = if c.is_finite() { c.clamp(0.0, (self.columns - 1) as f64) as usize } else { 0 };
+        if self.column != Some(c) {
+            self.flush();
+            self.column = Some(c);
+            for ((b, lo), hi) in self.buckets.iter_mut().zip(min).zip(max) {
+                *b = Bucket { min: *lo, max: *hi };
+            }
+            return;
+        }
+        for ((b, lo), hi) in self.buckets.iter_mut().zip(min).zip(max) {
+            if lo[1] < b.min[1] || !b.min[1].is_finite() {
+                b.min = *lo;
+            }
+            if hi[1] > b.max[1] || !b.max[1].is_finite() {
+                b.max = *hi;
+            }
+        }
+    }
+
     fn flush(&mut self) {
         if self.column.is_none() {
             return;
@@ -84,9 +119,145 @@ impl<const N: usize> Decimator<N> {
     }
 }
 
+/// Samples per block of [`Blocks`].
+pub const BLOCK: usize = 8;
+
+/// The extremes of up to [`BLOCK`] consecutive samples, per signal, with their times.
+#[derive(Debug, Clone, Copy)]
+struct Block<const N: usize> {
+    t0: f64,
+    count: usize,
+    min: [[f64; 2]; N],
+    max: [[f64; 2]; N],
+}
+
+impl<const N: usize> Block<N> {
+    fn new(t: f64, values: [f64; N]) -> Self {
+        Self { t0: t, count: 1, min: values.map(|v| [t, v]), max: values.map(|v| [t, v]) }
+    }
+
+    fn add(&mut self, t: f64, values: [f64; N]) {
+        for ((lo, hi), v) in self.min.iter_mut().zip(self.max.iter_mut()).zip(values) {
+            if v < lo[1] || !lo[1].is_finite() {
+                *lo = [t, v];
+            }
+            if v > hi[1] || !hi[1].is_finite() {
+                *hi = [t, v];
+            }
+        }
+        self.count += 1;
+    }
+}
+
+/// The history's samples as blocks of [`BLOCK`], kept up to date frame by frame: each sample is
+/// read once when it arrives, not once per frame. A new run (a reset, a preset, a restart) is
+/// recognised by the last sample taken in no longer being in the history, and starts over.
+#[derive(Debug)]
+pub struct Blocks<const N: usize> {
+    blocks: VecDeque<Block<N>>,
+    last: Option<Sample>,
+}
+
+impl<const N: usize> Default for Blocks<N> {
+    fn default() -> Self {
+        Self { blocks: VecDeque::new(), last: None }
+    }
+}
+
+impl<const N: usize> Blocks<N> {
+    /// Takes in the samples that arrived since the last call (`read` gives a sample's `N` values)
+    /// and drops the blocks that left the ring.
+    pub fn update(&mut self, history: &History, read: impl Fn(&Sample) -> [f64; N]) {
+        let same_run = self.last.is_some_and(|last| history.since(last.t).next() == Some(&last));
+        if !same_run {
+            self.blocks.clear();
+            self.last = None;
+        }
+        let from = self.last.map_or(f64::NEG_INFINITY, |l| l.t);
+        for s in history.since(from).skip(usize::from(self.last.is_some())) {
+            let values = read(s);
+            match self.blocks.back_mut() {
+                Some(b) if b.count < BLOCK => b.add(s.t, values),
+                _ => self.blocks.push_back(Block::new(s.t, values)),
+            }
+            self.last = Some(*s);
+        }
+        // A block goes when its first sample has left the ring (at most BLOCK − 1 samples early).
+        let first = history.get(0).map_or(f64::INFINITY, |s| s.t);
+        while self.blocks.front().is_some_and(|b| b.t0 < first) {
+            self.blocks.pop_front();
+        }
+    }
+
+    /// Feeds the blocks that start at or after `t_from` to `d`.
+    pub fn feed(&self, t_from: f64, d: &mut Decimator<N>) {
+        let start = self.blocks.partition_point(|b| b.t0 < t_from);
+        for b in self.blocks.range(start..) {
+            d.push_block(b.t0, &b.min, &b.max);
+        }
+    }
+
+    /// Blocks held.
+    pub fn len(&self) -> usize {
+        self.blocks.len()
+    }
+
+    /// No block yet.
+    pub fn is_empty(&self) -> bool {
+        self.blocks.is_empty()
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::sim::{ScenarioConfig, Simulation};
+
+    /// Through blocks, a long run decimates to the same extremes per column as sample by sample,
+    /// and follows a ring that drops old samples and a restart.
+    #[test]
+    fn blocks_decimate_like_the_samples_and_follow_the_ring_and_a_restart() {
+        let mut sim = Simulation::with_history(ScenarioConfig::paper1(), 4096).expect("paper1");
+        let read = |s: &Sample| [s.tau.x, s.eta.y];
+        let mut blocks = Blocks::<2>::default();
+        for round in 0..3 {
+            for _ in 0..3000 {
+                sim.step().expect("step");
+            }
+            blocks.update(sim.history(), read);
+            let h = sim.history();
+            let (lo, hi) = (h.get(0).map_or(0.0, |s| s.t), h.latest().map_or(0.0, |s| s.t));
+            let n = blocks.len() * BLOCK;
+            assert!(n + BLOCK >= h.len() && n <= h.len() + BLOCK, "round {round}: {n} samples in blocks");
+            let columns = 64; // 64 samples (8 blocks) per column
+            let mut by_sample = Decimator::<2>::new(lo, hi, columns);
+            for s in h.iter() {
+                by_sample.push(s.t, read(s));
+            }
+            let mut by_block = Decimator::<2>::new(lo, hi, columns);
+            blocks.feed(lo, &mut by_block);
+            let (a, b) = (by_sample.finish(), by_block.finish());
+            for k in 0..2 {
+                let extreme =
+                    |p: &Vec<[f64; 2]>, f: fn(f64, f64) -> f64| p.iter().map(|q| q[1]).fold(p[0][1], f);
+                assert_eq!(extreme(&a[k], f64::max), extreme(&b[k], f64::max), "round {round}");
+                assert_eq!(extreme(&a[k], f64::min), extreme(&b[k], f64::min), "round {round}");
+                assert!(b[k].len() <= 2 * columns && b[k].windows(2).all(|w| w[0][0] <= w[1][0]));
+                // Every point drawn is a sample of the run, and about as many points are drawn.
+                for q in &b[k] {
+                    let s = h.since(q[0]).next().expect("a sample at that time");
+                    assert_eq!((s.t, read(s)[k]), (q[0], q[1]), "round {round}");
+                }
+                assert!(b[k].len().abs_diff(a[k].len()) <= a[k].len() / 10, "round {round}");
+            }
+        }
+        sim.reset();
+        for _ in 0..100 {
+            sim.step().expect("step");
+        }
+        blocks.update(sim.history(), read);
+        assert_eq!(blocks.len(), 100usize.div_ceil(BLOCK), "a restart starts the blocks over");
+    }
 
     #[test]
     fn keeps_the_extremes_of_each_column_in_time_order() {

@@ -152,7 +152,7 @@ impl DpLabApp {
             session,
             ui_state,
             edits: Edits::default(),
-            plots: plots::PlotsView,
+            plots: plots::PlotsView::default(),
             response: response_view::ResponseView::default(),
             side_views: vec![
                 Box::new(vessel_view::VesselView::default()),

@@ -11,7 +11,7 @@ use std::ops::RangeInclusive;
 use egui::{Color32, Id, RichText, Ui};
 use egui_plot::{Corner, GridMark, HoverPosition, Legend, Line, LineStyle, Plot, VLine};
 
-use super::decimate::Decimator;
+use super::decimate::{BLOCK, Blocks, Decimator};
 use super::state::TimeWindow;
 use super::{Lab, View};
 use crate::sim::Key;
@@ -210,7 +210,10 @@ fn si_tick(mark: GridMark, range: &RangeInclusive<f64>) -> String {
 
 /// The stack of time plots.
 #[derive(Debug, Default)]
-pub struct PlotsView;
+pub struct PlotsView {
+    /// The plotted signals of the history in blocks, for windows with many samples per pixel.
+    blocks: Blocks<N_SIGNALS>,
+}
 
 impl View for PlotsView {
     fn title(&self) -> &'static str {
@@ -253,8 +256,14 @@ impl View for PlotsView {
         // Bounded both ways: a degenerate layout must neither draw nothing nor allocate without end.
         let columns = ((ui.available_width() - Y_AXIS_WIDTH) * ppp).clamp(16.0, 8192.0) as usize;
         let mut decimator = Decimator::<N_SIGNALS>::new(lo, hi, columns);
-        for s in history.since(lo) {
-            decimator.push(s.t, signals(s));
+        let samples_per_column = (hi - lo) / sim.config().dt / columns as f64;
+        if samples_per_column >= (4 * BLOCK) as f64 {
+            self.blocks.update(history, signals);
+            self.blocks.feed(lo, &mut decimator);
+        } else {
+            for s in history.since(lo) {
+                decimator.push(s.t, signals(s));
+            }
         }
         let data = decimator.finish();
         let markers = if lab.ui.panels.markers { markers(sim.events(), lo, hi) } else { Vec::new() };

@@ -39,8 +39,12 @@ const TUNED_KEY_REL: f64 = 1e-4;
 /// Length of one Welch segment \[s\] (Δω = 2π/102.4 s ≈ 0.061 rad/s) and of the whole record.
 const SEGMENT_S: f64 = 102.4;
 const RECORD_SEGMENTS: f64 = 4.0;
-/// Recompute the PSDs at most once per this much simulated time \[s\].
+/// Recompute the PSDs at most once per this much simulated time \[s\]…
 const PSD_EVERY_S: f64 = 1.0;
+/// …and at most once per this much wall time \[s\]: at 100× a simulated second passes every
+/// frame, and six Welch PSDs each frame were a seventh of it (issue 12); four fresh spectra a
+/// second still follow the run.
+const PSD_EVERY_WALL_S: f64 = 0.25;
 
 /// The three curves of the Bode plot, one per corrector.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -104,6 +108,8 @@ struct Spectra {
     welch: Option<Welch>,
     /// Time and dt of the newest sample used.
     made_at: Option<(f64, f64)>,
+    /// The UI's clock when they were made \[s\].
+    made_wall_s: f64,
     samples: Vec<f64>,
     out: Vec<f64>,
     eta_w: [Vec<PlotPoint>; 3],
@@ -183,7 +189,7 @@ impl ResponseView {
         }
     }
 
-    fn update_spectra(&mut self, history: &crate::sim::history::History, dt_s: f64) {
+    fn update_spectra(&mut self, history: &crate::sim::history::History, dt_s: f64, now_s: f64) {
         let Some(latest) = history.latest() else {
             self.spectra = Spectra::default();
             return;
@@ -192,10 +198,11 @@ impl ResponseView {
         if let Some((t, dt)) = sp.made_at
             && dt == dt_s
             && latest.t >= t
-            && latest.t - t < PSD_EVERY_S
+            && (latest.t - t < PSD_EVERY_S || (0.0..PSD_EVERY_WALL_S).contains(&(now_s - sp.made_wall_s)))
         {
             return;
         }
+        sp.made_wall_s = now_s;
         let segment = ((SEGMENT_S / dt_s).round() as usize).clamp(64, 1 << 14);
         if sp.welch.as_ref().is_none_or(|w| w.segment_len() != segment || w.dt_s() != dt_s) {
             sp.welch = Welch::new(segment, dt_s);
@@ -314,7 +321,8 @@ impl View for ResponseView {
         let markers =
             Markers { true_rad_s: sim.config().omega_at(t), hat_rad_s: sim.omega_hat(), tuned_rad_s: tuned };
         self.update_curves(sim.model(), psi_star, tuned);
-        self.update_spectra(sim.history(), sim.config().dt);
+        let now_s = ui.input(|i| i.time);
+        self.update_spectra(sim.history(), sim.config().dt, now_s);
         let bold = Curve::of(mode);
         self.bold = Some(bold);
         self.markers = Some(markers);
