@@ -105,11 +105,14 @@ trunk_build() {
   trunk build --release && wasm_size
 }
 
-# dp-sim on a preset, then a sanity check of its JSON summary and CSV.
+# dp-sim on a preset, then a sanity check of its JSON summary and CSV. The binary is the one the
+# `test` step built for the CLI tests (the test profile: opt-level 3, no LTO): a separate release
+# or no-gui build of the same code would cost CI minutes for nothing new (the `no-gui` step checks
+# that it builds without egui; the wasm steps run the core without it).
 cli_preset() {
-  local preset="$1"
-  cargo run --profile test --no-default-features --bin dp-sim -- \
-    run --scenario "$preset" --csv "target/ci/$preset.csv" --summary "target/ci/$preset.json"
+  local preset="$1" bin="${CARGO_TARGET_DIR:-target}/debug/dp-sim"
+  [ -x "$bin" ] || cargo test --no-run --test native
+  "$bin" run --scenario "$preset" --csv "target/ci/$preset.csv" --summary "target/ci/$preset.json"
   python3 - "$preset" <<'EOF'
 import json, math, sys
 name = sys.argv[1]

@@ -3,7 +3,7 @@
 # software OpenGL (llvmpipe), takes a screenshot of the whole screen and checks that a window was
 # drawn (not a blank screen). Kills the app and the X server at the end, whatever happens.
 #
-#   scripts/window-check.sh                       build target/debug/dp-lab (if stale), check
+#   scripts/window-check.sh                       build target/debug/dp-lab (cargo test's), check
 #   WINDOW_CHECK_PROFILE=release ...              check the release build instead
 #   UPDATE_SCREENSHOTS=1 scripts/window-check.sh  also write assets/screenshot-native.png
 #   WINDOW_CHECK_WAIT=8 ...                       seconds to let the app run before the shot
@@ -28,12 +28,13 @@ fail() {
 }
 
 WAIT="${WINDOW_CHECK_WAIT:-8}"
-# The test profile by default (opt-level 3, no LTO; its output directory is `debug`): `cargo test`
-# has just built this very binary for the integration tests, so CI pays no second, LTO build of
-# the whole egui stack (6 min cold on 2 cores) for the same code.
+# By default the binary that `cargo test` builds for the integration tests (the test profile,
+# opt-level 3, no LTO, in `debug/`), so CI pays no second build of the whole egui stack for the
+# same code: a release build is 6 min cold on 2 cores, and even `cargo build --profile test`
+# rebuilds it, since without the dev-dependencies egui's features resolve differently.
 PROFILE="${WINDOW_CHECK_PROFILE:-test}"
 case "$PROFILE" in
-  test | dev) PROFILE_DIR=debug ;;
+  test) PROFILE_DIR=debug ;;
   *) PROFILE_DIR="$PROFILE" ;;
 esac
 BIN="${CARGO_TARGET_DIR:-target}/$PROFILE_DIR/dp-lab"
@@ -45,8 +46,14 @@ for tool in Xvfb import identify; do
 done
 
 # Cargo rebuilds only what changed (a second or so when the binary is up to date).
-say "cargo build --profile $PROFILE --bin dp-lab"
-cargo build --profile "$PROFILE" --bin dp-lab
+if [ "$PROFILE" = test ]; then
+  # Up to date after `cargo test` (then this is a no-op that re-links the binary in place).
+  say "cargo test --no-run --test native (builds $BIN)"
+  cargo test --no-run --test native
+else
+  say "cargo build --profile $PROFILE --bin dp-lab"
+  cargo build --profile "$PROFILE" --bin dp-lab
+fi
 
 # A free display: the first :N from 99 up with no X lock file and no socket.
 display=""
