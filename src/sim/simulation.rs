@@ -73,7 +73,6 @@ pub struct Simulation {
     history: History,
     events: EventLog,
     error: Option<SimError>,
-    last: Option<Sample>,
     /// The lagged thrusts of the last step (`limited` with a time constant), and the thrusters'
     /// command of the last step (the lag's input).
     thrust_lag: Option<Thrusts>,
@@ -130,7 +129,6 @@ impl Simulation {
             history: History::new(capacity),
             events: EventLog::default(),
             error: None,
-            last: None,
             thrust_lag: None,
             last_demand: None,
             model,
@@ -332,7 +330,8 @@ impl Simulation {
 
     /// The sample of the last step.
     pub fn last_sample(&self) -> Option<&Sample> {
-        self.last.as_ref()
+        // The history always keeps at least the newest sample (capacity ≥ 1).
+        self.history.latest()
     }
 
     /// Fitted wave-frequency amplitude of τ over the samples with `t ≥ t_from` (see [`WaveFit`]).
@@ -358,7 +357,7 @@ impl Simulation {
     /// only over samples after the newest event: a window that straddles an event would fit the
     /// event's transient, not the wave's response. `None` before the first step.
     pub fn wave_thrust(&self, periods: f64) -> Option<WaveThrust> {
-        let last = self.last.as_ref()?;
+        let last = self.history.latest()?;
         Some(match self.wave_window(periods)? {
             Err(settling) => settling,
             Ok(from) => match self.wave_thrust_amplitude_since(from) {
@@ -377,7 +376,7 @@ impl Simulation {
     /// The start of the live fit window (the last `periods` periods of the active wave), or
     /// `Settling` when that window would reach back past the newest event.
     fn wave_window(&self, periods: f64) -> Option<Result<f64, WaveThrust>> {
-        let last = self.last.as_ref()?;
+        let last = self.history.latest()?;
         let first_t = self.history.get(0).map_or(last.t, |s| s.t);
         let window = periods * std::f64::consts::TAU / last.w_true;
         // The window is the `n` newest samples, `n·dt ≈ window`.
@@ -510,7 +509,6 @@ impl Simulation {
         self.last_demand = Some(out.demand);
         self.step += 1;
         self.history.push(sample);
-        self.last = Some(sample);
         Ok(sample)
     }
 
