@@ -116,7 +116,7 @@ impl FrequencyEstimator {
     }
 
     fn make_filter(s: &EstimatorSettings) -> BandPass {
-        BandPass::new(libm::sqrt(s.w_lo_rad_s * s.w_hi_rad_s), s.prefilter_zeta, s.dt_s)
+        BandPass::new(f64::sqrt(s.w_lo_rad_s * s.w_hi_rad_s), s.prefilter_zeta, s.dt_s)
     }
 
     /// Back to ω̂(0), with an empty delay line: no adaptation for the next 2h.

@@ -61,7 +61,7 @@ impl WaveFit {
         let mut out = Vector3::zeros();
         for j in 0..3 {
             let x = chol.solve(&self.rhs[j]);
-            out[j] = libm::sqrt(x[2] * x[2] + x[3] * x[3]);
+            out[j] = f64::sqrt(x[2] * x[2] + x[3] * x[3]);
         }
         out.iter().all(|v| v.is_finite()).then_some(out)
     }
@@ -118,7 +118,7 @@ impl BandStd {
         let mut out = Vector3::zeros();
         for j in 0..3 {
             let fitted = self.rhs[j].dot(&chol.solve(&self.rhs[j]));
-            out[j] = libm::sqrt((self.squares[j] - fitted).max(0.0) / self.count as f64);
+            out[j] = f64::sqrt((self.squares[j] - fitted).max(0.0) / self.count as f64);
         }
         out.iter().all(|v| v.is_finite()).then_some(out)
     }

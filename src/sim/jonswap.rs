@@ -90,12 +90,12 @@ impl IrregularSea {
         for k in 0..n {
             let omega = lo + (k as f64 + rng.next_unit()) * width;
             let phase = TAU * rng.next_unit();
-            let a = libm::sqrt(2.0 * spectral_shape(omega, omega_p_rad_s, params.gamma) * width);
+            let a = f64::sqrt(2.0 * spectral_shape(omega, omega_p_rad_s, params.gamma) * width);
             power += 0.5 * a * a;
             self.components.push(Component { omega_rad_s: omega, amplitude: a, phase_rad: phase });
         }
         // Validation keeps the peak inside the band, so `power` is positive.
-        let scale = if power > 0.0 { UNIT_STD / libm::sqrt(power) } else { 0.0 };
+        let scale = if power > 0.0 { UNIT_STD / f64::sqrt(power) } else { 0.0 };
         for c in &mut self.components {
             c.amplitude *= scale;
         }
@@ -118,7 +118,7 @@ impl IrregularSea {
 
     /// The standard deviation of s(t) over infinite time, `√(Σ a_k²/2)` (distinct frequencies).
     pub fn unit_std(&self) -> f64 {
-        libm::sqrt(self.components.iter().map(|c| 0.5 * c.amplitude * c.amplitude).sum())
+        f64::sqrt(self.components.iter().map(|c| 0.5 * c.amplitude * c.amplitude).sum())
     }
 }
 

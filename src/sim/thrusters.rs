@@ -204,7 +204,7 @@ impl Thrusters {
             t,
             pinv: wt * inv,
             max_n: Thrusts::from(c.max_n),
-            power_coeff: Thrusts::from(area.map(|a| 1.0 / libm::sqrt(2.0 * RHO_KG_M3 * a))),
+            power_coeff: Thrusts::from(area.map(|a| 1.0 / f64::sqrt(2.0 * RHO_KG_M3 * a))),
             x_m: c.x,
             y_m: c.y,
             direction_rad,
@@ -249,7 +249,7 @@ impl Thrusters {
 
     /// Momentum-theory power of each thruster, P_i = |u_i|^{3/2}/√(2ρA_i) \[W\].
     pub fn power_w(&self, u: &Thrusts) -> Thrusts {
-        u.zip_map(&self.power_coeff, |u, c| c * u.abs() * libm::sqrt(u.abs()))
+        u.zip_map(&self.power_coeff, |u, c| c * u.abs() * f64::sqrt(u.abs()))
     }
 
     /// Whether thruster i is at or beyond its maximum (in `ideal`: the demand a real thruster
@@ -331,7 +331,7 @@ impl ThrusterWindow {
         }
         self.previous = Some(u);
         self.samples += 1;
-        let power = u.zip_map(&self.power_coeff, |u, c| c * u.abs() * libm::sqrt(u.abs()));
+        let power = u.zip_map(&self.power_coeff, |u, c| c * u.abs() * f64::sqrt(u.abs()));
         self.energy_j += power * self.dt_s;
         for i in 0..N_THRUSTERS {
             if u[i].abs() >= self.max_n[i] {
@@ -510,7 +510,7 @@ mod tests {
         let samples: Vec<Sample> =
             (0..n).map(|k| k as f64 * dt).map(|t| sample_at(t, amp * libm::sin(w * t))).collect();
         let m = measure(&th, &samples, from, to, dt);
-        let mean_sin_15 = libm::tgamma(1.25) / (libm::sqrt(std::f64::consts::PI) * libm::tgamma(1.75));
+        let mean_sin_15 = libm::tgamma(1.25) / (f64::sqrt(std::f64::consts::PI) * libm::tgamma(1.75));
         for i in 0..N_THRUSTERS {
             let wear = 2.0 * amp[i] * w / std::f64::consts::PI;
             assert!(
