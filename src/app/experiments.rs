@@ -3,6 +3,7 @@
 
 use egui::{RichText, Ui};
 
+use super::fonts::on_screen;
 use super::{Lab, View};
 use crate::experiments::EXPERIMENTS;
 
@@ -28,8 +29,8 @@ impl View for TryThisView {
             let current = self.open == Some(e.id);
             ui.horizontal_wrapped(|ui| {
                 if ui
-                    .add(egui::Button::new(e.title).selected(current))
-                    .on_hover_text(e.watch)
+                    .add(egui::Button::new(on_screen(e.title)).selected(current))
+                    .on_hover_text(on_screen(e.watch))
                     .accessible_name(format!("Try: {}", e.title))
                     .clicked()
                 {
@@ -41,7 +42,7 @@ impl View for TryThisView {
                 }
             });
             if current {
-                ui.label(RichText::new(e.watch).small());
+                ui.label(RichText::new(on_screen(e.watch)).small());
             }
         }
     }

@@ -20,6 +20,7 @@
 pub mod controls;
 pub mod decimate;
 pub mod experiments;
+pub mod fonts;
 pub mod layout;
 pub mod plots;
 pub mod response_view;
@@ -119,7 +120,7 @@ impl DpLabApp {
             None => (None, None),
         };
         let (ui_state, session, notice) = state::restore(ui, scenario);
-        install_fonts(&cc.egui_ctx);
+        fonts::install(&cc.egui_ctx);
         let mut app = Self::build(Rc::new(RefCell::new(session)), ui_state);
         app.apply_speed();
         app.notice = notice;
@@ -133,7 +134,7 @@ impl DpLabApp {
     /// The app over an existing session (tests, embedding), keeping its speed; nothing is
     /// restored.
     pub fn from_session(cc: &eframe::CreationContext<'_>, session: SharedSession) -> Self {
-        install_fonts(&cc.egui_ctx);
+        fonts::install(&cc.egui_ctx);
         let mut ui_state = UiState::default();
         if let Ok(s) = session.try_borrow() {
             ui_state.sync_from(&s);
@@ -230,18 +231,6 @@ impl DpLabApp {
     pub fn enable_frame_stats(&mut self) {
         self.stats = Some(FrameStats::default());
     }
-}
-
-/// Adds the bundled monospace font (Hack) as a fallback of the proportional one: it has the
-/// symbols the UI uses (ỹ, arrows, ▶, ■) that the default Ubuntu font lacks, and costs nothing
-/// since egui bundles it anyway.
-pub fn install_fonts(ctx: &egui::Context) {
-    let mut fonts = egui::FontDefinitions::default();
-    let mono = fonts.families.get(&egui::FontFamily::Monospace).and_then(|f| f.first()).cloned();
-    if let (Some(mono), Some(prop)) = (mono, fonts.families.get_mut(&egui::FontFamily::Proportional)) {
-        prop.push(mono);
-    }
-    ctx.set_fonts(fonts);
 }
 
 /// Reset all (PhET's reset-all): `paper1`, 1×, default UI state, no refused edits, no notice.
@@ -457,7 +446,8 @@ fn status_ui(ui: &mut Ui, session: &mut Session, notice: &mut Option<String>) {
     if !session.notice().is_empty() {
         let n = session.notice().to_string();
         ui.horizontal_wrapped(|ui| {
-            ui.label(RichText::new(n).color(controls::ERROR_RED)).accessible_name("link notice");
+            ui.label(RichText::new(fonts::on_screen(&n)).color(controls::ERROR_RED))
+                .accessible_name("link notice");
             if ui.small_button("dismiss").accessible_name("dismiss link notice").clicked() {
                 session.set_notice("");
             }

@@ -420,7 +420,7 @@ impl Share {
     pub fn message_ui(&mut self, ui: &mut Ui) {
         let Some((text, error)) = self.message.clone() else { return };
         ui.horizontal_wrapped(|ui| {
-            let text = RichText::new(text);
+            let text = RichText::new(super::fonts::on_screen(&text));
             ui.label(if error { text.color(ERROR_RED) } else { text });
             if ui.small_button("dismiss").accessible_name("dismiss export message").clicked() {
                 self.message = None;

@@ -119,7 +119,7 @@ impl Edits {
     /// Shows the refused edit's message (red) with a button to go back to the current value.
     fn error_ui(&mut self, ui: &mut Ui, key: Key) {
         if let Some(err) = self.error(key) {
-            let err = err.to_string();
+            let err = super::fonts::on_screen(err).into_owned();
             // Wrap to a fixed width: inside a grid the cell would otherwise grow the whole panel.
             ui.scope(|ui| {
                 ui.set_max_width(ERROR_WIDTH);

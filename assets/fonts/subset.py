@@ -1,0 +1,92 @@
+#!/usr/bin/env python3
+"""Makes the app's fonts: egui 0.37's bundled Ubuntu-Light and Hack, subset to what DP Lab can show.
+
+    pip install fonttools==4.69.1 && python3 assets/fonts/subset.py
+
+Reads the originals from the epaint_default_fonts 0.37.0 crate in ~/.cargo/registry (or from the
+folder given as the first argument; the project no longer depends on that crate, so fetch it
+once, e.g. from a checkout before issue 12 with `cargo fetch`) and writes assets/fonts/{Ubuntu-Light,Hack-Regular}-subset.ttf. Kept: the Unicode
+blocks below (the Latin, Greek, punctuation, super/subscripts, arrows, mathematical, technical and
+geometric symbols the app's text, numbers and units are made of, and what egui's own widgets draw:
+… ⏴⏵⏶⏷ ⌃⌘⌥⇧), plus every non-ASCII character of a string or char literal in src/ (so that a new
+label's symbol is not forgotten; tests/fonts.rs checks that each is drawn), with their OpenType
+layout features and the TrueType hinting (egui hints by default: the glyphs render as before).
+
+The Ubuntu Font Licence 1.0 (UFL.txt, §(c)) asks a Modified Version that is not Substantially
+Changed to keep its name with "derivative X" appended: the subset's names read "Ubuntu Light
+derivative DP Lab". Hack (MIT, with the Bitstream Vera licence for its Vera-derived glyphs,
+Hack-Regular.txt) keeps its name, which has neither "Bitstream" nor "Vera".
+"""
+import glob
+import os
+import re
+import sys
+
+from fontTools import subset
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+BLOCKS = [
+    (0x0020, 0x007E),  # Basic Latin
+    (0x00A0, 0x00FF),  # Latin-1 Supplement
+    (0x0100, 0x017F),  # Latin Extended-A
+    (0x0370, 0x03FF),  # Greek and Coptic
+    (0x1E00, 0x1EFF),  # Latin Extended Additional (ỹ)
+    (0x2000, 0x206F),  # General Punctuation
+    (0x2070, 0x209F),  # Superscripts and Subscripts
+    (0x20A0, 0x20CF),  # Currency Symbols
+    (0x2100, 0x214F),  # Letterlike Symbols
+    (0x2190, 0x21FF),  # Arrows
+    (0x2200, 0x22FF),  # Mathematical Operators
+    (0x2300, 0x23FF),  # Miscellaneous Technical (egui: ⌃ ⌘ ⌥ ⏴ ⏵ ⏶ ⏷)
+    (0x25A0, 0x25FF),  # Geometric Shapes (■ ▶ ● ◠ ◯)
+    (0xFFFD, 0xFFFD),  # Replacement character
+]
+
+
+def source_chars():
+    """Every non-ASCII character in a string or char literal of src/ (comments skipped)."""
+    found = set()
+    literal = re.compile(r'"(?:[^"\\]|\\.)*"|\'(?:[^\'\\\n]|\\.)\'', re.S)
+    for path in glob.glob(os.path.join(ROOT, "src", "**", "*.rs"), recursive=True):
+        with open(path, encoding="utf-8") as f:
+            code = "\n".join(re.sub(r"^\s*//.*$", "", line) for line in f.read().split("\n"))
+        for m in literal.finditer(code):
+            found.update(ord(c) for c in m.group(0) if ord(c) > 0x7F)
+    return found
+
+
+def derivative(font):
+    """Appends "derivative DP Lab" to the family, full, unique and PostScript names (UFL §(c))."""
+    for rec in font["name"].names:
+        if rec.nameID in (1, 3, 4, 16):
+            rec.string = rec.toUnicode() + " derivative DP Lab"
+        elif rec.nameID == 6:
+            rec.string = rec.toUnicode() + "-derivative-DPLab"
+
+
+def main():
+    crates = sys.argv[1:] or glob.glob(
+        os.path.expanduser("~/.cargo/registry/src/*/epaint_default_fonts-0.37.0/fonts"))
+    if not crates:
+        sys.exit("epaint_default_fonts-0.37.0 is not in ~/.cargo/registry: give its fonts/ folder")
+    unicodes = {u for lo, hi in BLOCKS for u in range(lo, hi + 1)} | source_chars()
+    for name in ["Ubuntu-Light", "Hack-Regular"]:
+        options = subset.Options()
+        options.layout_features = ["*"]
+        options.notdef_outline = True
+        options.name_IDs = ["*"]
+        options.name_languages = ["*"]
+        font = subset.load_font(os.path.join(crates[0], name + ".ttf"), options)
+        sub = subset.Subsetter(options)
+        sub.populate(unicodes=unicodes)
+        sub.subset(font)
+        if name == "Ubuntu-Light":
+            derivative(font)
+        out = os.path.join(HERE, name + "-subset.ttf")
+        subset.save_font(font, out, options)
+        print(f"{out}: {len(font.getBestCmap())} characters, {os.path.getsize(out)} bytes")
+
+
+if __name__ == "__main__":
+    main()

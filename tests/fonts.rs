@@ -1,0 +1,152 @@
+//! The app's subset fonts (src/app/fonts.rs, assets/fonts/) draw every character the app can
+//! show: each non-ASCII character of a string or char literal in src/ (comments skipped), as the
+//! screen shows it (`fonts::on_screen`), and what egui's own widgets draw. A character missing
+//! from both fonts would be a box ("tofu") on screen; egui_kittest's GUI tests also panic on one,
+//! but only for the text they happen to draw.
+#![cfg(all(feature = "gui", not(target_arch = "wasm32")))]
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+use dp_lab::app::fonts;
+use egui::FontId;
+use egui::epaint::text::{Fonts, TextOptions};
+
+/// Non-ASCII characters of the string and char literals of a Rust file, with a line they are on.
+fn literal_chars(text: &str, found: &mut BTreeMap<char, String>, file: &str) {
+    let chars: Vec<char> = text.chars().collect();
+    let (mut i, mut line) = (0, 1);
+    let mut note = |c: char, line: usize| {
+        if !c.is_ascii() {
+            found.entry(c).or_insert_with(|| format!("{file}:{line}"));
+        }
+    };
+    while i < chars.len() {
+        let c = chars[i];
+        let next = chars.get(i + 1).copied();
+        match c {
+            '\n' => line += 1,
+            '/' if next == Some('/') => {
+                while i < chars.len() && chars[i] != '\n' {
+                    i += 1;
+                }
+                continue;
+            }
+            '/' if next == Some('*') => {
+                while i + 1 < chars.len() && !(chars[i] == '*' && chars[i + 1] == '/') {
+                    line += usize::from(chars[i] == '\n');
+                    i += 1;
+                }
+                i += 2;
+                continue;
+            }
+            'r' if next == Some('"') || next == Some('#') => {
+                // A raw string r"…" or r#"…"# (or an identifier ending in r: then no quote follows).
+                let mut j = i + 1;
+                let mut hashes = 0;
+                while chars.get(j) == Some(&'#') {
+                    hashes += 1;
+                    j += 1;
+                }
+                if chars.get(j) == Some(&'"') && (i == 0 || !chars[i - 1].is_alphanumeric()) {
+                    j += 1;
+                    let close: Vec<char> =
+                        std::iter::once('"').chain(std::iter::repeat_n('#', hashes)).collect();
+                    while j < chars.len() && !chars[j..].starts_with(&close) {
+                        line += usize::from(chars[j] == '\n');
+                        note(chars[j], line);
+                        j += 1;
+                    }
+                    i = j + close.len();
+                    continue;
+                }
+            }
+            '"' => {
+                i += 1;
+                while i < chars.len() && chars[i] != '"' {
+                    if chars[i] == '\\' {
+                        i += 1;
+                    }
+                    line += usize::from(chars.get(i) == Some(&'\n'));
+                    if let Some(&c) = chars.get(i) {
+                        note(c, line);
+                    }
+                    i += 1;
+                }
+            }
+            '\'' => {
+                // A char literal ('→', '\n'); a lifetime ('a) has no closing quote two chars on.
+                if next != Some('\\') && chars.get(i + 2) == Some(&'\'') {
+                    if let Some(c) = next {
+                        note(c, line);
+                    }
+                    i += 3;
+                    continue;
+                }
+            }
+            _ => {}
+        }
+        i += 1;
+    }
+}
+
+fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
+    for entry in std::fs::read_dir(dir).expect("read src/") {
+        let path = entry.expect("entry").path();
+        if path.is_dir() {
+            rust_files(&path, out);
+        } else if path.extension().is_some_and(|e| e == "rs") {
+            out.push(path);
+        }
+    }
+}
+
+#[test]
+fn the_fonts_draw_every_character_of_the_apps_text() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut files = Vec::new();
+    rust_files(&root.join("src"), &mut files);
+    let mut found = BTreeMap::new();
+    for f in &files {
+        let text = std::fs::read_to_string(f).expect("read");
+        let name = f.strip_prefix(root).unwrap_or(f).display().to_string();
+        literal_chars(&text, &mut found, &name);
+    }
+    assert!(
+        found.contains_key(&'ω') && found.contains_key(&'≤'),
+        "the scan finds the app's symbols: {found:?}"
+    );
+    // What egui's widgets draw themselves (elided text, drag values, the degree sign).
+    for c in ['…', '−', '×', '°', '\u{2009}'] {
+        found.entry(c).or_insert_with(|| "egui".into());
+    }
+
+    let mut fonts = Fonts::new(TextOptions::default(), fonts::definitions());
+    let mut missing = Vec::new();
+    for (c, at) in &found {
+        if c.is_control() {
+            continue;
+        }
+        for shown in fonts::on_screen(&c.to_string()).chars() {
+            for font in [FontId::proportional(14.0), FontId::monospace(14.0)] {
+                if !fonts.has_glyph(&font, shown) {
+                    missing.push(format!("{c:?} (U+{:04X}, {at}) in {:?}", shown as u32, font.family));
+                }
+            }
+        }
+    }
+    assert!(missing.is_empty(), "no glyph for:\n{}", missing.join("\n"));
+}
+
+#[test]
+fn the_replaced_characters_are_really_missing_and_the_rest_are_kept() {
+    let mut fonts = Fonts::new(TextOptions::default(), fonts::definitions());
+    let prop = FontId::proportional(14.0);
+    for (c, _) in fonts::REPLACED {
+        assert!(!fonts.has_glyph(&prop, c), "{c:?} is in the fonts now: drop it from REPLACED");
+    }
+    // The blocks the subset keeps (assets/fonts/subset.py): Latin, Greek, arrows, operators.
+    for c in ['A', 'é', 'ŷ', 'Ω', 'ψ', 'ỹ', '—', '⁻', '→', '↺', '∫', '≤', '■', '▶'] {
+        assert!(fonts.has_glyph(&prop, c), "{c:?} is missing");
+    }
+}
