@@ -372,7 +372,7 @@ fn a_saved_scenario_that_no_longer_validates_falls_back_to_paper1_with_a_notice(
     let mut bad = dp_lab::sim::ScenarioConfig::paper2();
     bad.estimator.h = 4.03;
     let mut storage = MemoryStorage::default();
-    eframe::set_value(&mut storage, SCENARIO_KEY, &bad);
+    dp_lab::app::state::store(&mut storage, SCENARIO_KEY, &bad);
     let mut h = app_from(&storage);
     steps(&mut h, 1);
     assert_eq!(h.state().session().borrow().sim().config().name, "paper1");
@@ -380,7 +380,7 @@ fn a_saved_scenario_that_no_longer_validates_falls_back_to_paper1_with_a_notice(
 
     // Garbage in the store is no saved scenario at all.
     let mut storage = MemoryStorage::default();
-    storage.0.insert(SCENARIO_KEY.to_string(), "not ron".to_string());
+    storage.0.insert(SCENARIO_KEY.to_string(), "not json".to_string());
     let mut h = app_from(&storage);
     steps(&mut h, 1);
     assert_eq!(h.state().session().borrow().sim().config().name, "paper1");

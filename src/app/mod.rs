@@ -116,7 +116,7 @@ impl DpLabApp {
     /// validate or nothing was saved).
     pub fn new(cc: &eframe::CreationContext<'_>) -> Self {
         let (ui, scenario) = match cc.storage {
-            Some(s) => (eframe::get_value(s, state::UI_STATE_KEY), eframe::get_value(s, state::SCENARIO_KEY)),
+            Some(s) => (state::load(s, state::UI_STATE_KEY), state::load(s, state::SCENARIO_KEY)),
             None => (None, None),
         };
         let (ui_state, session, notice) = state::restore(ui, scenario);
@@ -658,9 +658,9 @@ impl eframe::App for DpLabApp {
     }
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
-        eframe::set_value(storage, state::UI_STATE_KEY, &self.ui_state);
+        state::store(storage, state::UI_STATE_KEY, &self.ui_state);
         if let Ok(s) = self.session.try_borrow() {
-            eframe::set_value(storage, state::SCENARIO_KEY, s.sim().config());
+            state::store(storage, state::SCENARIO_KEY, s.sim().config());
         }
     }
 }

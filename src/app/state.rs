@@ -150,6 +150,31 @@ pub fn restore(ui: Option<UiState>, scenario: Option<ScenarioConfig>) -> (UiStat
     (ui, session, note)
 }
 
+/// Reads a value saved by [`store`]: JSON text in the app's storage (the browser's local storage,
+/// natively eframe's file). `None` if there is none or it does not parse (then the defaults hold).
+///
+/// JSON rather than eframe's RON (`eframe::get_value`): serde_json is in the page anyway (the
+/// state report of `window.dpLab`), and eframe's `persistence` feature, which brings RON and the
+/// serialisation of egui's own memory, is off on the web (about 0.4 MB of code).
+pub fn load<T: serde::de::DeserializeOwned>(storage: &dyn eframe::Storage, key: &str) -> Option<T> {
+    let text = storage.get_string(key)?;
+    match serde_json::from_str(&text) {
+        Ok(value) => Some(value),
+        Err(e) => {
+            log::warn!("the saved {key} does not parse ({e}); using the defaults");
+            None
+        }
+    }
+}
+
+/// Saves a value as JSON text under `key` (see [`load`]).
+pub fn store<T: Serialize>(storage: &mut dyn eframe::Storage, key: &str, value: &T) {
+    match serde_json::to_string(value) {
+        Ok(text) => storage.set_string(key, text),
+        Err(e) => log::warn!("could not save {key}: {e}"),
+    }
+}
+
 /// A session on [`DEFAULT_PRESET`].
 pub fn default_session() -> Session {
     // paper1 is a constant that the core's tests validate; failing here is a bug, not user input.
@@ -182,6 +207,20 @@ mod tests {
         let (_, s, note) = restore(None, Some(good));
         assert_eq!(s.sim().config().name, "mine");
         assert!(note.is_none());
+    }
+
+    #[test]
+    fn the_presets_and_the_ui_state_survive_the_saved_text() {
+        for name in ["paper1", "paper2", "jonswap"] {
+            let c = ScenarioConfig::preset(name).expect("preset");
+            let text = serde_json::to_string(&c).expect("to JSON");
+            let back: ScenarioConfig = serde_json::from_str(&text).expect("from JSON");
+            assert_eq!(back, c, "{name}");
+        }
+        let ui = UiState { speed_index: 3, paused: true, window: TimeWindow::All, ..UiState::default() };
+        let back: UiState =
+            serde_json::from_str(&serde_json::to_string(&ui).expect("to JSON")).expect("from JSON");
+        assert_eq!(back, ui);
     }
 
     #[test]
