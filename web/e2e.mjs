@@ -38,9 +38,11 @@
 //     compact one, the Run/Pause button is ≥ 40 px high and a touch tap on it pauses and resumes,
 //     the plots are redrawn while running (web/out/tablet-*.png).
 //
-// Timings are reported, never checked. Writes web/out/web.png, web/out/web-dynamical.png and
-// web/out/e2e.json (every figure, the fuzz refusals and failures, the soak samples); with
-// UPDATE_SCREENSHOTS=1 also copies web.png to assets/screenshot-web.png (the README's picture).
+// Timings are reported, never checked (load_s: navigation to a working window.dpLab;
+// first_frame_s: navigation to the end of the first frame, the app's performance.mark). Writes
+// web/out/web.png, web/out/web-dynamical.png and web/out/e2e.json (every figure, the fuzz
+// refusals and failures, the soak samples); with UPDATE_SCREENSHOTS=1 also copies web.png to
+// assets/screenshot-web.png (the README's picture).
 // Exit code 0 = all checks passed.
 
 import { chromium } from 'playwright-core';
@@ -472,6 +474,14 @@ async function mainCheck(browser) {
     .waitForFunction(() => !document.getElementById('loading_text'), null, { timeout: LOAD_TIMEOUT })
     .then(() => true, () => false);
   check(gone, 'the loading message was removed');
+  // The first drawn frame: src/app/mod.rs marks the end of the first frame's ui() (eframe paints
+  // it in the same animation frame); its startTime counts from the navigation.
+  const firstFrame = await page
+    .waitForFunction(() => performance.getEntriesByName('dp-lab-first-frame').length > 0, null, { timeout: LOAD_TIMEOUT })
+    .then(() => page.evaluate(() => performance.getEntriesByName('dp-lab-first-frame')[0].startTime / 1000), () => null);
+  if (check(firstFrame !== null, `the first frame is drawn ${firstFrame?.toFixed?.(2)} s after navigation (performance.mark dp-lab-first-frame)`)) {
+    measured.first_frame_s = firstFrame;
+  }
   const ov0 = await overlay(page);
   check(ov0.exists && !ov0.visible, `the error overlay #dp_fault is in the page and hidden (${JSON.stringify(ov0)})`);
 
@@ -1307,7 +1317,7 @@ async function main() {
   measured.failed = failed;
   fs.writeFileSync(path.join(OUT, 'e2e.json'), JSON.stringify(measured, null, 2) + '\n');
   const soak = measured.soak && { ...measured.soak, samples: measured.soak.samples.length };
-  log(`measured: ${JSON.stringify({ load_s: measured.load_s, raf_per_s: measured.raf_per_s, wasm_steps_per_s: measured.wasm_steps_per_s, t_advance: measured.t_advance, ratio: measured.ratio })}`);
+  log(`measured: ${JSON.stringify({ load_s: measured.load_s, first_frame_s: measured.first_frame_s, raf_per_s: measured.raf_per_s, wasm_steps_per_s: measured.wasm_steps_per_s, t_advance: measured.t_advance, ratio: measured.ratio })}`);
   if (measured.fuzz) {
     const f = measured.fuzz;
     log(`fuzz: ${JSON.stringify({ calls: f.calls, refusals: f.refusals, accepted: f.accepted, restarts: f.restarts, wall_s: f.wall_s, problems: Object.fromEntries(Object.entries(f.problems).map(([k, v]) => [k, v.length])) })}`);

@@ -233,6 +233,19 @@ impl DpLabApp {
     }
 }
 
+/// `performance.mark("dp-lab-first-frame")` once per page, at the end of the first frame's `ui()`
+/// (eframe paints it right after, in the same animation frame): `web/e2e.mjs` reads its time since
+/// navigation as `first_frame_s`.
+#[cfg(target_arch = "wasm32")]
+fn mark_first_frame() {
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    ONCE.call_once(|| {
+        if let Some(p) = web_sys::window().and_then(|w| w.performance()) {
+            let _ = p.mark("dp-lab-first-frame");
+        }
+    });
+}
+
 /// Reset all (PhET's reset-all): `paper1`, 1×, default UI state, no refused edits, no notice.
 /// The saved state follows at the next save, and on the web the address bar at the next frame.
 fn reset_to_defaults(
@@ -655,6 +668,8 @@ impl eframe::App for DpLabApp {
             self.fault = Some(msg);
             ui.ctx().request_repaint();
         }
+        #[cfg(target_arch = "wasm32")]
+        mark_first_frame();
     }
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
