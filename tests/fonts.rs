@@ -74,15 +74,13 @@ fn literal_chars(text: &str, found: &mut BTreeMap<char, String>, file: &str) {
                     i += 1;
                 }
             }
-            '\'' => {
-                // A char literal ('→', '\n'); a lifetime ('a) has no closing quote two chars on.
-                if next != Some('\\') && chars.get(i + 2) == Some(&'\'') {
-                    if let Some(c) = next {
-                        note(c, line);
-                    }
-                    i += 3;
-                    continue;
+            // A char literal ('→'; not '\n'); a lifetime ('a) has no closing quote two chars on.
+            '\'' if next != Some('\\') && chars.get(i + 2) == Some(&'\'') => {
+                if let Some(c) = next {
+                    note(c, line);
                 }
+                i += 3;
+                continue;
             }
             _ => {}
         }
