@@ -20,6 +20,7 @@
 pub mod controls;
 pub mod decimate;
 pub mod experiments;
+pub mod fonts;
 pub mod layout;
 pub mod plots;
 pub mod response_view;
@@ -115,11 +116,11 @@ impl DpLabApp {
     /// validate or nothing was saved).
     pub fn new(cc: &eframe::CreationContext<'_>) -> Self {
         let (ui, scenario) = match cc.storage {
-            Some(s) => (eframe::get_value(s, state::UI_STATE_KEY), eframe::get_value(s, state::SCENARIO_KEY)),
+            Some(s) => (state::load(s, state::UI_STATE_KEY), state::load(s, state::SCENARIO_KEY)),
             None => (None, None),
         };
         let (ui_state, session, notice) = state::restore(ui, scenario);
-        install_fonts(&cc.egui_ctx);
+        fonts::install(&cc.egui_ctx);
         let mut app = Self::build(Rc::new(RefCell::new(session)), ui_state);
         app.apply_speed();
         app.notice = notice;
@@ -133,7 +134,7 @@ impl DpLabApp {
     /// The app over an existing session (tests, embedding), keeping its speed; nothing is
     /// restored.
     pub fn from_session(cc: &eframe::CreationContext<'_>, session: SharedSession) -> Self {
-        install_fonts(&cc.egui_ctx);
+        fonts::install(&cc.egui_ctx);
         let mut ui_state = UiState::default();
         if let Ok(s) = session.try_borrow() {
             ui_state.sync_from(&s);
@@ -232,16 +233,17 @@ impl DpLabApp {
     }
 }
 
-/// Adds the bundled monospace font (Hack) as a fallback of the proportional one: it has the
-/// symbols the UI uses (ỹ, arrows, ▶, ■) that the default Ubuntu font lacks, and costs nothing
-/// since egui bundles it anyway.
-pub fn install_fonts(ctx: &egui::Context) {
-    let mut fonts = egui::FontDefinitions::default();
-    let mono = fonts.families.get(&egui::FontFamily::Monospace).and_then(|f| f.first()).cloned();
-    if let (Some(mono), Some(prop)) = (mono, fonts.families.get_mut(&egui::FontFamily::Proportional)) {
-        prop.push(mono);
-    }
-    ctx.set_fonts(fonts);
+/// `performance.mark("dp-lab-first-frame")` once per page, at the end of the first frame's `ui()`
+/// (eframe paints it right after, in the same animation frame): `web/e2e.mjs` reads its time since
+/// navigation as `first_frame_s`.
+#[cfg(target_arch = "wasm32")]
+fn mark_first_frame() {
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    ONCE.call_once(|| {
+        if let Some(p) = web_sys::window().and_then(|w| w.performance()) {
+            let _ = p.mark("dp-lab-first-frame");
+        }
+    });
 }
 
 /// Reset all (PhET's reset-all): `paper1`, 1×, default UI state, no refused edits, no notice.
@@ -457,7 +459,8 @@ fn status_ui(ui: &mut Ui, session: &mut Session, notice: &mut Option<String>) {
     if !session.notice().is_empty() {
         let n = session.notice().to_string();
         ui.horizontal_wrapped(|ui| {
-            ui.label(RichText::new(n).color(controls::ERROR_RED)).accessible_name("link notice");
+            ui.label(RichText::new(fonts::on_screen(&n)).color(controls::ERROR_RED))
+                .accessible_name("link notice");
             if ui.small_button("dismiss").accessible_name("dismiss link notice").clicked() {
                 session.set_notice("");
             }
@@ -665,12 +668,14 @@ impl eframe::App for DpLabApp {
             self.fault = Some(msg);
             ui.ctx().request_repaint();
         }
+        #[cfg(target_arch = "wasm32")]
+        mark_first_frame();
     }
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
-        eframe::set_value(storage, state::UI_STATE_KEY, &self.ui_state);
+        state::store(storage, state::UI_STATE_KEY, &self.ui_state);
         if let Ok(s) = self.session.try_borrow() {
-            eframe::set_value(storage, state::SCENARIO_KEY, s.sim().config());
+            state::store(storage, state::SCENARIO_KEY, s.sim().config());
         }
     }
 }

@@ -9,6 +9,8 @@ mod common;
 
 mod cli;
 mod cli_hostile;
+#[cfg(feature = "gui")]
+mod fonts;
 mod frequency_response;
 mod golden;
 #[cfg(feature = "gui")]
