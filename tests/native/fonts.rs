@@ -4,7 +4,6 @@
 //! from both fonts would be a box ("tofu") on screen; egui_kittest's GUI tests also panic on one,
 //! but only for the text they happen to draw.
 
-
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
