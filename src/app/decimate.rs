@@ -52,32 +52,16 @@ impl<const N: usize> Decimator<N> {
     /// Adds the values of the `N` signals at time `t` (times must not decrease). Non-finite values
     /// are skipped for their signal's min/max (they cannot be drawn).
     pub fn push(&mut self, t: f64, values: [f64; N]) {
-        let c = ((t - self.lo) * self.per_column).floor();
-        // Samples left or right of the range still go to the first or last column: a line must
-        // reach the plot's edge.
-        let c = if c.is_finite() { c.clamp(0.0, (self.columns - 1) as f64) as usize } else { 0 };
-        if self.column != Some(c) {
-            self.flush();
-            self.column = Some(c);
-            for (b, v) in self.buckets.iter_mut().zip(values) {
-                *b = Bucket { min: [t, v], max: [t, v] };
-            }
-            return;
-        }
-        for (b, v) in self.buckets.iter_mut().zip(values) {
-            if v < b.min[1] || !b.min[1].is_finite() {
-                b.min = [t, v];
-            }
-            if v > b.max[1] || !b.max[1].is_finite() {
-                b.max = [t, v];
-            }
-        }
+        let points = values.map(|v| [t, v]);
+        self.push_block(t, &points, &points);
     }
 
     /// Adds a block of samples starting at time `t`, by each signal's extremes (with their
-    /// times). Same rules as [`push`](Self::push): the block belongs to the column of `t`.
+    /// times): the block belongs to the column of `t`, and non-finite extremes never win.
     pub fn push_block(&mut self, t: f64, min: &[[f64; 2]; N], max: &[[f64; 2]; N]) {
         let c = ((t - self.lo) * self.per_column).floor();
+        // Samples left or right of the range still go to the first or last column: a line must
+        // reach the plot's edge.
         let c = if c.is_finite() { c.clamp(0.0, (self.columns - 1) as f64) as usize } else { 0 };
         if self.column != Some(c) {
             self.flush();
