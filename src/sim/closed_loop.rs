@@ -164,20 +164,14 @@ impl ClosedLoop {
         let tau = tau_dp + tau_f;
         // The vessel and the observer get what the thrusters give: τ itself in `ideal`, T u with
         // each thrust clipped in `limited` (the same τ for both, so it still cancels in spec §2).
-        let (u, demand, tau_applied) = match (held.thrust, self.thrusters.model) {
-            (Some(u), _) => {
-                let demand = if OUTPUTS { self.demand(&tau) } else { Thrusts::zeros() };
-                (u, demand, self.thrusters.tau_of(&u))
-            }
-            (None, ThrusterModel::Ideal) if !OUTPUTS => (Thrusts::zeros(), Thrusts::zeros(), tau),
-            (None, ThrusterModel::Ideal) => {
-                let demand = self.demand(&tau);
-                (demand, demand, tau)
-            }
-            (None, ThrusterModel::Limited) => {
-                let demand = self.demand(&tau);
-                (demand, demand, self.thrusters.tau_of(&demand))
-            }
+        // The command is needed for the logged outputs, and for the τ of `limited` thrusters
+        // that follow it within the step; otherwise (RK4 stages 2–4) it is skipped.
+        let follows_command = held.thrust.is_none() && matches!(self.thrusters.model, ThrusterModel::Limited);
+        let demand = if OUTPUTS || follows_command { self.demand(&tau) } else { Thrusts::zeros() };
+        let (u, tau_applied) = match (held.thrust, self.thrusters.model) {
+            (Some(u), _) => (u, self.thrusters.tau_of(&u)),
+            (None, ThrusterModel::Ideal) => (demand, tau),
+            (None, ThrusterModel::Limited) => (demand, self.thrusters.tau_of(&demand)),
         };
 
         let mut dx = State::zeros();
