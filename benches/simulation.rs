@@ -1,10 +1,13 @@
 //! Criterion benchmarks of the core: one tuning (F* and β, μ), one simulation step with re-tuning,
-//! and the whole `paper1` run (20 000 steps, re-tuned every step, no CSV).
+//! and the whole `paper1` run (20 000 steps, re-tuned every step, no CSV), bare and as the page
+//! runs it (a `Session`, with its history: the native figure that `web/e2e.mjs`'s
+//! `wasm_steps_per_s` is compared with).
 #![allow(missing_docs)] // criterion_group! generates an undocumented pub fn
 
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
+use dp_lab::session::Session;
 use dp_lab::sim::closed_loop::ClosedLoop;
 use dp_lab::sim::tuning::tune_at;
 use dp_lab::sim::{ScenarioConfig, Simulation};
@@ -41,6 +44,14 @@ fn whole_run(c: &mut Criterion) {
             })
             .expect("run");
             black_box(sim.omega_hat())
+        })
+    });
+    // What `new DpLab(); lab.step(20000)` does in the page (web/e2e.mjs): a fresh paper1 session,
+    // its history ring and fit windows included.
+    group.bench_function("session: DpLab::new + step(20000), as in the page", |b| {
+        b.iter(|| {
+            let mut session = Session::preset("paper1").expect("paper1");
+            black_box(session.steps(20_000))
         })
     });
     group.finish();

@@ -37,6 +37,7 @@ pub mod experiments;
 pub mod export;
 pub mod link;
 pub mod session;
-pub mod sim;
+/// The simulation core, the crate `dp-lab-core` (crates/dp-lab-core): no GUI, IO or clock.
+pub use dp_lab_core as sim;
 #[cfg(target_arch = "wasm32")]
 pub mod web_api;

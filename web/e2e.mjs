@@ -508,24 +508,38 @@ async function mainCheck(browser) {
       }),
   );
 
-  // The core's speed in this browser, on a separate session (trunk exposes the wasm-bindgen
-  // exports as window.wasmBindings): a whole paper1 run of 20 000 steps (speed reported only).
-  const bench = await page.evaluate(() => {
+  // The core's speed in this browser, on separate sessions (trunk exposes the wasm-bindgen
+  // exports as window.wasmBindings): whole paper1 runs of 20 000 steps (speed reported only, never
+  // checked). The first run is partly in V8's baseline compiler (Liftoff) until its optimising
+  // tier has compiled the hot functions; the figure compared with native (criterion, warmed up
+  // too) is the median of the runs after it.
+  const BENCH_RUNS = 7;
+  const bench = await page.evaluate((runs) => {
     const B = window.wasmBindings;
     if (!B || typeof B.DpLab !== 'function') return null;
-    const lab = new B.DpLab();
-    const t0 = performance.now();
-    const n = lab.step(20000);
-    const ms = performance.now() - t0;
-    const st = JSON.parse(lab.state());
-    lab.free();
-    return { steps: n, ms, t: st.t, error: st.error };
-  });
+    const out = [];
+    for (let i = 0; i < runs; i++) {
+      const lab = new B.DpLab();
+      const t0 = performance.now();
+      const n = lab.step(20000);
+      const ms = performance.now() - t0;
+      const st = JSON.parse(lab.state());
+      lab.free();
+      out.push({ steps: n, ms, t: st.t, error: st.error });
+    }
+    return out;
+  }, BENCH_RUNS);
   if (check(bench !== null, 'window.wasmBindings.DpLab is there (a stand-alone API)')) {
-    measured.wasm_steps_per_s = (bench.steps / bench.ms) * 1000;
+    const rate = (r) => (r.steps / r.ms) * 1000;
+    const warm = bench.slice(1).map(rate).sort((a, b) => a - b);
+    measured.wasm_steps_per_s_first = rate(bench[0]);
+    measured.wasm_steps_per_s = warm[Math.floor(warm.length / 2)];
+    measured.wasm_run_ms = bench.map((r) => Number(r.ms.toFixed(1)));
     check(
-      bench.steps === 20000 && Math.abs(bench.t - 1000) < 1e-6 && !bench.error,
-      `a stand-alone paper1 run takes 20 000 steps to t = ${bench.t} s (${bench.ms.toFixed(0)} ms: ${measured.wasm_steps_per_s.toFixed(0)} steps/s)`,
+      bench.every((r) => r.steps === 20000 && Math.abs(r.t - 1000) < 1e-6 && !r.error),
+      `${BENCH_RUNS} stand-alone paper1 runs take 20 000 steps each to t = 1000 s ` +
+        `(${measured.wasm_run_ms.join(', ')} ms: first ${measured.wasm_steps_per_s_first.toFixed(0)} ` +
+        `steps/s, then a median of ${measured.wasm_steps_per_s.toFixed(0)} steps/s)`,
     );
   }
 
@@ -1317,7 +1331,7 @@ async function main() {
   measured.failed = failed;
   fs.writeFileSync(path.join(OUT, 'e2e.json'), JSON.stringify(measured, null, 2) + '\n');
   const soak = measured.soak && { ...measured.soak, samples: measured.soak.samples.length };
-  log(`measured: ${JSON.stringify({ load_s: measured.load_s, first_frame_s: measured.first_frame_s, raf_per_s: measured.raf_per_s, wasm_steps_per_s: measured.wasm_steps_per_s, t_advance: measured.t_advance, ratio: measured.ratio })}`);
+  log(`measured: ${JSON.stringify({ load_s: measured.load_s, first_frame_s: measured.first_frame_s, raf_per_s: measured.raf_per_s, wasm_steps_per_s_first: measured.wasm_steps_per_s_first, wasm_steps_per_s: measured.wasm_steps_per_s, t_advance: measured.t_advance, ratio: measured.ratio })}`);
   if (measured.fuzz) {
     const f = measured.fuzz;
     log(`fuzz: ${JSON.stringify({ calls: f.calls, refusals: f.refusals, accepted: f.accepted, restarts: f.restarts, wall_s: f.wall_s, problems: Object.fromEntries(Object.entries(f.problems).map(([k, v]) => [k, v.length])) })}`);

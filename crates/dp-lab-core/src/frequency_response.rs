@@ -145,9 +145,9 @@ mod tests {
     use nalgebra::Vector3;
 
     use super::*;
-    use crate::sim::ScenarioConfig;
-    use crate::sim::closed_loop::{Held, State};
-    use crate::sim::waves::WaveSegment;
+    use crate::ScenarioConfig;
+    use crate::closed_loop::{Held, State};
+    use crate::waves::WaveSegment;
 
     fn model() -> ClosedLoop {
         ClosedLoop::from_config(&ScenarioConfig::paper1()).expect("model")

@@ -147,7 +147,7 @@ impl FitWindow {
     }
 
     /// Adds a sample if it lies in the window.
-    pub fn add(&mut self, s: &crate::sim::Sample) {
+    pub fn add(&mut self, s: &crate::Sample) {
         if self.contains(s.t) {
             self.fit.add(s.t, s.wave_phase, &s.tau);
             self.band.add(s.t, &s.tau);

@@ -175,7 +175,7 @@ fn snap(v: f64) -> f64 {
 
 impl Thrusters {
     /// From a configuration whose entries are finite and positive where required (see
-    /// [`crate::sim::ScenarioConfig::validate`]); a rank-deficient layout is an error naming it.
+    /// [`crate::ScenarioConfig::validate`]); a rank-deficient layout is an error naming it.
     pub fn from_config(c: &ThrustersConfig) -> Result<Self, ConfigError> {
         let direction_rad = c.direction.map(f64::to_radians);
         let t = Configuration::from_fn(|r, i| column(c.x[i], c.y[i], direction_rad[i])[r]);
@@ -491,7 +491,7 @@ mod tests {
             w_true: 0.455,
             omega_hat: 0.455,
             w_tuned: 0.455,
-            mode: crate::sim::CorrectorMode::Astatic,
+            mode: crate::CorrectorMode::Astatic,
             wave_phase: 0.0,
             u,
         }

@@ -196,8 +196,7 @@ mod tests {
 
     #[test]
     fn a_blow_up_is_named_by_its_own_column() {
-        let mut sim =
-            crate::sim::Simulation::with_history(crate::sim::ScenarioConfig::paper1(), 1).expect("sim");
+        let mut sim = crate::Simulation::with_history(crate::ScenarioConfig::paper1(), 1).expect("sim");
         let mut s = sim.step().expect("step");
         assert!(first_out_of_bounds(&s).is_none());
         s.tau.y = f64::NAN;
@@ -209,8 +208,7 @@ mod tests {
 
     #[test]
     fn a_csv_row_reads_back_to_the_same_bits() {
-        let mut sim =
-            crate::sim::Simulation::with_history(crate::sim::ScenarioConfig::paper2(), 1).expect("sim");
+        let mut sim = crate::Simulation::with_history(crate::ScenarioConfig::paper2(), 1).expect("sim");
         let mut line = String::new();
         for _ in 0..500 {
             let s = sim.step().expect("step");

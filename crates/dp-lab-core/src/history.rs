@@ -81,7 +81,7 @@ impl History {
 
 #[cfg(test)]
 mod tests {
-    use crate::sim::{ScenarioConfig, Simulation};
+    use crate::{ScenarioConfig, Simulation};
 
     #[test]
     fn ring_keeps_the_newest_samples_in_time_order_without_growing() {
@@ -97,7 +97,7 @@ mod tests {
         assert!(times.windows(2).all(|w| w[1] > w[0]));
         assert_eq!(h.since(10.0).count(), 50);
         let mut row = String::new();
-        crate::sim::signals::write_csv_row(h.latest().expect("sample"), &mut row);
-        assert_eq!(row.trim_end().split(',').count(), crate::sim::signals::csv_header().split(',').count());
+        crate::signals::write_csv_row(h.latest().expect("sample"), &mut row);
+        assert_eq!(row.trim_end().split(',').count(), crate::signals::csv_header().split(',').count());
     }
 }

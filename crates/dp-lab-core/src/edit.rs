@@ -362,7 +362,7 @@ impl ScenarioConfig {
     }
 }
 
-// --- share links (issue 11): the value of a key as data, for `crate::link` ---------------------
+// --- share links (issue 11): the value of a key as data, for `dp_lab::link` ---------------------
 
 /// The value of `key` in `c` as a TOML value (`wave.omega`, `setpoint`: those of t = 0); `None`
 /// only for a value TOML cannot hold (a seed above 2⁶³). Share links compare and write these.
