@@ -82,6 +82,68 @@ step() {
   echo "${green}ok${reset} [$name] in $(fmt_s "$dt")"
 }
 
+# step_bg NAME DESCRIPTION COMMAND...   starts a step in the background, its output to
+# target/ci/NAME.log; step_wait waits for every such step, prints each log in turn and fails at the
+# first that failed. For the browser and window checks: they are mostly real time (a soak, the
+# waits of a page), and two of them run in the time of one on two cores.
+declare -a BG_NAMES=() BG_PIDS=() BG_DESCS=()
+step_bg() {
+  local name="$1" desc="$2"
+  shift 2
+  if [ "$LIST" = 1 ]; then
+    printf '  %-18s %s (beside the other background steps)\n' "$name" "$desc"
+    return 0
+  fi
+  if [[ " ${CHECK_SKIP:-} " == *" $name "* ]]; then
+    echo "${bold}==> $name: skipped (CHECK_SKIP)${reset}"
+    SUMMARY+=("$(printf '%-18s skipped' "$name")")
+    return 0
+  fi
+  echo
+  echo "${bold}==> [$name] $desc (in the background: target/ci/$name.log)${reset}"
+  echo "    \$ $*"
+  rm -f "target/ci/$name.seconds"
+  (
+    t0=$SECONDS rc=0
+    "$@" || rc=$?
+    echo $((SECONDS - t0)) >"target/ci/$name.seconds"
+    exit "$rc"
+  ) >"target/ci/$name.log" 2>&1 &
+  BG_PIDS+=("$!")
+  BG_NAMES+=("$name")
+  BG_DESCS+=("$desc")
+}
+step_wait() {
+  [ "$LIST" = 1 ] && return 0
+  local i status first_failed="" failed_desc="" failed_dt=0
+  local -a statuses=() dts=()
+  for i in "${!BG_PIDS[@]}"; do
+    status=0
+    wait "${BG_PIDS[$i]}" || status=$?
+    statuses[i]=$status
+    dts[i]=$(cat "target/ci/${BG_NAMES[$i]}.seconds" 2>/dev/null || echo 0)
+  done
+  for i in "${!BG_PIDS[@]}"; do
+    echo
+    echo "${bold}==> [${BG_NAMES[$i]}] ${BG_DESCS[$i]}: output${reset}"
+    cat "target/ci/${BG_NAMES[$i]}.log"
+    printf '%s\t%s\t%s\n' "${BG_NAMES[$i]}" "${dts[$i]}" "${statuses[$i]}" >>"$TIMES"
+    SUMMARY+=("$(printf '%-18s %s (in the background)' "${BG_NAMES[$i]}" "$(fmt_s "${dts[$i]}")")")
+    if [ "${statuses[$i]}" -eq 0 ]; then
+      echo "${green}ok${reset} [${BG_NAMES[$i]}] in $(fmt_s "${dts[$i]}")"
+    elif [ -z "$first_failed" ]; then
+      first_failed="${BG_NAMES[$i]}" failed_desc="${BG_DESCS[$i]}" failed_dt="${dts[$i]}"
+    fi
+  done
+  BG_PIDS=() BG_NAMES=() BG_DESCS=()
+  if [ -n "$first_failed" ]; then
+    summary
+    echo
+    echo "${red}FAILED: $first_failed${reset} ($failed_desc; after $(fmt_s "$failed_dt"))"
+    exit 1
+  fi
+}
+
 # --- the checks that need more than a shell line -----------------------------------------------
 
 # The .wasm that trunk built, raw and gzip -9 (what a server would send).
@@ -177,10 +239,13 @@ step trunk "trunk build --release (dist/) and the size of the .wasm" trunk_build
 # the window, instead of 180 s and 60 s): the history ring is full after 3–4 s of wall time at
 # maximum speed, so a minute of steady state still shows any growth, and a warm run stays short.
 # E2E_SOAK_S=180 WINDOW_CHECK_SOAK_S=60 ./check.sh soaks as long as before.
-step e2e "browser end-to-end check of the page (web/run-e2e.sh)" \
+# The two run side by side (step_bg): neither checks a timing, and their outputs are printed
+# whole, one after the other, when both are done.
+step_bg e2e "browser end-to-end check of the page (web/run-e2e.sh)" \
   env E2E_SKIP_BUILD=1 E2E_SOAK_S="${E2E_SOAK_S:-60}" web/run-e2e.sh
-step window "native window under Xvfb (scripts/window-check.sh)" \
+step_bg window "native window under Xvfb (scripts/window-check.sh)" \
   env WINDOW_CHECK_SOAK_S="${WINDOW_CHECK_SOAK_S:-30}" scripts/window-check.sh
+step_wait
 
 [ "$LIST" = 1 ] && exit 0
 summary

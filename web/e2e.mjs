@@ -22,7 +22,8 @@
 //     message, every method answers "error: internal error: …" (never "busy"), `dpLab.restart()`
 //     brings the app back alive with its settings and speed; `__test_panic('frame')` panics an
 //     app frame and the overlay's button brings it back;
-//  8. soak (E2E_SOAK_S wall seconds, default 180; 0 skips): at maximum speed, sampled every ~5 s,
+//  8. soak (E2E_SOAK_S wall seconds, default 180; 0 skips; beside 9–11, in its own context): at
+//     maximum speed, sampled every ~5 s,
 //     the wasm memory does not grow once the history ring is full, the JS heap's max in the last
 //     third is ≤ 1.2 × that of the middle third (after a forced GC), t keeps advancing, no error;
 //  9. with WebGL or WebAssembly taken away, or the wasm file blocked, the page says so in
@@ -89,11 +90,14 @@ const measured = { url: URL_ };
 let failures = 0;
 const failed = [];
 
+// Every line carries the wall seconds since the start: where a slow run spends its time.
+const T_START = Date.now();
+const stamp = () => `[e2e ${((Date.now() - T_START) / 1000).toFixed(1).padStart(5)} s]`;
 function log(msg) {
-  console.log(`[e2e] ${msg}`);
+  console.log(`${stamp()} ${msg}`);
 }
 function check(ok, what) {
-  console.log(`[e2e] ${ok ? 'ok  ' : 'FAIL'} ${what}`);
+  console.log(`${stamp()} ${ok ? 'ok  ' : 'FAIL'} ${what}`);
   if (!ok) {
     failures += 1;
     failed.push(what.slice(0, 300));
@@ -514,9 +518,12 @@ async function mainCheck(browser) {
   // tier has compiled the hot functions; the figure compared with native (criterion, warmed up
   // too) is the median of the runs after it.
   const BENCH_RUNS = 7;
+  // The app is paused meanwhile: its frames would be drawn (by software WebGL, in the GPU
+  // process, on the other core) between the runs.
   const bench = await page.evaluate((runs) => {
     const B = window.wasmBindings;
     if (!B || typeof B.DpLab !== 'function') return null;
+    window.dpLab.speed(0);
     const out = [];
     for (let i = 0; i < runs; i++) {
       const lab = new B.DpLab();
@@ -527,6 +534,7 @@ async function mainCheck(browser) {
       lab.free();
       out.push({ steps: n, ms, t: st.t, error: st.error });
     }
+    window.dpLab.speed(1);
     return out;
   }, BENCH_RUNS);
   if (check(bench !== null, 'window.wasmBindings.DpLab is there (a stand-alone API)')) {
@@ -642,11 +650,18 @@ async function mainCheck(browser) {
   measured.provoked_errors = provoked.length;
   check(provoked.length >= 2, `the provoked panics were logged to the console (${provoked.length} lines)`);
 
-  await soak(page);
-
-  measured.errors = errors.slice();
-  check(errors.length === 0, `no unexpected console error, page error or failed request${errors.length ? ':\n  ' + errors.slice(0, 20).join('\n  ') : ''}`);
-  await context.close();
+  // The soak is a minute of wall time that needs no attention: it runs on this page while the
+  // teacher, tablet and fallback checks run in browser contexts of their own (renderer processes
+  // of their own, so neither their wasm memory nor their JS heap is the soak's). The caller
+  // awaits `soaking` (wrapped in an object: an async function's returned promise would be
+  // awaited with it).
+  const soaking = (async () => {
+    await soak(page);
+    measured.errors = errors.slice();
+    check(errors.length === 0, `no unexpected console error, page error or failed request${errors.length ? ':\n  ' + errors.slice(0, 20).join('\n  ') : ''}`);
+    await context.close();
+  })();
+  return { soaking };
 }
 
 // --- 6. fuzz --------------------------------------------------------------------------------------
@@ -1158,7 +1173,7 @@ async function teacherChecks(browser) {
   check(sB.scenario === sA.scenario && sB.speed === sA.speed && sB.mode === sA.mode && sB.notice === '', `… and the same state (scenario ${sB.scenario}, speed ${sB.speed}, mode ${sB.mode})`);
   await checkAlive(B.page, 'the page opened from the link');
 
-  // Saved settings come back without a link, and a link beats them. eframe saves every 30 s.
+  // Saved settings come back without a link, and a link beats them. The app saves every 5 s.
   check((await api(B.page, 'preset', 'paper1')) === '' && (await api(B.page, 'set', 'estimator.gain', '0.3')) === '', 'other settings: paper1 with estimator.gain 0.3');
   const saved = await B.page
     .waitForFunction(() => /"gain":\s*0\.3\b/.test(localStorage.getItem('dp_lab.scenario') || ''), null, { timeout: 50_000, polling: 1000 })
@@ -1317,10 +1332,15 @@ async function main() {
   log(`Chromium ${browser.version()}`);
   const t0 = Date.now();
   try {
-    await mainCheck(browser);
-    await teacherChecks(browser);
-    await tabletChecks(browser);
-    await fallbackChecks(browser);
+    // mainCheck resolves when its checks before the soak are done; `soaking`, when the soak is.
+    const { soaking } = (await mainCheck(browser)) ?? {};
+    try {
+      await teacherChecks(browser);
+      await tabletChecks(browser);
+      await fallbackChecks(browser);
+    } finally {
+      await soaking;
+    }
   } catch (e) {
     check(false, `unexpected: ${e.stack || e}`);
   } finally {

@@ -672,6 +672,13 @@ impl eframe::App for DpLabApp {
         mark_first_frame();
     }
 
+    /// Every 5 s instead of eframe's 30 s: on the web eframe 0.37 saves only on this timer (not
+    /// when the tab closes), so a teacher's last half minute of settings was lost; a save is one
+    /// scenario and the UI state as JSON text, a few kilobytes.
+    fn auto_save_interval(&self) -> std::time::Duration {
+        std::time::Duration::from_secs(5)
+    }
+
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
         state::store(storage, state::UI_STATE_KEY, &self.ui_state);
         if let Ok(s) = self.session.try_borrow() {

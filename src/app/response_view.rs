@@ -36,7 +36,8 @@ const POINTS: usize = 240;
 /// The tuned ω is part of the cache key to this relative precision: closer re-tunings (ω̂
 /// settling in its last digits) would not move the notch by a pixel.
 const TUNED_KEY_REL: f64 = 1e-4;
-/// Length of one Welch segment \[s\] (Δω = 2π/102.4 s ≈ 0.061 rad/s) and of the whole record.
+/// Length of one Welch segment \[s\] (Δω = 2π/102.4 s ≈ 0.061 rad/s; at another dt the power of
+/// two of samples nearest to it, `psd::segment_for`) and of the whole record, in segments.
 const SEGMENT_S: f64 = 102.4;
 const RECORD_SEGMENTS: f64 = 4.0;
 /// Recompute the PSDs at most once per this much simulated time \[s\]…
@@ -203,7 +204,7 @@ impl ResponseView {
             return;
         }
         sp.made_wall_s = now_s;
-        let segment = ((SEGMENT_S / dt_s).round() as usize).clamp(64, 1 << 14);
+        let segment = crate::sim::psd::segment_for(SEGMENT_S, dt_s, 64, 1 << 14);
         if sp.welch.as_ref().is_none_or(|w| w.segment_len() != segment || w.dt_s() != dt_s) {
             sp.welch = Welch::new(segment, dt_s);
         }
@@ -492,11 +493,12 @@ impl View for ResponseView {
             show_marker_hover(&hover_list, r);
         });
         let sp = &self.spectra;
+        let segment_s = sp.welch.as_ref().map_or(SEGMENT_S, |w| w.segment_len() as f64 * w.dt_s());
         let psd_note = if sp.segments == 0 {
-            format!("PSD: collecting — needs {SEGMENT_S:.0} s of history")
+            format!("PSD: collecting — needs {segment_s:.0} s of history")
         } else {
             format!(
-                "PSD: Welch, Hann, last {:.0} s ({} segments of {SEGMENT_S:.0} s, Δω = {:.3} rad/s); η_w: m²·s/rad (ψ: rad²·s/rad), τ: N²·s/rad (N: (N·m)²·s/rad)",
+                "PSD: Welch, Hann, last {:.0} s ({} segments of {segment_s:.0} s, Δω = {:.3} rad/s); η_w: m²·s/rad (ψ: rad²·s/rad), τ: N²·s/rad (N: (N·m)²·s/rad)",
                 sp.record_s,
                 sp.segments,
                 2.0 * PI / SEGMENT_S

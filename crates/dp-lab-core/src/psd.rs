@@ -12,28 +12,117 @@
 //!
 //! averaged over the segments. The scaling makes `Σ_k S(ω_k) Δω` equal the windowed mean square
 //! of a segment exactly (Parseval), so a sinusoid of amplitude a integrates to a²/2 and the units are
-//! unit²/(rad/s) (m²·s/rad for η_w, N²·s/rad for τ). The FFT is `realfft` (over `rustfft`); the plan
-//! and all buffers are made once, so [`Welch::psd`] does not allocate.
+//! unit²/(rad/s) (m²·s/rad for η_w, N²·s/rad for τ).
+//!
+//! The FFT is the textbook one, written here ([`RealFft`]): segments are a power of two long, a
+//! real segment of `L` samples is one complex radix-2 FFT of `L/2` points and a split. A general
+//! FFT crate (rustfft, any length, SIMD kernels per length) was 191 KB of the page's code for six
+//! spectra redrawn four times a second (issue 12). The twiddles and all buffers are made once, so
+//! [`Welch::psd`] does not allocate.
 
 use std::f64::consts::TAU;
-use std::sync::Arc;
 
 use nalgebra::Complex;
-use realfft::{RealFftPlanner, RealToComplex};
 
 /// The shortest segment accepted (a Hann window of fewer samples resolves nothing).
 pub const MIN_SEGMENT: usize = 8;
 /// The longest segment accepted (bounds the buffers: 1 MiB of samples).
 pub const MAX_SEGMENT: usize = 1 << 17;
 
+/// The discrete Fourier transform `X_k = Σ_n x_n e^{−j2πkn/L}`, k = 0 … L/2, of a real sequence
+/// of a fixed power-of-two length `L ≥ 4`.
+///
+/// With `z_n = x_{2n} + j x_{2n+1}` (n < M = L/2) and `Z` its M-point DFT, the DFTs of the even
+/// and odd samples are `E_k = (Z_k + Z*_{M−k})/2` and `O_k = (Z_k − Z*_{M−k})/(2j)`, and
+/// `X_k = E_k + e^{−j2πk/L} O_k`. The M-point DFT is the iterative radix-2 Cooley–Tukey one
+/// (bit-reversed order, then log₂M passes of butterflies).
+#[derive(Debug, Clone)]
+pub struct RealFft {
+    /// `e^{−j2πk/L}`, k < M: the split's factors, and (every other one) the M-point FFT's.
+    twiddles: Vec<Complex<f64>>,
+    /// The M-point work buffer.
+    z: Vec<Complex<f64>>,
+}
+
+impl RealFft {
+    /// A transform of `len` real samples; `None` unless `len` is a power of two ≥ 4.
+    pub fn new(len: usize) -> Option<Self> {
+        if !(len >= 4 && len.is_power_of_two()) {
+            return None;
+        }
+        let m = len / 2;
+        // Each factor from its own angle (libm: the same bits on every target), not by repeated
+        // multiplication, whose rounding errors would grow along k.
+        let twiddles = (0..m)
+            .map(|k| {
+                let a = -TAU * k as f64 / len as f64;
+                Complex::new(libm::cos(a), libm::sin(a))
+            })
+            .collect();
+        Some(Self { twiddles, z: vec![Complex::new(0.0, 0.0); m] })
+    }
+
+    /// The number of real samples `L`.
+    pub fn len(&self) -> usize {
+        2 * self.z.len()
+    }
+
+    /// Never: a transform has at least 4 samples (for clippy's `len_without_is_empty`).
+    pub fn is_empty(&self) -> bool {
+        self.z.is_empty()
+    }
+
+    /// `X_0 … X_{L/2}` of `x` into `out`. Both lengths are checked: `false` (and nothing written)
+    /// unless `x` has `L` samples and `out` `L/2 + 1` entries.
+    pub fn forward(&mut self, x: &[f64], out: &mut [Complex<f64>]) -> bool {
+        let m = self.z.len();
+        if x.len() != 2 * m || out.len() != m + 1 {
+            return false;
+        }
+        // z in bit-reversed order: index i goes to reverse(i) over log₂M bits.
+        let bits = m.trailing_zeros();
+        for (i, pair) in x.chunks_exact(2).enumerate() {
+            let r = if bits == 0 { 0 } else { i.reverse_bits() >> (usize::BITS - bits) };
+            self.z[r] = Complex::new(pair[0], pair[1]);
+        }
+        // Butterflies over blocks of 2, 4, …, M; the factor e^{−j2πk/len} is twiddles[k·L/len].
+        let mut len = 2;
+        while len <= m {
+            let stride = 2 * m / len;
+            for block in self.z.chunks_exact_mut(len) {
+                let (lo, hi) = block.split_at_mut(len / 2);
+                for (k, (a, b)) in lo.iter_mut().zip(hi.iter_mut()).enumerate() {
+                    let v = *b * self.twiddles[k * stride];
+                    *b = *a - v;
+                    *a += v;
+                }
+            }
+            len *= 2;
+        }
+        // The split into the L-point spectrum of the real sequence.
+        let z0 = self.z[0];
+        out[0] = Complex::new(z0.re + z0.im, 0.0);
+        out[m] = Complex::new(z0.re - z0.im, 0.0);
+        for (k, x_k) in out.iter_mut().enumerate().take(m).skip(1) {
+            let zk = self.z[k];
+            let zc = self.z[m - k].conj();
+            let even = (zk + zc) * 0.5;
+            // (zk − zc)/(2j) = −j (zk − zc)/2
+            let d = (zk - zc) * 0.5;
+            let odd = Complex::new(d.im, -d.re);
+            *x_k = even + self.twiddles[k] * odd;
+        }
+        true
+    }
+}
+
 /// A Welch estimator for segments of a fixed length and sample time.
 pub struct Welch {
-    fft: Arc<dyn RealToComplex<f64>>,
+    fft: RealFft,
     window: Vec<f64>,
     window_power: f64,
     input: Vec<f64>,
     spectrum: Vec<Complex<f64>>,
-    scratch: Vec<Complex<f64>>,
     dt_s: f64,
 }
 
@@ -44,20 +133,20 @@ impl std::fmt::Debug for Welch {
 }
 
 impl Welch {
-    /// An estimator for segments of `segment_len` samples taken every `dt_s` seconds; `None` if
-    /// the length is outside [`MIN_SEGMENT`]`..=`[`MAX_SEGMENT`] or dt is not a positive number.
+    /// An estimator for segments of `segment_len` samples taken every `dt_s` seconds; `None`
+    /// unless the length is a power of two in [`MIN_SEGMENT`]`..=`[`MAX_SEGMENT`] and dt a
+    /// positive number ([`segment_for`] picks the length for a duration).
     pub fn new(segment_len: usize, dt_s: f64) -> Option<Self> {
         if !((MIN_SEGMENT..=MAX_SEGMENT).contains(&segment_len) && dt_s.is_finite() && dt_s > 0.0) {
             return None;
         }
-        let fft = RealFftPlanner::<f64>::new().plan_fft_forward(segment_len);
+        let fft = RealFft::new(segment_len)?;
         let window: Vec<f64> =
             (0..segment_len).map(|n| 0.5 * (1.0 - libm::cos(TAU * n as f64 / segment_len as f64))).collect();
         let window_power = window.iter().map(|w| w * w).sum();
         Some(Self {
-            input: fft.make_input_vec(),
-            spectrum: fft.make_output_vec(),
-            scratch: fft.make_scratch_vec(),
+            input: vec![0.0; segment_len],
+            spectrum: vec![Complex::new(0.0, 0.0); segment_len / 2 + 1],
             fft,
             window,
             window_power,
@@ -111,9 +200,8 @@ impl Welch {
             for ((dst, &v), &w) in self.input.iter_mut().zip(seg).zip(&self.window) {
                 *dst = (v - mean) * w;
             }
-            if self.fft.process_with_scratch(&mut self.input, &mut self.spectrum, &mut self.scratch).is_err()
-            {
-                // Only a length mismatch fails, and the buffers come from the plan itself.
+            if !self.fft.forward(&self.input, &mut self.spectrum) {
+                // Only a length mismatch fails, and the buffers were made for this transform.
                 out.iter_mut().for_each(|v| *v = 0.0);
                 return 0;
             }
@@ -126,9 +214,79 @@ impl Welch {
     }
 }
 
+/// The segment length for segments of about `seconds` at `dt_s`: the power of two nearest to
+/// `seconds / dt_s` on a log scale, within `min_len ..= max_len` (both powers of two, clamped to
+/// [`MIN_SEGMENT`]`..=`[`MAX_SEGMENT`]). 102.4 s at the default dt = 0.05 s is exactly 2048.
+pub fn segment_for(seconds: f64, dt_s: f64, min_len: usize, max_len: usize) -> usize {
+    let lo = min_len.clamp(MIN_SEGMENT, MAX_SEGMENT).next_power_of_two().trailing_zeros();
+    let hi = max_len.clamp(MIN_SEGMENT, MAX_SEGMENT).next_power_of_two().trailing_zeros().max(lo);
+    let samples = seconds / dt_s;
+    let exp = if samples.is_finite() && samples > 1.0 { libm::log2(samples).round() } else { 0.0 };
+    // exp is a whole number in [0, 2^63) or clamped below: the cast is exact where it matters.
+    1 << (exp.clamp(f64::from(lo), f64::from(hi)) as u32)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The DFT by its definition (O(L²)), each factor from its own angle.
+    fn dft(x: &[f64]) -> Vec<Complex<f64>> {
+        let l = x.len();
+        (0..=l / 2)
+            .map(|k| {
+                x.iter().enumerate().fold(Complex::new(0.0, 0.0), |acc, (n, &v)| {
+                    let a = -TAU * ((k * n) % l) as f64 / l as f64;
+                    acc + Complex::new(libm::cos(a), libm::sin(a)) * v
+                })
+            })
+            .collect()
+    }
+
+    #[test]
+    fn the_fft_is_the_dft_for_every_power_of_two_length() {
+        for bits in 2..=11 {
+            let l = 1usize << bits;
+            let x: Vec<f64> =
+                (0..l).map(|n| libm::sin(0.37 * (n * n) as f64) + 0.5 - (n % 7) as f64 * 0.1).collect();
+            let want = dft(&x);
+            let mut fft = RealFft::new(l).expect("power of two");
+            assert_eq!(fft.len(), l);
+            let mut got = vec![Complex::new(f64::NAN, f64::NAN); l / 2 + 1];
+            assert!(fft.forward(&x, &mut got));
+            let scale = want.iter().map(|z| z.norm()).fold(0.0, f64::max);
+            for (k, (g, w)) in got.iter().zip(&want).enumerate() {
+                assert!((g - w).norm() <= 1e-13 * scale * bits as f64, "L = {l}, k = {k}: {g} vs {w}");
+            }
+            // A second transform reuses the buffers and gives the same bits.
+            let mut again = vec![Complex::new(0.0, 0.0); l / 2 + 1];
+            assert!(fft.forward(&x, &mut again));
+            assert_eq!(got, again);
+        }
+    }
+
+    #[test]
+    fn the_fft_refuses_lengths_it_was_not_made_for() {
+        for bad in [0, 1, 2, 3, 6, 12, 2047] {
+            assert!(RealFft::new(bad).is_none(), "{bad}");
+        }
+        let mut fft = RealFft::new(16).expect("16");
+        let mut out = vec![Complex::new(0.0, 0.0); 9];
+        assert!(!fft.forward(&[0.0; 15], &mut out));
+        assert!(!fft.forward(&[0.0; 16], &mut out[..8]));
+        assert!(Welch::new(100, 0.05).is_none(), "not a power of two");
+    }
+
+    #[test]
+    fn segment_lengths_are_the_nearest_power_of_two() {
+        assert_eq!(segment_for(102.4, 0.05, 64, 1 << 14), 2048);
+        assert_eq!(segment_for(102.4, 0.1, 64, 1 << 14), 1024);
+        // 102.4 / 0.03 = 3413 samples: 2^11.74, nearest 4096.
+        assert_eq!(segment_for(102.4, 0.03, 64, 1 << 14), 4096);
+        assert_eq!(segment_for(102.4, 1e-6, 64, 1 << 14), 1 << 14);
+        assert_eq!(segment_for(102.4, 10.0, 64, 1 << 14), 64);
+        assert_eq!(segment_for(f64::NAN, 0.05, 64, 1 << 14), 64);
+    }
 
     fn integral(w: &Welch, s: &[f64]) -> f64 {
         s.iter().take(w.bins()).sum::<f64>() * w.omega_step_rad_s()

@@ -116,7 +116,7 @@ impl WaveToThrust {
         }
         let inv_jw = jw.inv();
         let left = Matrix3::from_fn(|i, j| c(k.kd[(i, j)]) + inv_jw * k.rt_kp_r[(i, j)]);
-        let f = left * z_inv * k.rt_k1.map(c) + k.rt_kp_k2.map(|x| inv_jw * x);
+        let f = mul_complex_real(&mul_complex(&left, &z_inv), &k.rt_k1) + k.rt_kp_k2.map(|x| inv_jw * x);
         if f.iter().all(|z| z.re.is_finite() && z.im.is_finite()) {
             Ok(f)
         } else {
@@ -219,6 +219,23 @@ pub fn tune_at(
     tune(structure, k_delta, &f_star, omega_rad_s)
 }
 
+/// `A B` of complex 3×3 matrices, each entry summed over k = 0, 1, 2 in that order. Written out
+/// because nalgebra's generic product runs complex entries through its gemm loop: F*'s two
+/// products were a sixth of a re-tuned step's instructions (issue 12).
+fn mul_complex(a: &Matrix3<C64>, b: &Matrix3<C64>) -> Matrix3<C64> {
+    Matrix3::from_fn(|i, j| a[(i, 0)] * b[(0, j)] + a[(i, 1)] * b[(1, j)] + a[(i, 2)] * b[(2, j)])
+}
+
+/// `A B` of a complex and a real 3×3 matrix: the real and imaginary parts of A each times B
+/// (half the multiplications of lifting B to complex entries).
+fn mul_complex_real(a: &Matrix3<C64>, b: &Matrix3<f64>) -> Matrix3<C64> {
+    Matrix3::from_fn(|i, j| {
+        let (a0, a1, a2) = (a[(i, 0)], a[(i, 1)], a[(i, 2)]);
+        let (b0, b1, b2) = (b[(0, j)], b[(1, j)], b[(2, j)]);
+        Complex::new(a0.re * b0 + a1.re * b1 + a2.re * b2, a0.im * b0 + a1.im * b1 + a2.im * b2)
+    })
+}
+
 fn inverse_2x2(a: &Matrix2<f64>) -> Option<Matrix2<f64>> {
     let det = a.determinant();
     (det != 0.0 && det.is_finite()).then(|| Matrix2::new(a[(1, 1)], -a[(0, 1)], -a[(1, 0)], a[(0, 0)]) / det)
@@ -227,4 +244,30 @@ fn inverse_2x2(a: &Matrix2<f64>) -> Option<Matrix2<f64>> {
 /// Maximum absolute column sum, with `|z| = √(re² + im²)`.
 fn norm1(m: &Matrix3<C64>) -> f64 {
     (0..3).map(|j| (0..3).map(|i| m[(i, j)].norm_sqr().sqrt()).sum::<f64>()).fold(0.0, f64::max)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn sample(seed: f64) -> Matrix3<C64> {
+        Matrix3::from_fn(|i, j| {
+            let k = (3 * i + j) as f64 + seed;
+            Complex::new(libm::sin(1.3 * k) * 10f64.powi((i as i32) - 1), libm::cos(0.7 * k * k))
+        })
+    }
+
+    #[test]
+    fn the_written_out_products_are_nalgebras() {
+        for seed in [0.0, 0.5, 3.25] {
+            let (a, b) = (sample(seed), sample(seed + 10.0));
+            let real = b.map(|z| z.re - 2.0 * z.im);
+            for (got, want) in [(mul_complex(&a, &b), a * b), (mul_complex_real(&a, &real), a * real.map(c))]
+            {
+                let scale = want.iter().map(|z| z.norm()).fold(0.0, f64::max);
+                let err = (got - want).iter().map(|z| z.norm()).fold(0.0, f64::max);
+                assert!(err <= 1e-15 * scale, "seed {seed}: {err:e} of {scale:e}");
+            }
+        }
+    }
 }
