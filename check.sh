@@ -87,6 +87,13 @@ step() {
 # first that failed. For the browser and window checks: they are mostly real time (a soak, the
 # waits of a page), and two of them run in the time of one on two cores.
 declare -a BG_NAMES=() BG_PIDS=() BG_DESCS=()
+# A failed step ends the run: a background step still running is stopped with all its children.
+kill_tree() {
+  local p
+  for p in $(pgrep -P "$1" 2>/dev/null); do kill_tree "$p"; done
+  kill "$1" 2>/dev/null || true
+}
+trap 'for p in "${BG_PIDS[@]}"; do kill_tree "$p"; done' EXIT
 step_bg() {
   local name="$1" desc="$2"
   shift 2
@@ -205,7 +212,16 @@ EOF
 # --- the steps -----------------------------------------------------------------------------------
 [ "$LIST" = 1 ] && echo "steps of ./check.sh:"
 
-step install "install missing tools (idempotent)" scripts/install-tools.sh
+step install "install missing system packages, rustup parts, node packages (idempotent)" \
+  scripts/install-tools.sh --system
+# The cargo-installed tools (wasm-bindgen-cli, wasm-pack, trunk: ~15 min of compiling on a fresh
+# machine) are needed only from the wasm steps on: they build beside fmt … cli-paper2, whose own
+# builds leave a core idle much of the time (links, the long single crates), and are waited for
+# before the wasm steps.
+if [ "$QUICK" != 1 ]; then
+  step_bg install-cargo "build missing cargo tools (wasm-bindgen-cli, wasm-pack, trunk; idempotent)" \
+    scripts/install-tools.sh --cargo-tools
+fi
 step fmt "rustfmt" cargo fmt --all -- --check
 step clippy "clippy, native, all targets, -D warnings" cargo clippy --all-targets -- -D warnings
 step clippy-wasm "clippy, wasm32 lib and bins, -D warnings" \
@@ -227,6 +243,8 @@ if [ "$QUICK" = 1 ] && [ "$LIST" != 1 ]; then
   echo "${green}ALL QUICK CHECKS PASSED${reset} (wasm, browser and window steps skipped: run ./check.sh for all)"
   exit 0
 fi
+
+step_wait
 
 # wasm-pack builds only the wasm test files (tests/wasm_*.rs) without the gui feature: the
 # library's API and core are what they test, and egui would triple the wasm32 build time.

@@ -14,7 +14,23 @@
 # Cold, on 2 cores, the cargo installs took 11 min here with the crate sources already downloaded
 # (wasm-bindgen-cli 2m39, wasm-pack 1m41, trunk 6m54), up to ~20 min on a machine that must also
 # fetch them. Set INSTALL_TOOLS_DRY_RUN=1 to print what would be done and do nothing.
+#
+#   scripts/install-tools.sh                 everything
+#   scripts/install-tools.sh --system        apt, rustup and npm only (a minute at most)
+#   scripts/install-tools.sh --cargo-tools   the cargo-installed tools only (./check.sh builds
+#                                            them beside its native steps)
 set -euo pipefail
+
+PART=all
+case "${1:-}" in
+  "") ;;
+  --system) PART=system ;;
+  --cargo-tools) PART=cargo ;;
+  *)
+    echo "install-tools.sh: unknown argument \`$1\` (--system, --cargo-tools or nothing)" >&2
+    exit 2
+    ;;
+esac
 
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
@@ -44,6 +60,7 @@ for tool in cargo rustup node npm python3; do
 done
 export PATH="${CARGO_HOME:-$HOME/.cargo}/bin:$PATH"
 
+install_system() {
 # --- Debian packages ---------------------------------------------------------------------------
 missing_apt=()
 for p in "${APT_PACKAGES[@]}"; do
@@ -80,6 +97,20 @@ for component in rustfmt clippy; do
   fi
 done
 
+# --- node packages -----------------------------------------------------------------------------
+installed_pw="$(node -p "try { require('./web/node_modules/playwright-core/package.json').version } catch (e) { '' }" 2>/dev/null || true)"
+if [ "$installed_pw" = "$PLAYWRIGHT_VERSION" ]; then
+  say "playwright-core $PLAYWRIGHT_VERSION present (web/node_modules)"
+else
+  say "installing web/node_modules (playwright-core $PLAYWRIGHT_VERSION; no browser download)"
+  if [ "$DRY_RUN" != 1 ]; then
+    (cd web && PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm ci --no-audit --no-fund --loglevel=error)
+  fi
+fi
+
+}
+
+install_cargo_tools() {
 # --- cargo-installed tools ---------------------------------------------------------------------
 # These are build tools, not the product: they are compiled for a short build, not for speed.
 # One shared target directory lets the three installs reuse their common crates (serde, tokio,
@@ -123,15 +154,8 @@ fi
 
 if [ -d "$TOOLS_TARGET" ] && [ "$DRY_RUN" != 1 ]; then rm -rf "$TOOLS_TARGET"; fi
 
-# --- node packages -----------------------------------------------------------------------------
-installed_pw="$(node -p "try { require('./web/node_modules/playwright-core/package.json').version } catch (e) { '' }" 2>/dev/null || true)"
-if [ "$installed_pw" = "$PLAYWRIGHT_VERSION" ]; then
-  say "playwright-core $PLAYWRIGHT_VERSION present (web/node_modules)"
-else
-  say "installing web/node_modules (playwright-core $PLAYWRIGHT_VERSION; no browser download)"
-  if [ "$DRY_RUN" != 1 ]; then
-    (cd web && PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm ci --no-audit --no-fund --loglevel=error)
-  fi
-fi
+}
 
-say "all tools present"
+if [ "$PART" != cargo ]; then install_system; fi
+if [ "$PART" != system ]; then install_cargo_tools; fi
+say "all tools present$([ "$PART" = all ] || echo " ($PART)")"
