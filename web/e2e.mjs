@@ -430,7 +430,9 @@ const plotShot = (page) => page.screenshot({ type: 'png', clip: PLOT_CLIP });
 
 // The app is alive: over `ms` of wall time simulated time advances, with no error, and the plot
 // area is redrawn (two screenshots differ).
-async function checkAlive(page, what, ms = 2000) {
+// One second: a frame or two is enough to see t advance and the plots move (thousands of pixels
+// change in a second at 1×), and the browser check waits here eight times.
+async function checkAlive(page, what, ms = 1000) {
   const s1 = await state(page);
   const shot1 = await plotShot(page);
   await page.waitForTimeout(ms);
