@@ -74,6 +74,9 @@ pub struct CorrectorStructure {
     pub alpha: SMatrix<f64, 6, 6>,
     /// `γ = blkdiag(γ_i)`, 3×6 (erratum E12: the off-diagonal blocks are 1×2).
     pub gamma: SMatrix<f64, 3, 6>,
+    /// `α_i⁻¹` and `γ_i α_i⁻¹` per channel (`None` where α_i is singular): (31)–(32) use them at
+    /// every re-tuning, and they do not depend on ω.
+    pub(crate) alpha_inv_i: [Option<(Matrix2<f64>, RowVector2<f64>)>; 3],
 }
 
 impl CorrectorStructure {
@@ -87,13 +90,21 @@ impl CorrectorStructure {
             alpha.fixed_view_mut::<2, 2>(2 * i, 2 * i).copy_from(&alpha_i[i]);
             gamma.fixed_view_mut::<1, 2>(i, 2 * i).copy_from(&gamma_i[i]);
         }
-        Self { alpha_i, gamma_i, alpha, gamma }
+        let alpha_inv_i =
+            std::array::from_fn(|i| inverse_2x2(&alpha_i[i]).map(|inv| (inv, gamma_i[i] * inv)));
+        Self { alpha_i, gamma_i, alpha, gamma, alpha_inv_i }
     }
 
     /// The paper's structure (companion α_i, γ_i = \[0 1\]).
     pub fn paper() -> Self {
         Self::new(PAPER_ALPHA, PAPER_GAMMA)
     }
+}
+
+/// `A⁻¹` of a 2×2 matrix by its adjugate; `None` if the determinant is 0 or not finite.
+pub(crate) fn inverse_2x2(a: &Matrix2<f64>) -> Option<Matrix2<f64>> {
+    let det = a.determinant();
+    (det != 0.0 && det.is_finite()).then(|| Matrix2::new(a[(1, 1)], -a[(0, 1)], -a[(1, 0)], a[(0, 0)]) / det)
 }
 
 /// The tuned part of the corrector: β (6×3) and μ (3×3), and the frequency they were tuned for.

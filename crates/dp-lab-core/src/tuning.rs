@@ -177,7 +177,7 @@ pub fn tune(
         let alpha = &structure.alpha_i[i];
         let gamma = &structure.gamma_i[i];
         let g = resolvent_2x2(alpha, s);
-        let alpha_inv = inverse_2x2(alpha).ok_or(TuningError::SingularN {
+        let (alpha_inv, gamma_alpha_inv) = structure.alpha_inv_i[i].ok_or(TuningError::SingularN {
             channel: i + 1,
             omega: omega_rad_s,
             cond: f64::INFINITY,
@@ -198,7 +198,7 @@ pub fn tune(
         let rhs =
             SMatrix::<f64, 2, 3>::from_fn(|r, j| if r == 0 { f_row[j].re - k_row[j] } else { f_row[j].im });
         let beta_i = n_inv * rhs;
-        let mu_i = k_row + gamma * alpha_inv * beta_i;
+        let mu_i = k_row + gamma_alpha_inv * beta_i;
         beta.fixed_rows_mut::<2>(2 * i).copy_from(&beta_i);
         mu.row_mut(i).copy_from(&mu_i);
     }
@@ -234,11 +234,6 @@ fn mul_complex_real(a: &Matrix3<C64>, b: &Matrix3<f64>) -> Matrix3<C64> {
         let (b0, b1, b2) = (b[(0, j)], b[(1, j)], b[(2, j)]);
         Complex::new(a0.re * b0 + a1.re * b1 + a2.re * b2, a0.im * b0 + a1.im * b1 + a2.im * b2)
     })
-}
-
-fn inverse_2x2(a: &Matrix2<f64>) -> Option<Matrix2<f64>> {
-    let det = a.determinant();
-    (det != 0.0 && det.is_finite()).then(|| Matrix2::new(a[(1, 1)], -a[(0, 1)], -a[(1, 0)], a[(0, 0)]) / det)
 }
 
 /// Maximum absolute column sum, with `|z| = √(re² + im²)`.
