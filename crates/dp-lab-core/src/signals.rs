@@ -170,7 +170,39 @@ pub fn write_csv_row(s: &Sample, out: &mut String) {
 }
 
 /// The first signal of a sample that is not finite or beyond its bound, with its value.
+///
+/// Run at every step (spec §14: a blow-up stops the run at the step it happens), so in two passes:
+/// one without branches over the whole table that only says whether every signal is in bounds,
+/// with constant indices (written out below) so that each `read` is a known function the
+/// compiler inlines, and, only when one is not, the walk that finds the first. Through the
+/// table's function pointers the check was 9 % of a run's instructions (issue 12).
 pub fn first_out_of_bounds(s: &Sample) -> Option<(&'static Signal, f64)> {
+    macro_rules! all_in_bounds {
+        ($($i:literal)*) => {{
+            // Every index of the table, in order (a compile error otherwise): a signal added to
+            // the table must be added here.
+            const _: () = {
+                let indices = [$($i),*];
+                assert!(indices.len() == SIGNALS.len());
+                let mut k = 0;
+                while k < indices.len() {
+                    assert!(indices[k] == k);
+                    k += 1;
+                }
+            };
+            let mut ok = true;
+            $(
+                // |v| < ∞ and |v| ≤ bound: false for NaN, ±∞ and beyond the bound alike.
+                let a = (SIGNALS[$i].read)(s).abs();
+                ok &= (a < f64::INFINITY) & (a <= SIGNALS[$i].bound);
+            )*
+            ok
+        }};
+    }
+    if all_in_bounds!(0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40)
+    {
+        return None;
+    }
     SIGNALS.iter().find_map(|sig| {
         let v = (sig.read)(s);
         (!v.is_finite() || v.abs() > sig.bound).then_some((sig, v))
