@@ -215,9 +215,8 @@ EOF
 step install "install missing system packages, rustup parts, node packages (idempotent)" \
   scripts/install-tools.sh --system
 # The cargo-installed tools (wasm-bindgen-cli, wasm-pack, trunk: ~15 min of compiling on a fresh
-# machine) are needed only from the wasm steps on: they build beside fmt … cli-paper2, whose own
-# builds leave a core idle much of the time (links, the long single crates), and are waited for
-# before the wasm steps.
+# machine) are needed only from the wasm steps on: they build beside fmt … cli-paper2 and are
+# waited for before the wasm steps (the cold run's figures: README, Performance).
 if [ "$QUICK" != 1 ]; then
   step_bg install-cargo "build missing cargo tools (wasm-bindgen-cli, wasm-pack, trunk; idempotent)" \
     scripts/install-tools.sh --cargo-tools

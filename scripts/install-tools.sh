@@ -11,12 +11,13 @@
 #   npm:             web/node_modules from web/package-lock.json (playwright-core, no browser
 #                    download: Playwright drives Debian's /usr/bin/chromium)
 #
-# Cold, on 2 cores, the cargo installs took 11 min here with the crate sources already downloaded
-# (wasm-bindgen-cli 2m39, wasm-pack 1m41, trunk 6m54), up to ~20 min on a machine that must also
-# fetch them. Set INSTALL_TOOLS_DRY_RUN=1 to print what would be done and do nothing.
+# Cold, on 2 cores, the cargo installs took 11 min alone with the crate sources already
+# downloaded (wasm-bindgen-cli 2m39, wasm-pack 1m41, trunk 6m54; an earlier session), and 16m24s
+# with the downloads, beside ./check.sh's native steps (README, Performance). Set
+# INSTALL_TOOLS_DRY_RUN=1 to print what would be done and do nothing.
 #
 #   scripts/install-tools.sh                 everything
-#   scripts/install-tools.sh --system        apt, rustup and npm only (a minute at most)
+#   scripts/install-tools.sh --system        apt, rustup and npm only
 #   scripts/install-tools.sh --cargo-tools   the cargo-installed tools only (./check.sh builds
 #                                            them beside its native steps)
 set -euo pipefail
