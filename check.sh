@@ -52,19 +52,26 @@ summary() {
   echo "  total $(fmt_s $((SECONDS - T_START)))"
 }
 
+# not_run NAME DESCRIPTION: with --list prints the step, with NAME in CHECK_SKIP records it as
+# skipped; either way it succeeds, and the step is not to be run.
+not_run() {
+  if [ "$LIST" = 1 ]; then
+    printf '  %-18s %s\n' "$1" "$2"
+    return 0
+  fi
+  if [[ " ${CHECK_SKIP:-} " == *" $1 "* ]]; then
+    echo "${bold}==> $1: skipped (CHECK_SKIP)${reset}"
+    SUMMARY+=("$(printf '%-18s skipped' "$1")")
+    return 0
+  fi
+  return 1
+}
+
 # step NAME DESCRIPTION COMMAND...   (NAME is what --list and CHECK_SKIP use)
 step() {
   local name="$1" desc="$2"
   shift 2
-  if [ "$LIST" = 1 ]; then
-    printf '  %-18s %s\n' "$name" "$desc"
-    return 0
-  fi
-  if [[ " ${CHECK_SKIP:-} " == *" $name "* ]]; then
-    echo "${bold}==> $name: skipped (CHECK_SKIP)${reset}"
-    SUMMARY+=("$(printf '%-18s skipped' "$name")")
-    return 0
-  fi
+  not_run "$name" "$desc" && return 0
   echo
   echo "${bold}==> [$name] $desc${reset}"
   echo "    \$ $*"
@@ -97,15 +104,7 @@ trap 'for p in "${BG_PIDS[@]}"; do kill_tree "$p"; done' EXIT
 step_bg() {
   local name="$1" desc="$2"
   shift 2
-  if [ "$LIST" = 1 ]; then
-    printf '  %-18s %s (beside the other background steps)\n' "$name" "$desc"
-    return 0
-  fi
-  if [[ " ${CHECK_SKIP:-} " == *" $name "* ]]; then
-    echo "${bold}==> $name: skipped (CHECK_SKIP)${reset}"
-    SUMMARY+=("$(printf '%-18s skipped' "$name")")
-    return 0
-  fi
+  not_run "$name" "$desc (in the background)" && return 0
   echo
   echo "${bold}==> [$name] $desc (in the background: target/ci/$name.log)${reset}"
   echo "    \$ $*"

@@ -12,9 +12,9 @@
 #
 # Then a second run at maximum speed (DP_LAB_SPEED=max, DP_LAB_FRAME_STATS=1): its frame-stats
 # lines must show simulated time advancing, and once the history ring is full (65 536 samples)
-# the process's resident memory (VmRSS) is sampled every 10 s for WINDOW_CHECK_SOAK_S seconds:
-# more than 10 % growth of the steady state (the largest of the last three samples against the
-# largest of the first three) fails. (About 75 s.)
+# and 10 s more, the process's resident memory (VmRSS) is sampled every 5 s for
+# WINDOW_CHECK_SOAK_S seconds: more than 10 % growth of the steady state (the largest of the last
+# three samples against the largest of the first three) fails. (About 85 s.)
 #
 # Writes web/out/native.png, web/out/native.log (the app's stderr), web/out/native-max.log (the
 # second run's) and web/out/native-rss.tsv (seconds, VmRSS kB).
@@ -136,11 +136,11 @@ say "ok: the native window was drawn"
 
 # --- second run: maximum speed, frame stats and resident memory ---------------------------------
 SOAK="${WINDOW_CHECK_SOAK_S:-60}"
-say "running $BIN at maximum speed with frame stats, then VmRSS every 10 s for ${SOAK} s"
+say "running $BIN at maximum speed with frame stats, then VmRSS every 5 s for ${SOAK} s"
 env -u WAYLAND_DISPLAY DISPLAY="$display" LIBGL_ALWAYS_SOFTWARE=1 XDG_CONFIG_HOME="$config_dir" \
   XDG_DATA_HOME="$config_dir" HOME="$config_dir" RUST_LOG="${RUST_LOG:-warn}" \
   DP_LAB_SPEED=max DP_LAB_WINDOW=300 DP_LAB_FRAME_STATS=1 \
-  timeout $((SOAK + 90)) "$BIN" >"$OUT/native-max.log" 2>&1 &
+  timeout $((SOAK + 100)) "$BIN" >"$OUT/native-max.log" 2>&1 &
 app_pid=$!
 
 # The dp-lab process is the child of `timeout`.
@@ -163,10 +163,15 @@ until grep -q " 65536 samples in history" "$OUT/native-max.log"; do
   sleep 1
 done
 
+# Sampling starts 10 s after the ring fills (egui's and the plots' caches are still filling), and
+# takes a sample every 5 s: the RSS swings between about 137 and 152 MiB (seen here), and with
+# one sample every 10 s a 30 s soak compared one early sample with one late one, which such a
+# swing alone could fail.
+sleep 10
 : >"$OUT/native-rss.tsv"
 t_rss=$SECONDS
-for i in $(seq 0 $((SOAK / 10))); do
-  [ "$i" -eq 0 ] || sleep 10
+for i in $(seq 0 $((SOAK / 5))); do
+  [ "$i" -eq 0 ] || sleep 5
   kill -0 "$pid" 2>/dev/null || fail "dp-lab exited during the memory samples (see $OUT/native-max.log)"
   rss_kb="$(awk '/^VmRSS:/ {print $2}' "/proc/$pid/status")"
   printf '%d\t%s\n' $((SECONDS - t_rss)) "$rss_kb" >>"$OUT/native-rss.tsv"
@@ -198,9 +203,9 @@ awk '
   }' "$OUT/native-max.log" >"$OUT/native-stats.txt" || fail "$(cat "$OUT/native-stats.txt")"
 say "$(cat "$OUT/native-stats.txt")"
 
-# Resident memory: RSS swings by ~10 MiB as the allocator and the GL driver reuse buffers, so
+# Resident memory: RSS swings by ~15 MiB as the allocator and the GL driver reuse buffers, so
 # compare the steady state, not one sample: the largest of the last three samples may exceed the
-# largest of the first three (all taken with the history already full) by at most 10 %.
+# largest of the first three (all taken with the history full for 10 s) by at most 10 %.
 rss_report="$(awk '
   { n++; v[n] = $2; line = line sprintf(" %ds:%.1f", $1, $2 / 1024) }
   END {
