@@ -5,6 +5,7 @@
 //
 //   python3 web/serve.py dist 0 --port-file /tmp/port & node web/bench.mjs http://127.0.0.1:$(cat /tmp/port)/ 40
 import { chromium } from 'playwright-core';
+import { CHROMIUM, CHROMIUM_ARGS } from './chromium.mjs';
 
 const url = process.argv[2];
 const runs = Number(process.argv[3] ?? 9);
@@ -12,9 +13,7 @@ if (!url || !(runs >= 2)) {
   console.error('usage: node web/bench.mjs URL [RUNS ≥ 2]');
   process.exit(2);
 }
-const args = ['--no-sandbox', '--disable-gpu', '--enable-unsafe-swiftshader', '--use-angle=swiftshader', '--disable-quic',
-  '--no-first-run', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--disable-dev-shm-usage'];
-const browser = await chromium.launch({ executablePath: process.env.CHROMIUM || '/usr/bin/chromium', headless: true, args });
+const browser = await chromium.launch({ executablePath: CHROMIUM, headless: true, args: CHROMIUM_ARGS });
 try {
   const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
   await page.goto(url, { waitUntil: 'load' });

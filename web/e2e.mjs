@@ -47,6 +47,7 @@
 // Exit code 0 = all checks passed.
 
 import { chromium } from 'playwright-core';
+import { CHROMIUM, CHROMIUM_ARGS } from './chromium.mjs';
 import fs from 'node:fs';
 import path from 'node:path';
 import zlib from 'node:zlib';
@@ -56,7 +57,6 @@ const HERE = path.dirname(fileURLToPath(import.meta.url));
 const ROOT = path.resolve(HERE, '..');
 const OUT = path.join(HERE, 'out');
 const URL_ = process.argv[2] || process.env.E2E_URL || 'http://127.0.0.1:8080/';
-const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
 const SOAK_S = Number(process.env.E2E_SOAK_S ?? 180);
 // Wall-clock limits [ms] (not checks: a limit only stops a wait). Software WebGL on 2 shared
 // cores is slow; these are generous.
@@ -70,21 +70,6 @@ const MIN_CHANGED_PIXELS = 50;
 // The history ring: 65 536 samples; at dt = 0.05 s it is full at t = 3276.8 s.
 const HISTORY_SAMPLES = 65536;
 
-const CHROMIUM_ARGS = [
-  '--no-sandbox',
-  '--disable-gpu',
-  '--enable-unsafe-swiftshader',
-  '--use-angle=swiftshader',
-  '--disable-quic',
-  '--no-first-run',
-  '--disable-background-networking',
-  '--disable-component-update',
-  '--disable-sync',
-  '--disable-dev-shm-usage',
-  // performance.memory with exact figures, and window.gc() for the soak.
-  '--enable-precise-memory-info',
-  '--js-flags=--expose-gc',
-];
 
 const measured = { url: URL_ };
 let failures = 0;
