@@ -170,7 +170,7 @@ wasm_size() {
 }
 
 trunk_build() {
-  trunk build --release && wasm_size
+  web/build.sh && wasm_size
 }
 
 # dp-sim on a preset, then a sanity check of its JSON summary and CSV. The binary is the one the

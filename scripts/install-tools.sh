@@ -9,7 +9,8 @@
 #                    else trunk and wasm-pack fetch or build another), wasm-pack 0.15.1,
 #                    trunk 0.21.14 (0.22 needs a newer rustc than 1.95)
 #   npm:             web/node_modules from web/package-lock.json (playwright-core, no browser
-#                    download: Playwright drives Debian's /usr/bin/chromium)
+#                    download: Playwright drives Debian's /usr/bin/chromium; binaryen 132, whose
+#                    wasm-opt trunk runs on the page through scripts/wasm-opt)
 #
 # Cold, on 2 cores, the cargo installs took 11 min alone with the crate sources already
 # downloaded (wasm-bindgen-cli 2m39, wasm-pack 1m41, trunk 6m54; an earlier session), and 16m24s
@@ -39,6 +40,8 @@ WASM_BINDGEN_VERSION=0.2.130
 TRUNK_VERSION=0.21.14
 WASM_PACK_VERSION=0.15.1
 PLAYWRIGHT_VERSION=1.64.1
+# wasm-opt for the page (scripts/wasm-opt; Debian's binaryen 108 is too old for rustc 1.95).
+BINARYEN_VERSION=132.0.0
 
 APT_PACKAGES=(chromium chromium-driver xvfb xauth imagemagick libgl1-mesa-dri mesa-vulkan-drivers)
 
@@ -99,11 +102,13 @@ for component in rustfmt clippy; do
 done
 
 # --- node packages -----------------------------------------------------------------------------
-installed_pw="$(node -p "try { require('./web/node_modules/playwright-core/package.json').version } catch (e) { '' }" 2>/dev/null || true)"
-if [ "$installed_pw" = "$PLAYWRIGHT_VERSION" ]; then
-  say "playwright-core $PLAYWRIGHT_VERSION present (web/node_modules)"
+node_version() {
+  node -p "try { require('./web/node_modules/$1/package.json').version } catch (e) { '' }" 2>/dev/null || true
+}
+if [ "$(node_version playwright-core)" = "$PLAYWRIGHT_VERSION" ] && [ "$(node_version binaryen)" = "$BINARYEN_VERSION" ]; then
+  say "playwright-core $PLAYWRIGHT_VERSION and binaryen $BINARYEN_VERSION present (web/node_modules)"
 else
-  say "installing web/node_modules (playwright-core $PLAYWRIGHT_VERSION; no browser download)"
+  say "installing web/node_modules (playwright-core $PLAYWRIGHT_VERSION, no browser download; binaryen $BINARYEN_VERSION)"
   if [ "$DRY_RUN" != 1 ]; then
     (cd web && PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm ci --no-audit --no-fund --loglevel=error)
   fi

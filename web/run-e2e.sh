@@ -16,7 +16,7 @@ fi
 
 if [ "${E2E_SKIP_BUILD:-0}" != 1 ]; then
   say "trunk build --release"
-  trunk build --release
+  web/build.sh
 fi
 [ -f dist/index.html ] || { say "dist/index.html is missing: run trunk build --release"; exit 1; }
 

@@ -2,7 +2,7 @@
 # Builds the web app and serves it on http://127.0.0.1:${PORT:-8080}/ (loopback only).
 # Installs what is missing first (scripts/install-tools.sh; apt needs root).
 #
-#   web/serve.sh                 build with `trunk build --release`, then serve dist/
+#   web/serve.sh                 build with web/build.sh (trunk build --release), then serve dist/
 #   SERVE_SKIP_BUILD=1 web/serve.sh   serve the dist/ that is there
 #
 # For live rebuilds while editing, use `trunk serve` instead (Trunk.toml binds it to 127.0.0.1).
@@ -12,7 +12,7 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 PORT="${PORT:-8080}"
 scripts/install-tools.sh
 if [ "${SERVE_SKIP_BUILD:-0}" != 1 ]; then
-  trunk build --release
+  web/build.sh
 fi
 echo "DP Lab: open http://127.0.0.1:$PORT/ (Ctrl+C stops)"
 exec python3 web/serve.py dist "$PORT"

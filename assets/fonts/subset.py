@@ -70,19 +70,31 @@ def main():
         os.path.expanduser("~/.cargo/registry/src/*/epaint_default_fonts-0.37.0/fonts"))
     if not crates:
         sys.exit("epaint_default_fonts-0.37.0 is not in ~/.cargo/registry: give its fonts/ folder")
-    unicodes = {u for lo, hi in BLOCKS for u in range(lo, hi + 1)} | source_chars()
+    blocks = {u for lo, hi in BLOCKS for u in range(lo, hi + 1)} | source_chars()
+    ubuntu = None
     for name in ["Ubuntu-Light", "Hack-Regular"]:
         options = subset.Options()
         options.layout_features = ["*"]
         options.notdef_outline = True
         options.name_IDs = ["*"]
         options.name_languages = ["*"]
+        # No TrueType hinting (glyph programs, fpgm, prep, cvt, hdmx, VDMX: 55 % of Ubuntu
+        # Light's subset): without them skrifa's autohinter grid-fits the outlines instead of the
+        # font's own programs (egui hints by default, HintingOptions' Engine::AutoFallback).
+        options.hinting = False
         font = subset.load_font(os.path.join(crates[0], name + ".ttf"), options)
         sub = subset.Subsetter(options)
-        sub.populate(unicodes=unicodes)
+        if name == "Ubuntu-Light":
+            sub.populate(unicodes=blocks)
+        else:
+            # Hack draws what Ubuntu Light lacks, and the app's monospace text, which is ASCII
+            # (the time, the thrusters' table, the fault report); a non-ASCII character in it
+            # comes from Ubuntu Light, the monospace fallback.
+            sub.populate(unicodes=set(range(0x20, 0x7F)) | (blocks - ubuntu))
         sub.subset(font)
         if name == "Ubuntu-Light":
             derivative(font)
+            ubuntu = set(font.getBestCmap())
         out = os.path.join(HERE, name + "-subset.ttf")
         subset.save_font(font, out, options)
         print(f"{out}: {len(font.getBestCmap())} characters, {os.path.getsize(out)} bytes")

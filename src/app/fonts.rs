@@ -1,8 +1,10 @@
 //! The app's fonts, the same natively and on the web: egui 0.37's bundled Ubuntu-Light
 //! (proportional) and Hack (monospace), subset to the characters DP Lab can show
 //! (`assets/fonts/subset.py`: Latin, Greek, punctuation, super/subscripts, arrows, mathematical,
-//! technical and geometric symbols, and every non-ASCII character of the source's literals).
-//! egui's `default_fonts` feature is off, so the full fonts (671 KB) are not in the binary.
+//! technical and geometric symbols, and every non-ASCII character of the source's literals),
+//! without their TrueType hinting programs: egui grid-fits the glyphs with skrifa's autohinter
+//! instead. egui's `default_fonts` feature is off, so the full fonts (671 KB) are not in the
+//! binary; the subsets are 134 KB.
 //! Each family falls back to the other, as egui's defaults do for monospace: Hack has symbols
 //! that Ubuntu lacks (ỹ, arrows, ▶, ■, ‖).
 
