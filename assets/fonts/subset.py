@@ -74,7 +74,10 @@ def main():
     ubuntu = None
     for name in ["Ubuntu-Light", "Hack-Regular"]:
         options = subset.Options()
-        options.layout_features = ["*"]
+        # fontTools' default list of OpenType features: those a shaper applies by itself
+        # (kern, liga, locl, mark, ...), which are all egui asks harfrust for (no user features).
+        # The rest (case, ordn, pnum, sinf, subs, sups, tnum) and the alternate glyphs only they
+        # reach were 16 % of Ubuntu Light's subset, and never drawn.
         options.notdef_outline = True
         options.name_IDs = ["*"]
         options.name_languages = ["*"]

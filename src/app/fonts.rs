@@ -4,7 +4,7 @@
 //! technical and geometric symbols, and every non-ASCII character of the source's literals),
 //! without their TrueType hinting programs: egui grid-fits the glyphs with skrifa's autohinter
 //! instead. egui's `default_fonts` feature is off, so the full fonts (671 KB) are not in the
-//! binary; the subsets are 134 KB.
+//! binary; the subsets are 120 KB.
 //! Each family falls back to the other, as egui's defaults do for monospace: Hack has symbols
 //! that Ubuntu lacks (ỹ, arrows, ▶, ■, ‖).
 
