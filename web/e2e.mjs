@@ -668,15 +668,21 @@ async function installFuzzValues(page) {
   });
 }
 
-// One hostile call in the page: `dpLab[method](...args)` where each arg is a fuzz value index
-// (a number) or a literal in `{lit: x}`; never throws out of the page.
-async function hostileCall(page, method, args, after = {}) {
-  return page.evaluate(
-    ({ method, args, after }) => {
-      const lab = window.dpLab;
+// Hostile calls in the page, one round trip for the lot: each is `dpLab[method](...args)` where
+// each arg is a fuzz value index (a number) or a literal in `{lit: x}`, then what `after` asks
+// (`key`: read it back; `step`: if accepted, 20 steps and every key read; `reset`: if accepted,
+// back to paper1 for the next call). Never throws out of the page. Stops after a call that threw
+// or answered an internal error, which the caller recovers from before it sends the rest: the
+// results are those of the calls made, in order. (One round trip a call took 16 ms with the
+// window check beside the browser's: 20 s for the fuzz.)
+async function hostileCalls(page, calls) {
+  return page.evaluate((calls) => {
+    const lab = window.dpLab;
+    const cutS = (s) => (typeof s === 'string' && s.length > 600 ? s.slice(0, 600) + `… (${s.length} chars)` : s);
+    const results = [];
+    for (const { method, args, after = {} } of calls) {
       const vals = args.map((a) => (typeof a === 'number' ? window.__fuzz[a] : a.lit));
       const out = { threw: null };
-      const cutS = (s) => (typeof s === 'string' && s.length > 600 ? s.slice(0, 600) + `… (${s.length} chars)` : s);
       try {
         const r = lab[method](...vals);
         out.type = typeof r;
@@ -695,10 +701,12 @@ async function hostileCall(page, method, args, after = {}) {
       } catch (e) {
         out.threw_after = String(e);
       }
-      return out;
-    },
-    { method, args, after },
-  );
+      results.push(out);
+      if (out.threw || out.threw_after || (typeof out.r === 'string' && out.r.startsWith('error: internal error'))) break;
+      if (out.r === '' && after.reset) lab.preset('paper1');
+    }
+    return results;
+  }, calls);
 }
 
 function finiteState(s) {
@@ -742,45 +750,53 @@ async function fuzz(page) {
     if (list.length <= 25) log(`fuzz FAIL ${line}`);
   };
 
-  // set(key, v) for every key × every value (and 1e-9 for dt).
+  // set(key, v) for every key × every value (and 1e-9 for dt); after an accepted value, paper1
+  // again. Judged call by call; true when the app must be recovered before the next call.
   let dtTiny = null;
+  const judgeSet = (key, i, o) => {
+    const what = `set(${JSON.stringify(key)}, ${FUZZ_NAMES[i]})`;
+    calls += 1;
+    if (key === 'dt' && FUZZ_NAMES[i] === "'1e-9'") dtTiny = o;
+    if (o.threw || o.threw_after) {
+      note(problems.threw, `${what} threw: ${cut(o.threw || o.threw_after, 120)}`);
+      return what;
+    }
+    if (o.type !== 'string') {
+      note(problems.threw, `${what} returned a ${o.type}, not text`);
+      return null;
+    }
+    if (o.r !== '') {
+      refusals += 1;
+      if (o.r.startsWith('error: internal error')) {
+        note(problems.internal, `${what}: ${cut(o.r, 160)}`);
+        return what;
+      } else if (!o.r.includes(key)) {
+        note(problems.unnamed, `${what} was refused without naming the key: ${cut(o.r, 160)}`);
+      } else if (o.len > 3000) {
+        note(problems.unnamed, `${what} was refused with a ${o.len}-char message`);
+      }
+      return null;
+    }
+    // Accepted: inside the bounds table, and the run goes on, finite, with no error.
+    const cfg = Object.fromEntries(Object.entries(o.cfg || {}).map(([k, x]) => [k, parseValue(x)]));
+    const v = boundsViolations(cfg);
+    accepted.push({ call: what, value: cut(o.get, 100), violations: v });
+    if (v.length) note(problems.out_of_bounds, `${what} was accepted (now ${cut(o.get, 80)}): ${v.join('; ')}`);
+    if (o.steps !== 20 || o.state?.error || !finiteState(o.state || {})) {
+      note(problems.bad_run, `${what} was accepted (now ${cut(o.get, 80)}) and then the run ${o.state?.error ? 'failed: ' + cut(o.state.error, 120) : `took ${o.steps} of 20 steps / is not finite (t ${o.state?.t})`}`);
+    }
+    return null;
+  };
   for (const key of keys) {
-    for (let i = 0; i < FUZZ_NAMES.length; i++) {
-      if (FUZZ_NAMES[i] === "'1e-9'" && key !== 'dt') continue;
-      const what = `set(${JSON.stringify(key)}, ${FUZZ_NAMES[i]})`;
-      const o = await hostileCall(page, 'set', [{ lit: key }, i], { key, step: true });
-      calls += 1;
-      if (key === 'dt' && FUZZ_NAMES[i] === "'1e-9'") dtTiny = o;
-      if (o.threw || o.threw_after) {
-        note(problems.threw, `${what} threw: ${cut(o.threw || o.threw_after, 120)}`);
-        await recover(what);
-        continue;
-      }
-      if (o.type !== 'string') {
-        note(problems.threw, `${what} returned a ${o.type}, not text`);
-        continue;
-      }
-      if (o.r !== '') {
-        refusals += 1;
-        if (o.r.startsWith('error: internal error')) {
-          note(problems.internal, `${what}: ${cut(o.r, 160)}`);
-          await recover(what);
-        } else if (!o.r.includes(key)) {
-          note(problems.unnamed, `${what} was refused without naming the key: ${cut(o.r, 160)}`);
-        } else if (o.len > 3000) {
-          note(problems.unnamed, `${what} was refused with a ${o.len}-char message`);
-        }
-        continue;
-      }
-      // Accepted: inside the bounds table, and the run goes on, finite, with no error.
-      const cfg = Object.fromEntries(Object.entries(o.cfg || {}).map(([k, x]) => [k, parseValue(x)]));
-      const v = boundsViolations(cfg);
-      accepted.push({ call: what, value: cut(o.get, 100), violations: v });
-      if (v.length) note(problems.out_of_bounds, `${what} was accepted (now ${cut(o.get, 80)}): ${v.join('; ')}`);
-      if (o.steps !== 20 || o.state?.error || !finiteState(o.state || {})) {
-        note(problems.bad_run, `${what} was accepted (now ${cut(o.get, 80)}) and then the run ${o.state?.error ? 'failed: ' + cut(o.state.error, 120) : `took ${o.steps} of 20 steps / is not finite (t ${o.state?.t})`}`);
-      }
-      await api(page, 'preset', 'paper1');
+    let todo = FUZZ_NAMES.map((name, i) => i).filter((i) => FUZZ_NAMES[i] !== "'1e-9'" || key === 'dt');
+    while (todo.length) {
+      const results = await hostileCalls(page, todo.map((i) => ({ method: 'set', args: [{ lit: key }, i], after: { key, step: true, reset: true } })));
+      let recoverFrom = null;
+      results.forEach((o, j) => {
+        recoverFrom = judgeSet(key, todo[j], o);
+      });
+      if (recoverFrom) await recover(recoverFrom);
+      todo = todo.slice(results.length);
     }
   }
 
@@ -810,7 +826,7 @@ async function fuzz(page) {
   ];
   for (const [method, args, mustName] of hostile) {
     const what = `${method}(${args.map((a) => (typeof a === 'number' ? FUZZ_NAMES[a] : JSON.stringify(a.lit) ?? String(a.lit))).join(', ')})`;
-    const o = await hostileCall(page, method, args);
+    const [o] = await hostileCalls(page, [{ method, args }]);
     calls += 1;
     if (o.threw || o.threw_after) {
       note(problems.threw, `${what} threw: ${cut(o.threw || o.threw_after, 120)}`);
@@ -1321,10 +1337,18 @@ async function main() {
   try {
     // mainCheck resolves when its checks before the soak are done; `soaking`, when the soak is.
     const { soaking } = (await mainCheck(browser)) ?? {};
+    // The teacher checks (share links: pages opened one after the other, each waited for) and
+    // the tablet and fallback checks are independent, each in browser contexts of its own: they
+    // run side by side too (mostly waiting on page loads and the app's 5 s save, not the CPU).
     try {
-      await teacherChecks(browser);
-      await tabletChecks(browser);
-      await fallbackChecks(browser);
+      const done = await Promise.allSettled([
+        teacherChecks(browser),
+        (async () => {
+          await tabletChecks(browser);
+          await fallbackChecks(browser);
+        })(),
+      ]);
+      for (const d of done) if (d.status === 'rejected') check(false, `unexpected: ${d.reason?.stack || d.reason}`);
     } finally {
       await soaking;
     }
