@@ -5,12 +5,15 @@
 
 Reads the originals from the epaint_default_fonts 0.37.0 crate in ~/.cargo/registry (or from the
 folder given as the first argument; the project no longer depends on that crate, so fetch it
-once, e.g. from a checkout before issue 12 with `cargo fetch`) and writes assets/fonts/{Ubuntu-Light,Hack-Regular}-subset.ttf. Kept: the Unicode
+once, e.g. with `cargo fetch` in a scratch package that depends on `epaint_default_fonts =
+"=0.37.0"`) and writes assets/fonts/{Ubuntu-Light,Hack-Regular}-subset.ttf. Kept: the Unicode
 blocks below (the Latin, Greek, punctuation, super/subscripts, arrows, mathematical, technical and
 geometric symbols the app's text, numbers and units are made of, and what egui's own widgets draw:
 … ⏴⏵⏶⏷ ⌃⌘⌥⇧), plus every non-ASCII character of a string or char literal in src/ (so that a new
-label's symbol is not forgotten; tests/native/fonts.rs checks that each is drawn), with their OpenType
-layout features and the TrueType hinting (egui hints by default: the glyphs render as before).
+label's symbol is not forgotten; tests/native/fonts.rs checks that each is drawn), in Ubuntu
+Light; in Hack, ASCII and what Ubuntu Light lacks of those. With the OpenType features a shaper
+applies by itself, without the TrueType hinting programs (egui still hints, with skrifa's
+autohinter).
 
 The Ubuntu Font Licence 1.0 (UFL.txt, §(c)) asks a Modified Version that is not Substantially
 Changed to keep its name with "derivative X" appended: the subset's names read "Ubuntu Light
