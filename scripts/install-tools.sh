@@ -10,7 +10,7 @@
 #                    trunk 0.21.14 (0.22 needs a newer rustc than 1.95)
 #   npm:             web/node_modules from web/package-lock.json (playwright-core, no browser
 #                    download: Playwright drives Debian's /usr/bin/chromium; binaryen 132, whose
-#                    wasm-opt trunk runs on the page through scripts/wasm-opt)
+#                    wasm-opt trunk runs on the page through scripts/bin/wasm-opt)
 #
 # Cold, on 2 cores, the cargo installs took 11 min alone with the crate sources already
 # downloaded (wasm-bindgen-cli 2m39, wasm-pack 1m41, trunk 6m54; an earlier session), and 16m24s
@@ -40,7 +40,7 @@ WASM_BINDGEN_VERSION=0.2.130
 TRUNK_VERSION=0.21.14
 WASM_PACK_VERSION=0.15.1
 PLAYWRIGHT_VERSION=1.64.1
-# wasm-opt for the page (scripts/wasm-opt; Debian's binaryen 108 is too old for rustc 1.95).
+# wasm-opt for the page (scripts/bin/wasm-opt; Debian's binaryen 108 is too old for rustc 1.95).
 BINARYEN_VERSION=132.0.0
 
 APT_PACKAGES=(chromium chromium-driver xvfb xauth imagemagick libgl1-mesa-dri mesa-vulkan-drivers)

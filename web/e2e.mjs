@@ -751,7 +751,8 @@ async function fuzz(page) {
   };
 
   // set(key, v) for every key × every value (and 1e-9 for dt); after an accepted value, paper1
-  // again. Judged call by call; true when the app must be recovered before the next call.
+  // again. Judged call by call: `judgeSet` returns the call when the app must be recovered
+  // before the next one, else null.
   let dtTiny = null;
   const judgeSet = (key, i, o) => {
     const what = `set(${JSON.stringify(key)}, ${FUZZ_NAMES[i]})`;
@@ -788,7 +789,7 @@ async function fuzz(page) {
     return null;
   };
   for (const key of keys) {
-    let todo = FUZZ_NAMES.map((name, i) => i).filter((i) => FUZZ_NAMES[i] !== "'1e-9'" || key === 'dt');
+    let todo = FUZZ_NAMES.map((_, i) => i).filter((i) => FUZZ_NAMES[i] !== "'1e-9'" || key === 'dt');
     while (todo.length) {
       const results = await hostileCalls(page, todo.map((i) => ({ method: 'set', args: [{ lit: key }, i], after: { key, step: true, reset: true } })));
       let recoverFrom = null;

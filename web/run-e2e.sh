@@ -15,10 +15,10 @@ if [ ! -d web/node_modules/playwright-core ] || ! command -v trunk >/dev/null 2>
 fi
 
 if [ "${E2E_SKIP_BUILD:-0}" != 1 ]; then
-  say "trunk build --release"
+  say "web/build.sh (trunk build --release)"
   web/build.sh
 fi
-[ -f dist/index.html ] || { say "dist/index.html is missing: run trunk build --release"; exit 1; }
+[ -f dist/index.html ] || { say "dist/index.html is missing: run web/build.sh"; exit 1; }
 
 mkdir -p web/out
 port_file="$(mktemp -u /tmp/dp-lab-e2e-port.XXXXXX)"
