@@ -1180,7 +1180,7 @@ async function teacherChecks(browser) {
   // Saved settings come back without a link, and a link beats them. The app saves every 5 s.
   check((await api(B.page, 'preset', 'paper1')) === '' && (await api(B.page, 'set', 'estimator.gain', '0.3')) === '', 'other settings: paper1 with estimator.gain 0.3');
   const saved = await B.page
-    .waitForFunction(() => /"gain":\s*0\.3\b/.test(localStorage.getItem('dp_lab.scenario') || ''), null, { timeout: 50_000, polling: 1000 })
+    .waitForFunction(() => /^gain = 0\.3$/m.test(localStorage.getItem('dp_lab.scenario') || ''), null, { timeout: 50_000, polling: 1000 })
     .then(() => true, () => false);
   check(saved, 'the app saved those settings (localStorage dp_lab.scenario)');
   const reload = async (url) => {

@@ -6,13 +6,15 @@
 Reads the originals from the epaint_default_fonts 0.37.0 crate in ~/.cargo/registry (or from the
 folder given as the first argument; the project no longer depends on that crate, so fetch it
 once, e.g. with `cargo fetch` in a scratch package that depends on `epaint_default_fonts =
-"=0.37.0"`) and writes assets/fonts/{Ubuntu-Light,Hack-Regular}-subset.ttf. Kept: the Unicode
+"=0.37.0"`) and writes assets/fonts/{Ubuntu-Light,Hack-Regular}-subset.ttf. Kept: in Ubuntu Light, the Unicode
 blocks below (the Latin, Greek, punctuation, super/subscripts, arrows, mathematical, technical and
-geometric symbols the app's text, numbers and units are made of, and what egui's own widgets draw:
-… ⏴⏵⏶⏷ ⌃⌘⌥⇧), plus every non-ASCII character of a string or char literal in src/ (so that a new
-label's symbol is not forgotten; tests/native/fonts.rs checks that each is drawn), in Ubuntu
-Light; in Hack, ASCII and what Ubuntu Light lacks of those. With the OpenType features a shaper
-applies by itself, without the TrueType hinting programs (egui still hints, with skrifa's
+geometric symbols the app's text, numbers and units are made of, and which a user may type or
+import), plus every non-ASCII character of a string or char literal in src/ and
+crates/dp-lab-core/src (so that a new label's symbol is not forgotten; tests/native/fonts.rs checks
+that each is drawn) and what egui's own widgets draw (EGUI); in Hack, ASCII and, of those literal
+and egui characters, what Ubuntu Light lacks (Hack's arrows, operators and shapes beyond them were
+41 KB of the fonts' 120 KB and 23 KB of the page's gzip size, issue 12). With the OpenType features
+a shaper applies by itself, without the TrueType hinting programs (egui still hints, with skrifa's
 autohinter).
 
 The Ubuntu Font Licence 1.0 (UFL.txt, §(c)) asks a Modified Version that is not Substantially
@@ -45,13 +47,21 @@ BLOCKS = [
     (0x25A0, 0x25FF),  # Geometric Shapes (■ ▶ ● ◠ ◯)
     (0xFFFD, 0xFFFD),  # Replacement character
 ]
+# What egui 0.37's widgets and texts draw themselves: elided text, the degree sign and τ of angle
+# drag values, the minus of negative numbers, the thin space, the resize cursor's ↕ and the Shift
+# key's ⇧. (Its other key symbols, ⌃⌘⌥ ⏴⏵⏶⏷, come from egui's emoji-icon font, which the app does
+# not ship; neither original font has them.)
+EGUI = "…°τ×−\u2009↕⇧"
+# The folders whose literals the app draws: the app, and the core (signal names, units, errors).
+SOURCES = ["src", os.path.join("crates", "dp-lab-core", "src")]
 
 
 def source_chars():
-    """Every non-ASCII character in a string or char literal of src/ (comments skipped)."""
+    """Every non-ASCII character in a string or char literal of SOURCES (comments skipped)."""
     found = set()
     literal = re.compile(r'"(?:[^"\\]|\\.)*"|\'(?:[^\'\\\n]|\\.)\'', re.S)
-    for path in glob.glob(os.path.join(ROOT, "src", "**", "*.rs"), recursive=True):
+    paths = [glob.glob(os.path.join(ROOT, d, "**", "*.rs"), recursive=True) for d in SOURCES]
+    for path in sorted(p for ps in paths for p in ps):
         with open(path, encoding="utf-8") as f:
             code = "\n".join(re.sub(r"^\s*//.*$", "", line) for line in f.read().split("\n"))
         for m in literal.finditer(code):
@@ -73,7 +83,8 @@ def main():
         os.path.expanduser("~/.cargo/registry/src/*/epaint_default_fonts-0.37.0/fonts"))
     if not crates:
         sys.exit("epaint_default_fonts-0.37.0 is not in ~/.cargo/registry: give its fonts/ folder")
-    blocks = {u for lo, hi in BLOCKS for u in range(lo, hi + 1)} | source_chars()
+    drawn = source_chars() | {ord(c) for c in EGUI}
+    blocks = {u for lo, hi in BLOCKS for u in range(lo, hi + 1)} | drawn
     ubuntu = None
     for name in ["Ubuntu-Light", "Hack-Regular"]:
         options = subset.Options()
@@ -93,10 +104,12 @@ def main():
         if name == "Ubuntu-Light":
             sub.populate(unicodes=blocks)
         else:
-            # Hack draws what Ubuntu Light lacks, and the app's monospace text, which is ASCII
-            # (the time, the thrusters' table, the fault report); a non-ASCII character in it
-            # comes from Ubuntu Light, the monospace fallback.
-            sub.populate(unicodes=set(range(0x20, 0x7F)) | (blocks - ubuntu))
+            # Hack draws the app's monospace text, which is ASCII (the time, the thrusters'
+            # table, the fault report; a non-ASCII character in it comes from Ubuntu Light, the
+            # monospace fallback), and what the app and egui draw that Ubuntu Light lacks
+            # (ỹ, arrows, ▶, ■, ‖). The rest of its symbols (arrows, operators, shapes a user
+            # might type) would be 41 KB: they draw as the .notdef box instead.
+            sub.populate(unicodes=set(range(0x20, 0x7F)) | (drawn - ubuntu))
         sub.subset(font)
         if name == "Ubuntu-Light":
             derivative(font)

@@ -116,7 +116,7 @@ impl DpLabApp {
     /// validate or nothing was saved).
     pub fn new(cc: &eframe::CreationContext<'_>) -> Self {
         let (ui, scenario) = match cc.storage {
-            Some(s) => (state::load(s, state::UI_STATE_KEY), state::load(s, state::SCENARIO_KEY)),
+            Some(s) => (state::load(s, state::UI_STATE_KEY), state::load_scenario(s)),
             None => (None, None),
         };
         let (ui_state, session, notice) = state::restore(ui, scenario);
@@ -682,7 +682,7 @@ impl eframe::App for DpLabApp {
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
         state::store(storage, state::UI_STATE_KEY, &self.ui_state);
         if let Ok(s) = self.session.try_borrow() {
-            state::store(storage, state::SCENARIO_KEY, s.sim().config());
+            state::store_scenario(storage, s.sim().config());
         }
     }
 }

@@ -1,14 +1,15 @@
 //! The persisted UI state: speed, plot window, which panels are open. No physics lives here; the
-//! scenario itself is persisted separately as a [`ScenarioConfig`] and validated on restore.
+//! scenario itself is persisted separately, as its scenario file ([`ScenarioConfig::to_toml`]),
+//! and read back and validated on restore through the file import.
 
 use serde::{Deserialize, Serialize};
 
 use crate::session::{SPEED_1X, SPEEDS, Session};
-use crate::sim::ScenarioConfig;
+use crate::sim::{ConfigError, ScenarioConfig};
 
 /// Storage key of [`UiState`].
 pub const UI_STATE_KEY: &str = "dp_lab.ui";
-/// Storage key of the scenario configuration.
+/// Storage key of the scenario configuration (its TOML scenario file; JSON before issue 12).
 pub const SCENARIO_KEY: &str = "dp_lab.scenario";
 /// The scenario the app starts on when nothing (valid) was saved.
 pub const DEFAULT_PRESET: &str = "paper1";
@@ -134,11 +135,14 @@ impl UiState {
 }
 
 /// Restores the persisted state: the UI state as saved (or the default), and a session on the saved
-/// scenario if it still validates, else on [`DEFAULT_PRESET`]. The second value is a message for
-/// the user when the saved scenario had to be dropped.
-pub fn restore(ui: Option<UiState>, scenario: Option<ScenarioConfig>) -> (UiState, Session, Option<String>) {
+/// scenario ([`load_scenario`]) if it still reads and validates, else on [`DEFAULT_PRESET`]. The
+/// second value is a message for the user when the saved scenario had to be dropped.
+pub fn restore(
+    ui: Option<UiState>,
+    scenario: Option<Result<ScenarioConfig, ConfigError>>,
+) -> (UiState, Session, Option<String>) {
     let ui = ui.unwrap_or_default();
-    let (session, note) = match scenario.map(Session::new) {
+    let (session, note) = match scenario.map(|c| c.and_then(Session::new)) {
         Some(Ok(s)) => (s, None),
         Some(Err(e)) => {
             let msg = format!("the saved scenario was not valid ({e}); started on {DEFAULT_PRESET}");
@@ -148,6 +152,31 @@ pub fn restore(ui: Option<UiState>, scenario: Option<ScenarioConfig>) -> (UiStat
         None => (default_session(), None),
     };
     (ui, session, note)
+}
+
+/// The saved scenario, if there is one: its scenario file read back as the teacher's import reads
+/// one ([`ScenarioConfig::from_toml`]: every key typed, the whole validated). The scenario is saved
+/// as TOML rather than JSON so that the page needs no JSON reader of the configuration, only the
+/// scenario files' (issue 12: the page 38.8 KB smaller, 13.5 KB of it gzip); a scenario saved as JSON
+/// by an earlier version is read through a JSON value converted to TOML, so it is not lost.
+pub fn load_scenario(storage: &dyn eframe::Storage) -> Option<Result<ScenarioConfig, ConfigError>> {
+    storage.get_string(SCENARIO_KEY).map(|text| scenario_from_saved(&text))
+}
+
+/// Saves `config` under [`SCENARIO_KEY`] as its scenario file (see [`load_scenario`]).
+pub fn store_scenario(storage: &mut dyn eframe::Storage, config: &ScenarioConfig) {
+    storage.set_string(SCENARIO_KEY, config.to_toml());
+}
+
+/// A saved scenario's text, TOML (this version) or JSON (earlier ones), as a validated scenario.
+pub fn scenario_from_saved(text: &str) -> Result<ScenarioConfig, ConfigError> {
+    if !text.trim_start().starts_with('{') {
+        return ScenarioConfig::from_toml(text);
+    }
+    let value: serde_json::Value =
+        serde_json::from_str(text).map_err(|e| ConfigError::Parse(format!("saved as JSON: {e}")))?;
+    let toml = toml::to_string(&value).map_err(|e| ConfigError::Parse(format!("saved as JSON: {e}")))?;
+    ScenarioConfig::from_toml(&toml)
 }
 
 /// Reads a value saved by [`store`]: JSON text in the app's storage (the browser's local storage,
@@ -198,13 +227,13 @@ mod tests {
         let mut bad = ScenarioConfig::paper1();
         bad.name = "mine".into();
         bad.estimator.h = 4.03;
-        let (_, s, note) = restore(None, Some(bad));
+        let (_, s, note) = restore(None, Some(Ok(bad)));
         assert_eq!(s.sim().config().name, "paper1");
         assert!(note.is_some_and(|n| n.contains("estimator.h")));
 
         let mut good = ScenarioConfig::paper2();
         good.name = "mine".into();
-        let (_, s, note) = restore(None, Some(good));
+        let (_, s, note) = restore(None, Some(Ok(good)));
         assert_eq!(s.sim().config().name, "mine");
         assert!(note.is_none());
     }
@@ -212,15 +241,28 @@ mod tests {
     #[test]
     fn the_presets_and_the_ui_state_survive_the_saved_text() {
         for name in ["paper1", "paper2", "jonswap"] {
-            let c = ScenarioConfig::preset(name).expect("preset");
-            let text = serde_json::to_string(&c).expect("to JSON");
-            let back: ScenarioConfig = serde_json::from_str(&text).expect("from JSON");
-            assert_eq!(back, c, "{name}");
+            let mut c = ScenarioConfig::preset(name).expect("preset");
+            c.name = "mine".into();
+            c.wave.noise = 0.1 + 0.2; // a float with a long shortest round-trip form
+            c.estimator.gain = 1.0 / 3.0;
+            assert_eq!(scenario_from_saved(&c.to_toml()).expect("from TOML"), c, "{name}");
+            // What earlier versions saved: the same scenario as JSON.
+            let json = serde_json::to_string(&c).expect("to JSON");
+            assert_eq!(scenario_from_saved(&json).expect("from JSON"), c, "{name} (JSON)");
         }
         let ui = UiState { speed_index: 3, paused: true, window: TimeWindow::All, ..UiState::default() };
         let back: UiState =
             serde_json::from_str(&serde_json::to_string(&ui).expect("to JSON")).expect("from JSON");
         assert_eq!(back, ui);
+    }
+
+    #[test]
+    fn a_saved_scenario_that_does_not_read_names_what_is_wrong() {
+        let e = scenario_from_saved("[wave]\nnoise = \"loud\"\n").expect_err("a string noise");
+        assert!(e.to_string().contains("wave.noise"), "{e}");
+        let e = scenario_from_saved("{\"wave\": {\"noise\": ").expect_err("cut JSON");
+        assert!(e.to_string().contains("saved as JSON"), "{e}");
+        assert!(scenario_from_saved("not a scenario").is_err());
     }
 
     #[test]

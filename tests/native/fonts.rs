@@ -1,6 +1,7 @@
 //! The app's subset fonts (src/app/fonts.rs, assets/fonts/) draw every character the app can
-//! show: each non-ASCII character of a string or char literal in src/ (comments skipped), as the
-//! screen shows it (`fonts::on_screen`), and what egui's own widgets draw. A character missing
+//! show: each non-ASCII character of a string or char literal in src/ and crates/dp-lab-core/src
+//! (comments skipped), as the screen shows it (`fonts::on_screen`), and what egui's own widgets
+//! draw. A character missing
 //! from both fonts would be a box ("tofu") on screen; egui_kittest's GUI tests also panic on one,
 //! but only for the text they happen to draw.
 
@@ -103,6 +104,7 @@ fn the_fonts_draw_every_character_of_the_apps_text() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let mut files = Vec::new();
     rust_files(&root.join("src"), &mut files);
+    rust_files(&root.join("crates/dp-lab-core/src"), &mut files);
     let mut found = BTreeMap::new();
     for f in &files {
         let text = std::fs::read_to_string(f).expect("read");
@@ -113,8 +115,9 @@ fn the_fonts_draw_every_character_of_the_apps_text() {
         found.contains_key(&'ω') && found.contains_key(&'≤'),
         "the scan finds the app's symbols: {found:?}"
     );
-    // What egui's widgets draw themselves (elided text, drag values, the degree sign).
-    for c in ['…', '−', '×', '°', '\u{2009}'] {
+    // What egui's widgets and texts draw themselves (assets/fonts/subset.py's EGUI): elided text,
+    // drag values' minus, degree sign and τ, the thin space, the resize cursor, the Shift key.
+    for c in ['…', '−', '×', '°', 'τ', '\u{2009}', '↕', '⇧'] {
         found.entry(c).or_insert_with(|| "egui".into());
     }
 

@@ -370,19 +370,48 @@ fn a_saved_scenario_that_no_longer_validates_falls_back_to_paper1_with_a_notice(
 
     let mut bad = dp_lab::sim::ScenarioConfig::paper2();
     bad.estimator.h = 4.03;
+    // Saved as this version saves it (TOML), and as earlier versions did (JSON).
+    let mut toml_storage = MemoryStorage::default();
+    dp_lab::app::state::store_scenario(&mut toml_storage, &bad);
+    let mut json_storage = MemoryStorage::default();
+    dp_lab::app::state::store(&mut json_storage, SCENARIO_KEY, &bad);
+    for storage in [&toml_storage, &json_storage] {
+        let mut h = app_from(storage);
+        steps(&mut h, 1);
+        assert_eq!(h.state().session().borrow().sim().config().name, "paper1");
+        assert!(h.query_by_label_contains("the saved scenario was not valid").is_some());
+    }
+
+    // Garbage in the store is dropped too, with the notice.
     let mut storage = MemoryStorage::default();
-    dp_lab::app::state::store(&mut storage, SCENARIO_KEY, &bad);
+    storage.0.insert(SCENARIO_KEY.to_string(), "not a scenario".to_string());
     let mut h = app_from(&storage);
     steps(&mut h, 1);
     assert_eq!(h.state().session().borrow().sim().config().name, "paper1");
     assert!(h.query_by_label_contains("the saved scenario was not valid").is_some());
+}
 
-    // Garbage in the store is no saved scenario at all.
+#[test]
+fn a_scenario_saved_as_json_by_an_earlier_version_is_restored() {
+    use dp_lab::app::state::SCENARIO_KEY;
+
+    let mut old = dp_lab::sim::ScenarioConfig::paper2();
+    old.name = "mine".into();
+    old.estimator.gain = 0.3;
     let mut storage = MemoryStorage::default();
-    storage.0.insert(SCENARIO_KEY.to_string(), "not json".to_string());
+    dp_lab::app::state::store(&mut storage, SCENARIO_KEY, &old);
     let mut h = app_from(&storage);
     steps(&mut h, 1);
-    assert_eq!(h.state().session().borrow().sim().config().name, "paper1");
+    assert_eq!(*h.state().session().borrow().sim().config(), old);
+    assert!(h.query_by_label_contains("the saved scenario was not valid").is_none());
+    // Saved again, it is TOML.
+    let mut again = MemoryStorage::default();
+    eframe::App::save(h.state_mut(), &mut again);
+    assert!(
+        again.0.get(SCENARIO_KEY).is_some_and(|t| t.contains("[estimator]")),
+        "{:?}",
+        again.0.get(SCENARIO_KEY)
+    );
 }
 
 #[test]
