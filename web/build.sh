@@ -3,6 +3,18 @@
 # -Oz) with scripts/bin first on PATH, so that trunk's wasm-opt is binaryen 132 from
 # web/node_modules, cached by scripts/bin/wasm-opt. check.sh, web/serve.sh and web/run-e2e.sh
 # build through it; extra arguments go to trunk.
+#
+# The module embeds the source path of every panic location; without remapping, its size depends
+# on where the clone and CARGO_HOME are (2,915,749 B in one clone against 2,915,154 B in another),
+# so the sources' prefixes are cut: the registry's (`egui-0.37.0/src/…`) and this checkout's
+# (`src/…`). CARGO_ENCODED_RUSTFLAGS replaces the rustflags of .cargo/config.toml for this build,
+# hence the +simd128 of that file repeated here (keep the two alike).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
+flags=(-C target-feature=+simd128 "--remap-path-prefix=$PWD/=")
+for index in "${CARGO_HOME:-$HOME/.cargo}"/registry/src/*/; do
+    [ -d "$index" ] && flags+=("--remap-path-prefix=$index=")
+done
+CARGO_ENCODED_RUSTFLAGS="$(IFS=$'\x1f'; echo "${flags[*]}")"
+export CARGO_ENCODED_RUSTFLAGS
 PATH="$PWD/scripts/bin:$PATH" exec trunk build --release "$@"
