@@ -119,16 +119,28 @@ pub struct CorrectorCoeffs {
 }
 
 /// `x_f' = α x_f + β ỹ` (7).
+///
+/// α is block diagonal (33), so `α x_f` is taken block by block, 12 products instead of the dense
+/// 6×6 product's 36: each row has two terms that are not exact zeros, and those two sum to the same
+/// bits whatever the zeros around them (up to the sign of a zero result). The step's evaluations
+/// call this four times, and in the page it was one of the core's slowest parts against native
+/// (issue 12); `block_products_equal_the_dense_ones` below checks it against the dense product.
 pub fn state_derivative(
     structure: &CorrectorStructure,
     coeffs: &CorrectorCoeffs,
     x_f: &SVector<f64, 6>,
     y_tilde: &Vector3<f64>,
 ) -> SVector<f64, 6> {
-    structure.alpha * x_f + coeffs.beta * y_tilde
+    let mut d = coeffs.beta * y_tilde;
+    for (i, a) in structure.alpha_i.iter().enumerate() {
+        let (x0, x1) = (x_f[2 * i], x_f[2 * i + 1]);
+        d[2 * i] += a[(0, 0)] * x0 + a[(0, 1)] * x1;
+        d[2 * i + 1] += a[(1, 0)] * x0 + a[(1, 1)] * x1;
+    }
+    d
 }
 
-/// `τ_f` of the active mode (spec §3).
+/// `τ_f` of the active mode (spec §3). `γ x_f` block by block, as `α x_f` in [`state_derivative`].
 pub fn output(
     mode: CorrectorMode,
     structure: &CorrectorStructure,
@@ -139,7 +151,13 @@ pub fn output(
 ) -> Vector3<f64> {
     match mode {
         CorrectorMode::Astatic => k_delta * y_tilde,
-        CorrectorMode::Dynamical | CorrectorMode::Fixed => structure.gamma * x_f + coeffs.mu * y_tilde,
+        CorrectorMode::Dynamical | CorrectorMode::Fixed => {
+            let mut tau_f = coeffs.mu * y_tilde;
+            for (i, g) in structure.gamma_i.iter().enumerate() {
+                tau_f[i] += g[0] * x_f[2 * i] + g[1] * x_f[2 * i + 1];
+            }
+            tau_f
+        }
         CorrectorMode::Off => Vector3::zeros(),
     }
 }
@@ -171,4 +189,48 @@ pub fn resolvent_2x2(a: &Matrix2<f64>, s: Complex<f64>) -> Matrix2<Complex<f64>>
     let m11 = s - a[(1, 1)];
     let det = m00 * m11 - m01 * m10;
     Matrix2::new(m11 / det, -m01 / det, -m10 / det, m00 / det)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A few thousand pseudo-random values, some of them exact zeros (as in the paper's α_i and
+    /// γ_i), with magnitudes from 1e-6 to 1e6.
+    fn values(seed: u64) -> impl FnMut() -> f64 {
+        let mut s = seed;
+        move || {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            match s % 8 {
+                0 => 0.0,
+                k => ((s >> 11) as f64 / (1u64 << 53) as f64 - 0.5) * 10f64.powi(k as i32 * 2 - 8),
+            }
+        }
+    }
+
+    #[test]
+    fn block_products_equal_the_dense_ones() {
+        let mut v = values(0x2545_f491_4f6c_dd1d);
+        for _ in 0..2000 {
+            let alpha = [[[v(), v()], [v(), v()]], [[v(), v()], [v(), v()]], [[v(), v()], [v(), v()]]];
+            let gamma = [[v(), v()], [v(), v()], [v(), v()]];
+            let structure = CorrectorStructure::new(alpha, gamma);
+            let coeffs = CorrectorCoeffs {
+                beta: SMatrix::<f64, 6, 3>::from_fn(|_, _| v()),
+                mu: Matrix3::from_fn(|_, _| v()),
+                omega_rad_s: 0.5,
+            };
+            let x_f = SVector::<f64, 6>::from_fn(|_, _| v());
+            let y = Vector3::new(v(), v(), v());
+            // `==` on f64: the same value, +0 and −0 alike.
+            let dense = structure.alpha * x_f + coeffs.beta * y;
+            assert_eq!(state_derivative(&structure, &coeffs, &x_f, &y), dense);
+            let dense = structure.gamma * x_f + coeffs.mu * y;
+            let k = Matrix3::identity();
+            assert_eq!(output(CorrectorMode::Dynamical, &structure, &coeffs, &k, &x_f, &y), dense);
+            assert_eq!(output(CorrectorMode::Fixed, &structure, &coeffs, &k, &x_f, &y), dense);
+        }
+    }
 }
