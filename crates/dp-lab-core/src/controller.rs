@@ -47,5 +47,5 @@ pub fn astatic_gain(
     psi_star_rad: f64,
 ) -> Matrix3<f64> {
     let rt = ned_from_body(psi_star_rad).transpose();
-    -(vessel.d + pd.kd) * rt * observer.k2 - rt * (pd.kp + observer.k1)
+    -(vessel.d + pd.kd) * rt * observer.k2() - rt * (pd.kp + observer.k1())
 }

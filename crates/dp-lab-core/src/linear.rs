@@ -35,7 +35,7 @@ pub fn linearise(
     let rt = r.transpose();
     let v = &model.vessel;
     let (kd, kp) = (model.pd.kd, model.pd.kp);
-    let (k1, k2) = (model.observer.k1, model.observer.k2);
+    let (k1, k2) = (model.observer.k1(), model.observer.k2());
     // τ = −Kd ν̂ − RᵀKp η̂ + F_y ỹ + F_x x_f with ỹ = η − η̂.
     let (f_y, f_x) = match mode {
         CorrectorMode::Astatic => (*k_delta, SMatrix::<f64, 3, 6>::zeros()),

@@ -66,9 +66,9 @@ impl WaveToThrust {
         a.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-vessel.m_inv * rt * pd.kp));
         a.fixed_view_mut::<3, 3>(3, 0).copy_from(&r);
         let mut b = SMatrix::<f64, 6, 6>::zeros();
-        b.fixed_view_mut::<3, 3>(0, 0).copy_from(&(vessel.m_inv * rt * observer.k1));
+        b.fixed_view_mut::<3, 3>(0, 0).copy_from(&(vessel.m_inv * rt * observer.k1()));
         b.fixed_view_mut::<3, 3>(0, 3).copy_from(&vessel.m_inv);
-        b.fixed_view_mut::<3, 3>(3, 0).copy_from(&observer.k2);
+        b.fixed_view_mut::<3, 3>(3, 0).copy_from(&observer.k2());
         let mut cm = SMatrix::<f64, 3, 6>::zeros();
         cm.fixed_view_mut::<3, 3>(0, 0).copy_from(&(-pd.kd));
         cm.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-rt * pd.kp));
@@ -77,8 +77,8 @@ impl WaveToThrust {
             d: vessel.d,
             kd: pd.kd,
             rt_kp_r: rt * pd.kp * r,
-            rt_k1: rt * observer.k1,
-            rt_kp_k2: rt * pd.kp * observer.k2,
+            rt_k1: rt * observer.k1(),
+            rt_kp_k2: rt * pd.kp * observer.k2(),
         };
         Self { a, b, c: cm, psi_a_rad, closed }
     }
@@ -155,8 +155,8 @@ pub fn f_star_closed_form(
     let inner = (vessel.m.map(c) * jw + vessel.d.map(c)).try_inverse()?;
     let kp = pd.kp.map(c);
     Some(
-        (pd.kd.map(c) + rt * kp * r / jw) * inner * rt * observer.k1.map(c)
-            + rt * kp * observer.k2.map(c) / jw,
+        (pd.kd.map(c) + rt * kp * r / jw) * inner * rt * observer.k1().map(c)
+            + rt * kp * observer.k2().map(c) / jw,
     )
 }
 
