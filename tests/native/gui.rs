@@ -391,6 +391,25 @@ fn a_saved_scenario_that_no_longer_validates_falls_back_to_paper1_with_a_notice(
     assert!(h.query_by_label_contains("the saved scenario was not valid").is_some());
 }
 
+/// What the app of session 6 saved under `dp_lab.scenario` for paper1 with the estimator's gain
+/// set to 0.3 (serde_json of the configuration; frozen: an earlier version's settings must keep
+/// loading, whatever the configuration types become).
+const SAVED_BY_SESSION_6: &str = include_str!("../golden/saved_scenario_session6.json");
+
+#[test]
+fn the_settings_saved_by_session_6_are_restored() {
+    use dp_lab::app::state::SCENARIO_KEY;
+
+    let mut storage = MemoryStorage::default();
+    storage.0.insert(SCENARIO_KEY.to_string(), SAVED_BY_SESSION_6.trim().to_string());
+    let mut h = app_from(&storage);
+    steps(&mut h, 1);
+    let mut want = dp_lab::sim::ScenarioConfig::paper1();
+    want.estimator.gain = 0.3;
+    assert_eq!(*h.state().session().borrow().sim().config(), want);
+    assert!(h.query_by_label_contains("the saved scenario was not valid").is_none());
+}
+
 #[test]
 fn a_scenario_saved_as_json_by_an_earlier_version_is_restored() {
     use dp_lab::app::state::SCENARIO_KEY;
