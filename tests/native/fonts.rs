@@ -1,9 +1,8 @@
 //! The app's subset fonts (src/app/fonts.rs, assets/fonts/) draw every character the app can
 //! show: each non-ASCII character of a string or char literal in src/ and crates/dp-lab-core/src
 //! (comments skipped), as the screen shows it (`fonts::on_screen`), and what egui's own widgets
-//! draw. A character missing
-//! from both fonts would be a box ("tofu") on screen; egui_kittest's GUI tests also panic on one,
-//! but only for the text they happen to draw.
+//! draw. A character missing from both fonts would be a box ("tofu") on screen; egui_kittest's
+//! GUI tests also panic on one, but only for the text they happen to draw.
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
