@@ -67,6 +67,15 @@ not_run() {
   return 1
 }
 
+# CI reports only the tail of this output: a failed step's last lines (where cargo, web/e2e.mjs
+# and scripts/window-check.sh say what failed) are repeated after the summary, beside the verdict.
+failed_tail() {
+  echo
+  echo "${bold}last lines of target/ci/$1.log:${reset}"
+  tail -n 15 "target/ci/$1.log" | cut -c 1-400 | sed 's/^/  | /'
+  echo
+}
+
 # step NAME DESCRIPTION COMMAND...   (NAME is what --list and CHECK_SKIP use)
 step() {
   local name="$1" desc="$2"
@@ -76,13 +85,14 @@ step() {
   echo "${bold}==> [$name] $desc${reset}"
   echo "    \$ $*"
   local t0=$SECONDS status=0
-  "$@" || status=$?
+  # Shown as it runs and kept in target/ci/NAME.log, whose tail a failure repeats (below).
+  { "$@" 2>&1 | tee "target/ci/$name.log"; status=${PIPESTATUS[0]}; } || true
   local dt=$((SECONDS - t0))
   printf '%s\t%s\t%s\n' "$name" "$dt" "$status" >>"$TIMES"
   SUMMARY+=("$(printf '%-18s %s' "$name" "$(fmt_s "$dt")")")
   if [ "$status" -ne 0 ]; then
     summary
-    echo
+    failed_tail "$name"
     echo "${red}FAILED: $name${reset} ($desc; exit code $status, after $(fmt_s "$dt"))"
     exit 1
   fi
@@ -144,7 +154,7 @@ step_wait() {
   BG_PIDS=() BG_NAMES=() BG_DESCS=()
   if [ -n "$first_failed" ]; then
     summary
-    echo
+    failed_tail "$first_failed"
     echo "${red}FAILED: $first_failed${reset} ($failed_desc; after $(fmt_s "$failed_dt"))"
     exit 1
   fi
