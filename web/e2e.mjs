@@ -67,6 +67,10 @@ const RUN_TIMEOUT = 240_000;
 const PLOT_CLIP = { x: 470, y: 60, width: 480, height: 670 };
 // Differing pixels that make two plot screenshots "different" (a moving trace changes thousands).
 const MIN_CHANGED_PIXELS = 50;
+// How long a check waits for what an input or a frame should bring about before it fails [ms]:
+// a wait for a condition, never a fixed sleep (the tablet and teacher pages share two cores with
+// the soak, and one of their frames can take most of a second).
+const SETTLE_MS = 10_000;
 // The history ring: 65 536 samples; at dt = 0.05 s it is full at t = 3276.8 s.
 const HISTORY_SAMPLES = 65536;
 
@@ -421,12 +425,20 @@ async function checkAlive(page, what, ms = 1000) {
   const s1 = await state(page);
   const shot1 = await plotShot(page);
   await page.waitForTimeout(ms);
-  const s2 = await state(page);
-  const shot2 = await plotShot(page);
-  const changed = changedPixels(shot1, shot2);
+  let s2 = await state(page);
+  let shot2 = await plotShot(page);
+  let changed = changedPixels(shot1, shot2);
+  // Beside the soak and the other contexts' pages, one frame of this page can take longer than
+  // `ms`: it is looked at again, up to SETTLE_MS in all; a page that stays still still fails.
+  for (const t0 = Date.now(); !(s2.t > s1.t && changed >= MIN_CHANGED_PIXELS) && Date.now() - t0 < SETTLE_MS; ) {
+    await page.waitForTimeout(500);
+    s2 = await state(page);
+    shot2 = await plotShot(page);
+    changed = changedPixels(shot1, shot2);
+  }
   const ok1 = check(
     !s1.error && !s2.error && s2.running === true && s2.t > s1.t,
-    `${what}: running, t advances ${s1.t?.toFixed?.(2)} → ${s2.t?.toFixed?.(2)} s in ${ms / 1000} s (error ${JSON.stringify(s2.error ?? null)})`,
+    `${what}: running, t advances ${s1.t?.toFixed?.(2)} → ${s2.t?.toFixed?.(2)} s in ${ms / 1000} s or a little more (error ${JSON.stringify(s2.error ?? null)})`,
   );
   const ok2 = check(
     changed >= MIN_CHANGED_PIXELS,
@@ -957,7 +969,7 @@ async function recovery(page) {
     clicked = false;
   });
   check(clicked, 'the overlay button “Restart from the last valid settings” can be clicked');
-  await page.waitForTimeout(2000);
+  await page.waitForFunction(() => document.getElementById('dp_fault').hidden, null, { timeout: SETTLE_MS }).catch(() => {});
   const ov4 = await overlay(page);
   check(!ov4.visible, 'the overlay is hidden after the button restart');
   const s4 = await state(page);
@@ -1111,8 +1123,10 @@ async function fallbackChecks(browser) {
       timeout: LOAD_TIMEOUT,
     });
     const t1 = (await state(page)).t;
-    await page.waitForTimeout(1000);
-    ok = (await state(page)).t > t1 && errors.length === 0;
+    const advanced = await page
+      .waitForFunction((t1) => JSON.parse(window.dpLab.state()).t > t1, t1, { timeout: SETTLE_MS })
+      .then(() => true, () => false);
+    ok = advanced && errors.length === 0;
   } catch (e) {
     errors.push(String(e));
   }
@@ -1280,9 +1294,9 @@ async function tabletChecks(browser) {
     check(pw >= 500 && ph >= 0.4 * h, `${w}×${h}: the plots keep ${pw.toFixed(0)}×${ph.toFixed(0)} px (≥ 500 wide, ≥ 40 % of the height)`);
     const s0 = await state(T.page);
     await T.page.touchscreen.tap(bx + bw / 2, by + bh / 2);
-    const paused = await T.page.waitForFunction(() => JSON.parse(window.dpLab.state()).running === false, null, { timeout: 5000 }).then(() => true, () => false);
+    const paused = await T.page.waitForFunction(() => JSON.parse(window.dpLab.state()).running === false, null, { timeout: SETTLE_MS }).then(() => true, () => false);
     await T.page.touchscreen.tap(bx + bw / 2, by + bh / 2);
-    const resumed = await T.page.waitForFunction(() => JSON.parse(window.dpLab.state()).running === true, null, { timeout: 5000 }).then(() => true, () => false);
+    const resumed = await T.page.waitForFunction(() => JSON.parse(window.dpLab.state()).running === true, null, { timeout: SETTLE_MS }).then(() => true, () => false);
     check(s0.running && paused && resumed, `${w}×${h}: a touch tap on the button pauses and a second resumes (${s0.running} → ${paused} → ${resumed})`);
     // A touch drag on the wave-frequency slider (the Controls tab) moves ω, as a finger would.
     const lay2 = JSON.parse(await api(T.page, 'layout'));
@@ -1297,7 +1311,9 @@ async function tabletChecks(browser) {
       await T.page.waitForTimeout(50);
     }
     await touch('touchEnd', handle + 80);
-    await T.page.waitForTimeout(300);
+    await T.page
+      .waitForFunction((w0) => Number(window.dpLab.get('wave.omega')) > w0 + 0.05, w0, { timeout: SETTLE_MS })
+      .catch(() => {});
     const w1 = Number(await api(T.page, 'get', 'wave.omega'));
     check(sw > 0 && w1 > w0 + 0.05, `${w}×${h}: a touch drag of 80 px on the ω slider (${sw.toFixed(0)} px wide) moves ω ${w0} → ${w1} rad/s`);
     // A touch tap on the vessel map (its drawer tab first) moves the set-point there.
@@ -1305,12 +1321,14 @@ async function tabletChecks(browser) {
     if (vesselTab) {
       const [tx, ty, tw, th] = vesselTab[1];
       await T.page.touchscreen.tap(tx + tw / 2, ty + th / 2);
-      await T.page.waitForTimeout(500);
+      await T.page
+        .waitForFunction(() => (JSON.parse(window.dpLab.layout()).map || [0, 0, 0, 0])[2] > 0, null, { timeout: SETTLE_MS })
+        .catch(() => {});
     }
     const [mx, my, mw, mh] = JSON.parse(await api(T.page, 'layout')).map || [0, 0, 0, 0];
     const sp0 = await api(T.page, 'get', 'setpoint');
     await T.page.touchscreen.tap(mx + mw * 0.75, my + mh * 0.25);
-    await T.page.waitForTimeout(500);
+    await T.page.waitForFunction((sp0) => window.dpLab.get('setpoint') !== sp0, sp0, { timeout: SETTLE_MS }).catch(() => {});
     const sp1 = await api(T.page, 'get', 'setpoint');
     check(Boolean(vesselTab) && mw > 0 && sp1 !== sp0, `${w}×${h}: a touch tap on the map (tab ${vesselTab ? vesselTab[0] : 'missing'}) moves the set-point ${sp0} → ${sp1}`);
     const clip = { x: px + 5, y: py + 5, width: Math.max(10, pw - 10), height: Math.max(10, ph - 10) };
