@@ -1301,21 +1301,30 @@ async function tabletChecks(browser) {
     // A touch drag on the wave-frequency slider (the Controls tab) moves ω, as a finger would.
     const lay2 = JSON.parse(await api(T.page, 'layout'));
     const [sx, sy, sw, sh] = lay2.omega_slider || [0, 0, 0, 0];
+    // The rail 0.05 … 1.5 rad/s spans the slider's width less a handle radius (egui: height / 2.5)
+    // at each end; the value follows the finger.
     const w0 = Number(await api(T.page, 'get', 'wave.omega'));
-    const handle = sx + (sw * (w0 - 0.05)) / (1.5 - 0.05);
+    const radius = sh / 2.5;
+    const perPx = (1.5 - 0.05) / (sw - 2 * radius);
+    const handle = sx + radius + (w0 - 0.05) / perPx;
+    const DRAG_PX = 40;
+    const expected = Math.min(1.5, w0 + DRAG_PX * perPx);
     const cdp = await T.context.newCDPSession(T.page);
     const touch = (type, x) => cdp.send('Input.dispatchTouchEvent', { type, touchPoints: type === 'touchEnd' ? [] : [{ x, y: sy + sh / 2 }] });
     await touch('touchStart', handle);
     for (let k = 1; k <= 8; k++) {
-      await touch('touchMove', handle + 10 * k);
+      await touch('touchMove', handle + (DRAG_PX * k) / 8);
       await T.page.waitForTimeout(50);
     }
-    await touch('touchEnd', handle + 80);
+    await touch('touchEnd', handle + DRAG_PX);
     await T.page
-      .waitForFunction((w0) => Number(window.dpLab.get('wave.omega')) > w0 + 0.05, w0, { timeout: SETTLE_MS })
+      .waitForFunction((e) => Math.abs(Number(window.dpLab.get('wave.omega')) - e) < 0.02, expected, { timeout: SETTLE_MS })
       .catch(() => {});
     const w1 = Number(await api(T.page, 'get', 'wave.omega'));
-    check(sw > 0 && w1 > w0 + 0.05, `${w}×${h}: a touch drag of 80 px on the ω slider (${sw.toFixed(0)} px wide) moves ω ${w0} → ${w1} rad/s`);
+    check(
+      sw > 2 * radius && w1 > w0 + 0.05 && Math.abs(w1 - expected) < 0.02,
+      `${w}×${h}: a touch drag of ${DRAG_PX} px on the ω slider (rail ${sw.toFixed(0)} px) moves ω with the finger: ${w0} → ${w1} rad/s (${expected.toFixed(3)} ± 0.02 expected)`,
+    );
     // A touch tap on the vessel map (its drawer tab first) moves the set-point there.
     const vesselTab = (lay2.tabs || []).find(([name]) => name.startsWith('tab Vessel'));
     if (vesselTab) {

@@ -152,7 +152,8 @@ pub struct LayoutReport {
     pub run_button: [f32; 4],
     /// The plots' area: x, y, width, height \[points\].
     pub plots: [f32; 4],
-    /// The wave-frequency slider when it was last drawn (the touch-drag check).
+    /// The wave-frequency slider's rail (without its number box) when it was last drawn (the
+    /// touch-drag check).
     pub omega_slider: [f32; 4],
     /// The vessel map when it was last drawn (the touch-tap check).
     pub map: [f32; 4],

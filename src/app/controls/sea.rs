@@ -101,7 +101,12 @@ pub(super) fn sea_ui(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits) {
                 sim.config().omega_at(sim.time()),
                 |ui, v| {
                     let r = frequency_slider(ui, v, "Wave frequency ω", tip);
-                    crate::app::layout::report(|rep| rep.omega_slider = crate::app::layout::xywh(r.rect));
+                    // The rail only: the response also spans the number box beside it.
+                    let rail = egui::Rect::from_min_size(
+                        r.rect.min,
+                        egui::vec2(ui.spacing().slider_width.min(r.rect.width()), r.rect.height()),
+                    );
+                    crate::app::layout::report(|rep| rep.omega_slider = crate::app::layout::xywh(rail));
                     r
                 },
                 Edit::WaveOmega,
