@@ -236,8 +236,11 @@ step clippy-wasm "clippy, wasm32 lib and bins, -D warnings" \
   cargo clippy --lib --bins --target wasm32-unknown-unknown -- -D warnings
 step clippy-wasm-tests "clippy, wasm32 test files (no gui), -D warnings" \
   cargo clippy --target wasm32-unknown-unknown --no-default-features --tests -- -D warnings
-step doc "cargo doc --no-deps, warnings denied (broken intra-doc links fail)" \
-  env RUSTDOCFLAGS="-D warnings" cargo doc --no-deps
+# With the example, cargo resolves the dev-dependencies' features too (egui_kittest turns on
+# egui's accesskit), as the clippy step did: the doc step reuses clippy's checked dependencies
+# instead of checking 65 crates again (9 s against 83 s after a cold clippy; README, Performance).
+step doc "cargo doc --no-deps (library, binaries, example), warnings denied (broken intra-doc links fail)" \
+  env RUSTDOCFLAGS="-D warnings" cargo doc --no-deps --lib --bins --examples
 step no-gui "cargo check --no-default-features: the core and CLI need no egui" \
   cargo check --no-default-features --all-targets
 step test "cargo test: every native test (core, CLI, GUI with kittest, doc tests)" cargo test

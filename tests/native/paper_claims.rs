@@ -1,6 +1,7 @@
 //! The paper's scenarios behave as the paper and spec §10–§13 say.
 
 use crate::common::{mean, run, wave_thrust};
+use dp_lab::sim::estimator::Sight;
 use dp_lab::sim::{CorrectorMode, ScenarioConfig};
 
 #[test]
@@ -143,6 +144,21 @@ fn astatic_corrector_rejects_a_constant_load_and_plain_pd_does_not_prop_1() {
     assert!(psi_astatic < 1e-3 * psi_off, "astatic: {psi_astatic}° vs off {psi_off}°");
     // The dynamical corrector keeps F(0) = K_Δ, so it rejects the load too.
     assert!(pos_dyn < 1e-2 * pos_off, "dynamical: {pos_dyn} m");
+}
+
+#[test]
+fn a_sea_above_pi_over_h_is_estimated_at_its_alias_and_gets_through() {
+    // paper1's estimator samples ỹ every h = 4 s: a 0.9 rad/s sea (above π/h = 0.785 rad/s) looks
+    // like 2π/h − 0.9 = 0.671 rad/s, the corrector is tuned there and the wave reaches the thrusters.
+    let base = ScenarioConfig::paper1().with_set("wave.omega", "0.9").expect("valid");
+    let dynamical = run(base.with_set("corrector.mode", "dynamical").expect("valid"));
+    let off = run(base.with_set("corrector.mode", "off").expect("valid"));
+    let settings = dp_lab::sim::simulation::estimator_settings(&base).expect("valid");
+    let Sight::Aliased { settles_rad_s, .. } = settings.sees(0.9) else { panic!("{:?}", settings.sees(0.9)) };
+    let omega_hat = dynamical.last().expect("samples").omega_hat;
+    assert!((omega_hat - settles_rad_s).abs() < 1e-3, "ω̂ = {omega_hat}, the alias {settles_rad_s}");
+    let (a, b) = (wave_thrust(&dynamical, 800.0, 1000.0), wave_thrust(&off, 800.0, 1000.0));
+    assert!(b[0] < 5.0 * a[0] && b[2] < 5.0 * a[2], "dynamical {a:?} vs off {b:?}: no notch at 0.9 rad/s");
 }
 
 #[test]

@@ -50,6 +50,59 @@ impl EstimatorSettings {
         let h = self.h_s();
         (libm::cos(self.w_hi_rad_s * h), libm::cos(self.w_lo_rad_s * h))
     }
+
+    /// What the estimator can make of a sinusoidal sea of frequency ω \[rad/s\]. The regression
+    /// (37)–(48) sees the wave only through ỹ at t, t−h, t−2h, i.e. through cos(ωh): a sea above
+    /// π/h has the same cos(ωh) as one at `arccos(cos ωh)/h` below it (aliasing), and (51) keeps ω̂
+    /// inside [ω̲, ω̄] whatever the sea.
+    pub fn sees(&self, omega_rad_s: f64) -> Sight {
+        let h = self.h_s();
+        let nyquist_rad_s = std::f64::consts::PI / h;
+        if omega_rad_s > nyquist_rad_s {
+            let apparent_rad_s = libm::acos(libm::cos(omega_rad_s * h)) / h;
+            Sight::Aliased {
+                nyquist_rad_s,
+                apparent_rad_s,
+                settles_rad_s: apparent_rad_s.clamp(self.w_lo_rad_s, self.w_hi_rad_s),
+            }
+        } else if omega_rad_s > self.w_hi_rad_s {
+            Sight::AboveBound { bound_rad_s: self.w_hi_rad_s }
+        } else if omega_rad_s < self.w_lo_rad_s {
+            Sight::BelowBound { bound_rad_s: self.w_lo_rad_s }
+        } else {
+            Sight::Followed { nyquist_rad_s }
+        }
+    }
+}
+
+/// Where the estimate of a sinusoidal sea goes ([`EstimatorSettings::sees`]), for the app to say
+/// so beside ω̂.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Sight {
+    /// ω is in [ω̲, ω̄] and below π/h: ω̂ converges to ω.
+    Followed {
+        /// π/h \[rad/s\].
+        nyquist_rad_s: f64,
+    },
+    /// ω < ω̲: ω̂ stops at the bound.
+    BelowBound {
+        /// ω̲ \[rad/s\].
+        bound_rad_s: f64,
+    },
+    /// ω̄ < ω ≤ π/h: ω̂ stops at the bound.
+    AboveBound {
+        /// ω̄ \[rad/s\].
+        bound_rad_s: f64,
+    },
+    /// ω > π/h: the estimator sees `apparent_rad_s` and ω̂ settles there, inside [ω̲, ω̄].
+    Aliased {
+        /// π/h \[rad/s\].
+        nyquist_rad_s: f64,
+        /// `arccos(cos ωh)/h`, in [0, π/h] \[rad/s\].
+        apparent_rad_s: f64,
+        /// The apparent frequency projected onto [ω̲, ω̄] (51) \[rad/s\].
+        settles_rad_s: f64,
+    },
 }
 
 /// A Tustin-discretised second-order band-pass, in transposed direct form II.
@@ -278,6 +331,26 @@ mod tests {
         // 0.75 rad/s is above ω̄ = 0.7 (and ωh = 3 < π, no aliasing): the estimate stops at the bound.
         let w = converge(settings(), 0.75);
         assert!((w - 0.7).abs() < 1e-9, "{w}");
+    }
+
+    #[test]
+    fn a_sea_above_pi_over_h_is_seen_at_its_alias_and_the_estimate_goes_there() {
+        let s = settings();
+        // h = 4 s: π/h = 0.785 rad/s; 0.9 rad/s has the cos(ωh) of 2π/h − 0.9 = 0.6708 rad/s.
+        let Sight::Aliased { nyquist_rad_s, apparent_rad_s, settles_rad_s } = s.sees(0.9) else {
+            panic!("{:?}", s.sees(0.9));
+        };
+        assert!((nyquist_rad_s - std::f64::consts::FRAC_PI_4).abs() < 1e-15);
+        assert!((apparent_rad_s - (std::f64::consts::FRAC_PI_2 - 0.9)).abs() < 1e-12, "{apparent_rad_s}");
+        assert_eq!(settles_rad_s, apparent_rad_s, "inside [0.2, 0.7]");
+        assert!((converge(s, 0.9) - apparent_rad_s).abs() < 1e-6);
+        // 1.4 rad/s aliases to 2π/h − 1.4 = 0.171, below ω̲: the estimate stops at ω̲.
+        let Sight::Aliased { settles_rad_s, .. } = s.sees(1.4) else { panic!("{:?}", s.sees(1.4)) };
+        assert_eq!(settles_rad_s, 0.2);
+        assert!((converge(s, 1.4) - 0.2).abs() < 1e-9);
+        assert_eq!(s.sees(0.75), Sight::AboveBound { bound_rad_s: 0.7 });
+        assert_eq!(s.sees(0.1), Sight::BelowBound { bound_rad_s: 0.2 });
+        assert_eq!(s.sees(0.455), Sight::Followed { nyquist_rad_s });
     }
 
     #[test]

@@ -3,6 +3,7 @@
 use egui::{RichText, Ui};
 
 use super::{Edits, keyed_bool, keyed_number, number, radio_pair, term};
+use crate::sim::estimator::Sight;
 use crate::sim::{Edit, Key, Simulation};
 
 pub(super) fn estimator_ui(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits) {
@@ -121,4 +122,45 @@ pub(super) fn estimator_ui(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits)
             sim.reset_estimator();
         }
     });
+    sight_ui(ui, sim);
 }
+
+/// One line on what the estimator can make of the present sea: followed, held at a bound, or
+/// aliased (a sea above π/h looks slower to a regression that samples ỹ every h).
+fn sight_ui(ui: &mut Ui, sim: &Simulation) {
+    let omega = sim.config().omega_at(sim.time());
+    let text = match sim.estimator().settings().sees(omega) {
+        Sight::Followed { nyquist_rad_s } => {
+            ui.label(
+                RichText::new(format!(
+                    "ω = {omega:.3} rad/s is in [ω_lo, ω_hi] and below π/h = {nyquist_rad_s:.3} rad/s: ω^ can follow it."
+                ))
+                .weak()
+                .small(),
+            )
+            .on_hover_text(SIGHT_TIP);
+            return;
+        }
+        Sight::BelowBound { bound_rad_s } => {
+            format!(
+                "ω = {omega:.3} rad/s is below ω_lo: ω^ stops at {bound_rad_s:.3} rad/s (51), the corrector is tuned there."
+            )
+        }
+        Sight::AboveBound { bound_rad_s } => {
+            format!(
+                "ω = {omega:.3} rad/s is above ω_hi: ω^ stops at {bound_rad_s:.3} rad/s (51), the corrector is tuned there."
+            )
+        }
+        Sight::Aliased { nyquist_rad_s, apparent_rad_s, settles_rad_s } => format!(
+            "ω = {omega:.3} rad/s is above π/h = {nyquist_rad_s:.3} rad/s: sampled every h it looks like \
+             {apparent_rad_s:.3} rad/s (aliasing); ω^ goes to {settles_rad_s:.3} rad/s and the corrector \
+             is tuned there. A shorter delay h raises π/h."
+        ),
+    };
+    ui.label(RichText::new(text).color(ui.visuals().warn_fg_color).small()).on_hover_text(SIGHT_TIP);
+}
+
+const SIGHT_TIP: &str = "The regression (37)–(48) sees the wave only through ỹ at t, t−h and t−2h, that is through \
+                         cos(ωh): every ω above π/h has the cos(ωh) of a frequency below it, and the projection \
+                         (51) keeps ω^ inside [ω_lo, ω_hi]. A corrector tuned to a wrong ω^ lets the wave \
+                         through to the thrusters.";
