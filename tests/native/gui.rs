@@ -121,6 +121,12 @@ fn the_estimator_panel_says_when_the_sea_is_beyond_what_it_can_follow() {
     h.get_by_label("Estimator delay h").set_value_accesskit(2.0);
     steps(&mut h, 2);
     assert!(h.query_by_label_contains("below π/h = 1.571 rad/s: ω^ can follow it").is_some());
+    // In a JONSWAP sea the line speaks of the peak, which ω^ does not converge to.
+    h.get_by_label("Wave frequency ω").set_value_accesskit(0.455);
+    h.get_by_label("JONSWAP sea").click();
+    steps(&mut h, 2);
+    assert!(h.query_by_label_contains("The peak ω_p = 0.455 rad/s is in [ω_lo, ω_hi]").is_some());
+    assert!(h.query_by_label_contains("a little above ω_p").is_some());
 }
 
 #[test]

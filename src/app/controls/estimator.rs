@@ -129,11 +129,17 @@ pub(super) fn estimator_ui(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits)
 /// aliased (a sea above π/h looks slower to a regression that samples ỹ every h).
 fn sight_ui(ui: &mut Ui, sim: &Simulation) {
     let omega = sim.config().omega_at(sim.time());
+    // In a JONSWAP sea ω is the spectrum's peak, and ω^ settles near the energy's centre instead.
+    let (sea, followed) = if sim.config().irregular_sea().is_some() {
+        ("The peak ω_p", "ω^ settles near the centre of the sea's energy, a little above ω_p")
+    } else {
+        ("ω", "ω^ can follow it")
+    };
     let text = match sim.estimator().settings().sees(omega) {
         Sight::Followed { nyquist_rad_s } => {
             ui.label(
                 RichText::new(format!(
-                    "ω = {omega:.3} rad/s is in [ω_lo, ω_hi] and below π/h = {nyquist_rad_s:.3} rad/s: ω^ can follow it."
+                    "{sea} = {omega:.3} rad/s is in [ω_lo, ω_hi] and below π/h = {nyquist_rad_s:.3} rad/s: {followed}."
                 ))
                 .weak()
                 .small(),
@@ -141,20 +147,18 @@ fn sight_ui(ui: &mut Ui, sim: &Simulation) {
             .on_hover_text(SIGHT_TIP);
             return;
         }
-        Sight::BelowBound { bound_rad_s } => {
-            format!(
-                "ω = {omega:.3} rad/s is below ω_lo: ω^ stops at {bound_rad_s:.3} rad/s (51), the corrector is tuned there."
-            )
-        }
-        Sight::AboveBound { bound_rad_s } => {
-            format!(
-                "ω = {omega:.3} rad/s is above ω_hi: ω^ stops at {bound_rad_s:.3} rad/s (51), the corrector is tuned there."
-            )
-        }
+        Sight::BelowBound { bound_rad_s } => format!(
+            "{sea} = {omega:.3} rad/s is below ω_lo: ω^ stops at {bound_rad_s:.3} rad/s (51), where the \
+             dynamical corrector is then tuned."
+        ),
+        Sight::AboveBound { bound_rad_s } => format!(
+            "{sea} = {omega:.3} rad/s is above ω_hi: ω^ stops at {bound_rad_s:.3} rad/s (51), where the \
+             dynamical corrector is then tuned."
+        ),
         Sight::Aliased { nyquist_rad_s, apparent_rad_s, settles_rad_s } => format!(
-            "ω = {omega:.3} rad/s is above π/h = {nyquist_rad_s:.3} rad/s: sampled every h it looks like \
-             {apparent_rad_s:.3} rad/s (aliasing); ω^ goes to {settles_rad_s:.3} rad/s and the corrector \
-             is tuned there. A shorter delay h raises π/h."
+            "{sea} = {omega:.3} rad/s is above π/h = {nyquist_rad_s:.3} rad/s: sampled every h it looks like \
+             {apparent_rad_s:.3} rad/s (aliasing); ω^ goes to {settles_rad_s:.3} rad/s, where the dynamical \
+             corrector is then tuned. A shorter delay h raises π/h."
         ),
     };
     ui.label(RichText::new(text).color(ui.visuals().warn_fg_color).small()).on_hover_text(SIGHT_TIP);
