@@ -74,6 +74,8 @@ struct Series {
 /// One plot of the stack.
 struct PlotSpec {
     id: &'static str,
+    /// In the paper's symbols, and short: the last plot's area is shortened by the time axis,
+    /// and a longer label ("frequency [rad/s]") ran into the one above it.
     y_label: &'static str,
     unit: &'static str,
     /// The smallest y span shown: a settled run must not zoom into rounding noise.
@@ -92,21 +94,21 @@ const fn target(name: &'static str, signal: usize, color: Color32) -> Series {
 const PLOTS: [PlotSpec; 5] = [
     PlotSpec {
         id: "plot_thrust",
-        y_label: "force [N]",
+        y_label: "τ_X, τ_Y [N]",
         unit: "N",
         min_span: 2e5,
         series: &[line("τ_X surge", TAU_X, BLUE), line("τ_Y sway", TAU_Y, ORANGE)],
     },
     PlotSpec {
         id: "plot_moment",
-        y_label: "moment [N·m]",
+        y_label: "τ_N [N·m]",
         unit: "N·m",
         min_span: 2e6,
         series: &[line("τ_N yaw", TAU_N, GREEN)],
     },
     PlotSpec {
         id: "plot_position",
-        y_label: "position [m]",
+        y_label: "x, y [m]",
         unit: "m",
         min_span: 2.0,
         series: &[
@@ -118,14 +120,14 @@ const PLOTS: [PlotSpec; 5] = [
     },
     PlotSpec {
         id: "plot_heading",
-        y_label: "heading [deg]",
+        y_label: "ψ [deg]",
         unit: "deg",
         min_span: 2.0,
         series: &[line("ψ heading", PSI, GREEN), target("ψ* set-point", PSI_STAR, GREEN)],
     },
     PlotSpec {
         id: "plot_frequency",
-        y_label: "frequency [rad/s]",
+        y_label: "ω [rad/s]",
         unit: "rad/s",
         min_span: 0.2,
         series: &[

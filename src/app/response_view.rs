@@ -396,6 +396,8 @@ impl View for ResponseView {
 
         let group = Id::unique("dp_lab_omega_axis");
         let x_range = OMEGA_FROM_RAD_S.log10()..=OMEGA_TO_RAD_S.log10();
+        // Short y labels (the legends say what each line is): at the panel's default height a
+        // longer one ("PSD η_w [dB]") ran into its neighbour's.
         let plot = |id: &'static str, y_label: &'static str, height: f32, unit: &'static str, last: bool| {
             Plot::new(id)
                 .height(height)
@@ -430,7 +432,7 @@ impl View for ResponseView {
         ui.columns(2, |cols| {
             let left = &mut cols[0];
             let bode_curves = Curve::ALL.map(|c| (c, self.bode(c)));
-            let r = plot("response_magnitude", "|G_ii| [dB]", height, "dB", false).show(left, |p| {
+            let r = plot("response_magnitude", "|G| [dB]", height, "dB", false).show(left, |p| {
                 p.set_plot_bounds_x(x_range.clone());
                 p.set_auto_bounds([false, true]);
                 for (c, b) in bode_curves {
@@ -451,7 +453,7 @@ impl View for ResponseView {
                 }
             });
             show_marker_hover(&hover_list, r);
-            let r = plot("response_phase", "phase [deg]", height, "deg", true).show(left, |p| {
+            let r = plot("response_phase", "∠G [deg]", height, "deg", true).show(left, |p| {
                 p.set_plot_bounds_x(x_range.clone());
                 p.set_auto_bounds([false, true]);
                 for (c, b) in bode_curves {
@@ -469,7 +471,7 @@ impl View for ResponseView {
 
             let right = &mut cols[1];
             let sp = &self.spectra;
-            let r = plot("psd_eta_w", "PSD η_w [dB]", height, "dB re 1 m²·s/rad", false).show(right, |p| {
+            let r = plot("psd_eta_w", "η_w [dB]", height, "dB re 1 m²·s/rad", false).show(right, |p| {
                 p.set_plot_bounds_x(x_range.clone());
                 p.set_auto_bounds([false, true]);
                 for (i, (name, color)) in CHANNELS.iter().enumerate() {
@@ -480,7 +482,7 @@ impl View for ResponseView {
                 }
             });
             show_marker_hover(&hover_list, r);
-            let r = plot("psd_tau", "PSD τ [dB]", height, "dB re 1 N²·s/rad", true).show(right, |p| {
+            let r = plot("psd_tau", "τ [dB]", height, "dB re 1 N²·s/rad", true).show(right, |p| {
                 p.set_plot_bounds_x(x_range.clone());
                 p.set_auto_bounds([false, true]);
                 for (i, (name, color)) in CHANNELS.iter().enumerate() {
