@@ -239,8 +239,10 @@ step clippy-wasm-tests "clippy, wasm32 test files (no gui), -D warnings" \
 # With the example, cargo resolves the dev-dependencies' features too (egui_kittest turns on
 # egui's accesskit), as the clippy step did: the doc step reuses clippy's checked dependencies
 # instead of checking 65 crates again (9 s against 83 s after a cold clippy; README, Performance).
-step doc "cargo doc --no-deps (library, binaries, example), warnings denied (broken intra-doc links fail)" \
-  env RUSTDOCFLAGS="-D warnings" cargo doc --no-deps --lib --bins --examples
+# The `dp-lab` binary is left out, as plain `cargo doc` leaves it out: its docs would overwrite
+# the library's (the same name), and each run would document both again (11 s instead of 0.5 s).
+step doc "cargo doc --no-deps (library, dp-sim, example), warnings denied (broken intra-doc links fail)" \
+  env RUSTDOCFLAGS="-D warnings" cargo doc --no-deps --lib --bin dp-sim --examples
 step no-gui "cargo check --no-default-features: the core and CLI need no egui" \
   cargo check --no-default-features --all-targets
 step test "cargo test: every native test (core, CLI, GUI with kittest, doc tests)" cargo test
