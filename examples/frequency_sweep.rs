@@ -5,9 +5,9 @@
 //! once with the paper's whole system (the corrector dynamical from the start, re-tuned to the
 //! estimator's ω̂, spec §11–§13, paper (37)–(51)), once with the corrector off. The table gives
 //! the wave-frequency amplitude of τ fitted over the last 200 s (spec §15's fit, as `dp-sim run`
-//! by default) and the ratio off / dynamical: the corrector's
-//! suppression at that frequency. Above π/h (0.785 rad/s with paper1's h = 4 s) the estimator
-//! sees the sea at its alias (the app's Estimator panel says so), and the suppression is gone.
+//! by default) and the ratio off / dynamical: the corrector's suppression at that frequency.
+//! Above π/h (0.785 rad/s with paper1's h = 4 s) the estimator sees the sea at its alias (the
+//! app's Estimator panel says so), and the suppression is gone.
 //!
 //! ```text
 //! cargo run --release --example frequency_sweep            # ω = 0.3 … 0.9 rad/s
