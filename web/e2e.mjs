@@ -558,6 +558,21 @@ async function mainCheck(browser) {
   await waitState(page, (s) => s.t > 320, 't > 320 s', RUN_TIMEOUT);
   check((await speed(0)) === '', 'dpLab.speed(0) pauses');
   measured.wall_s_to_320 = (Date.now() - tRun0) / 1000;
+  // At 100× one slow frame (software WebGL, two shared cores) advances tens of seconds, so the run
+  // stops somewhere past 320 s. paper1's second set-point at 500 s is a step the PD law answers
+  // for about 100 s: the fit over the last four periods is the wave's response again only from
+  // about 650 s (`dp-sim run --window 595:650`: 42 N, 147 N·m in surge and yaw; 545:600: 425 N, 9 560 N·m).
+  // When the 70 s of step 3 would reach 500 s, or the run stopped before 650 s, it is first
+  // stepped (deterministic) to 650 s. (A run here failed so: paused at 388.9 s, the 70 s run at
+  // 100× then 10× overshot to 514.5 s, and the fit was still waiting; perhaps stop 19's failure.)
+  const tPaused = (await state(page)).t;
+  const SETPOINT_CHANGE_S = 500;
+  const SETTLED_S = 650;
+  if (tPaused + 70 >= SETPOINT_CHANGE_S && tPaused < SETTLED_S) {
+    const n = Math.ceil((SETTLED_S - tPaused) / 0.05);
+    log(`paused at t = ${tPaused.toFixed(1)} s, within 70 s of the set-point change at 500 s: ${n} steps to ${SETTLED_S} s`);
+    await api(page, 'step', n);
+  }
   const on = await state(page);
   log(`t = ${on.t.toFixed(1)} s after ${measured.wall_s_to_320.toFixed(1)} s of wall time at 100×`);
   check(on.running === false, 'paused: state().running is false');
@@ -571,11 +586,8 @@ async function mainCheck(browser) {
   const setOff = await api(page, 'set', 'corrector.mode', 'off');
   check(setOff === '', `dpLab.set('corrector.mode', 'off') returns "" (got ${JSON.stringify(setOff)})`);
   const tOff = (await state(page)).t;
-  await speed(100);
-  await waitState(page, (s) => s.t > tOff + 45, `t > ${(tOff + 45).toFixed(0)} s`, RUN_TIMEOUT);
-  await speed(10);
-  await waitState(page, (s) => s.t > tOff + 70, `t > ${(tOff + 70).toFixed(0)} s`, RUN_TIMEOUT);
-  await speed(0);
+  // Exactly 70 s, stepped while paused: at a speed the run could overshoot into the next event.
+  check((await api(page, 'step', 1400)) === 1400, 'dpLab.step(1400): 70 s with the corrector off');
   const off = await state(page);
   check(off.mode === 'off', `the corrector is off at t = ${off.t.toFixed(1)} s, ${(off.t - tOff).toFixed(1)} s after the switch (mode ${off.mode})`);
   measured.off = { t_switch: tOff, t: off.t, mode: off.mode, wave_thrust_amp: off.wave_thrust_amp };
