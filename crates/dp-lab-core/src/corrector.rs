@@ -124,7 +124,7 @@ pub struct CorrectorCoeffs {
 /// 6×6 product's 36: each row has two terms that are not exact zeros, and those two sum to the same
 /// bits whatever the zeros around them (up to the sign of a zero result). The step's evaluations
 /// call this four times, and in the page it was one of the core's slowest parts against native
-/// (issue 12); `block_products_equal_the_dense_ones` below checks it against the dense product.
+/// (measured in Chromium); `block_products_equal_the_dense_ones` below checks it against the dense product.
 pub fn state_derivative(
     structure: &CorrectorStructure,
     coeffs: &CorrectorCoeffs,

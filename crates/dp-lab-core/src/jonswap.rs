@@ -1,5 +1,5 @@
 //! An irregular sea: the JONSWAP spectrum around a peak frequency and its realisation as a sum of
-//! sinusoids (issue 9; the paper and spec §10 use one sinusoid, [`super::waves`]).
+//! sinusoids (the paper and spec §10 use one sinusoid, [`super::waves`]).
 //!
 //! ```text
 //! S(ω) ∝ ω⁻⁵ exp(−1.25 (ω_p/ω)⁴) · γ^exp(−(ω − ω_p)² / (2 σ² ω_p²)),  σ = 0.07 (ω ≤ ω_p), 0.09 above
@@ -15,7 +15,7 @@
 
 use std::f64::consts::TAU;
 
-use super::waves::SplitMix64;
+use super::rng::SplitMix64;
 
 /// Peak width σ below the peak.
 pub const SIGMA_BELOW: f64 = 0.07;

@@ -14,6 +14,7 @@
 //! | P(s) (18)–(20), F* (23), β, μ (27)–(33) | [`tuning`] |
 //! | frequency estimator (37)–(51) | [`estimator`] |
 //! | waves (57), (59) | [`waves`] |
+//! | the seeded random numbers (noise, irregular sea) | [`rng`] |
 //! | scenarios: schema, presets, validation, files | [`scenario`] |
 //! | typed edits, the dotted-key vocabulary | [`edit`] |
 //! | piecewise-constant schedules (ω, η*, mode) | [`schedule`] |
@@ -27,7 +28,7 @@
 //! | wave-to-thrust frequency response G(jω) (spec §6, §8) | [`frequency_response`] |
 //! | bounded history | [`history`] |
 //! | wave-frequency thrust amplitude | [`fit`] |
-//! | thrusters: allocation, limits, wear and power (issue 10) | [`thrusters`] |
+//! | thrusters: layout and allocation, limits; wear and power over a window | [`thrusters`] |
 
 // No clock, no file, no process in the core (the bans are listed in clippy.toml).
 #![deny(clippy::disallowed_methods, clippy::disallowed_types)]
@@ -49,6 +50,7 @@ pub mod linear;
 pub mod observer;
 pub mod psd;
 pub mod retune;
+pub mod rng;
 pub mod sample;
 pub mod scenario;
 pub mod schedule;

@@ -22,7 +22,7 @@ pub const PAPER_K2: [f64; 3] = [1.1, 1.1, 1.1];
 
 /// Diagonal positive gains K1, K2 of (5), held as their diagonals: the observer's evaluation,
 /// four times a step, multiplies ỹ by them element by element, which is the dense product's
-/// value (each row has one term that is not an exact zero; issue 12), and the linear models
+/// value (each row has one term that is not an exact zero), and the linear models
 /// take the matrices ([`ObserverGains::k1`], [`ObserverGains::k2`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ObserverGains {

@@ -4,7 +4,7 @@
 use nalgebra::Vector3;
 
 use super::corrector::CorrectorMode;
-use super::thrusters::Thrusts;
+use super::thrusters::layout::Thrusts;
 
 /// One logged step: the outputs at `t_k` of spec §14 step 3 (and the CSV row of spec §15).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -41,7 +41,7 @@ pub struct Sample {
     pub mode: CorrectorMode,
     /// Phase θ of the wave sinusoid at t_k \[rad\] (for the wave-thrust fit).
     pub wave_phase: f64,
-    /// Thrusts u1…u6 \[N\] (issue 10): the allocated demand in `ideal`, the achieved (clipped)
+    /// Thrusts u1…u6 \[N\]: the allocated demand in `ideal`, the achieved (clipped)
     /// thrust in `limited`.
     pub u: Thrusts,
 }

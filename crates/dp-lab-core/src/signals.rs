@@ -54,7 +54,7 @@ const fn real(
 }
 
 /// Every logged signal: the columns of spec §15 in its order, then the appended ones (the
-/// thrusts of issue 10), so that readers of the spec §15 columns keep working.
+/// thrusts u1…u6), so that readers of the spec §15 columns keep working.
 pub const SIGNALS: [Signal; 41] = [
     real("t", "s", "simulated time t_k", |s| s.t, f64::INFINITY),
     real("eta_x_m", "m", "north position x of η", |s| s.eta.x, POSITION_BOUND_M),
@@ -104,7 +104,7 @@ pub const SIGNALS: [Signal; 41] = [
         bound: f64::INFINITY,
         format: Format::Code,
     },
-    // --- Appended after spec §15: thrusts u1…u6 (issue 10) ---
+    // --- Appended after spec §15: thrusts u1…u6 ---
     real("u1_N", "N", "thrust u1, bow tunnel (x = 30 m, along body y)", |s| s.u[0], FORCE_BOUND),
     real("u2_N", "N", "thrust u2, bow tunnel (x = 22 m, along body y)", |s| s.u[1], FORCE_BOUND),
     real("u3_N", "N", "thrust u3, stern tunnel (x = −22 m, along body y)", |s| s.u[2], FORCE_BOUND),
@@ -152,7 +152,7 @@ pub fn csv_header() -> String {
 ///
 /// Reals are written as the shortest text that reads back as the same `f64` (zmij, the formatter
 /// of serde_json): lossless, as spec §15's "at least 10 significant digits" asks. `{:.15e}` was
-/// about 85 of the CLI's 115 ms with `--csv` (issue 12); with zmij the whole process takes 64 ms (median).
+/// about 85 of the CLI's 115 ms with `--csv`; with zmij the whole process takes 64 ms (median).
 pub fn write_csv_row(s: &Sample, out: &mut String) {
     let mut real = zmij::Buffer::new();
     let mut code = itoa::Buffer::new();
@@ -175,7 +175,7 @@ pub fn write_csv_row(s: &Sample, out: &mut String) {
 /// one without branches over the whole table that only says whether every signal is in bounds,
 /// with constant indices (written out below) so that each `read` is a known function the
 /// compiler inlines, and, only when one is not, the walk that finds the first. Through the
-/// table's function pointers the check was 9 % of a run's instructions (issue 12).
+/// table's function pointers the check was 9 % of a run's instructions.
 pub fn first_out_of_bounds(s: &Sample) -> Option<(&'static Signal, f64)> {
     macro_rules! all_in_bounds {
         ($($i:literal)*) => {{

@@ -221,7 +221,7 @@ pub fn tune_at(
 
 /// `A B` of complex 3×3 matrices, each entry summed over k = 0, 1, 2 in that order. Written out
 /// because nalgebra's generic product runs complex entries through its gemm loop: F*'s two
-/// products were a sixth of a re-tuned step's instructions (issue 12).
+/// products were a sixth of a re-tuned step's instructions.
 fn mul_complex(a: &Matrix3<C64>, b: &Matrix3<C64>) -> Matrix3<C64> {
     Matrix3::from_fn(|i, j| a[(i, 0)] * b[(0, j)] + a[(i, 1)] * b[(1, j)] + a[(i, 2)] * b[(2, j)])
 }

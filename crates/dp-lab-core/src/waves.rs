@@ -13,6 +13,7 @@
 use nalgebra::Vector3;
 
 use super::jonswap::{IrregularSea, JonswapParams};
+use super::rng::SplitMix64;
 use super::schedule::Schedule;
 
 /// The frequency and phase of the sinusoid over one step (held, spec §14 step 1).
@@ -136,38 +137,6 @@ pub fn wave_motion(
     match irregular {
         None => sinusoid(amplitude, segment, t_s),
         Some(sea) => amplitude * sea.unit_at(t_s),
-    }
-}
-
-/// SplitMix64: a tiny, seedable generator whose sequence is the same on every target.
-#[derive(Debug, Clone, PartialEq)]
-pub struct SplitMix64 {
-    state: u64,
-}
-
-impl SplitMix64 {
-    /// Seeds the generator.
-    pub fn new(seed: u64) -> Self {
-        Self { state: seed }
-    }
-
-    /// The next 64 random bits.
-    pub fn next_u64(&mut self) -> u64 {
-        self.state = self.state.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.state;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-
-    /// Uniform in [0, 1), with 53 random bits.
-    pub fn next_unit(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
-    }
-
-    /// Uniform in [−1, 1), with 53 random bits.
-    pub fn next_symmetric(&mut self) -> f64 {
-        2.0 * self.next_unit() - 1.0
     }
 }
 
