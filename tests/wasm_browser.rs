@@ -1,10 +1,12 @@
-//! The browser API `window.dpLab` ([`dp_lab::web_api::DpLab`]) in a real browser:
+//! The wasm32 tests that run in a real browser:
 //! `wasm-pack test --headless --chrome -- --no-default-features --test 'wasm_*'` (see `check.sh`).
+//! The browser API `window.dpLab` ([`dp_lab::web_api::DpLab`]) below, and the real core's cases
+//! (`wasm_shared/core_cases.rs`, the same as in Node.js) in the module `core_cases`.
 //!
-//! Test files of this crate for wasm32 follow one scheme:
+//! The wasm32 tests of this crate are two test binaries, one per runner:
 //! - `tests/wasm_*.rs` start with `#![cfg(target_arch = "wasm32")]`;
-//! - files that call `wasm_bindgen_test_configure!(run_in_browser)` (this one, `wasm_core.rs`) run
-//!   only under `wasm-pack test --headless --chrome`;
+//! - this file calls `wasm_bindgen_test_configure!(run_in_browser)`, so it runs only under
+//!   `wasm-pack test --headless --chrome`;
 //! - `wasm_node.rs` does not configure a browser, so it runs under `wasm-pack test --node` (and
 //!   is skipped by the browser run).
 //!
@@ -19,6 +21,12 @@ use wasm_bindgen::JsValue;
 use wasm_bindgen_test::*;
 
 wasm_bindgen_test_configure!(run_in_browser);
+
+/// The tuning identities, the whole `paper1` run against the native golden file, and errors that
+/// stay errors (no panic) in wasm.
+mod core_cases {
+    include!("wasm_shared/core_cases.rs");
+}
 
 fn state(api: &DpLab) -> serde_json::Value {
     let text = api.state();

@@ -1,11 +1,18 @@
 //! The browser API and the session in Node.js: `wasm-pack test --node -- --no-default-features
 //! --test 'wasm_*'` (see `check.sh`). No `run_in_browser` here, so this file is what the Node.js
-//! run tests; the browser run skips it (the scheme is in `tests/wasm_api.rs`).
+//! run tests; the browser run skips it (the scheme is in `tests/wasm_browser.rs`). The real core's
+//! cases (`wasm_shared/core_cases.rs`, the same as in the browser) are in the module `core_cases`.
 //!
 //! It checks on wasm32 the paper's claim that the end-to-end check makes on the page: with the
 //! dynamical corrector on, the wave-frequency thrust is small; switched off, the thrusters follow
 //! the waves and the amplitude rises by orders of magnitude in surge and yaw.
 #![cfg(target_arch = "wasm32")]
+
+/// The tuning identities, the whole `paper1` run against the native golden file, and errors that
+/// stay errors (no panic) in wasm.
+mod core_cases {
+    include!("wasm_shared/core_cases.rs");
+}
 
 use dp_lab::web_api::DpLab;
 use wasm_bindgen::JsValue;

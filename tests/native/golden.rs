@@ -1,6 +1,6 @@
 //! The native run of `paper1` at checkpoint times, pinned in `tests/golden/paper1_checkpoints.json`,
 //! and of the irregular-sea preset `jonswap` in `tests/golden/jonswap_checkpoints.json`.
-//! The same file is checked by the wasm32 build in a browser (`tests/wasm_core.rs`), so both
+//! The same file is checked by the wasm32 build in a browser and in Node.js (`tests/wasm_shared/`), so both
 //! targets are held to the same numbers. `UPDATE_GOLDEN=1 cargo test --test native golden::` rewrites it.
 
 use dp_lab::sim::ScenarioConfig;

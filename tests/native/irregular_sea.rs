@@ -1,4 +1,4 @@
-//! The irregular JONSWAP sea (issue 9): the preset runs in every corrector mode, the sea is a
+//! The irregular JONSWAP sea: the preset runs in every corrector mode, the sea is a
 //! function of its seed, the regular default is untouched, and the wave-band thrust agrees with
 //! the amplitude fit where both apply.
 

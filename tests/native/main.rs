@@ -15,6 +15,7 @@ mod frequency_response;
 mod golden;
 #[cfg(feature = "gui")]
 mod gui;
+mod house;
 mod irregular_sea;
 mod no_alloc;
 mod paper_claims;

@@ -1,5 +1,5 @@
-// The core's wasm32 test cases, included by `tests/wasm_core.rs` (in Chromium) and
-// `tests/wasm_core_node.rs` (in Node.js), so that both runtimes are held to the same checks.
+// The core's wasm32 test cases, included by `tests/wasm_browser.rs` (in Chromium) and
+// `tests/wasm_node.rs` (in Node.js), so that both runtimes are held to the same checks.
 
 use dp_lab::sim::corrector::transfer;
 use dp_lab::sim::golden::{Checkpoints, GOLDEN_TIMES, checkpoints};
