@@ -120,6 +120,64 @@ fn paper2_estimate_follows_the_frequency_change_and_the_prefilter_removes_the_no
     assert!((w_raw - 0.3).abs() > 3.0 * (w_filtered - 0.3).abs());
 }
 
+/// Under a constant load the paper's observer settles at ν̂ ≈ −D⁻¹d (about 2 m/s in surge for
+/// d = 100 kN), and ỹ = y − η̂ keeps a constant part (about 1.5 m in x). A constant satisfies the
+/// regression (42) only for ĉ = 1, so the raw estimator's ω̂ is pulled down (measured: 0.271
+/// instead of 0.455) and the notch misses the wave. The washout `s/(s + ω_w)` on ỹ removes the
+/// constant and leaves a sinusoid a sinusoid: ω̂ is unbiased at either corner.
+#[test]
+fn a_washout_on_the_estimator_input_removes_the_constant_load_bias_of_omega_hat() {
+    let mut cfg = ScenarioConfig::paper1();
+    cfg.t_end = 500.0;
+    cfg.load.d0 = [1e5, 5e4, 0.0];
+    let measure = |washout_rad_s: f64| {
+        let mut c = cfg.clone();
+        c.estimator.washout_rad_s = washout_rad_s;
+        let s = run(c);
+        (mean(&s, 400.0, 500.0, |s| s.omega_hat), wave_thrust(&s, 400.0, 500.0))
+    };
+    let (w_raw, tau_raw) = measure(0.0);
+    assert!(w_raw < 0.9 * 0.455, "the raw ỹ must show the load's bias: ω̂ = {w_raw}");
+    for corner in [0.05, 0.1] {
+        let (w, tau) = measure(corner);
+        assert!((w / 0.455 - 1.0).abs() < 0.005, "washout at {corner} rad/s: ω̂ = {w}");
+        // The notch back on the wave: the wave-frequency thrust drops by two orders of magnitude
+        // in surge and yaw (measured 1.02 MN → 8.5 kN, 3.58 MN·m → 18.6 kN·m).
+        assert!(tau[0] < 0.02 * tau_raw[0] && tau[2] < 0.02 * tau_raw[2], "{corner}: {tau:?} vs {tau_raw:?}");
+    }
+}
+
+/// What the washout leaves under the load (7–8.5 kN surge, 16 kN sway) is not the estimate: a
+/// notch fixed at the true ω leaves as much. It is the heading wave acting through R(y₃) on the
+/// loaded operating point (ν̂ ≈ −D⁻¹d, η̂ − η* ≈ −ỹ), a product the tuning's linearisation at
+/// ν̂ = 0 does not have: without the heading wave the sway and yaw residue drop by an order of
+/// magnitude, and it grows in proportion to the load.
+#[test]
+fn under_a_load_the_residue_comes_from_the_heading_wave_on_the_loaded_operating_point() {
+    let mut cfg = ScenarioConfig::paper1();
+    cfg.t_end = 500.0;
+    cfg.estimator.washout_rad_s = 0.05;
+    let residue = |surge_load: f64, heading_wave: bool| {
+        let mut c = cfg.clone();
+        c.load.d0 = [surge_load, 0.0, 0.0];
+        if !heading_wave {
+            c.wave.amplitude[2] = 0.0;
+        }
+        wave_thrust(&run(c), 400.0, 500.0)
+    };
+    let (small, large) = (residue(5e4, true), residue(1e5, true));
+    let no_heading_wave = residue(1e5, false);
+    let unloaded = residue(0.0, true);
+    // Proportional to the load (doubling it doubles the sway residue within 5 %) ...
+    assert!((large[1] / small[1] - 2.0).abs() < 0.1, "{small:?} → {large:?}");
+    // ... far above the unloaded loop's, and mostly gone without the heading wave.
+    assert!(large[1] > 20.0 * unloaded[1], "{large:?} vs unloaded {unloaded:?}");
+    assert!(
+        no_heading_wave[1] < 0.2 * large[1] && no_heading_wave[2] < 0.2 * large[2],
+        "{no_heading_wave:?}"
+    );
+}
+
 #[test]
 fn astatic_corrector_rejects_a_constant_load_and_plain_pd_does_not_prop_1() {
     let mut cfg = ScenarioConfig::paper1();
@@ -206,7 +264,7 @@ fn threshold_and_oracle_policies_retune_rarely_and_still_notch() {
     }
 }
 
-// --- Thrusters (issue 10) ---
+// --- Thrusters: allocation, limits, lag ---
 
 /// `ideal` thrusters apply τ exactly: whatever the layout, limits, weights or diameters, paper1
 /// is bit-identical (the golden test pins the default one against the file).

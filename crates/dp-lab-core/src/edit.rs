@@ -197,6 +197,8 @@ config_keys! {
     EstimatorPrefilterZeta(f64) = "estimator.prefilter_zeta", estimator.prefilter_zeta, "a number, e.g. 0.5";
     /// `estimator.channels`: x, y, ψ used.
     EstimatorChannels([bool; 3]) = "estimator.channels", estimator.channels, "3 booleans, e.g. true,true,false";
+    /// `estimator.washout_rad_s` \[rad/s\]: the corner of the washout on ỹ, 0 = off.
+    EstimatorWashout(f64) = "estimator.washout_rad_s", estimator.washout_rad_s, "a number [rad/s], 0 = off, e.g. 0.05";
 
     // --- Thrusters (issue 10): u1…u6 = four tunnels, two main propellers by default ---
     /// `thrusters.model`: `ideal` (τ exact, the paper) or `limited` (each thrust clipped).

@@ -37,6 +37,9 @@ pub struct EstimatorSettings {
     pub prefilter_zeta: f64,
     /// Which channels of ỹ (x, y, ψ) enter the regression.
     pub channels: [bool; 3],
+    /// Corner ω_w of the washout `s/(s + ω_w)` on ỹ before the delay lines \[rad/s\]; 0 = off,
+    /// the paper's raw ỹ (see [`Washout`]).
+    pub washout_rad_s: f64,
 }
 
 impl EstimatorSettings {
@@ -140,6 +143,49 @@ impl BandPass {
     }
 }
 
+/// A Tustin-discretised first-order washout (high-pass) `s/(s + ω_w)`, per channel.
+///
+/// Under a constant load ỹ keeps a constant part (the observer's error system settles off zero),
+/// and a constant `Y = d` satisfies (42) only for `ĉ = 1` (ω = 0): the regression's answer for a
+/// sinusoid plus an offset lies between cos(ωh) and 1, so ω̂ is pulled down. The washout removes the offset (its gain at DC is 0) and passes a sinusoid of any
+/// frequency as a sinusoid of the same frequency, for which (42) is still exact: ω̂ stays unbiased.
+/// A first order is enough for a constant; a ramp in ỹ would leave a constant `rate/ω_w`.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Washout {
+    /// (k − ω_w)/(k + ω_w), k = 2/dt: the pole.
+    pole: f64,
+    /// k/(k + ω_w): the gain of the difference x_k − x_{k−1}.
+    gain: f64,
+    x1: [f64; 3],
+    y1: [f64; 3],
+}
+
+impl Washout {
+    /// `s/(s + ω_w)` with `s = (2/dt)(1 − z⁻¹)/(1 + z⁻¹)`: `y_k = g (x_k − x_{k−1}) + p y_{k−1}`.
+    pub fn new(omega_w_rad_s: f64, dt_s: f64) -> Self {
+        let k = 2.0 / dt_s;
+        Self {
+            pole: (k - omega_w_rad_s) / (k + omega_w_rad_s),
+            gain: k / (k + omega_w_rad_s),
+            ..Self::default()
+        }
+    }
+
+    /// One sample of channel `j`. The filter starts at rest (x₋₁ = y₋₁ = 0).
+    pub fn filter(&mut self, j: usize, x: f64) -> f64 {
+        let y = self.gain * (x - self.x1[j]) + self.pole * self.y1[j];
+        self.x1[j] = x;
+        self.y1[j] = y;
+        y
+    }
+}
+
+/// Whether a washout corner means "no washout" (the paper's raw ỹ): a scenario leaves the key
+/// out then, so that the paper's presets read and write as they always did.
+pub fn washout_is_off(corner_rad_s: &f64) -> bool {
+    *corner_rad_s == 0.0
+}
+
 /// The estimator state: delay line, ĉ, power estimates and the optional pre-filter.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FrequencyEstimator {
@@ -151,6 +197,7 @@ pub struct FrequencyEstimator {
     c_hat: f64,
     power: [f64; 3],
     filter: BandPass,
+    washout: Washout,
 }
 
 impl FrequencyEstimator {
@@ -163,6 +210,7 @@ impl FrequencyEstimator {
             c_hat: 0.0,
             power: [0.0; 3],
             filter: Self::make_filter(&settings),
+            washout: Washout::new(settings.washout_rad_s, settings.dt_s),
         };
         e.reset();
         e
@@ -178,12 +226,13 @@ impl FrequencyEstimator {
         self.power = [0.0; 3];
         self.buffer.iter_mut().for_each(|b| *b = [0.0; 3]);
         self.filter = Self::make_filter(&self.settings);
+        self.washout = Washout::new(self.settings.washout_rad_s, self.settings.dt_s);
         let (lo, hi) = self.settings.c_bounds();
         self.c_hat = libm::cos(self.settings.w_init_rad_s * self.settings.h_s()).clamp(lo, hi);
     }
 
     /// Takes new settings while running. The estimate ω̂ is kept (re-projected onto the new bounds);
-    /// the delay line starts again when the delay, the step or the pre-filter changes, because its
+    /// the delay line starts again when the delay, the step, the washout or the pre-filter changes, because its
     /// content no longer fits the regression (42).
     pub fn reconfigure(&mut self, settings: EstimatorSettings) {
         let old = self.settings;
@@ -193,6 +242,7 @@ impl FrequencyEstimator {
             || old.dt_s != settings.dt_s
             || old.prefilter != settings.prefilter
             || old.channels != settings.channels
+            || old.washout_rad_s != settings.washout_rad_s
             || (settings.prefilter
                 && (old.w_lo_rad_s != settings.w_lo_rad_s
                     || old.w_hi_rad_s != settings.w_hi_rad_s
@@ -203,6 +253,7 @@ impl FrequencyEstimator {
             self.count = 0;
             self.power = [0.0; 3];
             self.filter = Self::make_filter(&settings);
+            self.washout = Washout::new(settings.washout_rad_s, settings.dt_s);
             let (lo, hi) = settings.c_bounds();
             self.c_hat = libm::cos(w_init * settings.h_s()).clamp(lo, hi);
         } else {
@@ -240,7 +291,8 @@ impl FrequencyEstimator {
         let len = self.buffer.len();
         let mut y = [0.0; 3];
         for (j, yj) in y.iter_mut().enumerate() {
-            *yj = if s.prefilter { self.filter.filter(j, y_tilde[j]) } else { y_tilde[j] };
+            let x = if s.washout_rad_s > 0.0 { self.washout.filter(j, y_tilde[j]) } else { y_tilde[j] };
+            *yj = if s.prefilter { self.filter.filter(j, x) } else { x };
         }
         let k = self.count;
         self.buffer[k % len] = y;
@@ -300,6 +352,7 @@ mod tests {
             prefilter: false,
             prefilter_zeta: 0.5,
             channels: [true; 3],
+            washout_rad_s: 0.0,
         }
     }
 
@@ -367,5 +420,49 @@ mod tests {
         }
         // Tustin warps the centre slightly; at ω_c·dt = 0.019 the warp is below 1e-3.
         assert!((peak - 1.0).abs() < 1e-3, "{peak}");
+    }
+
+    /// ω̂ of a sinusoid of frequency ω plus a constant offset in every channel.
+    fn converge_with_offset(s: EstimatorSettings, omega: f64, offset: f64) -> f64 {
+        let mut e = FrequencyEstimator::new(s);
+        for k in 0..24_000 {
+            let t = k as f64 * s.dt_s;
+            let v = libm::sin(omega * t + 0.3);
+            e.update(&Vector3::new(v + offset, 0.5 * v + offset, -0.01 * v + 0.01 * offset));
+        }
+        e.omega_hat_rad_s()
+    }
+
+    #[test]
+    fn an_offset_pulls_the_raw_estimate_down_and_the_washout_removes_it() {
+        let raw = converge_with_offset(settings(), 0.455, 0.5);
+        assert!(raw < 0.455 * 0.95, "the raw regression is biased down by the offset: {raw}");
+        for corner in [0.05, 0.1] {
+            let s = EstimatorSettings { washout_rad_s: corner, ..settings() };
+            let w = converge_with_offset(s, 0.455, 0.5);
+            assert!((w - 0.455).abs() < 1e-6, "washout at {corner} rad/s: ω̂ = {w}");
+        }
+    }
+
+    #[test]
+    fn the_washout_blocks_a_constant_and_passes_the_wave_band() {
+        let dt = 0.05;
+        let mut f = Washout::new(0.05, dt);
+        let mut last = 0.0;
+        for _ in 0..4_000 {
+            last = f.filter(1, 2.0);
+        }
+        // e^{−ω_w t} after 200 s at 0.05 rad/s: 2 e^{−10} ≈ 9e-5.
+        assert!(last.abs() < 1e-4, "{last}");
+        let mut peak: f64 = 0.0;
+        for k in 0..40_000 {
+            let y = f.filter(0, libm::sin(0.455 * k as f64 * dt));
+            if k > 20_000 {
+                peak = peak.max(y.abs());
+            }
+        }
+        // |jω/(jω + ω_w)| at ω = 0.455, ω_w = 0.05.
+        let gain = 0.455 / f64::hypot(0.455, 0.05);
+        assert!((peak - gain).abs() < 1e-3, "{peak} vs {gain}");
     }
 }

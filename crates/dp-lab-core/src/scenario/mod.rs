@@ -238,6 +238,10 @@ pub struct EstimatorConfig {
     pub prefilter_zeta: f64,
     /// Channels of ỹ used (x, y, ψ); at least one.
     pub channels: [bool; 3],
+    /// Corner ω_w of a washout `s/(s + ω_w)` on ỹ before the delay lines \[rad/s\]: 0 = off, the
+    /// paper's raw ỹ; else within (0, ω̲]. Absent in older files, and left out of written ones, when off.
+    #[serde(default, skip_serializing_if = "crate::estimator::washout_is_off")]
+    pub washout_rad_s: f64,
 }
 
 /// Everything a run needs (spec §13). Build one with [`ScenarioConfig::preset`] or from TOML.

@@ -70,6 +70,7 @@ impl ScenarioConfig {
                 prefilter: false,
                 prefilter_zeta: 0.5,
                 channels: [true; 3],
+                washout_rad_s: 0.0,
             },
             thrusters: ThrustersConfig::default(),
         }

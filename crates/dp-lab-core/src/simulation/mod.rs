@@ -281,6 +281,7 @@ pub fn estimator_settings(c: &ScenarioConfig) -> Result<EstimatorSettings, Confi
     let e = &c.estimator;
     let n = multiple_of(e.h, c.dt)
         .ok_or_else(|| ConfigError::invalid("estimator.h", "must be a multiple of dt", e.h))?;
+    check_washout(e.washout_rad_s, e.w_lo)?;
     Ok(EstimatorSettings {
         delay_steps: n as usize,
         dt_s: c.dt,
@@ -294,5 +295,20 @@ pub fn estimator_settings(c: &ScenarioConfig) -> Result<EstimatorSettings, Confi
         prefilter: e.prefilter,
         prefilter_zeta: e.prefilter_zeta,
         channels: e.channels,
+        washout_rad_s: e.washout_rad_s,
     })
+}
+
+/// The washout's corner (see [`crate::estimator::Washout`]): 0 (off), or above 0 and at most ω̲,
+/// so that the whole band [ω̲, ω̄] the estimator follows passes with at least 1/√2 of its
+/// amplitude.
+pub fn check_washout(washout_rad_s: f64, w_lo_rad_s: f64) -> Result<(), ConfigError> {
+    if washout_rad_s == 0.0 || (washout_rad_s > 0.0 && washout_rad_s <= w_lo_rad_s) {
+        return Ok(());
+    }
+    Err(ConfigError::invalid_num(
+        "estimator.washout_rad_s",
+        format!("must be 0 (off) or in (0, estimator.w_lo = {w_lo_rad_s}] rad/s"),
+        washout_rad_s,
+    ))
 }
