@@ -6,7 +6,7 @@
 //! the text and forces it to the disk every [`SYNC_EVERY_BYTES`], so that the final `fdatasync`
 //! before the rename (nothing half-written replaces a good file) has little left to wait for.
 //! On two cores the three stages overlap: the whole process costs about the longest stage, not
-//! their sum (issue 12; README "Performance"). The bytes are exactly those of the sequential
+//! their sum (docs/PERFORMANCE.md). The bytes are exactly those of the sequential
 //! writer: chunks keep their order and every row is formatted by the same function.
 //!
 //! Buffers go back to the stage that fills them, so the pipeline allocates only while it fills.

@@ -7,6 +7,7 @@ use std::io::{self, BufWriter, Read};
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, anyhow, bail};
+use same_file::Handle;
 use tempfile::NamedTempFile;
 
 use super::exit::Failure;
@@ -37,20 +38,6 @@ pub(super) fn kind(meta: &Metadata) -> &'static str {
         }
     }
     "not a regular file"
-}
-
-/// `a` and `b` are the same file (device and inode on Unix).
-pub(super) fn same_file(a: &Metadata, b: &Metadata) -> bool {
-    #[cfg(unix)]
-    {
-        use std::os::unix::fs::MetadataExt;
-        a.dev() == b.dev() && a.ino() == b.ino()
-    }
-    #[cfg(not(unix))]
-    {
-        let _ = (a, b);
-        false
-    }
 }
 
 /// Reads a `--config` file: a regular file (not a FIFO, device or directory) of at most
@@ -131,9 +118,16 @@ impl OutputPath {
         Ok(Self { option, given: given.to_path_buf(), target, existing })
     }
 
-    /// This output is the file at `path` with metadata `meta`.
-    pub(super) fn is(&self, path: &Path, meta: Option<&Metadata>) -> bool {
-        self.target == path || matches!((&self.existing, meta), (Some(a), Some(b)) if same_file(a, b))
+    /// The existing target's identity (device and inode on Unix, volume and file index on
+    /// Windows), so that a hard link or another spelling of the same file is seen as the same.
+    /// Taken only for the clash check: an open handle could keep Windows from renaming over it.
+    fn handle(&self) -> Option<Handle> {
+        self.existing.as_ref().and_then(|_| Handle::from_path(&self.target).ok())
+    }
+
+    /// This output is the file at `path` (whose identity is `handle` if it exists).
+    fn is(&self, mine: Option<&Handle>, path: &Path, handle: Option<&Handle>) -> bool {
+        self.target == path || matches!((mine, handle), (Some(a), Some(b)) if a == b)
     }
 
     /// A temporary file next to the target (so that the final rename stays on one file system),
@@ -179,11 +173,12 @@ impl OutputPath {
 }
 
 /// Refuses outputs that are each other or the configuration file (compared by canonical
-/// directory and name, and by device and inode when both exist).
+/// directory and name, and by file identity when both exist: the `same-file` crate).
 pub(super) fn check_clashes(outputs: &[&OutputPath], config: Option<&Path>) -> Result<()> {
+    let handles: Vec<Option<Handle>> = outputs.iter().map(|o| o.handle()).collect();
     for (i, a) in outputs.iter().enumerate() {
-        for b in &outputs[i + 1..] {
-            if a.is(&b.target, b.existing.as_ref()) {
+        for (j, b) in outputs.iter().enumerate().skip(i + 1) {
+            if a.is(handles[i].as_ref(), &b.target, handles[j].as_ref()) {
                 bail!(
                     "{} {} and {} {} are the same file",
                     a.option,
@@ -196,9 +191,9 @@ pub(super) fn check_clashes(outputs: &[&OutputPath], config: Option<&Path>) -> R
     }
     if let Some(config) = config {
         let canonical = config.canonicalize().with_context(|| format!("--config {}", config.display()))?;
-        let meta = std::fs::metadata(&canonical).ok();
-        for o in outputs {
-            if o.is(&canonical, meta.as_ref()) {
+        let handle = Handle::from_path(&canonical).ok();
+        for (o, mine) in outputs.iter().zip(&handles) {
+            if o.is(mine.as_ref(), &canonical, handle.as_ref()) {
                 bail!(
                     "{} {} is the --config file {}: it would be overwritten",
                     o.option,

@@ -11,32 +11,32 @@
 //! rejected run never truncates an existing file. Exit status: 0 success, 1 the run diverged or an
 //! output could not be written, 2 bad usage or configuration (nothing written).
 
+mod budget;
 mod csv_sink;
 mod exit;
 mod files;
+mod interrupt;
+mod progress;
 mod report;
 mod response;
+mod run;
 
-use std::io::{self, BufWriter, IsTerminal, Write};
-use std::path::{Path, PathBuf};
-use std::time::Instant;
+use std::path::PathBuf;
 
-use anyhow::{Context, Result, anyhow, bail};
+use anyhow::{Context, Result, bail};
 use clap::{Parser, Subcommand};
 
 use crate::sim::error::{clip, num};
-use crate::sim::fit::FitWindow;
-use crate::sim::scenario::PRESETS;
 use crate::sim::scenario::file::edits_from_toml;
-use crate::sim::thrusters::ThrusterWindow;
-use crate::sim::{Edit, ScenarioConfig, SimError, Simulation, TuningError};
+use crate::sim::scenario::validate::bounds::SETS_MAX;
+use crate::sim::scenario::validate::bounds_table;
+use crate::sim::scenario::{PRESETS, preset_list};
+use crate::sim::{Edit, ScenarioConfig, Simulation};
 
-use csv_sink::CsvSink;
 use exit::to_stdout;
 pub use exit::{Failure, report_clap, say};
-use files::{OutputPath, check_clashes, read_config};
+use files::read_config;
 pub use report::{RunLength, run_length};
-use report::{Summary, WindowSummary, parse_window};
 
 pub use files::CONFIG_CAP_BYTES;
 
@@ -58,32 +58,22 @@ pub struct Cli {
 #[derive(Debug, Subcommand)]
 enum Command {
     /// Run a scenario and write its CSV (and a JSON summary).
-    Run {
-        #[command(flatten)]
-        scenario: ScenarioArgs,
-        /// CSV output file (spec §15), a regular file; replaced only when the run ends.
-        #[arg(long)]
-        csv: Option<PathBuf>,
-        /// JSON summary output file, a regular file; replaced only when the run ends.
-        #[arg(long)]
-        summary: Option<PathBuf>,
-        /// Log every N-th step.
-        #[arg(long, default_value_t = 1, allow_negative_numbers = true)]
-        every: u64,
-        /// Window FROM:TO (seconds), half-open [FROM, TO), for the wave-frequency thrust amplitude
-        /// fit: a sample at t counts iff FROM ≤ t < TO; 0 ≤ FROM < TO ≤ t_end; repeatable.
-        /// Default: the last 200 s.
-        #[arg(long = "window", value_name = "FROM:TO", allow_hyphen_values = true)]
-        windows: Vec<String>,
-    },
+    Run(run::RunArgs),
     /// Print the full TOML of a scenario (a preset with the file and --set applied), after the
     /// same checks as `run`.
     Config {
         #[command(flatten)]
         scenario: ScenarioArgs,
     },
-    /// List the presets.
+    /// List the presets, one a line: name, a tab, what it is.
     Scenarios,
+    /// Print every bound of the configuration's rules (min, max, unit, meaning) and the key each
+    /// single-bound key is checked against.
+    Bounds {
+        /// As JSON: {"bounds": {NAME: {"min", "max", "unit", "meaning"}}, "keys": {KEY: NAME}}.
+        #[arg(long)]
+        json: bool,
+    },
     /// List every key that --set accepts.
     Keys,
     /// The closed-loop frequency response G(jω) from the wave η_w (added to the measurement) to the
@@ -99,8 +89,7 @@ enum Command {
 
 #[derive(Debug, clap::Args)]
 struct ScenarioArgs {
-    /// Preset to start from.
-    #[arg(long, default_value = "paper1")]
+    #[arg(long, default_value = PRESETS[0].name, help = preset_help())]
     scenario: String,
     /// A TOML file laid over the preset (all of it, as printed by `dp-sim config`, or only some
     /// keys); a regular file of at most 1 MiB.
@@ -120,6 +109,9 @@ impl ScenarioArgs {
             Some(path) => Some((path.display().to_string(), read_config(path)?)),
             None => None,
         };
+        if self.sets.len() > SETS_MAX {
+            bail!("--set: at most {SETS_MAX} options (got {})", self.sets.len());
+        }
         let sets = self.sets.iter().map(|kv| split_set(kv)).collect::<Result<Vec<_>>>()?;
 
         // Each layer is read on its own first, so that an error says which option it came from;
@@ -135,6 +127,7 @@ impl ScenarioArgs {
                 Edit::parse(k, v).with_context(|| format!("--set {}", clip_40(&format!("{k}={v}"))))
             })
             .collect::<Result<Vec<_>>>()?;
+        refuse_repeated(&set_edits)?;
         let context = match &file {
             Some((name, _)) => {
                 format!("--scenario {} with --config {name} and the --set options", clip_40(&self.scenario))
@@ -160,176 +153,57 @@ fn split_set(kv: &str) -> Result<(String, String)> {
     }
 }
 
+/// The same key in two `--set` options: refused as share links refuse it (the last would
+/// silently win), naming the key.
+fn refuse_repeated(edits: &[Edit]) -> Result<()> {
+    for (i, e) in edits.iter().enumerate() {
+        if edits[..i].iter().any(|d| d.key() == e.key()) {
+            bail!("--set {}: given twice; give each key once (links refuse it too)", e.key());
+        }
+    }
+    Ok(())
+}
+
 /// Runs the command line; errors carry their context for `{:#}` and their exit status.
 pub fn run(cli: Cli) -> Result<(), Failure> {
     match cli.command {
-        Command::Scenarios => to_stdout(|o| PRESETS.iter().try_for_each(|p| writeln!(o, "{p}"))),
+        Command::Scenarios => {
+            to_stdout(|o| PRESETS.iter().try_for_each(|p| writeln!(o, "{}\t{}", p.name, p.description)))
+        }
+        Command::Bounds { json } => print_bounds(json),
         Command::Keys => to_stdout(|o| ScenarioConfig::keys().iter().try_for_each(|k| writeln!(o, "{k}"))),
         Command::Config { scenario } => {
             let sim = scenario.simulation()?;
             let text = sim.config().to_toml();
             to_stdout(|o| o.write_all(text.as_bytes()))
         }
-        Command::Run { scenario, csv, summary, every, windows } => {
-            run_scenario(&scenario, csv.as_deref(), summary.as_deref(), every, &windows)
-        }
+        Command::Run(args) => run::run_scenario(&args),
         Command::Response(args) => response::response(&args),
         Command::Sweep(args) => response::sweep(&args),
     }
 }
 
-fn run_scenario(
-    scenario: &ScenarioArgs,
-    csv: Option<&Path>,
-    summary: Option<&Path>,
-    every: u64,
-    windows: &[String],
-) -> Result<(), Failure> {
-    // --- acceptance: nothing is written before all of it passes (exit 2 otherwise) ---
-    if every == 0 {
-        return Err(anyhow!("--every 0: must be ≥ 1").into());
-    }
-    let mut sim = scenario.simulation()?;
-    let t_end = sim.config().t_end;
-    let mut fits: Vec<FitWindow> = if windows.is_empty() {
-        // The default window covers the run's last 200 s, its last sample included.
-        let end = run_length(sim.config()).end_s;
-        vec![FitWindow::new((end - 200.0).max(0.0), end)]
-    } else {
-        windows
-            .iter()
-            .map(|w| parse_window(w, t_end).map(|(a, b)| FitWindow::new(a, b)))
-            .collect::<Result<_>>()?
-    };
-    let mut thruster_windows: Vec<ThrusterWindow> = fits
-        .iter()
-        .map(|f| ThrusterWindow::new(&sim.model().thrusters, f.from_s, f.to_s, sim.config().dt))
-        .collect();
-    let csv_path = csv.map(|p| OutputPath::new("--csv", p)).transpose()?;
-    let summary_path = summary.map(|p| OutputPath::new("--summary", p)).transpose()?;
-    let outputs: Vec<&OutputPath> = csv_path.iter().chain(summary_path.iter()).collect();
-    check_clashes(&outputs, scenario.config.as_deref())?;
+/// The help of `--scenario`: the presets of the core's table.
+fn preset_help() -> String {
+    format!("Preset to start from: {} (`dp-sim scenarios` describes them)", preset_list())
+}
 
-    // --- the run: outputs go to temporary files, renamed over the targets at the end ---
-    let mut csv_out = match &csv_path {
-        Some(o) => Some((o, CsvSink::start(o.temporary()?).map_err(|e| o.write_error(e))?)),
-        None => None,
-    };
-    let summary_tmp = summary_path.as_ref().map(|o| o.temporary().map(|t| (o, t))).transpose()?;
-
-    let length = run_length(sim.config());
-    let steps = length.steps;
-    if !length.exact {
-        say(&format!(
-            "note: t_end = {} s is not a multiple of dt = {} s: the run stops at t = {} s ({steps} steps)",
-            num(t_end),
-            num(sim.config().dt),
-            num(length.end_s)
-        ));
+/// `dp-sim bounds`: the core's bounds as JSON, or one readable line each.
+fn print_bounds(json: bool) -> Result<(), Failure> {
+    let table = bounds_table();
+    if json {
+        let text = serde_json::to_string_pretty(&table).map_err(|e| Failure::Run(e.into()))?;
+        return to_stdout(|o| writeln!(o, "{text}"));
     }
-    let progress = if io::stderr().is_terminal() && steps > 20_000 {
-        indicatif::ProgressBar::new(steps)
-    } else {
-        indicatif::ProgressBar::hidden()
-    };
-    let started = Instant::now();
-    let mut rows = 0u64;
-    let mut csv_last_t: Option<f64> = None;
-    let mut failures_seen = 0u64;
-    let mut last_tuning_error: Option<TuningError> = None;
-    let mut diverged: Option<SimError> = None;
-    while sim.step_index() < steps {
-        let k = sim.step_index();
-        let step = sim.step();
-        let stats = sim.stats();
-        if stats.tuning_failures != failures_seen {
-            failures_seen = stats.tuning_failures;
-            last_tuning_error = stats.last_tuning_error.clone().or(last_tuning_error);
+    to_stdout(|o| {
+        for (name, b) in &table.bounds {
+            let limit = |v: Option<f64>| v.map_or("-".to_string(), num);
+            let unit = if b.unit.is_empty() { String::new() } else { format!(" {}", b.unit) };
+            writeln!(o, "{name:<30} [{}, {}]{unit}: {}", limit(b.min), limit(b.max), b.meaning)?;
         }
-        let s = match step {
-            Ok(s) => s,
-            Err(e) => {
-                diverged = Some(e);
-                break;
-            }
-        };
-        for w in fits.iter_mut() {
-            w.add(&s);
-        }
-        for w in thruster_windows.iter_mut() {
-            w.add(&s);
-        }
-        if k % every == 0 {
-            match csv_out.as_mut().map(|(_, sink)| sink.push(&s)) {
-                Some(Ok(())) => csv_last_t = Some(s.t),
-                Some(Err(_)) => {
-                    // The writer stopped: its error is the one to report.
-                    if let Some((o, sink)) = csv_out.take() {
-                        let e =
-                            sink.finish().err().unwrap_or_else(|| io::Error::other("the CSV writer stopped"));
-                        return Err(o.write_error(e));
-                    }
-                }
-                None => {}
-            }
-            rows += 1;
-        }
-        if k % 500 == 0 {
-            progress.set_position(k);
-        }
-    }
-    progress.finish_and_clear();
-    let wall = started.elapsed().as_secs_f64();
-    let done = sim.step_index();
-
-    if let Some((o, tmp)) = summary_tmp {
-        let eta = sim.state().fixed_rows::<3>(3);
-        let last = sim.last_sample();
-        let report = Summary {
-            scenario: sim.config().name.clone(),
-            status: if diverged.is_some() { "diverged" } else { "ok" },
-            error: diverged.as_ref().map(ToString::to_string),
-            steps: done,
-            rows,
-            csv_last_t,
-            t_sim_s: sim.time(),
-            wall_seconds: wall,
-            steps_per_second: done as f64 / wall.max(1e-9),
-            retunes: sim.stats().retunes,
-            tuning_failures: sim.stats().tuning_failures,
-            last_tuning_error: last_tuning_error.as_ref().map(ToString::to_string),
-            final_eta: [eta[0], eta[1], eta[2]],
-            final_omega_hat: sim.omega_hat(),
-            final_w_true: last.map_or(0.0, |s| s.w_true),
-            windows: fits.iter().zip(&thruster_windows).map(|(f, t)| WindowSummary::new(f, t)).collect(),
-        };
-        let mut w = BufWriter::new(tmp);
-        serde_json::to_writer_pretty(&mut w, &report).map_err(|e| o.write_error(e))?;
-        writeln!(w).map_err(|e| o.write_error(e))?;
-        if let Some((c, sink)) = csv_out.take() {
-            c.persist_synced(sink.finish().map_err(|e| c.write_error(e))?)?;
-        }
-        o.persist(w)?;
-    } else if let Some((c, sink)) = csv_out.take() {
-        c.persist_synced(sink.finish().map_err(|e| c.write_error(e))?)?;
-    }
-
-    let failures = sim.stats().tuning_failures;
-    if failures > 0 {
-        let last = last_tuning_error.map_or("unknown".to_string(), |e| e.to_string());
-        say(&format!("warning: {failures} tuning failures; last: {last}"));
-    }
-    match diverged {
-        None => Ok(()),
-        Some(e) => {
-            let csv_note = match (&csv_path, csv_last_t) {
-                (Some(o), Some(t)) => format!("; the CSV {} stops at t = {} s", o.given.display(), num(t)),
-                (Some(o), None) => format!("; the CSV {} has no rows", o.given.display()),
-                (None, _) => String::new(),
-            };
-            Err(Failure::Run(anyhow!("running {}: {e}{csv_note}", sim.config().name)))
-        }
-    }
+        writeln!(o)?;
+        table.keys.iter().try_for_each(|(key, name)| writeln!(o, "{key:<30} {name}"))
+    })
 }
 
 /// User text in a message, cut to 40 characters.

@@ -38,7 +38,7 @@ pub(super) struct WindowSummary {
     /// Wave-band thrust: the standard deviation of τ about its least-squares mean and linear
     /// trend \[N, N, N·m\] (the measure of an irregular sea; amplitude/√2 in a regular one).
     pub(super) wave_band_std: Option<[f64; 3]>,
-    // Thrusters (issue 10), arrays in thruster order u1…u6; null if the window has no sample.
+    // Thrusters, arrays in thruster order u1…u6; null if the window has no sample.
     /// Σ|u_i(k+1) − u_i(k)| over consecutive pairs inside the window, per second of window \[N/s\].
     #[serde(rename = "thruster_wear_N_per_s")]
     pub(super) thruster_wear_n_per_s: Option<[f64; 6]>,

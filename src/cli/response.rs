@@ -2,14 +2,17 @@
 //! η_w (added to the measurement) to the thrust τ, computed on the linearisation
 //! ([`crate::sim::frequency_response`]) and measured by nonlinear runs, so that one checks the other.
 
-use std::io::{BufWriter, IsTerminal, Write};
+use std::io::{BufWriter, Write};
 use std::path::PathBuf;
+use std::sync::Mutex;
+use std::sync::atomic::{AtomicU64, Ordering};
 
 use anyhow::{Result, anyhow, bail};
 use rayon::prelude::*;
 
 use super::exit::{Failure, to_stdout};
 use super::files::{OutputPath, check_clashes};
+use super::progress::Progress;
 use super::report::run_length;
 use super::{ScenarioArgs, clip_40};
 use crate::sim::error::num;
@@ -20,7 +23,7 @@ use crate::sim::simulation::setpoint_at;
 use crate::sim::{CorrectorMode, ScenarioConfig, Schedule, Simulation};
 
 /// The most frequencies one command computes (bounds time and output size).
-pub const MAX_FREQUENCIES: usize = 10_000;
+pub const MAX_FREQUENCIES: usize = crate::sim::scenario::validate::bounds::SWEEP_FREQUENCIES_MAX;
 /// The highest frequency accepted \[rad/s\].
 pub const MAX_OMEGA_RAD_S: f64 = 1e4;
 
@@ -40,8 +43,8 @@ pub(super) struct ResponseArgs {
     #[arg(long, default_value_t = 2.0, allow_negative_numbers = true)]
     to: f64,
     /// Number of log-spaced frequencies (2 … 10000).
-    #[arg(long, default_value_t = 200)]
-    points: usize,
+    #[arg(long, default_value_t = 200, allow_negative_numbers = true)]
+    points: i64,
     /// An explicit list of frequencies [rad/s] instead of --from/--to/--points, e.g. 0.3,0.455,0.8.
     #[arg(long, value_delimiter = ',', allow_negative_numbers = true, conflicts_with_all = ["from", "to", "points"])]
     omega: Option<Vec<f64>>,
@@ -129,10 +132,11 @@ pub(super) fn response(args: &ResponseArgs) -> Result<(), Failure> {
             if to <= from {
                 return Err(anyhow!("--to {}: must be above --from {}", num(to), num(from)).into());
             }
-            if !(2..=MAX_FREQUENCIES).contains(&args.points) {
+            let points = usize::try_from(args.points).unwrap_or(0);
+            if !(2..=MAX_FREQUENCIES).contains(&points) {
                 return Err(anyhow!("--points {}: must be in [2, {MAX_FREQUENCIES}]", args.points).into());
             }
-            log_spaced(from, to, args.points).collect()
+            log_spaced(from, to, points).collect()
         }
     };
     let psi = setpoint_at(config, 0.0).z;
@@ -188,23 +192,55 @@ pub(super) fn sweep_config(
 }
 
 /// One sweep run: the fitted amplitudes of τ at ω over the last third of the run, `[from, end)`.
-fn sweep_run(c: ScenarioConfig, progress: &indicatif::ProgressBar) -> Result<[f64; 3]> {
+fn sweep_run(c: ScenarioConfig, progress: &Mutex<Progress>, done: &AtomicU64) -> Result<[f64; 3]> {
     let length = run_length(&c);
     let mut fit = FitWindow::new(length.end_s - length.end_s / 3.0, length.end_s);
     let mut sim = Simulation::with_history(c, 1)?;
     let mut k = 0u64;
+    let report = |n: u64| {
+        let all = done.fetch_add(n, Ordering::Relaxed) + n;
+        if let Ok(mut p) = progress.lock() {
+            p.set(all);
+        }
+    };
     sim.run(|s| {
         fit.add(s);
         k += 1;
         if k.is_multiple_of(1000) {
-            progress.inc(1000);
+            report(1000);
         }
     })?;
-    progress.inc(k % 1000);
+    report(k % 1000);
     fit.fit()
         .amplitude()
         .map(Into::into)
         .ok_or_else(|| anyhow!("the last third of the run is too short to fit"))
+}
+
+/// `f` of every job on a pool of worker threads, in order. The pool is built here, never rayon's
+/// global one (whose start panics when threads cannot be started: a process or address-space
+/// limit): if no worker can start, the jobs run on this thread, with a note.
+fn in_parallel<J: Sync, R: Send>(
+    jobs: &[J],
+    f: impl Fn(&J) -> R + Sync,
+    progress: &Mutex<Progress>,
+) -> Vec<R> {
+    let message = |threads: usize| {
+        if let Ok(p) = progress.lock() {
+            p.bar().set_message(format!("{} runs on {threads} threads", jobs.len()));
+        }
+    };
+    match rayon::ThreadPoolBuilder::new().build() {
+        Ok(pool) => {
+            message(pool.current_num_threads());
+            pool.install(|| jobs.par_iter().map(&f).collect())
+        }
+        Err(e) => {
+            super::say(&format!("note: cannot start worker threads ({e}): the runs go on one thread"));
+            message(1);
+            jobs.iter().map(f).collect()
+        }
+    }
 }
 
 /// `dp-sim sweep`: the measured |G(jω)|, one nonlinear run per frequency and wave DOF, in parallel.
@@ -235,6 +271,7 @@ pub(super) fn sweep(args: &SweepArgs) -> Result<(), Failure> {
         .flat_map(|(k, &w)| (0..3).map(move |j| (k, j, w)))
         .map(|(k, j, w)| (k, j, sweep_config(&base, mode, tuned, w, j)))
         .collect();
+    super::budget::check_sweep_work(&jobs.iter().map(|(_, _, c)| c).collect::<Vec<_>>(), omegas.len())?;
     for (_, j, c) in &jobs {
         Simulation::with_history(c.clone(), 1).map_err(|e| {
             anyhow!("the run at ω = {} rad/s, wave in DOF {}: {e}", num(c.omega_at(0.0)), j + 1)
@@ -245,21 +282,18 @@ pub(super) fn sweep(args: &SweepArgs) -> Result<(), Failure> {
         check_clashes(&[&o], args.scenario.config.as_deref())?;
     }
     let total: u64 = jobs.iter().map(|(_, _, c)| c.steps()).sum();
-    let progress = if std::io::stderr().is_terminal() {
-        let bar = indicatif::ProgressBar::new(total);
-        if let Ok(style) = indicatif::ProgressStyle::with_template(
-            "{bar:40} {percent:>3}% of {len} steps ({msg}), eta {eta}",
-        ) {
-            bar.set_style(style);
-        }
-        bar.set_message(format!("{} runs on {} threads", jobs.len(), rayon::current_num_threads()));
-        bar
-    } else {
-        indicatif::ProgressBar::hidden()
-    };
-    let results: Vec<Result<[f64; 3]>> =
-        jobs.par_iter().map(|(_, _, c)| sweep_run(c.clone(), &progress)).collect();
-    progress.finish_and_clear();
+    let progress = Progress::new("sweep", total, 0);
+    if let Ok(style) =
+        indicatif::ProgressStyle::with_template("{bar:40} {percent:>3}% of {len} steps ({msg}), eta {eta}")
+    {
+        progress.bar().set_style(style);
+    }
+    let done = std::sync::atomic::AtomicU64::new(0);
+    let progress = std::sync::Mutex::new(progress);
+    let results = in_parallel(&jobs, |(_, _, c)| sweep_run(c.clone(), &progress, &done), &progress);
+    if let Ok(p) = progress.lock() {
+        p.finish();
+    }
 
     // g[k][i][j] = amplitude of τ_i in the run with the wave in DOF j, per unit A_j.
     let mut g = vec![[[0.0; 3]; 3]; omegas.len()];

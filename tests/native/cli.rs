@@ -146,7 +146,10 @@ fn config_prints_a_preset_that_reads_back_and_files_overlay_it() {
     assert_eq!(merged.corrector.mode, dp_lab::sim::scenario::ModeSetting::Off);
 
     let o = dp_sim(&["scenarios"]);
-    assert_eq!(String::from_utf8_lossy(&o.stdout), "paper1\npaper2\njonswap\n");
+    let want: String =
+        dp_lab::sim::scenario::PRESETS.iter().map(|p| format!("{}\t{}\n", p.name, p.description)).collect();
+    assert_eq!(String::from_utf8_lossy(&o.stdout), want);
+    assert!(want.starts_with("paper1\t") && want.contains("\npaper2\t") && want.contains("\njonswap\t"));
 }
 
 #[test]
@@ -192,7 +195,7 @@ fn bad_input_exits_non_zero_naming_the_key_and_what_is_allowed() {
     fails_with(&["run", "--set", "corrector.mode=sometimes"], &["corrector.mode", "`astatic`"]);
     fails_with(&["run", "--set", "estimator.prefilter"], &["KEY=VALUE"]);
     fails_with(&["run", "--set", "dt=nan"], &["dt", "finite"]);
-    fails_with(&["run", "--scenario", "paper3"], &["paper3", "paper1, paper2"]);
+    fails_with(&["run", "--scenario", "paper3"], &["paper3", "paper1, paper2, jonswap"]);
     fails_with(&["run", "--window", "500:300"], &["--window 500:300", "FROM:TO"]);
     fails_with(&["run", "--every", "0"], &["--every"]);
     fails_with(&["run", "--config", "/nonexistent/x.toml"], &["/nonexistent/x.toml"]);
@@ -311,4 +314,65 @@ fn response_and_sweep_refuse_bad_arguments() {
         &["sweep", "--omega", "0.3", "--mode", "off", "--set", "wave.amplitude=1,0,1"],
         &["wave.amplitude", "DOF 2"],
     );
+}
+
+#[test]
+fn bounds_json_gives_the_cores_own_bounds_and_keys() {
+    use dp_lab::sim::scenario::validate::bounds;
+    let o = dp_sim(&["bounds", "--json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).expect("json");
+    let b = &v["bounds"];
+    assert_eq!(b["DT_S"]["min"].as_f64(), Some(bounds::DT_S.0));
+    assert_eq!(b["DT_S"]["max"].as_f64(), Some(bounds::DT_S.1));
+    assert_eq!(b["DT_S"]["unit"], "s");
+    assert_eq!(b["OMEGA_RAD_S"]["min"].as_f64(), Some(bounds::OMEGA_RAD_S.0));
+    assert_eq!(b["COMPONENTS"]["max"].as_f64(), Some(f64::from(bounds::COMPONENTS.1)));
+    assert_eq!(b["POSITION_M"]["min"].as_f64(), Some(-bounds::POSITION_M));
+    assert_eq!(b["T_END_MAX_S"]["max"].as_f64(), Some(bounds::T_END_MAX_S));
+    assert!(b["T_END_MAX_S"].get("min").is_none(), "t_end's lower bound is dt, not a constant");
+    assert!(b["DT_S"]["meaning"].as_str().is_some_and(|m| !m.is_empty()));
+    assert_eq!(v["keys"]["dt"], "DT_S");
+    assert_eq!(v["keys"]["wave.omega"], "OMEGA_RAD_S");
+    // Every key named is a key of `--set`, and every bound it names is in the table.
+    let keys = dp_lab::sim::ScenarioConfig::keys();
+    for (key, name) in v["keys"].as_object().expect("keys") {
+        assert!(keys.contains(key), "{key} is not a key");
+        assert!(b.get(name.as_str().expect("name")).is_some(), "{key} -> {name}");
+    }
+    let text = dp_sim(&["bounds"]);
+    let text = String::from_utf8_lossy(&text.stdout);
+    assert!(text.lines().any(|l| l.starts_with("DT_S") && l.contains("[0.001, 1] s")), "{text}");
+}
+
+/// A full run of a paper preset with --csv and --summary, checked as a user would: 20 000 steps
+/// (1000 s at dt = 0.05 s), a row per step and a CSV of rows + a header, no tuning failure, a
+/// finite final η, and ω̂ within 25 % of the true ω at the end.
+fn a_paper_preset_runs_to_a_sane_summary(name: &str) {
+    let dir = tempfile::tempdir().expect("tmp");
+    let (csv, json) = (path(dir.path(), "out.csv"), path(dir.path(), "out.json"));
+    let o = dp_sim(&["run", "--scenario", name, "--csv", &csv, "--summary", &json]);
+    assert!(o.status.success(), "{name}: {}", stderr(&o));
+    let s: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).expect("summary")).expect("json");
+    assert_eq!(s["scenario"], name);
+    assert_eq!(s["steps"], 20_000, "{name}: 1000 s at dt = 0.05 s");
+    assert_eq!(s["rows"], s["steps"], "{name}: a row per step");
+    let lines = std::fs::read_to_string(&csv).expect("csv").lines().count() as u64;
+    assert_eq!(Some(lines), s["rows"].as_u64().map(|r| r + 1), "{name}: rows + the header");
+    assert_eq!(s["tuning_failures"], 0, "{name}");
+    let eta: Vec<f64> = s["final_eta"].as_array().expect("eta").iter().filter_map(|x| x.as_f64()).collect();
+    assert!(eta.len() == 3 && eta.iter().all(|x| x.is_finite()), "{name}: final η = {eta:?}");
+    let (w_hat, w) = (s["final_omega_hat"].as_f64().expect("ω̂"), s["final_w_true"].as_f64().expect("ω"));
+    assert!(w_hat.is_finite() && (w_hat - w).abs() <= 0.25 * w, "{name}: ω̂ = {w_hat}, ω = {w}");
+}
+
+#[test]
+fn paper1_runs_to_a_sane_summary() {
+    a_paper_preset_runs_to_a_sane_summary("paper1");
+}
+
+#[test]
+fn paper2_runs_to_a_sane_summary() {
+    a_paper_preset_runs_to_a_sane_summary("paper2");
 }

@@ -1,5 +1,5 @@
 //! The native integration tests, in one test binary: each binary links the whole library with
-//! egui, so one binary instead of thirteen saves a link per file on every build (issue 12). Each
+//! egui, so one binary instead of thirteen saves a link per file on every build. Each
 //! module is one concern, named as the file it was; `cargo test --test native <module>::` runs
 //! one of them (e.g. `cargo test --test native gui::`). The wasm tests stay in `tests/wasm_*.rs`,
 //! one binary per runner (Chromium or Node.js).
@@ -8,13 +8,13 @@
 mod common;
 
 mod cli;
-mod cli_hostile;
 #[cfg(feature = "gui")]
 mod fonts;
 mod frequency_response;
 mod golden;
 #[cfg(feature = "gui")]
 mod gui;
+mod hostile;
 mod irregular_sea;
 mod no_alloc;
 mod paper_claims;

@@ -80,14 +80,29 @@ proptest! {
     fn arbitrary_set_values_never_panic(key in prop::sample::select(ScenarioConfig::keys()), value in ".{0,24}") {
         let mut sim = Simulation::with_history(ScenarioConfig::paper1(), 8).expect("sim");
         let before = sim.config().clone();
-        match sim.set(&key, &value) {
-            Ok(()) => prop_assert!(sim.config().validate().is_ok()),
-            Err(e) => {
-                prop_assert!(!e.to_string().is_empty());
-                prop_assert_eq!(sim.config(), &before);
+        let accepted = match sim.set(&key, &value) {
+            Ok(()) => {
+                prop_assert!(sim.config().validate().is_ok());
+                true
             }
+            Err(e) => {
+                let msg = e.to_string();
+                prop_assert!(!msg.is_empty() && msg.chars().count() < 400, "{}", msg);
+                prop_assert!(!msg.chars().any(|c| c.is_control()), "unescaped: {:?}", msg);
+                prop_assert_eq!(sim.config(), &before);
+                false
+            }
+        };
+        // The next step runs on what was accepted (or on the unchanged configuration): it either
+        // gives a finite sample at the next time or a clean divergence error.
+        let t0 = sim.time();
+        match sim.step() {
+            Ok(s) => {
+                prop_assert!(s.eta.iter().chain(s.tau.iter()).all(|x| x.is_finite()), "{}={}", key, value);
+                prop_assert!(sim.time() > t0);
+            }
+            Err(e) => prop_assert!(accepted && e.to_string().contains("diverged"), "{}={}: {}", key, value, e),
         }
-        let _ = sim.step();
     }
 
     /// Several `--set`s are validated together: their order never changes the outcome, and no
@@ -109,11 +124,95 @@ proptest! {
         let (a, b) = (layers(&sets), layers(&reversed));
         match (&a, &b) {
             (Ok(x), Ok(y)) => prop_assert_eq!(x, y),
-            (Err(x), Err(y)) => prop_assert!(!x.to_string().is_empty() && !y.to_string().is_empty()),
+            // A value that cannot be read is named by the first such option, as given; once all
+            // of them read, validation runs once on the same configuration, so the error is the
+            // same whatever the order.
+            (Err(x), Err(y)) if parse_error(&sets).is_none() => prop_assert_eq!(x, y),
+            (Err(x), Err(y)) => {
+                prop_assert_eq!(Some(x), parse_error(&sets).as_ref());
+                prop_assert_eq!(Some(y), parse_error(&reversed).as_ref());
+            }
             _ => prop_assert!(false, "order changed the outcome: {:?} vs {:?}", a, b),
         }
     }
+
+    /// `--config FILE` and `--set` options in any interleaving on the command line give what the
+    /// equivalent file gives: the file without the keys a `--set` gives (or the schedule a single
+    /// value stands for), plus those keys.
+    #[test]
+    fn config_and_set_interleavings_equal_the_equivalent_file(
+        file_keys in prop::sample::subsequence((0..FILE_POOL.len()).collect::<Vec<_>>(), 0..=FILE_POOL.len()),
+        set_keys in prop::sample::subsequence((0..SET_POOL.len()).collect::<Vec<_>>(), 0..=SET_POOL.len()),
+        rotate in any::<prop::sample::Index>(),
+        at in any::<prop::sample::Index>(),
+    ) {
+        let dir = tempfile::tempdir().expect("tmp");
+        let lines = |keys: &[usize]| keys.iter().map(|&i| FILE_POOL[i]).collect::<Vec<_>>();
+        let file = dir.path().join("my.toml");
+        std::fs::write(&file, lines(&file_keys).join("\n")).expect("write");
+        let mut sets: Vec<usize> = set_keys.clone();
+        if !sets.is_empty() {
+            let k = rotate.index(sets.len());
+            sets.rotate_left(k);
+        }
+        // The command line: every --set, with --config FILE at any place among them.
+        let mut args: Vec<String> = vec!["config".into()];
+        let at = at.index(sets.len() + 1);
+        for (n, &i) in sets.iter().enumerate() {
+            if n == at {
+                args.extend(["--config".into(), file.display().to_string()]);
+            }
+            args.extend(["--set".into(), format!("{}={}", SET_POOL[i].0, SET_POOL[i].1)]);
+        }
+        if at == sets.len() {
+            args.extend(["--config".into(), file.display().to_string()]);
+        }
+        // The equivalent file.
+        let overridden = |line: &&str| {
+            let key = line.split('=').next().unwrap_or("").trim();
+            set_keys.iter().any(|&i| SET_POOL[i].2.contains(&key))
+        };
+        let mut equivalent: Vec<String> =
+            lines(&file_keys).into_iter().filter(|l| !overridden(l)).map(String::from).collect();
+        equivalent.extend(set_keys.iter().map(|&i| SET_POOL[i].3.to_string()));
+        let eq_file = dir.path().join("equivalent.toml");
+        std::fs::write(&eq_file, equivalent.join("\n")).expect("write");
+        let run = |args: &[String]| {
+            std::process::Command::new(env!("CARGO_BIN_EXE_dp-sim")).args(args).output().expect("dp-sim")
+        };
+        let (a, b) = (run(&args), run(&["config".into(), "--config".into(), eq_file.display().to_string()]));
+        prop_assert!(a.status.success(), "{:?}: {}", args, String::from_utf8_lossy(&a.stderr));
+        prop_assert!(b.status.success(), "{:?}: {}", equivalent, String::from_utf8_lossy(&b.stderr));
+        prop_assert_eq!(String::from_utf8_lossy(&a.stdout), String::from_utf8_lossy(&b.stdout), "{:?}", args);
+    }
 }
+
+/// The error of the first value (in order) that cannot be read, if any.
+fn parse_error(sets: &[(String, String)]) -> Option<dp_lab::sim::ConfigError> {
+    sets.iter().find_map(|(k, v)| Edit::parse(k, v).err())
+}
+
+/// Lines of a scenario file (top-level dotted keys, so that any subset is a file).
+const FILE_POOL: [&str; 7] = [
+    "t_end = 30",
+    "wave.schedule = [[0, 0.455], [10, 0.3]]",
+    "setpoints = [[0, 1, 2, 3], [5, 4, 5, 6]]",
+    "wave.noise = 0.1",
+    "corrector.mode = \"off\"",
+    "estimator.h = 3",
+    "dt = 0.1",
+];
+
+/// `--set` options: key, value, the file keys each overrides (itself, or the schedule a single
+/// value stands for), and the same as a line of a file.
+const SET_POOL: [(&str, &str, &[&str], &str); 6] = [
+    ("wave.omega", "0.3", &["wave.omega", "wave.schedule"], "wave.omega = 0.3"),
+    ("setpoint", "10,20,30", &["setpoint", "setpoints"], "setpoint = [10, 20, 30]"),
+    ("wave.noise", "0.2", &["wave.noise"], "wave.noise = 0.2"),
+    ("t_end", "20", &["t_end"], "t_end = 20"),
+    ("corrector.mode", "fixed", &["corrector.mode"], "corrector.mode = \"fixed\""),
+    ("estimator.w_hi", "0.9", &["estimator.w_hi"], "estimator.w_hi = 0.9"),
+];
 
 /// Keys and values (valid and not) for the order property: pairs that only pass together are the
 /// point (h = 3 needs w_hi·h < π; dt = 0.1 needs h and the noise hold to be multiples of it).

@@ -12,7 +12,7 @@
 //! `[[0, ω]]`) and `setpoint` (hold one set-point `[x m, y m, ψ deg]`, the set-point schedule
 //! becomes one row).
 
-use super::error::{ConfigError, clip};
+use super::error::{ConfigError, Field, clip};
 use super::scenario::{ModeSetting, PsiA, RetunePolicy, ScenarioConfig, SeaSpectrum, ThrusterModel};
 use super::schedule::Schedule;
 
@@ -198,7 +198,7 @@ config_keys! {
     /// `estimator.channels`: x, y, ψ used.
     EstimatorChannels([bool; 3]) = "estimator.channels", estimator.channels, "3 booleans, e.g. true,true,false";
 
-    // --- Thrusters (issue 10): u1…u6 = four tunnels, two main propellers by default ---
+    // --- Thrusters: u1…u6 = four tunnels, two main propellers by default ---
     /// `thrusters.model`: `ideal` (τ exact, the paper) or `limited` (each thrust clipped).
     ThrusterModel(ThrusterModel) = "thrusters.model", thrusters.model, "one of ideal, limited";
     /// `thrusters.weights`: allocation weights w_i (W = diag w).
@@ -220,15 +220,46 @@ config_keys! {
 /// Longest text accepted for one value (a schedule of 1000 rows fits).
 pub const MAX_VALUE_LEN: usize = 64 * 1024;
 
+impl std::fmt::Display for Key {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
 impl Key {
-    /// The key of a dotted name.
+    /// The key of a dotted name; an unknown one suggests the nearest key ([`Key::nearest`]).
     pub fn parse(name: &str) -> Result<Key, ConfigError> {
         let name = name.trim();
         Key::ALL
             .iter()
             .copied()
             .find(|k| k.name() == name)
-            .ok_or_else(|| ConfigError::UnknownKey { key: clip(name, 60), allowed: Key::names().join(", ") })
+            .ok_or_else(|| ConfigError::UnknownKey { key: clip(name, 60), suggestion: Key::nearest(name) })
+    }
+
+    /// The key a mistyped name most likely meant: the one whose last part it is (`omega` →
+    /// `wave.omega`), else the nearest by edit distance if it is within a third of the name's
+    /// length (at least 2 edits).
+    pub fn nearest(name: &str) -> Option<Key> {
+        if name.is_empty() || name.len() > 100 {
+            return None;
+        }
+        let lower = name.to_lowercase();
+        let ends: Vec<Key> = Key::ALL
+            .iter()
+            .copied()
+            .filter(|k| k.name().to_lowercase().rsplit('.').next() == Some(lower.as_str()))
+            .collect();
+        if let [one] = ends[..] {
+            return Some(one);
+        }
+        let limit = (name.chars().count() / 3).max(2);
+        Key::ALL
+            .iter()
+            .map(|&k| (levenshtein(&lower, &k.name().to_lowercase()), k))
+            .filter(|&(d, _)| d <= limit)
+            .min_by_key(|&(d, _)| d)
+            .map(|(_, k)| k)
     }
 
     /// Every dotted name, sorted.
@@ -244,13 +275,15 @@ impl Edit {
     /// lists with or without brackets (`1,2,3` or `[1, 2, 3]`), rows as TOML (`[[0, 0.455]]`).
     pub fn parse(key: &str, value: &str) -> Result<Edit, ConfigError> {
         let key = Key::parse(key)?;
-        let bad = |reason: String| ConfigError::BadValue {
-            key: key.name().into(),
-            value: clip(value.trim(), 60),
-            reason,
-        };
+        let bad = |reason: String| ConfigError::BadValue { key, value: clip(value.trim(), 60), reason };
         if value.len() > MAX_VALUE_LEN {
             return Err(bad(format!("longer than {MAX_VALUE_LEN} bytes")));
+        }
+        if value.chars().any(|c| c.is_control() && c != '\t') {
+            // A pasted second line would otherwise be read as TOML and dropped without a word.
+            return Err(bad(
+                "holds a line break or another control character: give the value on one line".into()
+            ));
         }
         let v = lenient_value(value.trim()).ok_or_else(|| bad(format!("expected {}", key.hint())))?;
         Edit::from_value(key, v).map_err(|e| bad(format!("expected {} ({})", key.hint(), clip(&e, 80))))
@@ -261,7 +294,7 @@ impl Edit {
         let key = Key::parse(key)?;
         let shown = clip(&value.to_string(), 60);
         Edit::from_value(key, value).map_err(|e| ConfigError::BadValue {
-            key: key.name().into(),
+            key,
             value: shown,
             reason: format!("expected {} ({})", key.hint(), clip(&e, 80)),
         })
@@ -305,18 +338,54 @@ pub fn apply_all(c: &ScenarioConfig, edits: &[Edit]) -> Result<ScenarioConfig, C
 }
 
 /// A refusal of the field behind a convenience key (`wave.schedule` behind `wave.omega`) names
-/// the key the user gave.
+/// the key the user gave; so does a refusal of the thruster layout as a whole (its rank, judged
+/// on `thrusters.direction`) when only the positions `thrusters.x`/`thrusters.y` were given.
 fn named_as_given(e: ConfigError, edits: &[Edit]) -> ConfigError {
+    let given = |k: Key| edits.iter().any(|e| e.key() == k);
     match e {
-        ConfigError::Invalid { field, rule, value } => {
-            let alias = [(Key::WaveSchedule, Key::WaveOmega), (Key::Setpoints, Key::Setpoint)]
-                .into_iter()
-                .find(|(under, given)| field == under.name() && edits.iter().any(|e| e.key() == *given));
-            let field = alias.map_or(field, |(_, given)| given.name().to_string());
+        ConfigError::Invalid { mut field, rule, value } => {
+            let alias = [
+                (Key::WaveSchedule, Key::WaveOmega),
+                (Key::Setpoints, Key::Setpoint),
+                (Key::ThrusterDirection, Key::ThrusterX),
+                (Key::ThrusterDirection, Key::ThrusterY),
+            ]
+            .into_iter()
+            .find(|&(under, alias)| field.key == Some(under) && !given(under) && given(alias));
+            if let Some((_, alias)) = alias {
+                field = field.index.map_or_else(|| Field::from(alias), |i| Field::indexed(alias, i));
+            }
             ConfigError::Invalid { field, rule, value }
         }
         other => other,
     }
+}
+
+/// Refuses a key given twice in one layer (two `--set` of it): the last would silently win. Share
+/// links refuse the same.
+pub fn check_distinct(edits: &[Edit]) -> Result<(), ConfigError> {
+    for (i, e) in edits.iter().enumerate() {
+        if edits[..i].iter().any(|d| d.key() == e.key()) {
+            return Err(ConfigError::Repeated { key: e.key() });
+        }
+    }
+    Ok(())
+}
+
+/// The edit distance of two strings (insertions, deletions, substitutions), for [`Key::nearest`].
+fn levenshtein(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut row: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut prev = row[0];
+        row[0] = i + 1;
+        for (j, &cb) in b.iter().enumerate() {
+            let next = (prev + usize::from(ca != cb)).min(row[j] + 1).min(row[j + 1] + 1);
+            prev = row[j + 1];
+            row[j + 1] = next;
+        }
+    }
+    row[b.len()]
 }
 
 /// A TOML value from user text: an integer, a number (also `.5`, `nan`, `inf`, which validation
@@ -331,8 +400,11 @@ fn lenient_value(text: &str) -> Option<toml::Value> {
     if let Ok(x) = text.parse::<f64>() {
         return Some(toml::Value::Float(x));
     }
-    let parse =
-        |t: &str| toml::from_str::<toml::Table>(&format!("v = {t}")).ok().and_then(|mut m| m.remove("v"));
+    // Exactly one value: `0.3\nx = 1` is a table of two keys, not the value 0.3.
+    let parse = |t: &str| {
+        let mut m = toml::from_str::<toml::Table>(&format!("v = {t}")).ok()?;
+        if m.len() == 1 { m.remove("v") } else { None }
+    };
     if let Some(v) = parse(text) {
         return Some(v);
     }
@@ -362,7 +434,7 @@ impl ScenarioConfig {
     }
 }
 
-// --- share links (issue 11): the value of a key as data, for `dp_lab::link` ---------------------
+// --- share links: the value of a key as data, for `dp_lab::link` ---------------------
 
 /// The value of `key` in `c` as a TOML value (`wave.omega`, `setpoint`: those of t = 0); `None`
 /// only for a value TOML cannot hold (a seed above 2⁶³). Share links compare and write these.

@@ -6,57 +6,122 @@
 
 use thiserror::Error;
 
+use super::edit::Key;
+
+/// The part of a configuration an error is about: a [`Key`] (with the index of a per-channel
+/// value, `corrector.alpha[1]`), or a named part that is no key (`corrector` for the initial
+/// tuning, `speed`). Typed, so that an error is matched to the file line or the option that set
+/// its key without parsing text.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Field {
+    /// The key, if the part is one.
+    pub key: Option<Key>,
+    /// The index into the key's array of channels, if the error is about one.
+    pub index: Option<usize>,
+    name: &'static str,
+}
+
+impl Field {
+    /// One channel `index` of `key`.
+    pub fn indexed(key: Key, index: usize) -> Self {
+        Field { key: Some(key), index: Some(index), name: key.name() }
+    }
+
+    /// The dotted name without the index.
+    pub fn name(&self) -> &'static str {
+        self.name
+    }
+}
+
+impl From<Key> for Field {
+    fn from(key: Key) -> Self {
+        Field { key: Some(key), index: None, name: key.name() }
+    }
+}
+
+impl From<&'static str> for Field {
+    /// A dotted name: the key of that name, or a part that is no key.
+    fn from(name: &'static str) -> Self {
+        Field { key: Key::ALL.iter().copied().find(|k| k.name() == name), index: None, name }
+    }
+}
+
+impl std::fmt::Display for Field {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self.index {
+            Some(i) => write!(f, "{}[{i}]", self.name),
+            None => f.write_str(self.name),
+        }
+    }
+}
+
+impl PartialEq<str> for Field {
+    fn eq(&self, other: &str) -> bool {
+        self.to_string() == other
+    }
+}
+
 /// A configuration value that breaks a rule, or a key/value that cannot be applied.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum ConfigError {
     /// A field holds a value that breaks a rule.
     #[error("{field}: {rule} (got {value})")]
     Invalid {
-        /// Dotted name of the field, as in `--set` (for example `estimator.h`).
-        field: String,
+        /// The key (as in `--set`, for example `estimator.h`) or part.
+        field: Field,
         /// The rule that is broken, in words.
         rule: String,
         /// The offending value, printed.
         value: String,
     },
     /// `set` was given a key that the configuration does not have.
-    #[error("unknown key `{key}`; allowed keys: {allowed}")]
+    #[error("unknown key `{key}`{}; `dp-sim keys` lists the keys", did_you_mean(*.suggestion))]
     UnknownKey {
-        /// The key as given.
+        /// The key as given (clipped, control characters escaped).
         key: String,
-        /// Every key that `set` accepts, comma-separated.
-        allowed: String,
+        /// The nearest key, if one is near.
+        suggestion: Option<Key>,
     },
     /// A value that cannot be read as the type of its key.
     #[error("{key}: cannot use `{value}`: {reason}")]
     BadValue {
-        /// The key as given.
-        key: String,
-        /// The value as given.
+        /// The key.
+        key: Key,
+        /// The value as given (clipped, control characters escaped).
         value: String,
         /// What was expected.
         reason: String,
     },
+    /// One key given twice in one layer (two `--set` of it, or twice in a link).
+    #[error("{key}: given twice; give each key once")]
+    Repeated {
+        /// The key.
+        key: Key,
+    },
     /// A preset name that does not exist.
-    #[error("unknown scenario `{0}`; presets: paper1, paper2")]
+    #[error("unknown scenario `{0}`; presets: {list}", list = super::scenario::preset_list())]
     UnknownPreset(String),
     /// A configuration file that is not valid TOML for a scenario.
     #[error("scenario file: {0}")]
     Parse(String),
     /// An error about a key of a scenario file, with the line it is on.
-    #[error("line {line}: {source}")]
+    #[error("line {line}: {error}")]
     AtLine {
         /// 1-based line of the key in the file.
         line: usize,
-        /// What is wrong with it.
-        source: Box<ConfigError>,
+        /// What is wrong with it (not a `source`: the message holds it once).
+        error: Box<ConfigError>,
     },
+}
+
+fn did_you_mean(k: Option<Key>) -> String {
+    k.map_or_else(String::new, |k| format!("; did you mean `{}`?", k.name()))
 }
 
 impl ConfigError {
     /// Shorthand for [`ConfigError::Invalid`]; the value is printed with `{:?}` (shortest
     /// round-trip form, so 1e300 stays short) and clipped.
-    pub fn invalid(field: impl Into<String>, rule: impl Into<String>, value: impl std::fmt::Debug) -> Self {
+    pub fn invalid(field: impl Into<Field>, rule: impl Into<String>, value: impl std::fmt::Debug) -> Self {
         ConfigError::Invalid {
             field: field.into(),
             rule: rule.into(),
@@ -65,17 +130,17 @@ impl ConfigError {
     }
 
     /// [`ConfigError::Invalid`] for one number, printed compactly ([`num`]).
-    pub fn invalid_num(field: impl Into<String>, rule: impl Into<String>, value: f64) -> Self {
+    pub fn invalid_num(field: impl Into<Field>, rule: impl Into<String>, value: f64) -> Self {
         ConfigError::Invalid { field: field.into(), rule: rule.into(), value: num(value) }
     }
 
-    /// The dotted key this error is about, if it names one.
-    pub fn key(&self) -> Option<&str> {
+    /// The key this error is about, if it names one.
+    pub fn key(&self) -> Option<Key> {
         match self {
-            ConfigError::Invalid { field, .. } => Some(field),
-            ConfigError::UnknownKey { key, .. } | ConfigError::BadValue { key, .. } => Some(key),
-            ConfigError::AtLine { source, .. } => source.key(),
-            ConfigError::UnknownPreset(_) | ConfigError::Parse(_) => None,
+            ConfigError::Invalid { field, .. } => field.key,
+            ConfigError::BadValue { key, .. } | ConfigError::Repeated { key } => Some(*key),
+            ConfigError::AtLine { error, .. } => error.key(),
+            ConfigError::UnknownKey { .. } | ConfigError::UnknownPreset(_) | ConfigError::Parse(_) => None,
         }
     }
 }
@@ -100,15 +165,35 @@ pub fn num(x: f64) -> String {
     }
 }
 
-/// Text cut to at most `max` characters (with `…`), so that a hostile value cannot flood a message.
+/// Text safe to print, cut to about `max` characters (with `…`), so that a hostile value can
+/// neither flood a message nor drive a terminal: control characters (ESC, NUL, line breaks) are
+/// escaped as `\u{1b}`, `\0`, `\n`, and a run of more than 20 digits keeps its first 12 and says
+/// how many there were.
 pub fn clip(text: &str, max: usize) -> String {
-    if text.chars().count() <= max {
-        text.to_string()
-    } else {
-        let mut s: String = text.chars().take(max).collect();
-        s.push('…');
-        s
+    let mut out = String::new();
+    let mut chars = text.chars().peekable();
+    while let Some(c) = chars.next() {
+        if out.chars().count() >= max {
+            out.push('…');
+            break;
+        }
+        if c.is_ascii_digit() {
+            let mut run = String::from(c);
+            while let Some(d) = chars.next_if(char::is_ascii_digit) {
+                run.push(d);
+            }
+            if run.len() > 20 {
+                out.push_str(&format!("{}…({} digits)", &run[..12], run.len()));
+            } else {
+                out.push_str(&run);
+            }
+        } else if c.is_control() {
+            out.extend(c.escape_debug());
+        } else {
+            out.push(c);
+        }
     }
+    out
 }
 
 /// A tuning of the corrector that cannot be computed at the asked frequency (spec §6–§7).

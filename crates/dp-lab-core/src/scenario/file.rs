@@ -5,7 +5,7 @@
 
 use std::collections::BTreeMap;
 
-use super::super::edit::{Edit, apply_all};
+use super::super::edit::{Edit, Key, apply_all, check_distinct};
 use super::super::error::{ConfigError, clip};
 use super::ScenarioConfig;
 
@@ -31,7 +31,7 @@ pub fn edits_from_toml(text: &str) -> Result<Vec<(usize, Edit)>, ConfigError> {
 }
 
 fn at_line(line: usize, e: ConfigError) -> ConfigError {
-    if line == 0 { e } else { ConfigError::AtLine { line, source: Box::new(e) } }
+    if line == 0 { e } else { ConfigError::AtLine { line, error: Box::new(e) } }
 }
 
 /// A TOML syntax error (a duplicated key, a missing bracket) as `line L, column C: what`.
@@ -48,12 +48,19 @@ fn parse_error(text: &str, e: &toml::de::Error) -> ConfigError {
     }
 }
 
-/// The dotted key an error span points at: the `[table]` header above it, then the span's text
-/// if it is a bare key (`wave.noise` for a duplicated `noise` under `[wave]`); else empty.
+/// The dotted key an error span points at: the `[table]` header above it, then the key of the
+/// span's line when the span is its value (an integer that overflows names `seed`, not its
+/// digits), or the span's text if it is a bare key (`wave.noise` for a duplicated `noise` under
+/// `[wave]`); else empty.
 fn dotted_key_at(text: &str, span: std::ops::Range<usize>) -> String {
-    let Some(word) = text.get(span.clone()).map(str::trim) else { return String::new() };
     let bare = |w: &str| !w.is_empty() && w.chars().all(|c| c.is_alphanumeric() || "_-.".contains(c));
-    if !bare(word) {
+    let line_start = text.get(..span.start).and_then(|b| b.rfind('\n')).map_or(0, |i| i + 1);
+    let before = text.get(line_start..span.start).unwrap_or("");
+    let word = match before.split_once('=') {
+        Some((key, _)) => key.trim(),
+        None => text.get(span.clone()).map_or("", str::trim),
+    };
+    if !bare(word) || word.starts_with(|c: char| c.is_ascii_digit() || c == '-') {
         return String::new();
     }
     let before = text.get(..span.start).unwrap_or("");
@@ -125,12 +132,20 @@ impl ScenarioConfig {
     }
 
     /// A preset, then a file's edits ([`edits_from_toml`], with their lines), then the `--set`
-    /// edits, validated once at the end: the one way the CLI (and later a share link) builds a
-    /// scenario. The caller parses each layer once, so that a parse error names its option.
+    /// edits, validated once at the end: the one way the CLI and share links build a scenario.
+    /// The caller parses each layer once, so that a parse error names its option.
+    ///
+    /// A `--set` overrides the file: a key of both takes the `--set` value, and a value that
+    /// stands for a schedule replaces the file's schedule (`dp-sim config > my.toml`, then
+    /// `--config my.toml --set wave.omega=0.3` is a constant sea of 0.3 rad/s). Within the `--set`
+    /// layer each key is given once ([`check_distinct`]).
     pub fn from_layers(preset: &str, file: &[(usize, Edit)], sets: &[Edit]) -> Result<Self, ConfigError> {
         let base = Self::preset(preset)?;
+        check_distinct(sets)?;
+        let file: Vec<(usize, Edit)> =
+            file.iter().filter(|(_, e)| !overridden(e.key(), sets)).cloned().collect();
         let edits: Vec<Edit> = file.iter().map(|(_, e)| e.clone()).chain(sets.iter().cloned()).collect();
-        apply_all(&base, &edits).map_err(|e| with_file_line(e, file))
+        apply_all(&base, &edits).map_err(|e| with_file_line(e, &file))
     }
 
     /// The full TOML of this scenario, for a user to copy and edit.
@@ -140,12 +155,20 @@ impl ScenarioConfig {
     }
 }
 
+/// Whether a `--set` of these edits overrides a file's `key`: the same key, or the schedule a
+/// single value stands for (and the other way round).
+fn overridden(key: Key, sets: &[Edit]) -> bool {
+    let same = |k: Key| match k {
+        Key::WaveOmega | Key::WaveSchedule => [Key::WaveOmega, Key::WaveSchedule].contains(&key),
+        Key::Setpoint | Key::Setpoints => [Key::Setpoint, Key::Setpoints].contains(&key),
+        other => other == key,
+    };
+    sets.iter().any(|e| same(e.key()))
+}
+
 /// A validation error about a key that the file set gets the file's line.
 fn with_file_line(e: ConfigError, file: &[(usize, Edit)]) -> ConfigError {
-    let line = e.key().and_then(|k| {
-        let base = k.split('[').next().unwrap_or(k);
-        file.iter().rev().find(|(_, ed)| ed.key().name() == base).map(|(l, _)| *l)
-    });
+    let line = e.key().and_then(|k| file.iter().rev().find(|(_, ed)| ed.key() == k).map(|(l, _)| *l));
     match line {
         Some(l) if l > 0 => at_line(l, e),
         _ => e,

@@ -1,7 +1,7 @@
 //! Scenarios: the configuration of a run as serde structs (TOML in files, spec §13).
 //!
 //! - this module: the schema, one struct per part of the loop;
-//! - [`presets`]: the paper's runs `paper1` and `paper2`;
+//! - [`presets`]: the paper's runs `paper1` and `paper2`, and `jonswap` (the table [`PRESETS`]);
 //! - [`validate`]: the rules every configuration must keep, with physical bounds that keep a run
 //!   meaningful and bounded in memory and time;
 //! - [`file`](mod@file): reading a TOML file laid over a preset, with errors that name the key and line.
@@ -23,7 +23,7 @@ use super::jonswap::JonswapParams;
 use super::schedule::Schedule;
 pub use super::thrusters::{ThrusterModel, ThrustersConfig};
 
-pub use presets::{PRESETS, force_equivalent_amplitude};
+pub use presets::{PRESETS, PresetInfo, force_equivalent_amplitude, preset_info, preset_list, preset_names};
 pub use validate::multiple_of;
 
 /// Which corrector drives the thrusters; `Switch` is the paper's astatic-then-dynamical run.
@@ -123,7 +123,7 @@ pub struct ControllerConfig {
     pub kp: [[f64; 3]; 3],
 }
 
-/// The kind of sea: the paper's sinusoid, or an irregular JONSWAP sea around the same ω (issue 9).
+/// The kind of sea: the paper's sinusoid, or an irregular JONSWAP sea around the same ω.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum SeaSpectrum {
@@ -268,7 +268,7 @@ pub struct ScenarioConfig {
     pub corrector: CorrectorConfig,
     /// The frequency estimator.
     pub estimator: EstimatorConfig,
-    /// The thrusters (issue 10); absent in older files, which get the supply vessel's layout.
+    /// The thrusters; absent in older files, which get the supply vessel's layout.
     #[serde(default)]
     pub thrusters: ThrustersConfig,
 }
@@ -285,6 +285,17 @@ impl ScenarioConfig {
     /// The time a headless run ends at: `steps() · dt` (≤ `t_end`).
     pub fn end_time(&self) -> f64 {
         self.steps() as f64 * self.dt
+    }
+
+    /// The cost of one step in steps of paper1: one, plus [`validate::bounds::COMPONENT_STEP_COST`]
+    /// per sinusoid of an irregular sea (each costs a cosine per RK4 stage). Bounds the work of a
+    /// command and of a link's start-up, which grow with the components as well as the steps.
+    pub fn step_cost(&self) -> f64 {
+        let sinusoids = match self.wave.spectrum {
+            SeaSpectrum::Regular => 0.0,
+            SeaSpectrum::Jonswap => f64::from(self.wave.components),
+        };
+        1.0 + sinusoids * validate::bounds::COMPONENT_STEP_COST
     }
 
     /// The set-point η* active at time t (x, y \[m\], ψ \[deg\] as configured).
@@ -314,7 +325,7 @@ mod tests {
 
     #[test]
     fn presets_are_valid_and_round_trip_through_toml() {
-        for name in PRESETS {
+        for name in preset_names() {
             let c = ScenarioConfig::preset(name).expect("preset");
             c.validate().expect("valid");
             assert_eq!(ScenarioConfig::from_toml(&c.to_toml()).expect("parse"), c);

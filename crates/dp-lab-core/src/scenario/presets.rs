@@ -13,8 +13,54 @@ use super::{
     RetunePolicy, ScenarioConfig, SeaSpectrum, ThrustersConfig, VesselConfig, WaveConfig,
 };
 
-/// Names of the presets.
-pub const PRESETS: [&str; 3] = ["paper1", "paper2", "jonswap"];
+/// One preset: its name, a one-line description and its constructor.
+#[derive(Debug, Clone, Copy)]
+pub struct PresetInfo {
+    /// The name used by `--scenario`, links, `dpLab.preset` and the toolbar.
+    pub name: &'static str,
+    /// What it is, in one line (the toolbar's hover, `dp-sim scenarios`, `--help`).
+    pub description: &'static str,
+    /// Builds it.
+    pub build: fn() -> ScenarioConfig,
+}
+
+/// The presets, in the order they are shown. The one list of preset names: the CLI, the error of
+/// an unknown name, links and the toolbar read it.
+pub const PRESETS: &[PresetInfo] = &[
+    PresetInfo {
+        name: "paper1",
+        description: "The paper's first experiment: ω = 0.455 rad/s, no noise, astatic → dynamical at \
+                      200 s, new set-point at 500 s.",
+        build: ScenarioConfig::paper1,
+    },
+    PresetInfo {
+        name: "paper2",
+        description: "The paper's second experiment: ω = 0.455 → 0.3 rad/s at 300 s (phase jump), 20 % \
+                      noise, sway force 5·10⁶ N.",
+        build: ScenarioConfig::paper2,
+    },
+    PresetInfo {
+        name: "jonswap",
+        description: "paper1 in an irregular JONSWAP sea peaking at 0.455 rad/s (γ = 3.3, 100 \
+                      components): a notch removes one frequency, not a band.",
+        build: ScenarioConfig::jonswap,
+    },
+];
+
+/// The preset names, in order.
+pub fn preset_names() -> impl Iterator<Item = &'static str> {
+    PRESETS.iter().map(|p| p.name)
+}
+
+/// The preset names joined by `, ` (for messages).
+pub fn preset_list() -> String {
+    preset_names().collect::<Vec<_>>().join(", ")
+}
+
+/// The preset of this name, if there is one.
+pub fn preset_info(name: &str) -> Option<&'static PresetInfo> {
+    PRESETS.iter().find(|p| p.name == name)
+}
 
 /// The force-equivalent motion amplitude `A_i = F_i/(ω0² M_ii)` of spec §10 (erratum E22), with the
 /// heading in degrees.
@@ -88,7 +134,7 @@ impl ScenarioConfig {
     }
 
     /// `jonswap`: paper1's set-points and corrector schedule in an irregular JONSWAP sea with peak
-    /// ω_p = 0.455 rad/s, γ = 3.3, 100 components over [0.3, 3] ω_p (issue 9). The amplitudes are
+    /// ω_p = 0.455 rad/s, γ = 3.3, 100 components over [0.3, 3] ω_p (irregular sea). The amplitudes are
     /// paper1's: a significant wave (4σ = 2A) of the same size as paper1's sinusoid.
     pub fn jonswap() -> Self {
         let mut c = Self::paper1();
@@ -97,13 +143,11 @@ impl ScenarioConfig {
         c
     }
 
-    /// A preset by name (`paper1`, `paper2`, `jonswap`).
+    /// A preset by name (one of [`PRESETS`]).
     pub fn preset(name: &str) -> Result<Self, ConfigError> {
-        match name {
-            "paper1" => Ok(Self::paper1()),
-            "paper2" => Ok(Self::paper2()),
-            "jonswap" => Ok(Self::jonswap()),
-            other => Err(ConfigError::UnknownPreset(super::super::error::clip(other, 40))),
+        match preset_info(name) {
+            Some(p) => Ok((p.build)()),
+            None => Err(ConfigError::UnknownPreset(super::super::error::clip(name, 40))),
         }
     }
 }

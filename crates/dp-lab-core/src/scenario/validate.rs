@@ -9,89 +9,13 @@
 
 use nalgebra::Matrix3;
 
-use super::super::error::{ConfigError, num};
+use super::super::edit::Key;
+use super::super::error::{ConfigError, Field, num};
 use super::ScenarioConfig;
 
-/// Bounds, in one place so that messages, the GUI and the browser fuzz test agree.
-pub mod bounds {
-    /// Step dt \[s\]: below 1 ms the buffers and step counts of a run grow without use; above 1 s
-    /// RK4 no longer resolves the wave.
-    pub const DT_S: (f64, f64) = (1e-3, 1.0);
-    /// Longest headless run \[s\].
-    pub const T_END_MAX_S: f64 = 1e7;
-    /// Most steps of a headless run (about 4 minutes natively).
-    pub const STEPS_MAX: f64 = 1e8;
-    /// Set-point positions \[m\] (10 km around the origin).
-    pub const POSITION_M: f64 = 1e4;
-    /// Set-point headings \[deg\].
-    pub const HEADING_DEG: f64 = 360.0;
-    /// Rows of a schedule.
-    pub const ROWS_MAX: usize = 1000;
-    /// Schedule times \[s\].
-    pub const TIME_MAX_S: f64 = 1e7;
-    /// Wave frequencies and notch frequencies \[rad/s\] (periods 0.6 s … 10 min).
-    pub const OMEGA_RAD_S: (f64, f64) = (0.01, 10.0);
-    /// Wave amplitudes in x and y \[m\].
-    pub const AMPLITUDE_M: f64 = 100.0;
-    /// Heading wave amplitude \[deg\].
-    pub const AMPLITUDE_DEG: f64 = 45.0;
-    /// Noise level (fraction of the amplitude).
-    pub const NOISE_MAX: f64 = 10.0;
-    /// Noise hold \[s\].
-    pub const NOISE_HOLD_MAX_S: f64 = 1000.0;
-    /// JONSWAP peak enhancement γ (1 = Pierson–Moskowitz; measured seas stay below 10).
-    pub const JONSWAP_GAMMA: (f64, f64) = (1.0, 10.0);
-    /// Sinusoids of an irregular sea: each costs one cosine per RK4 stage.
-    pub const COMPONENTS: (u32, u32) = (1, 1000);
-    /// The JONSWAP band, as multiples of ω_p: below 0.1 ω_p the spectrum underflows to 0.
-    pub const BAND: (f64, f64) = (0.1, 10.0);
-    /// Constant load: forces \[N\], moment \[N·m\].
-    pub const LOAD: (f64, f64) = (1e8, 1e10);
-    /// Estimator delay h \[s\] and its length in steps (the estimator keeps 2h/dt samples).
-    pub const H_MAX_S: f64 = 100.0;
-    /// Most estimator delay steps h/dt.
-    pub const H_STEPS_MAX: u64 = 100_000;
-    /// Estimator gain K.
-    pub const GAIN: (f64, f64) = (1e-6, 1e3);
-    /// Power time constant \[s\].
-    pub const TP_S: (f64, f64) = (0.01, 1e4);
-    /// Regularisation ε.
-    pub const EPS_MAX: f64 = 1.0;
-    /// Damping of the pre-filter.
-    pub const ZETA: (f64, f64) = (0.01, 10.0);
-    /// Eigenvalues of Kp and Kd.
-    pub const GAIN_EIGEN: (f64, f64) = (1.0, 1e14);
-    /// Observer K1 \[N/m …\] and K2 \[1/s\].
-    pub const K1: (f64, f64) = (1e-6, 1e12);
-    /// See [`K1`].
-    pub const K2: (f64, f64) = (1e-3, 100.0);
-    /// Entries of M and D.
-    pub const MATRIX_ENTRY: f64 = 1e13;
-    /// Largest condition number of M.
-    pub const MASS_COND: f64 = 1e12;
-    /// Entries of α.
-    pub const ALPHA_ENTRY: f64 = 1e3;
-    /// Entries of γ.
-    pub const GAMMA_ENTRY: f64 = 1e6;
-    /// Retune threshold \[rad/s\].
-    pub const RETUNE_THRESHOLD_MAX: f64 = 10.0;
-    /// Length of a scenario name.
-    pub const NAME_MAX: usize = 64;
+pub mod bounds;
 
-    // Thrusters (issue 10).
-    /// Thruster positions x, y \[m\] (1 km around the origin of the body frame).
-    pub const THRUSTER_POSITION_M: f64 = 1e3;
-    /// Thruster force directions \[deg\].
-    pub const THRUSTER_DIRECTION_DEG: f64 = 360.0;
-    /// Maximum thrust of one thruster \[N\].
-    pub const THRUSTER_MAX_N: (f64, f64) = (1.0, 1e9);
-    /// Disc diameter \[m\].
-    pub const THRUSTER_DIAMETER_M: (f64, f64) = (0.01, 100.0);
-    /// Allocation weights.
-    pub const THRUSTER_WEIGHT: (f64, f64) = (1e-6, 1e6);
-    /// Time constant of the thrust lag \[s\].
-    pub const THRUSTER_TIME_CONSTANT_MAX_S: f64 = 1000.0;
-}
+pub use bounds::{BoundInfo, BoundsTable, bounds_table};
 
 /// `Some(n)` if `value = n·dt` for an integer n ≥ 1 (to 1e-9 relative).
 pub fn multiple_of(value: f64, dt: f64) -> Option<u64> {
@@ -102,11 +26,16 @@ pub fn multiple_of(value: f64, dt: f64) -> Option<u64> {
     ((1.0..1e15).contains(&n) && ((value / dt) - n).abs() <= 1e-9 * n.max(1.0)).then_some(n as u64)
 }
 
-fn rule(ok: bool, field: &str, rule: &str, value: &dyn std::fmt::Debug) -> Result<(), ConfigError> {
+fn rule(
+    ok: bool,
+    field: impl Into<Field>,
+    rule: &str,
+    value: &dyn std::fmt::Debug,
+) -> Result<(), ConfigError> {
     if ok { Ok(()) } else { Err(ConfigError::invalid(field, rule, value)) }
 }
 
-fn finite(field: &str, values: &[f64]) -> Result<(), ConfigError> {
+fn finite(field: impl Into<Field>, values: &[f64]) -> Result<(), ConfigError> {
     match values.iter().find(|v| !v.is_finite()) {
         Some(v) => Err(ConfigError::invalid(field, "must be a finite number (no NaN or infinity)", v)),
         None => Ok(()),
@@ -114,7 +43,8 @@ fn finite(field: &str, values: &[f64]) -> Result<(), ConfigError> {
 }
 
 /// `lo ≤ v ≤ hi`, finite, with a message that gives the bounds and the unit.
-fn within(field: &str, v: f64, lo: f64, hi: f64, unit: &str) -> Result<(), ConfigError> {
+fn within(field: impl Into<Field>, v: f64, lo: f64, hi: f64, unit: &str) -> Result<(), ConfigError> {
+    let field = field.into();
     finite(field, &[v])?;
     if lo <= v && v <= hi {
         Ok(())
@@ -131,7 +61,8 @@ fn unit_sep(unit: &str) -> String {
     if unit.is_empty() { String::new() } else { format!(" {unit}") }
 }
 
-fn all_within(field: &str, v: &[f64], lo: f64, hi: f64, unit: &str) -> Result<(), ConfigError> {
+fn all_within(field: impl Into<Field>, v: &[f64], lo: f64, hi: f64, unit: &str) -> Result<(), ConfigError> {
+    let field = field.into();
     v.iter().try_for_each(|&x| within(field, x, lo, hi, unit))
 }
 
@@ -167,7 +98,7 @@ impl ScenarioConfig {
         self.validate_thrusters()
     }
 
-    /// Thrusters (issue 10): finite positions and directions, positive maxima, diameters and
+    /// Thrusters: finite positions and directions, positive maxima, diameters and
     /// weights, and a layout of full row rank.
     fn validate_thrusters(&self) -> Result<(), ConfigError> {
         use bounds::*;
@@ -186,7 +117,7 @@ impl ScenarioConfig {
 
     fn validate_setpoints(&self) -> Result<(), ConfigError> {
         use bounds::*;
-        let f = "setpoints";
+        let f = Field::from(Key::Setpoints);
         rule(
             self.setpoints.len() <= ROWS_MAX,
             f,
@@ -226,8 +157,8 @@ impl ScenarioConfig {
         symmetric_positive_definite(&self.controller.kd, "controller.kd", GAIN_EIGEN)?;
         symmetric_positive_definite(&self.controller.kp, "controller.kp", GAIN_EIGEN)?;
         let l = self.load.d0;
-        all_within("load.d0", &l[..2], -LOAD.0, LOAD.0, "N (X, Y)")?;
-        within("load.d0", l[2], -LOAD.1, LOAD.1, "N·m (N)")
+        all_within("load.d0", &l[..2], -LOAD_FORCE_N, LOAD_FORCE_N, "N (X, Y)")?;
+        within("load.d0", l[2], -LOAD_MOMENT_NM, LOAD_MOMENT_NM, "N·m (N)")
     }
 
     fn validate_wave(&self) -> Result<(), ConfigError> {
@@ -235,7 +166,7 @@ impl ScenarioConfig {
         let w = &self.wave;
         all_within("wave.amplitude", &w.amplitude[..2], 0.0, AMPLITUDE_M, "m (x, y)")?;
         within("wave.amplitude", w.amplitude[2], 0.0, AMPLITUDE_DEG, "deg (ψ)")?;
-        let f = "wave.schedule";
+        let f = Field::from(Key::WaveSchedule);
         rule(w.schedule.len() <= ROWS_MAX, f, &format!("at most {ROWS_MAX} rows"), &w.schedule.len())?;
         schedule_times(f, w.schedule.times())?;
         for (_, omega) in w.schedule.rows() {
@@ -288,20 +219,20 @@ impl ScenarioConfig {
         within("corrector.retune_threshold", c.retune_threshold, 0.0, RETUNE_THRESHOLD_MAX, "rad/s")?;
         for i in 0..3 {
             let a = c.alpha[i];
-            let field = format!("corrector.alpha[{i}]");
-            all_within(&field, &flat(&a), -ALPHA_ENTRY, ALPHA_ENTRY, "")?;
+            let field = Field::indexed(Key::Alpha, i);
+            all_within(field, &flat(&a), -ALPHA_ENTRY, ALPHA_ENTRY, "")?;
             let (tr, det) = (a[0][0] + a[1][1], a[0][0] * a[1][1] - a[0][1] * a[1][0]);
-            rule(tr < 0.0 && det > 0.0, &field, "must be Hurwitz (trace < 0, det > 0)", &a)?;
+            rule(tr < 0.0 && det > 0.0, field, "must be Hurwitz (trace < 0, det > 0)", &a)?;
             let g = c.gamma[i];
-            let field = format!("corrector.gamma[{i}]");
-            all_within(&field, &g, -GAMMA_ENTRY, GAMMA_ENTRY, "")?;
+            let field = Field::indexed(Key::Gamma, i);
+            all_within(field, &g, -GAMMA_ENTRY, GAMMA_ENTRY, "")?;
             // Observability of (α_i, γ_i): det [γ; γα] ≠ 0, relative to the sizes involved.
             let ga = [g[0] * a[0][0] + g[1] * a[1][0], g[0] * a[0][1] + g[1] * a[1][1]];
             let obs = g[0] * ga[1] - g[1] * ga[0];
             let scale = (g[0].abs() + g[1].abs()) * (ga[0].abs() + ga[1].abs());
             rule(
                 obs.abs() > 1e-12 * scale && scale > 0.0,
-                &field,
+                field,
                 "(alpha_i, gamma_i) must be observable",
                 &g,
             )?;
@@ -351,7 +282,7 @@ impl ScenarioConfig {
 }
 
 /// Times of a schedule: finite, in [0, 1e7] s, strictly increasing.
-fn schedule_times(field: &str, times: impl Iterator<Item = f64>) -> Result<(), ConfigError> {
+fn schedule_times(field: Field, times: impl Iterator<Item = f64>) -> Result<(), ConfigError> {
     let mut prev: Option<f64> = None;
     for t in times {
         within(field, t, 0.0, bounds::TIME_MAX_S, "s (row times)")?;
@@ -364,7 +295,11 @@ fn schedule_times(field: &str, times: impl Iterator<Item = f64>) -> Result<(), C
 }
 
 /// Symmetric (to 1e-12 relative) and positive definite with eigenvalues in `eig`.
-fn symmetric_positive_definite(m: &[[f64; 3]; 3], field: &str, eig: (f64, f64)) -> Result<(), ConfigError> {
+fn symmetric_positive_definite(
+    m: &[[f64; 3]; 3],
+    field: &'static str,
+    eig: (f64, f64),
+) -> Result<(), ConfigError> {
     finite(field, &flat(m))?;
     for i in 0..3 {
         for j in 0..i {
