@@ -146,7 +146,7 @@ pub fn parse(text: &str) -> Result<Link, LinkError> {
 /// the cost of one ([`ScenarioConfig::step_cost`], which grows with the sea's components). A
 /// step count alone would let a JONSWAP sea of 1000 components at a small dt freeze the page.
 pub fn start_cost(c: &ScenarioConfig, t_s: f64) -> f64 {
-    (t_s / c.dt).ceil() * c.step_cost()
+    (t_s / c.dt).round() * c.step_cost()
 }
 
 /// The refusal of a start-up that costs too much; the link itself can still open, at t = 0.

@@ -1,7 +1,8 @@
 //! `dp-sim`: headless runs of DP Lab scenarios (see `dp-sim --help`).
 //!
 //! Errors print as `error: …` on stderr. Exit status: 0 success (also when the reader of stdout
-//! goes away), 1 the run diverged or an output could not be written, 2 bad usage or configuration.
+//! goes away), 1 the run diverged or an output could not be written, 2 bad usage or configuration,
+//! 128 + the signal when SIGINT, SIGTERM or SIGHUP stopped a run.
 
 #[cfg(not(target_arch = "wasm32"))]
 fn main() {

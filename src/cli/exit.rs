@@ -82,6 +82,20 @@ pub fn say(line: &str) {
     let _ = writeln!(io::stderr().lock(), "{}", clip(line, MESSAGE_MAX));
 }
 
+/// A line of clap's with every quoted value ('…') cut to 60 characters, so that the option named
+/// after a huge value stays in the message.
+fn clip_quoted(line: &str) -> String {
+    let mut out = String::new();
+    for (i, part) in line.split('\'').enumerate() {
+        if i > 0 {
+            out.push('\'');
+        }
+        // Odd parts are inside quotes.
+        out.push_str(&if i % 2 == 1 { clip(part, 60) } else { part.to_string() });
+    }
+    out
+}
+
 /// Prints a clap error or help: help and version go to stdout (exit 0, or 1 if stdout cannot be
 /// written, 0 for a closed pipe), usage errors to stderr (exit 2), each line of them safe to
 /// print and clipped (clap echoes a bad value whole: 100 kB of it would flood the terminal).
@@ -89,7 +103,7 @@ pub fn report_clap(e: &clap::Error) -> i32 {
     let code = e.exit_code();
     if e.use_stderr() {
         let text = e.render().to_string();
-        let lines: Vec<String> = text.lines().take(12).map(|l| clip(l, 200)).collect();
+        let lines: Vec<String> = text.lines().take(12).map(|l| clip(&clip_quoted(l), 300)).collect();
         let _ = writeln!(io::stderr().lock(), "{}", lines.join("\n"));
         return code;
     }

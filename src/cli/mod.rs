@@ -8,8 +8,10 @@
 //! file of at most 1 MiB of UTF-8, outputs must be regular files (or not exist yet) that are
 //! neither each other nor the configuration file, and the CSV and the summary are written to
 //! temporary files next to their targets and renamed over them only at the end, so that a
-//! rejected run never truncates an existing file. Exit status: 0 success, 1 the run diverged or an
-//! output could not be written, 2 bad usage or configuration (nothing written).
+//! rejected run never truncates an existing file; a run whose work or CSV would be too large is
+//! refused before it starts (`budget`), and SIGINT, SIGTERM or SIGHUP remove the temporary files
+//! (`interrupt`). Exit status: 0 success, 1 the run diverged or an output could not be written,
+//! 2 bad usage or configuration (nothing written), 128 + the signal's number when interrupted.
 
 mod budget;
 mod csv_sink;
@@ -48,7 +50,8 @@ pub use files::CONFIG_CAP_BYTES;
     about = "Headless DP Lab runs (Vedyakova 2020): CSV of spec §15 and a JSON summary",
     after_help = "Exit status: 0 success; 1 the run diverged (the CSV so far and the summary are \
                   kept) or an output could not be written; 2 bad usage or configuration (nothing \
-                  is written)."
+                  is written); 130, 143, 129 interrupted by SIGINT, SIGTERM, SIGHUP (the temporary \
+                  outputs are removed, the targets kept)."
 )]
 pub struct Cli {
     #[command(subcommand)]
@@ -95,7 +98,9 @@ struct ScenarioArgs {
     /// keys); a regular file of at most 1 MiB.
     #[arg(long)]
     config: Option<PathBuf>,
-    /// Set one dotted key, e.g. `--set corrector.mode=off --set wave.omega=0.3`; repeatable.
+    /// Set one dotted key, e.g. `--set corrector.mode=off --set wave.omega=0.3`; repeatable, each
+    /// key once. Overrides the --config file: a single value (wave.omega, setpoint) replaces the
+    /// file's schedule it stands for.
     #[arg(long = "set", value_name = "KEY=VALUE", allow_hyphen_values = true)]
     sets: Vec<String>,
 }
@@ -213,6 +218,7 @@ fn clip_40(text: &str) -> String {
 
 #[cfg(test)]
 mod tests {
+    use super::report::parse_window;
     use super::*;
 
     #[test]

@@ -94,6 +94,13 @@ pub(super) fn run_scenario(args: &RunArgs) -> Result<(), Failure> {
         ));
     }
     finish(&plan, csv_out, summary_tmp, &outcome)?;
+    if let Some((sig, name)) = interrupt.caught() {
+        // The signal came while the finished outputs were renamed over their targets.
+        return Err(Failure::Interrupted(
+            sig,
+            anyhow!("interrupted by {name} after the outputs were complete"),
+        ));
+    }
     report(&plan, outcome)
 }
 

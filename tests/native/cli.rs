@@ -190,7 +190,7 @@ fn the_jonswap_summary_reports_the_wave_band_thrust_of_every_window() {
 
 #[test]
 fn bad_input_exits_non_zero_naming_the_key_and_what_is_allowed() {
-    fails_with(&["run", "--set", "estimator.delay=4"], &["estimator.delay", "allowed keys", "estimator.h"]);
+    fails_with(&["run", "--set", "estimator.hh=4"], &["estimator.hh", "did you mean `estimator.h`?"]);
     fails_with(&["run", "--set", "estimator.h=4.01"], &["estimator.h", "multiple of dt"]);
     fails_with(&["run", "--set", "corrector.mode=sometimes"], &["corrector.mode", "`astatic`"]);
     fails_with(&["run", "--set", "estimator.prefilter"], &["KEY=VALUE"]);

@@ -129,8 +129,9 @@ proptest! {
             // same whatever the order.
             (Err(x), Err(y)) if parse_error(&sets).is_none() => prop_assert_eq!(x, y),
             (Err(x), Err(y)) => {
-                prop_assert_eq!(Some(x), parse_error(&sets).as_ref());
-                prop_assert_eq!(Some(y), parse_error(&reversed).as_ref());
+                let (first, first_reversed) = (parse_error(&sets), parse_error(&reversed));
+                prop_assert_eq!(Some(x), first.as_ref());
+                prop_assert_eq!(Some(y), first_reversed.as_ref());
             }
             _ => prop_assert!(false, "order changed the outcome: {:?} vs {:?}", a, b),
         }

@@ -93,16 +93,28 @@ fn model_and_corrector_rules() {
 }
 
 #[test]
-fn unknown_keys_list_the_allowed_ones() {
-    let err = ScenarioConfig::paper1().with_set("estimator.delay", "4").expect_err("unknown");
-    match &err {
-        ConfigError::UnknownKey { key, allowed } => {
-            assert_eq!(key, "estimator.delay");
-            for k in ["estimator.h", "wave.omega", "corrector.mode", "t_end", "seed"] {
-                assert!(allowed.contains(k), "{k} missing from {allowed}");
+fn unknown_keys_suggest_the_nearest_one() {
+    use dp_lab::sim::edit::Key;
+    for (typo, want) in [
+        ("estimator.hh", Some(Key::EstimatorH)),
+        ("wave.omeag", Some(Key::WaveOmega)),
+        ("Wave.Noise", Some(Key::WaveNoise)),
+        ("omega", Some(Key::WaveOmega)),
+        ("thrusters.max_n", Some(Key::ThrusterMaxN)),
+        ("zzzzzzzz", None),
+    ] {
+        let err = ScenarioConfig::paper1().with_set(typo, "4").expect_err("unknown");
+        match &err {
+            ConfigError::UnknownKey { key, suggestion } => {
+                assert_eq!((key.as_str(), *suggestion), (typo, want));
             }
+            other => panic!("expected UnknownKey, got {other:?}"),
         }
-        other => panic!("expected UnknownKey, got {other:?}"),
+        let msg = err.to_string();
+        assert!(msg.len() < 200 && !msg.contains("corrector.retune_threshold"), "no list of all keys: {msg}");
+        if let Some(k) = want {
+            assert!(msg.contains(&format!("did you mean `{}`?", k.name())), "{msg}");
+        }
     }
     // A table is not a key.
     assert!(ScenarioConfig::paper1().with_set("estimator", "1").is_err());
