@@ -21,6 +21,8 @@ pub mod controls;
 pub mod decimate;
 pub mod experiments;
 pub mod fonts;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod frame_stats;
 pub mod layout;
 pub mod plots;
 pub mod response_view;
@@ -82,7 +84,7 @@ pub struct DpLabApp {
     /// starts from.
     last_valid: ScenarioConfig,
     #[cfg(not(target_arch = "wasm32"))]
-    stats: Option<FrameStats>,
+    stats: Option<frame_stats::FrameStats>,
     /// Share link, exports and imports (issue 11).
     share: share::Share,
     /// The layout of the last frame, and the drawer's tab in the compact ones (issue 11).
@@ -226,10 +228,11 @@ impl DpLabApp {
         }
     }
 
-    /// Prints frame-time statistics to stderr every 300 frames (native; `DP_LAB_FRAME_STATS=1`).
+    /// Prints frame-time statistics to stderr every 2 s of wall time and when the history becomes
+    /// full (native; `DP_LAB_FRAME_STATS=1`; the format is in [`frame_stats`]).
     #[cfg(not(target_arch = "wasm32"))]
     pub fn enable_frame_stats(&mut self) {
-        self.stats = Some(FrameStats::default());
+        self.stats = Some(frame_stats::FrameStats::default());
     }
 }
 
@@ -540,7 +543,11 @@ impl DpLabApp {
         self.ui_state.sync_from(session);
         shortcuts_ui(ui, session, &mut self.ui_state);
         let wall_dt = f64::from(ui.input(|i| i.stable_dt)).min(MAX_WALL_DT_S);
+        #[cfg(not(target_arch = "wasm32"))]
+        let advance_started = started.map(|_| std::time::Instant::now());
         let steps = session.advance(wall_dt, MAX_STEPS_PER_FRAME);
+        #[cfg(not(target_arch = "wasm32"))]
+        let advance_s = advance_started.map_or(0.0, |t| t.elapsed().as_secs_f64());
 
         // Issue 11: dropped files, background reads, screenshots, the address bar.
         let from = window_from(session, &self.ui_state);
@@ -639,7 +646,7 @@ impl DpLabApp {
 
         #[cfg(not(target_arch = "wasm32"))]
         if let (Some(stats), Some(t0)) = (self.stats.as_mut(), started) {
-            stats.record(t0.elapsed().as_secs_f64(), frame.info().cpu_usage, steps, lab.session);
+            stats.record(t0.elapsed().as_secs_f64(), advance_s, frame.info().cpu_usage, steps, lab.session);
         }
         let _ = (frame, steps);
         let config = lab.session.sim().config();
@@ -683,50 +690,6 @@ impl eframe::App for DpLabApp {
         state::store(storage, state::UI_STATE_KEY, &self.ui_state);
         if let Ok(s) = self.session.try_borrow() {
             state::store_scenario(storage, s.sim().config());
-        }
-    }
-}
-
-/// Frame-time statistics (native only: `Instant` is not available on the web).
-#[cfg(not(target_arch = "wasm32"))]
-#[derive(Debug, Default)]
-struct FrameStats {
-    frames: u32,
-    ui_s: f64,
-    ui_max_s: f64,
-    cpu_s: f64,
-    cpu_frames: u32,
-    steps: usize,
-}
-
-#[cfg(not(target_arch = "wasm32"))]
-impl FrameStats {
-    const EVERY: u32 = 300;
-
-    fn record(&mut self, ui_s: f64, cpu: Option<f32>, steps: usize, session: &Session) {
-        self.frames += 1;
-        self.ui_s += ui_s;
-        self.ui_max_s = self.ui_max_s.max(ui_s);
-        if let Some(c) = cpu {
-            self.cpu_s += f64::from(c);
-            self.cpu_frames += 1;
-        }
-        self.steps += steps;
-        if self.frames == Self::EVERY {
-            let n = f64::from(self.frames);
-            eprintln!(
-                "frame stats over {} frames: ui() mean {:.2} ms (max {:.2} ms), cpu_usage mean {:.2} ms, \
-                 {:.1} steps/frame, t = {:.0} s, {} samples in history, speed {}",
-                self.frames,
-                1e3 * self.ui_s / n,
-                1e3 * self.ui_max_s,
-                1e3 * self.cpu_s / f64::from(self.cpu_frames.max(1)),
-                self.steps as f64 / n,
-                session.sim().time(),
-                session.sim().history().len(),
-                session.speed()
-            );
-            *self = Self::default();
         }
     }
 }
