@@ -1,4 +1,4 @@
-//! Criterion benchmark of one GUI frame (issue 12's "≤ 4 ms for `ui()` at 100×"): the app in an
+//! Criterion benchmark of one GUI frame (the target: `ui()` ≤ 4 ms at 100×): the app in an
 //! egui_kittest harness at 1280×800, paper1 running at 100× with a full history (65 536 samples,
 //! the ring's capacity), the whole-run window and every view open (time plots, ω̂ plot, vessel
 //! map, thrusters, Try this, the frequency response with its spectra). A frame is one
@@ -14,7 +14,7 @@ use std::rc::Rc;
 use criterion::{Criterion, criterion_group, criterion_main};
 use dp_lab::app::state::{PanelToggles, TimeWindow};
 use dp_lab::app::{DpLabApp, SharedSession};
-use dp_lab::session::{SPEEDS, Session};
+use dp_lab::session::Session;
 use egui_kittest::Harness;
 
 const FRAME_S: f32 = 1.0 / 22.0;
@@ -32,12 +32,10 @@ fn harness(window: TimeWindow) -> Harness<'static, DpLabApp> {
     {
         let app = h.state_mut();
         let ui = app.ui_state_mut();
-        ui.paused = false;
-        ui.speed_index = SPEEDS.iter().position(|s| *s == 100.0).expect("100× is a speed");
         ui.window = window;
         ui.panels =
             PanelToggles { controls: true, side: true, markers: true, frequency_plot: true, response: true };
-        app.apply_speed();
+        app.session().borrow_mut().set_speed(100.0).expect("100× is a speed");
     }
     // A few frames so that every cache (Bode curves, decimation, fonts) is warm.
     for _ in 0..10 {

@@ -1,4 +1,4 @@
-//! The guided experiments of the "Try this" panel (issue 11): each is a share link (so a teacher
+//! The guided experiments of the "Try this" panel: each is a share link (so a teacher
 //! can also send it) and a few sentences of what to watch and why, in the paper's terms.
 //! `tests/native/teacher.rs` opens every link and checks that it sets up the state it claims, and that
 //! the effect it tells the student to watch is there in a run.

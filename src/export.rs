@@ -1,4 +1,4 @@
-//! What the app exports for a lab report (issue 11), as text: the history shown as the CSV of
+//! What the app exports for a lab report, as text: the history shown as the CSV of
 //! spec §15 (the very rows `dp-sim run --csv` writes), the scenario as TOML that
 //! `dp-sim run --config` runs, a caption for a figure, and file names. No IO here: the native
 //! app writes these to files, the page hands them to the browser as downloads.
@@ -8,9 +8,44 @@ use crate::sim::error::num;
 use crate::sim::history::History;
 use crate::sim::signals::{SIGNALS, csv_header, write_csv_row};
 
-/// Bytes of one CSV row, about (35 columns of `-1.234567890123457e+05,`): for the size shown
+/// Bytes of one CSV row, about (a `-1.234567890123457e+05,` per column): for the size shown
 /// before an export.
 pub const CSV_ROW_BYTES: usize = SIGNALS.len() * 23;
+
+/// What to export (the app's Share menu; `dpLab.export` names them).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ExportKind {
+    /// The CSV of the samples in the plots' time window.
+    CsvWindow,
+    /// The CSV of the whole history ring.
+    CsvAll,
+    /// The scenario as TOML.
+    Toml,
+    /// A PNG of the plots, with a caption.
+    Png,
+}
+
+impl ExportKind {
+    /// The names of `dpLab.export`, in the order of the Share menu.
+    pub const NAMES: [&'static str; 4] = ["csv", "csv_all", "toml", "png"];
+
+    /// The kind of a name of `dpLab.export` (`csv`, `csv_all`, `toml`, `png`).
+    pub fn parse(name: &str) -> Option<Self> {
+        match name {
+            "csv" => Some(Self::CsvWindow),
+            "csv_all" => Some(Self::CsvAll),
+            "toml" => Some(Self::Toml),
+            "png" => Some(Self::Png),
+            _ => None,
+        }
+    }
+}
+
+/// A number as the core reads it back exactly: integers without a fraction (`10`), others in
+/// Rust's shortest round-trip form (`0.05`, `1e308`, `5e-324`).
+pub fn exact_number(x: f64) -> String {
+    if x.fract() == 0.0 && x.abs() < 1e15 { format!("{}", x as i64) } else { format!("{x:?}") }
+}
 
 /// The CSV of spec §15 (header and one row per sample, oldest first) of the samples with
 /// `t ≥ from_s` (all of them for `None`).

@@ -11,6 +11,8 @@
 //!   GUI and the browser API share.
 //! - `cli` (native): the headless `dp-sim` runner and its CSV of spec §15.
 //! - `app` (feature `gui`): the egui/eframe app, a thin UI over a [`session::Session`].
+//! - `web_api` (wasm32): the browser API `window.dpLab` over the session the app shows; it builds
+//!   no GUI type (an export it asks for waits in the session for the app's next frame).
 //! - [`link`], [`export`], [`experiments`]: the teacher's workflow — share links (a scenario in
 //!   a URL fragment), the exported CSV/TOML, the guided experiments — shared by the CLI, the
 //!   native app and `window.dpLab`.

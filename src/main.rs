@@ -1,7 +1,7 @@
 //! DP Lab, the GUI: boots the eframe app natively or in the browser. Nothing else lives here; the
 //! app is [`dp_lab::app::DpLabApp`].
 //!
-//! Natively it opens what the command line asks for (issue 11), the same as a share link:
+//! Natively it opens what the command line asks for, the same as a share link:
 //!
 //! ```text
 //! dp-lab --scenario paper2 --set wave.noise=0.2 --set corrector.mode=fixed
@@ -119,15 +119,15 @@ fn native_overrides(app: &mut dp_lab::app::DpLabApp) {
     }
     if let Ok(v) = std::env::var("DP_LAB_SPEED") {
         let speed = if v == "max" { Some(f64::INFINITY) } else { v.parse::<f64>().ok() };
-        match speed.and_then(|s| SPEEDS.iter().position(|x| *x == s)) {
-            Some(0) => app.ui_state_mut().paused = true,
-            Some(i) => {
-                app.ui_state_mut().paused = false;
-                app.ui_state_mut().speed_index = i;
+        match speed.filter(|s| SPEEDS.contains(s)) {
+            Some(s) => {
+                if let Ok(mut session) = app.session().try_borrow_mut() {
+                    // A speed of `SPEEDS`: valid by construction.
+                    let _ = session.set_speed(s);
+                }
             }
             None => log::warn!("DP_LAB_SPEED={v}: use one of 0, 0.25, 1, 10, 100, max"),
         }
-        app.apply_speed();
     }
     if let Ok(v) = std::env::var("DP_LAB_WINDOW") {
         let w = match v.as_str() {

@@ -6,7 +6,11 @@
 
 use serde::Serialize;
 
+use std::cell::RefCell;
 use std::collections::BTreeMap;
+use std::rc::Rc;
+
+use crate::export::ExportKind;
 
 use crate::sim::signals::SIGNALS;
 use crate::sim::{ConfigError, CorrectorMode, ScenarioConfig, SimError, Simulation, WaveThrust};
@@ -24,6 +28,13 @@ pub const MAX_STEPS_PER_FRAME: usize = 4000;
 
 /// The fastest finite speed accepted (simulated s per wall s).
 pub const MAX_SPEED: f64 = 1e6;
+
+/// Export requests a session holds until the app's next frame: more are refused, so that a
+/// script that asks in a loop without an app cannot grow the queue.
+pub const MAX_EXPORT_REQUESTS: usize = 16;
+
+/// A session shared by the app and (on the web) the browser API `window.dpLab`.
+pub type SharedSession = Rc<RefCell<Session>>;
 
 /// Wave periods over which the wave-frequency thrust amplitude is fitted for the live readout.
 pub const FIT_PERIODS: f64 = 4.0;
@@ -83,18 +94,30 @@ pub struct StateReport {
 pub struct Session {
     sim: Simulation,
     speed: f64,
+    /// The speed Run resumes at: the last positive speed of [`SPEEDS`] that was set (1× at
+    /// first). The one record of the chosen speed: the GUI's toolbar and saved state read it.
+    run_speed: f64,
     carry_steps: f64,
     /// See [`StateReport::notice`].
     notice: String,
+    /// Exports asked for (by the browser API) that the app carries out at its next frame.
+    exports: Vec<ExportKind>,
 }
 
 impl Session {
     /// A session on a validated configuration, running at 1×.
     pub fn new(config: ScenarioConfig) -> Result<Self, ConfigError> {
-        Ok(Self { sim: Simulation::new(config)?, speed: 1.0, carry_steps: 0.0, notice: String::new() })
+        Ok(Self {
+            sim: Simulation::new(config)?,
+            speed: 1.0,
+            run_speed: 1.0,
+            carry_steps: 0.0,
+            notice: String::new(),
+            exports: Vec::new(),
+        })
     }
 
-    /// A session on a preset (`paper1`, `paper2`).
+    /// A session on a preset (`paper1`, `paper2`, `jonswap`).
     pub fn preset(name: &str) -> Result<Self, ConfigError> {
         Self::new(ScenarioConfig::preset(name)?)
     }
@@ -123,9 +146,30 @@ impl Session {
                 speed,
             ));
         }
-        self.speed = speed;
+        self.speed_to(speed);
         self.carry_steps = 0.0;
         Ok(())
+    }
+
+    /// Sets a speed already checked, and remembers it as the running speed if it is one of
+    /// [`SPEEDS`].
+    fn speed_to(&mut self, speed: f64) {
+        self.speed = speed;
+        if speed > 0.0 && SPEEDS.contains(&speed) {
+            self.run_speed = speed;
+        }
+    }
+
+    /// The speed Run resumes at (a positive speed of [`SPEEDS`]).
+    pub fn run_speed(&self) -> f64 {
+        self.run_speed
+    }
+
+    /// Pauses, or runs at [`Self::run_speed`] if paused.
+    pub fn toggle_run(&mut self) {
+        let speed = if self.speed > 0.0 { 0.0 } else { self.run_speed };
+        self.speed_to(speed);
+        self.carry_steps = 0.0;
     }
 
     /// Advancing: speed > 0 and no divergence.
@@ -230,7 +274,7 @@ impl Session {
     }
 }
 
-// --- share links (issue 11) ---------------------------------------------------------------------
+// --- share links, imports and export requests ----------------------------------------------------
 
 impl Session {
     /// Opens a share link ([`crate::link::open`]): a fresh run on its configuration (its preset
@@ -256,7 +300,7 @@ impl Session {
             self.steps(n);
         }
         match opened.speed {
-            Some(s) => self.speed = s,
+            Some(s) => self.speed_to(s),
             None if opened.t_s.is_some() => self.speed = 0.0,
             None => {}
         }
@@ -289,6 +333,23 @@ impl Session {
     /// Sets (or, with `""`, clears) the notice.
     pub fn set_notice(&mut self, notice: impl Into<String>) {
         self.notice = notice.into();
+    }
+
+    /// Asks for an export, which the app carries out at its next frame (the browser API's
+    /// `dpLab.export`); refused when [`MAX_EXPORT_REQUESTS`] are already waiting.
+    pub fn request_export(&mut self, kind: ExportKind) -> Result<(), String> {
+        if self.exports.len() >= MAX_EXPORT_REQUESTS {
+            return Err(format!(
+                "error: export: {MAX_EXPORT_REQUESTS} exports are already waiting for the app's next frame"
+            ));
+        }
+        self.exports.push(kind);
+        Ok(())
+    }
+
+    /// The exports asked for since the last call, oldest first.
+    pub fn take_export_requests(&mut self) -> Vec<ExportKind> {
+        std::mem::take(&mut self.exports)
     }
 }
 
@@ -329,5 +390,35 @@ mod tests {
         assert!(notice.contains("wave.noise"), "{notice}");
         assert_eq!(s.state().notice, notice);
         assert_eq!(s.sim().config(), &ScenarioConfig::paper2());
+    }
+
+    #[test]
+    fn run_resumes_at_the_last_speed_chosen_from_the_list() {
+        let mut s = Session::preset("paper1").expect("preset");
+        assert_eq!(s.run_speed(), 1.0);
+        s.set_speed(10.0).expect("10×");
+        s.toggle_run();
+        assert_eq!((s.speed(), s.run_speed()), (0.0, 10.0), "paused, 10× kept");
+        // A speed off the list (the browser API's) runs, but Run resumes at the listed one.
+        s.set_speed(5.0).expect("5×");
+        s.set_speed(0.0).expect("pause");
+        s.toggle_run();
+        assert_eq!(s.speed(), 10.0);
+        s.open_link("preset=paper1&speed=100");
+        assert_eq!((s.speed(), s.run_speed()), (100.0, 100.0), "a link's speed is chosen too");
+    }
+
+    #[test]
+    fn export_requests_wait_in_order_and_are_bounded() {
+        let mut s = Session::preset("paper1").expect("preset");
+        s.request_export(ExportKind::Toml).expect("first");
+        s.request_export(ExportKind::CsvAll).expect("second");
+        assert_eq!(s.take_export_requests(), vec![ExportKind::Toml, ExportKind::CsvAll]);
+        assert!(s.take_export_requests().is_empty(), "taken once");
+        for _ in 0..MAX_EXPORT_REQUESTS {
+            s.request_export(ExportKind::Png).expect("within the bound");
+        }
+        let e = s.request_export(ExportKind::Png).expect_err("over the bound");
+        assert!(e.contains("export"), "{e}");
     }
 }

@@ -5,8 +5,8 @@
 //! so that a drawn line looks exactly like the full one — peaks and the envelope of the
 //! wave-frequency oscillation are never lost — while at most `2 × columns` points are drawn.
 //!
-//! Going through 65 536 samples every frame was most of a frame with the whole-run window (issue
-//! 12: 45 % of it). [`Blocks`] therefore keeps, incrementally, the extremes of every
+//! Going through 65 536 samples every frame was most of a frame with the whole-run window (45 %
+//! of it, measured). [`Blocks`] therefore keeps, incrementally, the extremes of every
 //! [`BLOCK`] consecutive samples; when a column holds many blocks the decimator takes the blocks
 //! instead of the samples. The extremes are the same values; only a block that straddles two
 //! columns lands whole in the first one, which moves a point by less than a block (8 samples) in

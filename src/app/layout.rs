@@ -1,12 +1,11 @@
-//! Classroom screens (issue 11): on a tablet or a narrow window the two side panels collapse into
+//! Classroom screens: on a tablet or a narrow window the two side panels collapse into
 //! one drawer with tabs — on the left in landscape (1024×768), below the plots in portrait
 //! (768×1024) so that the plots keep the whole width — and every button and slider gets a touch
 //! target at least [`TOUCH_TARGET`] points (CSS px) high.
 
-use std::cell::RefCell;
-
 use egui::Ui;
 
+use super::layout_report::{report, xywh};
 use super::{Lab, View, controls};
 
 /// Below this window width \[points\] the side panels collapse into the drawer.
@@ -139,47 +138,4 @@ pub fn drawer_ui(
 /// A tab's label: the view's title up to a colon or bracket ("Vessel (top-down, north up)" → "Vessel").
 fn short_title(title: &str) -> &str {
     title.split([':', '(']).next().map_or(title, str::trim)
-}
-
-/// What the last frame laid out, for `dpLab.layout()` (the browser check taps the Run button).
-#[derive(Debug, Clone, Default, serde::Serialize)]
-pub struct LayoutReport {
-    /// `wide`, `landscape` or `portrait`.
-    pub layout: &'static str,
-    /// The window \[points\].
-    pub window: [f32; 2],
-    /// The Run/Pause button: x, y, width, height \[points\].
-    pub run_button: [f32; 4],
-    /// The plots' area: x, y, width, height \[points\].
-    pub plots: [f32; 4],
-    /// The wave-frequency slider's rail (without its number box) when it was last drawn (the
-    /// touch-drag check).
-    pub omega_slider: [f32; 4],
-    /// The vessel map when it was last drawn (the touch-tap check).
-    pub map: [f32; 4],
-    /// The drawer's tabs in the compact layouts: accessible name and rectangle.
-    pub tabs: Vec<(String, [f32; 4])>,
-}
-
-thread_local! {
-    static REPORT: RefCell<LayoutReport> = RefCell::new(LayoutReport::default());
-}
-
-/// Updates the layout report.
-pub fn report(f: impl FnOnce(&mut LayoutReport)) {
-    let _ = REPORT.try_with(|r| r.try_borrow_mut().map(|mut r| f(&mut r)));
-}
-
-/// The layout report as JSON.
-pub fn report_json() -> String {
-    REPORT
-        .try_with(|r| r.try_borrow().ok().and_then(|r| serde_json::to_string(&*r).ok()))
-        .ok()
-        .flatten()
-        .unwrap_or_else(|| "{}".into())
-}
-
-/// A rectangle as `[x, y, width, height]`.
-pub fn xywh(r: egui::Rect) -> [f32; 4] {
-    [r.min.x, r.min.y, r.width(), r.height()]
 }

@@ -223,37 +223,41 @@ impl View for PlotsView {
     }
 
     fn ui(&mut self, ui: &mut Ui, lab: &mut Lab<'_>) {
-        // Wrapped: with the control panel and the side column open the row is wider than the plots.
-        ui.horizontal_wrapped(|ui| {
-            ui.label("Window:").on_hover_text("How much of the run the plots show; y follows the data.");
-            for w in TimeWindow::ALL {
-                ui.selectable_value(&mut lab.ui.window, w, w.label())
-                    .on_hover_text(match w.seconds() {
-                        Some(s) => format!("The last {s} s"),
-                        None => "Everything kept in the history (up to 54 min at dt = 0.05 s)".into(),
-                    })
-                    .accessible_name(format!("window {}", w.label()));
-            }
-            ui.separator();
-            ui.checkbox(&mut lab.ui.panels.markers, "event markers")
-                .on_hover_text("Vertical lines at mode switches, changes of ω, set-points and edits.");
-            ui.checkbox(&mut lab.ui.panels.frequency_plot, "ω^ plot")
-                .on_hover_text("Show the frequency estimate plot.")
-                .accessible_name("frequency plot");
-            ui.checkbox(&mut lab.ui.panels.response, "G(jω) and spectra")
-                .on_hover_text(
-                    "Show the frequency response from the wave to the thrust and the measured spectra \
-                     below the plots.",
-                )
-                .accessible_name("frequency response view");
-        });
-
+        window_row_ui(ui, lab);
         let sim = lab.session.sim();
         let history = sim.history();
         let t_first = history.get(0).map_or(0.0, |s| s.t);
         let t_now = history.latest().map_or(sim.time(), |s| s.t);
         let (lo, hi) = lab.ui.window.x_range(t_first, t_now);
+        let data = self.decimated(ui, sim, lo, hi);
+        let markers = if lab.ui.panels.markers { markers(sim.events(), lo, hi) } else { Vec::new() };
+        if history.is_empty() {
+            ui.label(RichText::new("No samples yet: press Run (space) or Step (s).").weak());
+        }
 
+        let shown: Vec<&PlotSpec> =
+            PLOTS.iter().filter(|p| lab.ui.panels.frequency_plot || p.id != "plot_frequency").collect();
+        let spacing = ui.spacing().item_spacing.y;
+        let height =
+            ((ui.available_height() - spacing * (shown.len() as f32 - 1.0)) / shown.len() as f32).max(60.0);
+        let axis = Axis { lo, hi, height, group: Id::unique("dp_lab_time_axis") };
+        for (i, spec) in shown.iter().enumerate() {
+            plot_ui(ui, spec, &data, &markers, &axis, (i == 0, i + 1 == shown.len()));
+        }
+    }
+}
+
+impl PlotsView {
+    /// The plotted signals in `[lo, hi]`, decimated to the plot's pixel width: from the blocks of
+    /// extremes when a column holds many samples, else from the samples.
+    fn decimated(
+        &mut self,
+        ui: &Ui,
+        sim: &crate::sim::Simulation,
+        lo: f64,
+        hi: f64,
+    ) -> [Vec<[f64; 2]>; N_SIGNALS] {
+        let history = sim.history();
         let ppp = ui.ctx().pixels_per_point();
         // Bounded both ways: a degenerate layout must neither draw nothing nor allocate without end.
         let columns = ((ui.available_width() - Y_AXIS_WIDTH) * ppp).clamp(16.0, 8192.0) as usize;
@@ -267,97 +271,121 @@ impl View for PlotsView {
                 decimator.push(s.t, signals(s));
             }
         }
-        let data = decimator.finish();
-        let markers = if lab.ui.panels.markers { markers(sim.events(), lo, hi) } else { Vec::new() };
-
-        if history.is_empty() {
-            ui.label(RichText::new("No samples yet: press Run (space) or Step (s).").weak());
-        }
-
-        let shown: Vec<&PlotSpec> =
-            PLOTS.iter().filter(|p| lab.ui.panels.frequency_plot || p.id != "plot_frequency").collect();
-        let spacing = ui.spacing().item_spacing.y;
-        let height =
-            ((ui.available_height() - spacing * (shown.len() as f32 - 1.0)) / shown.len() as f32).max(60.0);
-        let group = Id::unique("dp_lab_time_axis");
-        for (i, spec) in shown.iter().enumerate() {
-            let last = i + 1 == shown.len();
-            let unit = spec.unit;
-            let mut plot = Plot::new(spec.id)
-                .height(height)
-                .link_axis(group, [true, false])
-                .link_cursor(group, [true, false])
-                .legend(
-                    Legend::default()
-                        .position(Corner::LeftTop)
-                        .background_alpha(0.6)
-                        .text_style(egui::TextStyle::Small),
-                )
-                .y_axis_label(spec.y_label)
-                .y_axis_min_width(Y_AXIS_WIDTH)
-                .y_axis_formatter(si_tick)
-                .show_axes([last, true])
-                // The time axis follows the run; dragging or zooming would be undone next frame.
-                .allow_drag(false)
-                .allow_zoom(false)
-                .allow_scroll(false)
-                .allow_boxed_zoom(false)
-                .allow_double_click_reset(false)
-                .label_formatter(move |hover| {
-                    Some(match hover {
-                        HoverPosition::NearDataPoint { plot_name, position, .. } => {
-                            format!("{plot_name}\nt = {:.1} s\n{:.4e} {unit}", position.x, position.y)
-                        }
-                        HoverPosition::Elsewhere { position } => format!("t = {:.1} s", position.x),
-                    })
-                });
-            // y follows the data, but never spans less than `min_span` around it.
-            let (y_lo, y_hi) = spec
-                .series
-                .iter()
-                .flat_map(|s| data[s.signal].iter().map(|p| p[1]))
-                .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), y| (a.min(y), b.max(y)));
-            if y_lo.is_finite() && y_hi - y_lo < spec.min_span {
-                let mid = 0.5 * (y_lo + y_hi);
-                plot = plot.include_y(mid - 0.5 * spec.min_span).include_y(mid + 0.5 * spec.min_span);
-            }
-            if last {
-                // Labels every ≥ 30 px (egui_plot's default wants 60): a narrow plot of a whole run
-                // would otherwise label only t = 0.
-                plot = plot.custom_x_axes(vec![
-                    egui_plot::AxisHints::new_x().label("time t [s]").label_spacing(30.0..=45.0),
-                ]);
-            }
-            let lines: Vec<Line<'static>> = spec
-                .series
-                .iter()
-                .map(|s| {
-                    let l = Line::new(s.name, data[s.signal].clone()).color(s.color);
-                    if s.dashed { l.style(LineStyle::dashed_dense()).width(1.2) } else { l.width(1.6) }
-                })
-                .collect();
-            // Marker names go to the legend of the first plot only, so that the others stay clear.
-            let vlines: Vec<VLine> = markers
-                .iter()
-                .map(|m| {
-                    VLine::new(if i == 0 { m.group } else { "" }, m.t)
-                        .color(m.color.gamma_multiply(0.7))
-                        .width(1.0)
-                        .style(LineStyle::dotted_dense())
-                })
-                .collect();
-            plot.show(ui, move |p| {
-                p.set_plot_bounds_x(lo..=hi);
-                p.set_auto_bounds([false, true]);
-                for l in lines {
-                    p.line(l);
-                }
-                for v in vlines {
-                    p.vline(v);
-                }
-            });
-        }
+        decimator.finish()
     }
+}
+
+/// The window selector and the toggles above the plots.
+fn window_row_ui(ui: &mut Ui, lab: &mut Lab<'_>) {
+    // Wrapped: with the control panel and the side column open the row is wider than the plots.
+    ui.horizontal_wrapped(|ui| {
+        ui.label("Window:").on_hover_text("How much of the run the plots show; y follows the data.");
+        for w in TimeWindow::ALL {
+            ui.selectable_value(&mut lab.ui.window, w, w.label())
+                .on_hover_text(match w.seconds() {
+                    Some(s) => format!("The last {s} s"),
+                    None => "Everything kept in the history (up to 54 min at dt = 0.05 s)".into(),
+                })
+                .accessible_name(format!("window {}", w.label()));
+        }
+        ui.separator();
+        ui.checkbox(&mut lab.ui.panels.markers, "event markers")
+            .on_hover_text("Vertical lines at mode switches, changes of ω, set-points and edits.");
+        ui.checkbox(&mut lab.ui.panels.frequency_plot, "ω^ plot")
+            .on_hover_text("Show the frequency estimate plot.")
+            .accessible_name("frequency plot");
+        ui.checkbox(&mut lab.ui.panels.response, "G(jω) and spectra")
+            .on_hover_text(
+                "Show the frequency response from the wave to the thrust and the measured spectra \
+                 below the plots.",
+            )
+            .accessible_name("frequency response view");
+    });
+}
+
+/// The time axis the plots share.
+struct Axis {
+    lo: f64,
+    hi: f64,
+    /// Height of each plot \[points\].
+    height: f32,
+    group: Id,
+}
+
+/// One plot of the stack; `(first, last)`: the first names the markers in its legend, the last
+/// shows the time axis.
+fn plot_ui(
+    ui: &mut Ui,
+    spec: &PlotSpec,
+    data: &[Vec<[f64; 2]>; N_SIGNALS],
+    markers: &[Marker],
+    axis: &Axis,
+    (first, last): (bool, bool),
+) {
+    let unit = spec.unit;
+    let mut plot = Plot::new(spec.id)
+        .height(axis.height)
+        .link_axis(axis.group, [true, false])
+        .link_cursor(axis.group, [true, false])
+        .legend(
+            Legend::default()
+                .position(Corner::LeftTop)
+                .background_alpha(0.6)
+                .text_style(egui::TextStyle::Small),
+        )
+        .y_axis_label(spec.y_label)
+        .y_axis_min_width(Y_AXIS_WIDTH)
+        .y_axis_formatter(si_tick)
+        .show_axes([last, true])
+        // The time axis follows the run; dragging or zooming would be undone next frame.
+        .allow_drag(false)
+        .allow_zoom(false)
+        .allow_scroll(false)
+        .allow_boxed_zoom(false)
+        .allow_double_click_reset(false)
+        .label_formatter(move |hover| {
+            Some(match hover {
+                HoverPosition::NearDataPoint { plot_name, position, .. } => {
+                    format!("{plot_name}\nt = {:.1} s\n{:.4e} {unit}", position.x, position.y)
+                }
+                HoverPosition::Elsewhere { position } => format!("t = {:.1} s", position.x),
+            })
+        });
+    // y follows the data, but never spans less than `min_span` around it.
+    let (y_lo, y_hi) = spec
+        .series
+        .iter()
+        .flat_map(|s| data[s.signal].iter().map(|p| p[1]))
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), y| (a.min(y), b.max(y)));
+    if y_lo.is_finite() && y_hi - y_lo < spec.min_span {
+        let mid = 0.5 * (y_lo + y_hi);
+        plot = plot.include_y(mid - 0.5 * spec.min_span).include_y(mid + 0.5 * spec.min_span);
+    }
+    if last {
+        // Labels every ≥ 30 px (egui_plot's default wants 60): a narrow plot of a whole run
+        // would otherwise label only t = 0.
+        plot = plot.custom_x_axes(vec![
+            egui_plot::AxisHints::new_x().label("time t [s]").label_spacing(30.0..=45.0),
+        ]);
+    }
+    let (lo, hi) = (axis.lo, axis.hi);
+    plot.show(ui, |p| {
+        p.set_plot_bounds_x(lo..=hi);
+        p.set_auto_bounds([false, true]);
+        for s in spec.series {
+            let l = Line::new(s.name, data[s.signal].clone()).color(s.color);
+            p.line(if s.dashed { l.style(LineStyle::dashed_dense()).width(1.2) } else { l.width(1.6) });
+        }
+        // Marker names go to the legend of the first plot only, so that the others stay clear.
+        for m in markers {
+            p.vline(
+                VLine::new(if first { m.group } else { "" }, m.t)
+                    .color(m.color.gamma_multiply(0.7))
+                    .width(1.0)
+                    .style(LineStyle::dotted_dense()),
+            );
+        }
+    });
 }
 
 #[cfg(test)]

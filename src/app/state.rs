@@ -1,4 +1,5 @@
-//! The persisted UI state: speed, plot window, which panels are open. No physics lives here; the
+//! The persisted UI state: plot window, which panels are open, and (saved with them) the
+//! session's speed. No physics lives here; the
 //! scenario itself is persisted separately, as its scenario file ([`ScenarioConfig::to_toml`]),
 //! and read back and validated on restore through the file import.
 
@@ -9,7 +10,7 @@ use crate::sim::{ConfigError, ScenarioConfig};
 
 /// Storage key of [`UiState`].
 pub const UI_STATE_KEY: &str = "dp_lab.ui";
-/// Storage key of the scenario configuration (its TOML scenario file; JSON before issue 12).
+/// Storage key of the scenario configuration (its TOML scenario file; JSON in earlier versions).
 pub const SCENARIO_KEY: &str = "dp_lab.scenario";
 /// The scenario the app starts on when nothing (valid) was saved.
 pub const DEFAULT_PRESET: &str = "paper1";
@@ -88,61 +89,72 @@ impl Default for PanelToggles {
     }
 }
 
-/// Everything about the UI that is worth keeping between runs.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+/// Everything about the UI that is worth keeping between runs, besides the speed (which lives in
+/// the session, see [`SavedUi`]).
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
 pub struct UiState {
-    /// Index into [`SPEEDS`] of the speed used when running (never 0, which is "paused").
-    pub speed_index: usize,
-    /// Start paused.
-    pub paused: bool,
     /// Rolling window of the plots.
     pub window: TimeWindow,
     /// Shown panels.
     pub panels: PanelToggles,
 }
 
-impl Default for UiState {
+/// What is saved under [`UI_STATE_KEY`]: the UI state and the session's speed, as one JSON
+/// object (`speed_index`, `paused`, `window`, `panels`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct SavedUi {
+    /// Index into [`SPEEDS`] of the speed used when running (never 0, which is "paused").
+    pub speed_index: usize,
+    /// Start paused.
+    pub paused: bool,
+    /// The rest of the UI state.
+    #[serde(flatten)]
+    pub ui: UiState,
+}
+
+impl Default for SavedUi {
     fn default() -> Self {
-        Self {
-            speed_index: SPEED_1X,
-            paused: false,
-            window: TimeWindow::default(),
-            panels: PanelToggles::default(),
-        }
+        Self { speed_index: SPEED_1X, paused: false, ui: UiState::default() }
     }
 }
 
-impl UiState {
+impl SavedUi {
+    /// The UI state with the session's speed.
+    pub fn of(ui: &UiState, session: &Session) -> Self {
+        let run = session.run_speed();
+        Self {
+            speed_index: SPEEDS.iter().position(|s| *s == run).unwrap_or(SPEED_1X),
+            paused: session.speed() == 0.0,
+            ui: ui.clone(),
+        }
+    }
+
     /// The running speed (simulated s per wall s), the index sanitised.
     pub fn run_speed(&self) -> f64 {
         SPEEDS.get(self.speed_index).copied().filter(|s| *s > 0.0).unwrap_or(1.0)
     }
 
-    /// Takes over the speed of a session (that the browser API may have changed): a positive speed
-    /// that is one of [`SPEEDS`] becomes the running speed; 0 means paused.
-    pub fn sync_from(&mut self, session: &Session) {
-        let speed = session.speed();
-        if speed == 0.0 {
-            self.paused = true;
-        } else {
-            self.paused = false;
-            if let Some(i) = SPEEDS.iter().position(|s| *s == speed) {
-                self.speed_index = i;
-            }
+    /// Gives the session the saved speed: the running speed, paused if it was.
+    pub fn apply_speed(&self, session: &mut Session) {
+        // Speeds of `SPEEDS` are valid by construction.
+        let _ = session.set_speed(self.run_speed());
+        if self.paused {
+            let _ = session.set_speed(0.0);
         }
     }
 }
 
-/// Restores the persisted state: the UI state as saved (or the default), and a session on the saved
-/// scenario ([`load_scenario`]) if it still reads and validates, else on [`DEFAULT_PRESET`]. The
+/// Restores the persisted state: the UI state as saved (or the default), and a session at the saved
+/// speed on the saved scenario ([`load_scenario`]) if it still reads and validates, else on [`DEFAULT_PRESET`]. The
 /// second value is a message for the user when the saved scenario had to be dropped.
 pub fn restore(
-    ui: Option<UiState>,
+    saved: Option<SavedUi>,
     scenario: Option<Result<ScenarioConfig, ConfigError>>,
 ) -> (UiState, Session, Option<String>) {
-    let ui = ui.unwrap_or_default();
-    let (session, note) = match scenario.map(|c| c.and_then(Session::new)) {
+    let saved = saved.unwrap_or_default();
+    let (mut session, note) = match scenario.map(|c| c.and_then(Session::new)) {
         Some(Ok(s)) => (s, None),
         Some(Err(e)) => {
             let msg = format!("the saved scenario was not valid ({e}); started on {DEFAULT_PRESET}");
@@ -151,13 +163,14 @@ pub fn restore(
         }
         None => (default_session(), None),
     };
-    (ui, session, note)
+    saved.apply_speed(&mut session);
+    (saved.ui, session, note)
 }
 
 /// The saved scenario, if there is one: its scenario file read back as the teacher's import reads
 /// one ([`ScenarioConfig::from_toml`]: every key typed, the whole validated). The scenario is saved
 /// as TOML rather than JSON so that the page needs no JSON reader of the configuration, only the
-/// scenario files' (issue 12: the page 38.8 KB smaller, 13.5 KB of it gzip); a scenario saved as JSON
+/// scenario files' (the page 38.8 KB smaller, 13.5 KB of it gzip); a scenario saved as JSON
 /// by an earlier version is read through a JSON value converted to TOML, so it is not lost.
 pub fn load_scenario(storage: &dyn eframe::Storage) -> Option<Result<ScenarioConfig, ConfigError>> {
     storage.get_string(SCENARIO_KEY).map(|text| scenario_from_saved(&text))
@@ -250,10 +263,18 @@ mod tests {
             let json = serde_json::to_string(&c).expect("to JSON");
             assert_eq!(scenario_from_saved(&json).expect("from JSON"), c, "{name} (JSON)");
         }
-        let ui = UiState { speed_index: 3, paused: true, window: TimeWindow::All, ..UiState::default() };
-        let back: UiState =
-            serde_json::from_str(&serde_json::to_string(&ui).expect("to JSON")).expect("from JSON");
+        let ui = SavedUi {
+            speed_index: 3,
+            paused: true,
+            ui: UiState { window: TimeWindow::All, ..UiState::default() },
+        };
+        let text = serde_json::to_string(&ui).expect("to JSON");
+        let back: SavedUi = serde_json::from_str(&text).expect("from JSON");
         assert_eq!(back, ui);
+        // The keys of earlier versions' saved UI state, in one object.
+        for key in ["\"speed_index\":3", "\"paused\":true", "\"window\":\"All\"", "\"panels\":"] {
+            assert!(text.contains(key), "{key} in {text}");
+        }
     }
 
     #[test]
@@ -267,9 +288,21 @@ mod tests {
 
     #[test]
     fn speed_index_is_sanitised() {
-        let ui = UiState { speed_index: 99, ..UiState::default() };
+        let ui = SavedUi { speed_index: 99, ..SavedUi::default() };
         assert_eq!(ui.run_speed(), 1.0);
-        let ui = UiState { speed_index: 0, ..UiState::default() };
+        let ui = SavedUi { speed_index: 0, ..SavedUi::default() };
         assert_eq!(ui.run_speed(), 1.0);
+    }
+
+    #[test]
+    fn the_saved_speed_is_the_sessions() {
+        let mut session = default_session();
+        session.set_speed(10.0).expect("10×");
+        session.set_speed(0.0).expect("pause");
+        let saved = SavedUi::of(&UiState::default(), &session);
+        assert_eq!((saved.speed_index, saved.paused), (3, true));
+        let mut restored = default_session();
+        saved.apply_speed(&mut restored);
+        assert_eq!((restored.speed(), restored.run_speed()), (0.0, 10.0));
     }
 }

@@ -1,4 +1,4 @@
-//! The thruster panel (issue 10): bars of |u_i| / max for the six thrusters, running counters of
+//! The thruster panel: bars of |u_i| / max for the six thrusters, running counters of
 //! wear and energy since the last reset or mode change, "this mode vs the last mode" per simulated
 //! minute, and the ideal/limited toggle. The measures are the core's
 //! ([`crate::sim::thrusters::ThrusterWindow`], the same code as the CLI summary); this file only
@@ -6,7 +6,9 @@
 
 use egui::{Color32, ProgressBar, RichText, Ui};
 
+use super::controls::{keyed_number, row};
 use super::{Lab, View};
+use crate::sim::scenario::validate::bounds::THRUSTER_TIME_CONSTANT_MAX_S;
 use crate::sim::thrusters::{N_THRUSTERS, ThrusterModel, ThrusterWindow, Thrusters};
 use crate::sim::{CorrectorMode, Edit, Key, Simulation};
 
@@ -159,29 +161,7 @@ fn model_ui(ui: &mut Ui, lab: &mut Lab<'_>) {
         lab.edits.apply(lab.session.sim_mut(), vec![], Edit::ThrusterModel(chosen), false);
     }
     if chosen == ThrusterModel::Limited {
-        let current_t = lab.session.sim().config().thrusters.time_constant;
-        let mut t = current_t;
-        ui.horizontal(|ui| {
-            let tip = "Time constant T of a first-order lag of each thrust, T u' = c − u (c: the clipped \
-                       command) [s]; 0 = the thrusters follow at once.";
-            ui.label("lag T").on_hover_text(tip);
-            ui.add(
-                egui::DragValue::new(&mut t)
-                    .speed(0.1)
-                    .range(0.0..=60.0)
-                    .suffix(" s")
-                    .max_decimals(2)
-                    .update_while_editing(false),
-            )
-            .on_hover_text(tip)
-            .accessible_name("Thrust lag time constant");
-        });
-        if t != current_t {
-            lab.edits.apply(lab.session.sim_mut(), vec![t], Edit::ThrusterTimeConstant(t), false);
-        }
-        if let Some(e) = lab.edits.error(Key::ThrusterTimeConstant) {
-            ui.label(RichText::new(e).color(super::controls::ERROR_RED).small());
-        }
+        egui::Grid::new("thruster_lag").num_columns(2).spacing([8.0, 4.0]).show(ui, |ui| lag_row(ui, lab));
     }
     if let Some(e) = lab.edits.error(Key::ThrusterModel) {
         ui.label(RichText::new(e).color(super::controls::ERROR_RED).small());
@@ -199,6 +179,30 @@ fn model_ui(ui: &mut Ui, lab: &mut Lab<'_>) {
         }
     };
     ui.label(RichText::new(explain).small().weak());
+}
+
+/// The time constant of the thrust lag, a control row like the control panel's, up to the core's
+/// bound.
+fn lag_row(ui: &mut Ui, lab: &mut Lab<'_>) {
+    let tip = "Time constant T of a first-order lag of each thrust, T u' = c − u (c: the clipped \
+               command) [s]; 0 = the thrusters follow at once.";
+    let sim = lab.session.sim_mut();
+    row(ui, lab.edits, Key::ThrusterTimeConstant, "lag T", tip, |ui, edits| {
+        let current = sim.config().thrusters.time_constant;
+        let draw = |ui: &mut Ui, t: &mut f64| {
+            ui.add(
+                egui::DragValue::new(t)
+                    .speed(0.1)
+                    .range(0.0..=THRUSTER_TIME_CONSTANT_MAX_S)
+                    .suffix(" s")
+                    .max_decimals(2)
+                    .update_while_editing(false),
+            )
+            .on_hover_text(tip)
+            .accessible_name("Thrust lag time constant")
+        };
+        keyed_number(ui, sim, edits, Key::ThrusterTimeConstant, current, draw, Edit::ThrusterTimeConstant);
+    });
 }
 
 fn bars_ui(ui: &mut Ui, sim: &Simulation) {

@@ -3,10 +3,7 @@
 //! Time is driven by the harness' frames (0.25 s of wall time each at 1×, i.e. 5 steps of
 //! dt = 0.05 s), never by the clock.
 
-use std::cell::RefCell;
-use std::rc::Rc;
-
-use dp_lab::app::{DpLabApp, SharedSession};
+use dp_lab::app::DpLabApp;
 use dp_lab::session::Session;
 use dp_lab::sim::CorrectorMode;
 use dp_lab::sim::scenario::{ModeSetting, SeaSpectrum};
@@ -14,15 +11,7 @@ use egui::Key;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
 
-const FRAME_DT: f32 = 0.25;
-
-fn harness_on(session: Session) -> Harness<'static, DpLabApp> {
-    let shared: SharedSession = Rc::new(RefCell::new(session));
-    Harness::builder()
-        .with_size([1280.0, 800.0])
-        .with_step_dt(FRAME_DT)
-        .build_eframe(move |cc| DpLabApp::from_session(cc, shared))
-}
+use crate::common::harness::{FRAME_DT, harness_on, steps};
 
 fn paper1() -> Harness<'static, DpLabApp> {
     harness_on(Session::preset("paper1").expect("preset"))
@@ -30,12 +19,6 @@ fn paper1() -> Harness<'static, DpLabApp> {
 
 fn time(h: &Harness<'_, DpLabApp>) -> f64 {
     h.state().session().borrow().sim().time()
-}
-
-fn steps(h: &mut Harness<'_, DpLabApp>, n: usize) {
-    for _ in 0..n {
-        h.step();
-    }
 }
 
 #[test]
@@ -417,17 +400,17 @@ fn a_saved_scenario_that_no_longer_validates_falls_back_to_paper1_with_a_notice(
     assert!(h.query_by_label_contains("the saved scenario was not valid").is_some());
 }
 
-/// What the app of session 6 saved under `dp_lab.scenario` for paper1 with the estimator's gain
-/// set to 0.3 (serde_json of the configuration; frozen: an earlier version's settings must keep
-/// loading, whatever the configuration types become).
-const SAVED_BY_SESSION_6: &str = include_str!("../golden/saved_scenario_session6.json");
+/// What an earlier version of the app saved under `dp_lab.scenario` for paper1 with the
+/// estimator's gain set to 0.3 (serde_json of the configuration; frozen: an earlier version's
+/// settings must keep loading, whatever the configuration types become).
+const SAVED_AS_LEGACY_JSON: &str = include_str!("../golden/saved_scenario_legacy.json");
 
 #[test]
-fn the_settings_saved_by_session_6_are_restored() {
+fn the_settings_saved_by_an_earlier_version_are_restored() {
     use dp_lab::app::state::SCENARIO_KEY;
 
     let mut storage = MemoryStorage::default();
-    storage.0.insert(SCENARIO_KEY.to_string(), SAVED_BY_SESSION_6.trim().to_string());
+    storage.0.insert(SCENARIO_KEY.to_string(), SAVED_AS_LEGACY_JSON.trim().to_string());
     let mut h = app_from(&storage);
     steps(&mut h, 1);
     let mut want = dp_lab::sim::ScenarioConfig::paper1();
@@ -538,7 +521,7 @@ fn the_wave_thrust_readout_settles_after_an_edit() {
     assert!(h.query_by_label("settling…").is_none(), "four periods later the fit is shown");
 }
 
-// --- Thrusters (issue 10) ---
+// --- Thrusters ---
 
 #[test]
 fn the_thruster_panel_shows_bars_and_counters_and_toggles_the_model() {
@@ -580,7 +563,7 @@ fn the_thruster_panel_shows_bars_and_counters_and_toggles_the_model() {
     assert_eq!(h.state().session().borrow().sim().config().thrusters.model, ThrusterModel::Ideal);
 }
 
-// --- the frequency-response view (issue 8) ---
+// --- the frequency-response view ---
 
 fn running_at(speed: f64) -> Harness<'static, DpLabApp> {
     let mut s = Session::preset("paper1").expect("preset");

@@ -1,4 +1,4 @@
-//! The teacher's workflow (issue 11): share links opened by the session and the app, the exports
+//! The teacher's workflow: share links opened by the session and the app, the exports
 //! (the app's CSV equals the CLI's rows for the same scenario and seed; the TOML runs in the CLI;
 //! the PNG), the import by drag-and-drop, the guided experiments (each link opens the state it
 //! claims, and the effect it tells the student to watch is there), and `dp-lab`'s command line.
@@ -191,31 +191,18 @@ fn the_exported_history_equals_the_cli_rows_for_the_exported_scenario() {
 
 #[cfg(feature = "gui")]
 mod app {
-    use std::cell::RefCell;
     use std::path::PathBuf;
-    use std::rc::Rc;
     use std::sync::Arc;
 
+    use dp_lab::app::DpLabApp;
+    use dp_lab::app::NoticeKind;
     use dp_lab::app::share::{ExportKind, png_bytes};
-    use dp_lab::app::{DpLabApp, SharedSession};
     use dp_lab::session::Session;
     use dp_lab::sim::ScenarioConfig;
     use egui_kittest::Harness;
     use egui_kittest::kittest::Queryable as _;
 
-    fn harness_on(session: Session) -> Harness<'static, DpLabApp> {
-        let shared: SharedSession = Rc::new(RefCell::new(session));
-        Harness::builder()
-            .with_size([1280.0, 800.0])
-            .with_step_dt(0.25)
-            .build_eframe(move |cc| DpLabApp::from_session(cc, shared))
-    }
-
-    fn steps(h: &mut Harness<'_, DpLabApp>, n: usize) {
-        for _ in 0..n {
-            h.step();
-        }
-    }
+    use crate::common::harness::{harness_on, harness_sized, steps};
 
     #[derive(Debug)]
     struct Dropped {
@@ -283,11 +270,10 @@ mod app {
         h.state_mut().open_link("preset=paper2&wave.noise=0.3&estimator.prefilter=true&speed=100");
         steps(&mut h, 20);
         h.state_mut().share_mut().folder = dir.path().to_string_lossy().into_owned();
-        let shared = Rc::clone(h.state().session());
         let ctx = h.ctx.clone();
         for kind in [ExportKind::CsvAll, ExportKind::Toml, ExportKind::CsvWindow] {
-            h.state_mut().share_mut().export(&ctx, &shared.borrow(), kind, Some(20.0));
-            let (msg, error) = h.state().share().message().expect("a message");
+            h.state_mut().export(&ctx, kind, Some(20.0));
+            let (msg, error) = h.state().notices().get(NoticeKind::Export).expect("a message");
             assert!(!error && msg.starts_with("Saved "), "{msg}");
         }
         steps(&mut h, 1);
@@ -326,14 +312,16 @@ mod app {
             assert!(s.sim().time() < 1.0, "restarted at t = 0");
         }
         drop_file(&mut h, "broken.toml", "[wave]\nnoise = 0.1\namplitude = [1, 2]\n");
-        let (msg, error) = h.state().share().message().expect("message");
+        let (msg, error) = h.state().notices().get(NoticeKind::Export).expect("message");
         assert!(
             error && msg.contains("broken.toml") && msg.contains("line 3") && msg.contains("wave.amplitude"),
             "{msg}"
         );
         assert_eq!(h.state().session().borrow().sim().config(), &c, "nothing changed");
         drop_file(&mut h, "binary.toml", "\u{0}\u{1}");
-        assert!(h.state().share().message().is_some_and(|(m, e)| e && m.contains("binary.toml")));
+        assert!(
+            h.state().notices().get(NoticeKind::Export).is_some_and(|(m, e)| e && m.contains("binary.toml"))
+        );
     }
 
     #[test]
@@ -342,7 +330,7 @@ mod app {
         steps(&mut h, 1);
         h.get_by_label("Copy link").click();
         steps(&mut h, 1);
-        let (msg, error) = h.state().share().message().expect("message");
+        let (msg, error) = h.state().notices().get(NoticeKind::Export).expect("message");
         assert!(!error && msg.starts_with("Link copied"), "{msg}");
         let rows: Vec<String> =
             (0..300).map(|i| format!("[{i}, {}, 2, 3]", f64::from(i) * 0.123_456_789)).collect();
@@ -354,18 +342,14 @@ mod app {
             .expect("valid");
         h.get_by_label("Copy link").click();
         steps(&mut h, 1);
-        let (msg, error) = h.state().share().message().expect("message");
+        let (msg, error) = h.state().notices().get(NoticeKind::Export).expect("message");
         assert!(error && msg.contains("long") && msg.contains("2000"), "{msg}");
     }
 
     #[test]
     fn tablet_layouts_collapse_the_panels_into_a_drawer_with_touch_sized_targets() {
         for (size, drawer_below) in [([1024.0, 768.0], false), ([768.0, 1024.0], true)] {
-            let shared: SharedSession = Rc::new(RefCell::new(Session::preset("paper1").expect("preset")));
-            let mut h = Harness::builder()
-                .with_size(size)
-                .with_step_dt(0.25)
-                .build_eframe(move |cc| DpLabApp::from_session(cc, shared));
+            let mut h = harness_sized(Session::preset("paper1").expect("preset"), size);
             steps(&mut h, 3);
             for name in ["Run", "Pause", "Copy link", "tab Controls", "tab Vessel", "speed 10×"] {
                 if let Some(w) = h.query_by_label(name) {

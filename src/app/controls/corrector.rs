@@ -3,7 +3,7 @@
 
 use egui::{RichText, Ui};
 
-use super::{ERROR_RED, Edits, frequency_slider, keyed_number, number, term};
+use super::{ERROR_RED, Edits, frequency_slider, keyed_number, number, row};
 use crate::sim::scenario::ModeSetting;
 use crate::sim::{Edit, Key, Simulation};
 
@@ -26,39 +26,21 @@ pub(super) fn corrector_ui(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits)
     egui::Grid::new("corrector_grid").num_columns(2).spacing([8.0, 6.0]).show(ui, |ui| {
         if current == ModeSetting::Switch {
             let tip = "Time of the paper's switch from the astatic to the dynamical corrector [s].";
-            term(ui, "Switch at", tip);
-            ui.vertical(|ui| {
-                keyed_number(
-                    ui,
-                    sim,
-                    edits,
-                    Key::SwitchTime,
-                    sim.config().corrector.switch_time,
-                    |ui, v| number(ui, v, 1.0, " s", "Switch time", tip),
-                    Edit::SwitchTime,
-                );
-                edits.error_ui(ui, Key::SwitchTime);
+            row(ui, edits, Key::SwitchTime, "Switch at", tip, |ui, edits| {
+                let current = sim.config().corrector.switch_time;
+                let draw = |ui: &mut Ui, v: &mut f64| number(ui, v, 1.0, " s", "Switch time", tip);
+                keyed_number(ui, sim, edits, Key::SwitchTime, current, draw, Edit::SwitchTime);
             });
-            ui.end_row();
         }
         let tip = "Frequency of the fixed notch: the dynamical corrector is tuned once, by (27)–(33), \
                    to this ω instead of following ω^. Used in the 'Fixed notch' mode.";
-        term(ui, "Notch ω_f", tip);
-        ui.vertical(|ui| {
+        row(ui, edits, Key::FixedOmega, "Notch ω_f", tip, |ui, edits| {
             ui.add_enabled_ui(current == ModeSetting::Fixed, |ui| {
-                keyed_number(
-                    ui,
-                    sim,
-                    edits,
-                    Key::FixedOmega,
-                    sim.config().corrector.fixed_omega,
-                    |ui, v| frequency_slider(ui, v, "Fixed notch frequency", tip),
-                    Edit::FixedOmega,
-                );
+                let fixed = sim.config().corrector.fixed_omega;
+                let draw = |ui: &mut Ui, v: &mut f64| frequency_slider(ui, v, "Fixed notch frequency", tip);
+                keyed_number(ui, sim, edits, Key::FixedOmega, fixed, draw, Edit::FixedOmega);
             });
-            edits.error_ui(ui, Key::FixedOmega);
         });
-        ui.end_row();
     });
     if let Some(e) = &sim.stats().last_tuning_error {
         ui.label(

@@ -2,8 +2,9 @@
 
 use egui::{RichText, Ui};
 
-use super::{Edits, keyed_bool, keyed_number, number, radio_pair, term};
+use super::{Edits, keyed_bool, keyed_number, number, radio_pair, row};
 use crate::sim::estimator::Sight;
+use crate::sim::scenario::EstimatorConfig;
 use crate::sim::{Edit, Key, Simulation};
 
 pub(super) fn estimator_ui(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits) {
@@ -12,104 +13,8 @@ pub(super) fn estimator_ui(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits)
     );
     let e = sim.config().estimator.clone();
     egui::Grid::new("estimator_grid").num_columns(2).spacing([8.0, 6.0]).show(ui, |ui| {
-        // (label, key, edit, value, drag speed, unit, accessible name, tooltip)
-        let rows = [
-            (
-                "Gain K",
-                Key::EstimatorGain,
-                Edit::EstimatorGain as fn(f64) -> Edit,
-                e.gain,
-                0.005,
-                "",
-                "Estimator gain K",
-                "Gain K of the gradient law (44): larger converges faster but jitters more with noise.",
-            ),
-            (
-                "Delay h",
-                Key::EstimatorH,
-                Edit::EstimatorH as fn(f64) -> Edit,
-                e.h,
-                0.05,
-                " s",
-                "Estimator delay h",
-                "Delay h of (37) [s]: the estimator compares ỹ at t, t−h and t−2h. It must be a \
-                 multiple of the step dt, and ω_hi·h < π so that arccos stays one-to-one on [ω_lo, ω_hi].",
-            ),
-            (
-                "Lower bound ω_lo",
-                Key::EstimatorWLo,
-                Edit::EstimatorWLo as fn(f64) -> Edit,
-                e.w_lo,
-                0.005,
-                " rad/s",
-                "Estimator lower bound",
-                "Lower bound ω_lo of the projection of ω^ [rad/s] (51).",
-            ),
-            (
-                "Upper bound ω_hi",
-                Key::EstimatorWHi,
-                Edit::EstimatorWHi as fn(f64) -> Edit,
-                e.w_hi,
-                0.005,
-                " rad/s",
-                "Estimator upper bound",
-                "Upper bound ω_hi of the projection of ω^ [rad/s] (51); ω_hi·h must stay below π.",
-            ),
-        ];
-        for (label, key, make, value, speed, unit, name, tip) in rows {
-            term(ui, label, tip);
-            ui.vertical(|ui| {
-                keyed_number(ui, sim, edits, key, value, |ui, v| number(ui, v, speed, unit, name, tip), make);
-                edits.error_ui(ui, key);
-            });
-            ui.end_row();
-        }
-
-        let tip = "The paper's raw gradient (44), whose speed grows with the square of the residual \
-                   amplitude, or a power-normalised gradient that converges at the same rate for \
-                   any amplitude.";
-        term(ui, "Gradient", tip);
-        ui.vertical(|ui| {
-            keyed_bool(
-                sim,
-                edits,
-                Key::EstimatorNormalized,
-                e.normalized,
-                |b| {
-                    radio_pair(
-                        ui,
-                        b,
-                        ("normalised", "normalised gradient"),
-                        ("raw (44)", "raw gradient"),
-                        tip,
-                    )
-                },
-                Edit::EstimatorNormalized,
-            );
-            edits.error_ui(ui, Key::EstimatorNormalized);
-        });
-        ui.end_row();
-
-        let tip = "Band-pass the residual ỹ around ω^ before estimating: rejects the measurement noise \
-                   and the slow position error, at the price of a little lag.";
-        term(ui, "Prefilter", tip);
-        ui.vertical(|ui| {
-            keyed_bool(
-                sim,
-                edits,
-                Key::EstimatorPrefilter,
-                e.prefilter,
-                |b| {
-                    ui.checkbox(b, "band-pass ỹ")
-                        .on_hover_text(tip)
-                        .accessible_name("Band-pass prefilter")
-                        .changed()
-                },
-                Edit::EstimatorPrefilter,
-            );
-            edits.error_ui(ui, Key::EstimatorPrefilter);
-        });
-        ui.end_row();
+        number_rows(ui, sim, edits, &e);
+        switch_rows(ui, sim, edits, &e);
     });
     ui.horizontal(|ui| {
         ui.label(format!("ω^ = {:.4} rad/s", sim.omega_hat()));
@@ -123,6 +28,94 @@ pub(super) fn estimator_ui(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits)
         }
     });
     sight_ui(ui, sim);
+}
+
+/// The gain, the delay and the bounds of ω^.
+fn number_rows(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits, e: &EstimatorConfig) {
+    // (label, key, edit, value, drag speed, unit, accessible name, tooltip)
+    let rows = [
+        (
+            "Gain K",
+            Key::EstimatorGain,
+            Edit::EstimatorGain as fn(f64) -> Edit,
+            e.gain,
+            0.005,
+            "",
+            "Estimator gain K",
+            "Gain K of the gradient law (44): larger converges faster but jitters more with noise.",
+        ),
+        (
+            "Delay h",
+            Key::EstimatorH,
+            Edit::EstimatorH as fn(f64) -> Edit,
+            e.h,
+            0.05,
+            " s",
+            "Estimator delay h",
+            "Delay h of (37) [s]: the estimator compares ỹ at t, t−h and t−2h. It must be a \
+             multiple of the step dt, and ω_hi·h < π so that arccos stays one-to-one on [ω_lo, ω_hi].",
+        ),
+        (
+            "Lower bound ω_lo",
+            Key::EstimatorWLo,
+            Edit::EstimatorWLo as fn(f64) -> Edit,
+            e.w_lo,
+            0.005,
+            " rad/s",
+            "Estimator lower bound",
+            "Lower bound ω_lo of the projection of ω^ [rad/s] (51).",
+        ),
+        (
+            "Upper bound ω_hi",
+            Key::EstimatorWHi,
+            Edit::EstimatorWHi as fn(f64) -> Edit,
+            e.w_hi,
+            0.005,
+            " rad/s",
+            "Estimator upper bound",
+            "Upper bound ω_hi of the projection of ω^ [rad/s] (51); ω_hi·h must stay below π.",
+        ),
+    ];
+    for (label, key, make, value, speed, unit, name, tip) in rows {
+        row(ui, edits, key, label, tip, |ui, edits| {
+            keyed_number(ui, sim, edits, key, value, |ui, v| number(ui, v, speed, unit, name, tip), make);
+        });
+    }
+}
+
+/// The gradient (raw or normalised) and the prefilter.
+fn switch_rows(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits, e: &EstimatorConfig) {
+    let tip = "The paper's raw gradient (44), whose speed grows with the square of the residual \
+               amplitude, or a power-normalised gradient that converges at the same rate for \
+               any amplitude.";
+    row(ui, edits, Key::EstimatorNormalized, "Gradient", tip, |ui, edits| {
+        keyed_bool(
+            sim,
+            edits,
+            Key::EstimatorNormalized,
+            e.normalized,
+            |b| radio_pair(ui, b, ("normalised", "normalised gradient"), ("raw (44)", "raw gradient"), tip),
+            Edit::EstimatorNormalized,
+        );
+    });
+
+    let tip = "Band-pass the residual ỹ around ω^ before estimating: rejects the measurement noise \
+               and the slow position error, at the price of a little lag.";
+    row(ui, edits, Key::EstimatorPrefilter, "Prefilter", tip, |ui, edits| {
+        keyed_bool(
+            sim,
+            edits,
+            Key::EstimatorPrefilter,
+            e.prefilter,
+            |b| {
+                ui.checkbox(b, "band-pass ỹ")
+                    .on_hover_text(tip)
+                    .accessible_name("Band-pass prefilter")
+                    .changed()
+            },
+            Edit::EstimatorPrefilter,
+        );
+    });
 }
 
 /// One line on what the estimator can make of the present sea: followed, held at a bound, or

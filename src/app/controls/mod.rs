@@ -194,13 +194,32 @@ fn term(ui: &mut Ui, text: &str, tip: &str) {
     ui.label(text).on_hover_text(tip);
 }
 
+/// One row of a control grid: the term (explained on hover), then the control with, under it,
+/// the core's message when the control's edit was refused. `control` gets the refused edits to
+/// show and apply its value ([`keyed_number`], [`keyed_bool`], [`keyed_triplet`]).
+pub fn row(
+    ui: &mut Ui,
+    edits: &mut Edits,
+    key: Key,
+    label: &str,
+    tip: &str,
+    control: impl FnOnce(&mut Ui, &mut Edits),
+) {
+    term(ui, label, tip);
+    ui.vertical(|ui| {
+        control(ui, edits);
+        edits.error_ui(ui, key);
+    });
+    ui.end_row();
+}
+
 /// A drag that goes on: the edit continues the previous one of the same key.
 fn continuing(r: &Response) -> bool {
     r.dragged() && !r.drag_started()
 }
 
 /// A number control bound to one key; `make` builds the edit from the shown value.
-fn keyed_number(
+pub fn keyed_number(
     ui: &mut Ui,
     sim: &mut Simulation,
     edits: &mut Edits,

@@ -16,7 +16,9 @@ pub(super) fn scenario_ui(ui: &mut Ui, sim: &mut Simulation) {
     );
     if ui
         .button("Copy scenario as TOML")
-        .on_hover_text("Copies the whole configuration in use, for `dp-sim --scenario FILE`.")
+        .on_hover_text(
+            "Copies the whole configuration in use, to save as a file that `dp-sim run --config FILE` runs.",
+        )
         .clicked()
     {
         ui.ctx().copy_text(c.to_toml());

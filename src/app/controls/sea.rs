@@ -4,7 +4,8 @@ use std::f64::consts::TAU;
 
 use egui::{RichText, Slider, SliderClamping, Ui};
 
-use super::{Edits, frequency_slider, keyed_bool, keyed_number, keyed_triplet, radio_pair, term};
+use super::{Edits, frequency_slider, keyed_bool, keyed_number, keyed_triplet, radio_pair, row};
+use crate::app::layout_report::{report, xywh};
 use crate::sim::scenario::SeaSpectrum;
 use crate::sim::{Edit, Key, Simulation};
 
@@ -18,181 +19,182 @@ pub(super) fn sea_ui(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits) {
     };
     ui.label(RichText::new(what).weak().small());
     egui::Grid::new("sea_grid").num_columns(2).spacing([8.0, 6.0]).show(ui, |ui| {
-        let tip = "Regular: the paper's single sinusoid (57). JONSWAP: a real, irregular sea whose \
-                   energy spreads around the peak ω (the spectrum of the North Sea measurements), \
-                   made of many sinusoids with random phases. A notch at ω^ removes one frequency, \
-                   not a band: watch how much wave thrust is left.";
-        term(ui, "Sea", tip);
-        ui.vertical(|ui| {
-            keyed_bool(
-                sim,
-                edits,
-                Key::WaveSpectrum,
-                irregular,
-                |b| radio_pair(ui, b, ("JONSWAP", "JONSWAP sea"), ("regular (paper)", "regular sea"), tip),
-                |b| Edit::WaveSpectrum(if b { SeaSpectrum::Jonswap } else { SeaSpectrum::Regular }),
-            );
-            edits.error_ui(ui, Key::WaveSpectrum);
-        });
-        ui.end_row();
-
+        spectrum_row(ui, sim, edits, irregular);
         if irregular {
-            let tip = "Peak enhancement γ of the JONSWAP spectrum: 1 is the broad Pierson–Moskowitz \
-                       sea, 3.3 the standard JONSWAP, up to 10 a narrow swell-like peak.";
-            term(ui, "Peak γ", tip);
-            ui.vertical(|ui| {
-                keyed_number(
-                    ui,
-                    sim,
-                    edits,
-                    Key::WaveGamma,
-                    sim.config().wave.gamma,
-                    |ui, v| {
-                        ui.add(Slider::new(v, 1.0..=10.0).clamping(SliderClamping::Never).max_decimals(2))
-                            .on_hover_text(tip)
-                            .accessible_name("Peak enhancement γ")
-                    },
-                    Edit::WaveGamma,
-                );
-                edits.error_ui(ui, Key::WaveGamma);
-            });
-            ui.end_row();
-
-            let tip = "Number of sinusoids that make up the irregular sea: one random frequency per \
-                       equal bin of the band [0.3, 3]·ω by default, random phases, from the run's seed. \
-                       Each costs one cosine per RK4 stage.";
-            term(ui, "Components", tip);
-            ui.vertical(|ui| {
-                keyed_number(
-                    ui,
-                    sim,
-                    edits,
-                    Key::WaveComponents,
-                    f64::from(sim.config().wave.components),
-                    |ui, v| {
-                        ui.add(
-                            Slider::new(v, 1.0..=400.0)
-                                .clamping(SliderClamping::Never)
-                                .integer()
-                                .logarithmic(true),
-                        )
-                        .on_hover_text(tip)
-                        .accessible_name("Sea components")
-                    },
-                    // Out of range or fractional values are refused by the core with the rule.
-                    |v| Edit::WaveComponents(if v.is_finite() && v >= 0.0 { v.round() as u32 } else { 0 }),
-                );
-                edits.error_ui(ui, Key::WaveComponents);
-            });
-            ui.end_row();
+            jonswap_rows(ui, sim, edits);
         }
+        omega_row(ui, sim, edits, irregular);
+        amplitude_and_noise_rows(ui, sim, edits);
+        phase_row(ui, sim, edits);
+    });
+}
 
-        let tip = "Wave frequency ω of the sinusoidal sea disturbance (57); in a JONSWAP sea, its \
-                   peak frequency ω_p. The dynamical corrector must be tuned to it; the estimator \
-                   (37)–(51) tracks it online as ω^. Editing replaces the frequency schedule: from \
-                   now on the sea has this single ω.";
-        term(ui, if irregular { "Peak ω_p" } else { "Frequency ω" }, tip);
-        ui.vertical(|ui| {
-            let w = keyed_number(
-                ui,
-                sim,
-                edits,
-                Key::WaveOmega,
-                sim.config().omega_at(sim.time()),
-                |ui, v| {
-                    let r = frequency_slider(ui, v, "Wave frequency ω", tip);
-                    // The rail only: the response also spans the number box beside it.
-                    let rail = egui::Rect::from_min_size(
-                        r.rect.min,
-                        egui::vec2(ui.spacing().slider_width.min(r.rect.width()), r.rect.height()),
-                    );
-                    crate::app::layout::report(|rep| rep.omega_slider = crate::app::layout::xywh(rail));
-                    r
-                },
-                Edit::WaveOmega,
-            );
-            let period = if w > 0.0 { format!("period 2π/ω = {:.1} s", TAU / w) } else { "—".into() };
-            ui.label(RichText::new(period).small());
-            if let Some((t, w)) = sim.config().wave.schedule.next_after(sim.time()) {
-                ui.label(RichText::new(format!("scheduled: ω → {w} rad/s at t = {t} s")).small().weak());
-            }
-            edits.error_ui(ui, Key::WaveOmega);
-        });
-        ui.end_row();
+fn spectrum_row(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits, irregular: bool) {
+    let tip = "Regular: the paper's single sinusoid (57). JONSWAP: a real, irregular sea whose \
+               energy spreads around the peak ω (the spectrum of the North Sea measurements), \
+               made of many sinusoids with random phases. A notch at ω^ removes one frequency, \
+               not a band: watch how much wave thrust is left.";
+    row(ui, edits, Key::WaveSpectrum, "Sea", tip, |ui, edits| {
+        keyed_bool(
+            sim,
+            edits,
+            Key::WaveSpectrum,
+            irregular,
+            |b| radio_pair(ui, b, ("JONSWAP", "JONSWAP sea"), ("regular (paper)", "regular sea"), tip),
+            |b| Edit::WaveSpectrum(if b { SeaSpectrum::Jonswap } else { SeaSpectrum::Regular }),
+        );
+    });
+}
 
-        let tip = "Wave amplitudes A of (57) in the measurement: x and y [m], heading ψ [deg]. The \
-                   presets use the force-equivalent amplitudes A_i = F_i/(ω0² M_ii) of forces \
-                   3·10⁶ N, 3·10⁶ N, 2·10⁷ N·m.";
-        term(ui, "Amplitude A", tip);
-        ui.vertical(|ui| {
-            keyed_triplet(
-                ui,
-                sim,
-                edits,
-                Key::WaveAmplitude,
-                sim.config().wave.amplitude,
-                [
-                    ("Wave amplitude x", " m", 0.02),
-                    ("Wave amplitude y", " m", 0.02),
-                    ("Wave amplitude ψ", "°", 0.01),
-                ],
-                tip,
-                1.0,
-                Edit::WaveAmplitude,
-            );
-            edits.error_ui(ui, Key::WaveAmplitude);
-        });
-        ui.end_row();
-
-        let tip = "Measurement noise (59): uniform in ±noise·A_i on each axis, held for 0.1 s. The \
-                   paper's second experiment uses 20 %. Noise makes ω^ jitter; the band-pass \
-                   prefilter of the estimator helps.";
-        term(ui, "Noise", tip);
-        ui.vertical(|ui| {
-            keyed_number(
-                ui,
-                sim,
-                edits,
-                Key::WaveNoise,
-                sim.config().wave.noise * 100.0,
-                |ui, v| {
-                    ui.add(
-                        Slider::new(v, 0.0..=50.0)
-                            .clamping(SliderClamping::Never)
-                            .suffix(" % of A")
-                            .max_decimals(1),
-                    )
+/// The peak enhancement γ and the number of components of an irregular sea.
+fn jonswap_rows(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits) {
+    let tip = "Peak enhancement γ of the JONSWAP spectrum: 1 is the broad Pierson–Moskowitz \
+               sea, 3.3 the standard JONSWAP, up to 10 a narrow swell-like peak.";
+    row(ui, edits, Key::WaveGamma, "Peak γ", tip, |ui, edits| {
+        let gamma = sim.config().wave.gamma;
+        keyed_number(
+            ui,
+            sim,
+            edits,
+            Key::WaveGamma,
+            gamma,
+            |ui, v| {
+                ui.add(Slider::new(v, 1.0..=10.0).clamping(SliderClamping::Never).max_decimals(2))
                     .on_hover_text(tip)
-                    .accessible_name("Noise")
-                },
-                |v| Edit::WaveNoise(v / 100.0),
-            );
-            edits.error_ui(ui, Key::WaveNoise);
-        });
-        ui.end_row();
+                    .accessible_name("Peak enhancement γ")
+            },
+            Edit::WaveGamma,
+        );
+    });
 
-        let tip = "What happens to the sinusoid when ω changes: continuous phase (a smooth sea), or \
-                   the paper's jump to A sin(ω_new t), which kicks the estimator.";
-        term(ui, "On a change of ω", tip);
-        ui.vertical(|ui| {
-            keyed_bool(
-                sim,
-                edits,
-                Key::WavePhaseContinuous,
-                sim.config().wave.phase_continuous,
-                |b| {
-                    radio_pair(
-                        ui,
-                        b,
-                        ("continuous phase", "continuous phase"),
-                        ("phase jump (paper)", "phase jump (paper)"),
-                        tip,
-                    )
-                },
-                Edit::WavePhaseContinuous,
-            );
-            edits.error_ui(ui, Key::WavePhaseContinuous);
-        });
-        ui.end_row();
+    let tip = "Number of sinusoids that make up the irregular sea: one random frequency per \
+               equal bin of the band [0.3, 3]·ω by default, random phases, from the run's seed. \
+               Each costs one cosine per RK4 stage.";
+    row(ui, edits, Key::WaveComponents, "Components", tip, |ui, edits| {
+        let components = f64::from(sim.config().wave.components);
+        keyed_number(
+            ui,
+            sim,
+            edits,
+            Key::WaveComponents,
+            components,
+            |ui, v| {
+                ui.add(
+                    Slider::new(v, 1.0..=400.0).clamping(SliderClamping::Never).integer().logarithmic(true),
+                )
+                .on_hover_text(tip)
+                .accessible_name("Sea components")
+            },
+            // Out of range or fractional values are refused by the core with the rule.
+            |v| Edit::WaveComponents(if v.is_finite() && v >= 0.0 { v.round() as u32 } else { 0 }),
+        );
+    });
+}
+
+/// The wave (or peak) frequency, its period and the next scheduled change.
+fn omega_row(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits, irregular: bool) {
+    let tip = "Wave frequency ω of the sinusoidal sea disturbance (57); in a JONSWAP sea, its \
+               peak frequency ω_p. The dynamical corrector must be tuned to it; the estimator \
+               (37)–(51) tracks it online as ω^. Editing replaces the frequency schedule: from \
+               now on the sea has this single ω.";
+    let label = if irregular { "Peak ω_p" } else { "Frequency ω" };
+    row(ui, edits, Key::WaveOmega, label, tip, |ui, edits| {
+        let current = sim.config().omega_at(sim.time());
+        let w = keyed_number(
+            ui,
+            sim,
+            edits,
+            Key::WaveOmega,
+            current,
+            |ui, v| {
+                let r = frequency_slider(ui, v, "Wave frequency ω", tip);
+                // The rail only: the response also spans the number box beside it.
+                let rail = egui::Rect::from_min_size(
+                    r.rect.min,
+                    egui::vec2(ui.spacing().slider_width.min(r.rect.width()), r.rect.height()),
+                );
+                report(|rep| rep.omega_slider = xywh(rail));
+                r
+            },
+            Edit::WaveOmega,
+        );
+        let period = if w > 0.0 { format!("period 2π/ω = {:.1} s", TAU / w) } else { "—".into() };
+        ui.label(RichText::new(period).small());
+        if let Some((t, w)) = sim.config().wave.schedule.next_after(sim.time()) {
+            ui.label(RichText::new(format!("scheduled: ω → {w} rad/s at t = {t} s")).small().weak());
+        }
+    });
+}
+
+fn amplitude_and_noise_rows(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits) {
+    let tip = "Wave amplitudes A of (57) in the measurement: x and y [m], heading ψ [deg]. The \
+               presets use the force-equivalent amplitudes A_i = F_i/(ω0² M_ii) of forces \
+               3·10⁶ N, 3·10⁶ N, 2·10⁷ N·m.";
+    row(ui, edits, Key::WaveAmplitude, "Amplitude A", tip, |ui, edits| {
+        let amplitude = sim.config().wave.amplitude;
+        keyed_triplet(
+            ui,
+            sim,
+            edits,
+            Key::WaveAmplitude,
+            amplitude,
+            [
+                ("Wave amplitude x", " m", 0.02),
+                ("Wave amplitude y", " m", 0.02),
+                ("Wave amplitude ψ", "°", 0.01),
+            ],
+            tip,
+            1.0,
+            Edit::WaveAmplitude,
+        );
+    });
+
+    let tip = "Measurement noise (59): uniform in ±noise·A_i on each axis, held for 0.1 s. The \
+               paper's second experiment uses 20 %. Noise makes ω^ jitter; the band-pass \
+               prefilter of the estimator helps.";
+    row(ui, edits, Key::WaveNoise, "Noise", tip, |ui, edits| {
+        let noise = sim.config().wave.noise * 100.0;
+        keyed_number(
+            ui,
+            sim,
+            edits,
+            Key::WaveNoise,
+            noise,
+            |ui, v| {
+                ui.add(
+                    Slider::new(v, 0.0..=50.0)
+                        .clamping(SliderClamping::Never)
+                        .suffix(" % of A")
+                        .max_decimals(1),
+                )
+                .on_hover_text(tip)
+                .accessible_name("Noise")
+            },
+            |v| Edit::WaveNoise(v / 100.0),
+        );
+    });
+}
+
+fn phase_row(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits) {
+    let tip = "What happens to the sinusoid when ω changes: continuous phase (a smooth sea), or \
+               the paper's jump to A sin(ω_new t), which kicks the estimator.";
+    row(ui, edits, Key::WavePhaseContinuous, "On a change of ω", tip, |ui, edits| {
+        let continuous = sim.config().wave.phase_continuous;
+        keyed_bool(
+            sim,
+            edits,
+            Key::WavePhaseContinuous,
+            continuous,
+            |b| {
+                radio_pair(
+                    ui,
+                    b,
+                    ("continuous phase", "continuous phase"),
+                    ("phase jump (paper)", "phase jump (paper)"),
+                    tip,
+                )
+            },
+            Edit::WavePhaseContinuous,
+        );
     });
 }

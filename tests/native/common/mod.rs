@@ -1,6 +1,9 @@
 //! Helpers shared by the native integration tests.
 #![allow(dead_code)]
 
+#[cfg(feature = "gui")]
+pub mod harness;
+
 use dp_lab::sim::Sample;
 use dp_lab::sim::fit::FitWindow;
 use dp_lab::sim::{ScenarioConfig, Simulation};

@@ -1,0 +1,184 @@
+//! One frame of the app: the frame's logic (advance the simulation, the share work, the layout),
+//! then the panels' UI, then the bookkeeping (repaint, frame statistics, the last valid settings).
+
+use std::rc::Rc;
+
+use egui::{RichText, Ui};
+
+use super::layout::{self, Layout};
+use super::layout_report::{report, xywh};
+use super::share::ShareCtx;
+use super::toolbar::{self, Bar};
+use super::{DpLabApp, Lab, MAX_WALL_DT_S, View, controls, recovery};
+use crate::session::{MAX_STEPS_PER_FRAME, Session};
+
+impl DpLabApp {
+    pub(super) fn frame_ui(&mut self, ui: &mut Ui, frame: &mut eframe::Frame) {
+        #[cfg(not(target_arch = "wasm32"))]
+        let started = self.stats.is_some().then(std::time::Instant::now);
+
+        let shared = Rc::clone(&self.session);
+        let Ok(mut session) = shared.try_borrow_mut() else {
+            // Someone else holds the session (cannot happen between frames); try again next frame.
+            ui.ctx().request_repaint();
+            return;
+        };
+        let session = &mut *session;
+        if recovery::PANIC_NEXT_FRAME.with(|p| p.replace(false)) {
+            panic!("test panic inside a frame (app::arm_test_panic)");
+        }
+        // The browser API's record of a running frame; `__test_panic('frame')` panics here.
+        #[cfg(target_arch = "wasm32")]
+        let _frame = crate::web_api::frame_begin();
+
+        let (steps, advance_s) = self.logic(ui, session);
+        let layout = self.layout_of(ui.ctx());
+        self.panels_ui(ui, session, layout);
+
+        if session.running() {
+            ui.ctx().request_repaint();
+        } else if cfg!(target_arch = "wasm32") {
+            // The browser API may change the session between frames; look at it a few times a second.
+            ui.ctx().request_repaint_after(std::time::Duration::from_millis(250));
+        }
+        #[cfg(not(target_arch = "wasm32"))]
+        if let (Some(stats), Some(t0)) = (self.stats.as_mut(), started) {
+            stats.record(t0.elapsed().as_secs_f64(), advance_s, frame.info().cpu_usage, steps, session);
+        }
+        let _ = (frame, steps, advance_s);
+        self.remember_valid(session);
+    }
+
+    /// The frame's logic before any panel: the shortcuts, the steps that the wall time since the
+    /// last frame is worth, and the share work (dropped files, background reads, screenshots, the
+    /// browser API's export requests, the address bar). Returns the steps taken and the wall time
+    /// they took \[s\] (0 unless the frame statistics are on).
+    fn logic(&mut self, ui: &Ui, session: &mut Session) -> (usize, f64) {
+        toolbar::shortcuts_ui(ui, session);
+        let wall_dt = f64::from(ui.input(|i| i.stable_dt)).min(MAX_WALL_DT_S);
+        #[cfg(not(target_arch = "wasm32"))]
+        let advance_started = self.stats.is_some().then(std::time::Instant::now);
+        let steps = session.advance(wall_dt, MAX_STEPS_PER_FRAME);
+        #[cfg(not(target_arch = "wasm32"))]
+        let advance_s = advance_started.map_or(0.0, |t| t.elapsed().as_secs_f64());
+        #[cfg(target_arch = "wasm32")]
+        let advance_s = 0.0;
+
+        let from = toolbar::window_from(session, &self.ui_state);
+        let mut cx = ShareCtx { session, edits: &mut self.edits, notices: &mut self.notices };
+        self.share.frame(ui.ctx(), &mut cx, from);
+        self.share.windows_ui(ui.ctx(), &mut cx);
+        (steps, advance_s)
+    }
+
+    /// The layout for this window: tablets and narrow windows get one drawer with tabs instead of
+    /// two side panels, and touch-sized targets.
+    fn layout_of(&mut self, ctx: &egui::Context) -> Layout {
+        let window = ctx.content_rect().size();
+        let layout = Layout::of(window);
+        if self.layout != Some(layout) {
+            layout::set_touch_style(ctx, layout != Layout::Wide);
+            self.layout = Some(layout);
+        }
+        report(|r| {
+            r.layout = layout.name();
+            r.window = window.into();
+        });
+        layout
+    }
+
+    /// The panels: toolbar and status on top, help at the bottom, the controls and the views at
+    /// the sides (or in the drawer), the frequency response below the plots, the plots between.
+    fn panels_ui(&mut self, ui: &mut Ui, session: &mut Session, layout: Layout) {
+        egui::Panel::top("toolbar").show(ui, |ui| {
+            let mut bar = Bar {
+                session: &mut *session,
+                ui_state: &mut self.ui_state,
+                edits: &mut self.edits,
+                notices: &mut self.notices,
+                share: &mut self.share,
+            };
+            toolbar::toolbar_ui(ui, &mut bar);
+            toolbar::status_ui(ui, bar.session, bar.notices);
+        });
+        egui::Panel::bottom("help").show(ui, |ui| toolbar::help_ui(ui, &self.edits));
+        let wide = layout == Layout::Wide;
+        if wide && self.ui_state.panels.controls {
+            egui::Panel::left("controls").resizable(true).default_size(300.0).min_size(260.0).show(
+                ui,
+                |ui| {
+                    egui::ScrollArea::vertical().show(ui, |ui| {
+                        controls::controls_ui(ui, session, &mut self.edits);
+                    });
+                },
+            );
+        }
+        let show_side = self.ui_state.panels.side;
+        let mut lab = Lab { session, ui: &mut self.ui_state, edits: &mut self.edits };
+        let views = &mut self.side_views;
+        if !wide && (show_side || lab.ui.panels.controls) {
+            layout::drawer_ui(ui, layout, &mut self.drawer_tab, views, &mut self.response, &mut lab);
+        } else if wide && show_side {
+            side_ui(ui, views, &mut lab);
+        }
+        // In the compact layouts the frequency response is the drawer's last tab instead.
+        if wide && lab.ui.panels.response {
+            let response = &mut self.response;
+            egui::Panel::bottom("response").resizable(true).default_size(330.0).min_size(200.0).show(
+                ui,
+                |ui| {
+                    response.ui(ui, &mut lab);
+                },
+            );
+        }
+        let share = &mut self.share;
+        let plots = &mut self.plots;
+        egui::CentralPanel::default().show(ui, |ui| {
+            // The PNG export is cut to this rectangle, captioned while it waits.
+            share.plots_rect = Some(ui.max_rect());
+            report(|r| r.plots = xywh(ui.max_rect()));
+            if let Some(caption) = share.png_pending() {
+                ui.label(RichText::new(caption).small().strong());
+            }
+            plots.ui(ui, &mut lab);
+        });
+    }
+
+    /// Keeps the configuration and running speed a frame ended with, for a restart after an
+    /// internal error (natively here, on the web also outside any borrow in `web_api`).
+    fn remember_valid(&mut self, session: &Session) {
+        let config = session.sim().config();
+        if config != &self.last_valid.0 {
+            self.last_valid.0 = config.clone();
+        }
+        self.last_valid.1 = session.run_speed();
+        #[cfg(target_arch = "wasm32")]
+        crate::web_api::remember(session);
+    }
+}
+
+/// The right-hand column of the wide layout: each view under its collapsible title.
+fn side_ui(ui: &mut Ui, views: &mut [Box<dyn View>], lab: &mut Lab<'_>) {
+    egui::Panel::right("side").resizable(true).default_size(310.0).min_size(260.0).show(ui, |ui| {
+        egui::ScrollArea::vertical().show(ui, |ui| {
+            for view in views.iter_mut() {
+                egui::CollapsingHeader::new(view.title()).default_open(true).show(ui, |ui| {
+                    view.ui(ui, lab);
+                });
+            }
+        });
+    });
+}
+
+/// `performance.mark("dp-lab-first-frame")` once per page, at the end of the first frame's `ui()`
+/// (eframe paints it right after, in the same animation frame): the browser check reads its time
+/// since navigation as `first_frame_s`.
+#[cfg(target_arch = "wasm32")]
+pub fn mark_first_frame() {
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    ONCE.call_once(|| {
+        if let Some(p) = web_sys::window().and_then(|w| w.performance()) {
+            let _ = p.mark("dp-lab-first-frame");
+        }
+    });
+}

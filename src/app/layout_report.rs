@@ -1,0 +1,48 @@
+//! What the last frame laid out, for `dpLab.layout()` (the browser check taps the Run button,
+//! drags the ω slider, taps the map). A leaf: the widgets that are measured report into it, and
+//! the browser API reads it, without either knowing the other.
+
+use std::cell::RefCell;
+
+/// What the last frame laid out, for `dpLab.layout()` (the browser check taps the Run button).
+#[derive(Debug, Clone, Default, serde::Serialize)]
+pub struct LayoutReport {
+    /// `wide`, `landscape` or `portrait`.
+    pub layout: &'static str,
+    /// The window \[points\].
+    pub window: [f32; 2],
+    /// The Run/Pause button: x, y, width, height \[points\].
+    pub run_button: [f32; 4],
+    /// The plots' area: x, y, width, height \[points\].
+    pub plots: [f32; 4],
+    /// The wave-frequency slider's rail (without its number box) when it was last drawn (the
+    /// touch-drag check).
+    pub omega_slider: [f32; 4],
+    /// The vessel map when it was last drawn (the touch-tap check).
+    pub map: [f32; 4],
+    /// The drawer's tabs in the compact layouts: accessible name and rectangle.
+    pub tabs: Vec<(String, [f32; 4])>,
+}
+
+thread_local! {
+    static REPORT: RefCell<LayoutReport> = RefCell::new(LayoutReport::default());
+}
+
+/// Updates the layout report.
+pub fn report(f: impl FnOnce(&mut LayoutReport)) {
+    let _ = REPORT.try_with(|r| r.try_borrow_mut().map(|mut r| f(&mut r)));
+}
+
+/// The layout report as JSON.
+pub fn report_json() -> String {
+    REPORT
+        .try_with(|r| r.try_borrow().ok().and_then(|r| serde_json::to_string(&*r).ok()))
+        .ok()
+        .flatten()
+        .unwrap_or_else(|| "{}".into())
+}
+
+/// A rectangle as `[x, y, width, height]`.
+pub fn xywh(r: egui::Rect) -> [f32; 4] {
+    [r.min.x, r.min.y, r.width(), r.height()]
+}

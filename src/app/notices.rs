@@ -1,0 +1,137 @@
+//! The one channel of messages for the user under the toolbar: why the saved scenario was
+//! dropped at start-up, why a share link was not used, and how an export or import went.
+//!
+//! A link's notice belongs to the session as well ([`Session::notice`]), because the browser API
+//! reports it in `dpLab.state()`: this channel follows it, and dismissing it here clears it there.
+
+use egui::{RichText, Ui};
+
+use super::controls::ERROR_RED;
+use super::fonts;
+use crate::session::Session;
+
+/// Where a notice came from: at most one of each kind is shown, and its dismiss button is named
+/// after it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum NoticeKind {
+    /// The saved state could not be restored at start-up.
+    Startup,
+    /// A share link was refused (the session's notice).
+    Link,
+    /// The outcome of an export or import.
+    Export,
+}
+
+impl NoticeKind {
+    /// The accessible names of the notice (if other than its text) and of its dismiss button.
+    fn names(self) -> (Option<&'static str>, &'static str) {
+        match self {
+            NoticeKind::Startup => (None, "dismiss"),
+            NoticeKind::Link => (Some("link notice"), "dismiss link notice"),
+            NoticeKind::Export => (None, "dismiss export message"),
+        }
+    }
+}
+
+/// A message for the user.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Notice {
+    /// Where it came from.
+    pub kind: NoticeKind,
+    /// What it says.
+    pub text: String,
+    /// It reports a failure (drawn in red).
+    pub error: bool,
+}
+
+/// The notices shown, oldest first.
+#[derive(Debug, Default)]
+pub struct Notices {
+    list: Vec<Notice>,
+}
+
+impl Notices {
+    /// Shows `text` as the notice of its kind (replacing the one before), and logs it.
+    pub fn post(&mut self, kind: NoticeKind, text: impl Into<String>, error: bool) {
+        let text = text.into();
+        if error {
+            log::warn!("{text}");
+        } else {
+            log::info!("{text}");
+        }
+        self.remove(kind);
+        self.list.push(Notice { kind, text, error });
+    }
+
+    /// The notice of `kind`: its text and whether it reports a failure.
+    pub fn get(&self, kind: NoticeKind) -> Option<(&str, bool)> {
+        self.list.iter().find(|n| n.kind == kind).map(|n| (n.text.as_str(), n.error))
+    }
+
+    /// Forgets the notice of `kind`.
+    pub fn remove(&mut self, kind: NoticeKind) {
+        self.list.retain(|n| n.kind != kind);
+    }
+
+    /// Forgets every notice.
+    pub fn clear(&mut self) {
+        self.list.clear();
+    }
+
+    /// Takes over the session's link notice (set by a link opened by the app or the browser API).
+    pub fn follow(&mut self, session: &Session) {
+        let text = session.notice();
+        if text.is_empty() {
+            self.remove(NoticeKind::Link);
+        } else if self.get(NoticeKind::Link).map(|(t, _)| t) != Some(text) {
+            self.remove(NoticeKind::Link);
+            self.list.push(Notice { kind: NoticeKind::Link, text: text.to_string(), error: true });
+        }
+    }
+
+    /// Draws the notices, each with its dismiss button; dismissing the link notice clears the
+    /// session's too.
+    pub fn ui(&mut self, ui: &mut Ui, session: &mut Session) {
+        let mut dismissed = None;
+        for n in &self.list {
+            let (name, dismiss) = n.kind.names();
+            ui.horizontal_wrapped(|ui| {
+                let text = RichText::new(fonts::on_screen(&n.text));
+                let label = ui.label(if n.error { text.color(ERROR_RED) } else { text });
+                if let Some(name) = name {
+                    label.accessible_name(name);
+                }
+                if ui.small_button("dismiss").accessible_name(dismiss).clicked() {
+                    dismissed = Some(n.kind);
+                }
+            });
+        }
+        if let Some(kind) = dismissed {
+            self.remove(kind);
+            if kind == NoticeKind::Link {
+                session.set_notice("");
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn one_notice_per_kind_and_the_link_notice_follows_the_session() {
+        let mut notices = Notices::default();
+        notices.post(NoticeKind::Export, "first", false);
+        notices.post(NoticeKind::Export, "second", true);
+        assert_eq!(notices.get(NoticeKind::Export), Some(("second", true)));
+        let mut session = Session::preset("paper1").expect("paper1 is a valid preset");
+        session.set_notice("The link was not used: wave.omega");
+        notices.follow(&session);
+        assert_eq!(notices.get(NoticeKind::Link), Some(("The link was not used: wave.omega", true)));
+        session.set_notice("");
+        notices.follow(&session);
+        assert_eq!(notices.get(NoticeKind::Link), None);
+        assert_eq!(notices.list.len(), 1);
+    }
+}

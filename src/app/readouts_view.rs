@@ -1,0 +1,156 @@
+//! The readouts beside the map: position error, thrust, and the wave-frequency thrust amplitude
+//! that the dynamical corrector is meant to remove.
+
+use egui::{RichText, Ui};
+
+use super::{Lab, View};
+use crate::session::FIT_PERIODS;
+use crate::sim::{CorrectorMode, WaveThrust};
+
+/// The readouts: errors, thrust, wave-frequency thrust.
+#[derive(Debug, Default)]
+pub struct ReadoutsView;
+
+/// What to look for in the current mode, in the paper's terms.
+fn mode_hint(mode: CorrectorMode) -> &'static str {
+    match mode {
+        CorrectorMode::Astatic => {
+            "Astatic corrector (58): the load is rejected, but the wave passes to the thrusters — \
+             τ oscillates at ω and the wave part of τ is large."
+        }
+        CorrectorMode::Dynamical => {
+            "Dynamical corrector: tuned to ω^ by (27)–(33), it cancels the thrust at the wave frequency. \
+             Once ω^ has converged to ω the wave part of τ drops to almost nothing."
+        }
+        CorrectorMode::Off => {
+            "No corrector: the PD law alone. The wave reaches the thrusters, and a constant load d0 \
+             leaves a steady position error."
+        }
+        CorrectorMode::Fixed => {
+            "Fixed notch: tuned once to ω_f. It works while the sea stays at ω_f; change ω and the \
+             wave part of τ comes back."
+        }
+    }
+}
+
+fn kilo(v: f64) -> String {
+    format!("{:.0} k", v / 1e3)
+}
+
+impl View for ReadoutsView {
+    fn title(&self) -> &'static str {
+        "Readouts"
+    }
+
+    fn ui(&mut self, ui: &mut Ui, lab: &mut Lab<'_>) {
+        let sim = lab.session.sim();
+        let Some(last) = sim.last_sample() else {
+            ui.label(RichText::new("No step yet.").weak());
+            return;
+        };
+        let err = last.eta - last.eta_star;
+        let dist = err.x.hypot(err.y);
+        let heading_err = err.z.to_degrees();
+        // The fit needs FIT_PERIODS whole wave periods since the start or the newest event (a mode
+        // switch, a new set-point or sea, an edit): over a shorter stretch it would report that
+        // transient as wave thrust.
+        let fit_window_s = FIT_PERIODS * std::f64::consts::TAU / last.w_true;
+        egui::Grid::new("readouts").num_columns(4).striped(true).spacing([10.0, 3.0]).show(ui, |ui| {
+            ui.label("");
+            ui.label(RichText::new("X / x").strong());
+            ui.label(RichText::new("Y / y").strong());
+            ui.label(RichText::new("N / ψ").strong());
+            ui.end_row();
+
+            ui.label("error η − η*")
+                .on_hover_text("Position error [m] and heading error [deg] of the true η.");
+            ui.label(format!("{:+.2} m", err.x));
+            ui.label(format!("{:+.2} m", err.y));
+            ui.label(format!("{heading_err:+.2}°"));
+            ui.end_row();
+
+            ui.label("thrust τ now").on_hover_text("τ = τ_dp + τ_f at this step: X, Y [N], N [N·m].");
+            ui.label(format!("{}N", kilo(last.tau.x)));
+            ui.label(format!("{}N", kilo(last.tau.y)));
+            ui.label(format!("{}N·m", kilo(last.tau.z)));
+            ui.end_row();
+
+            wave_rows(ui, sim, fit_window_s);
+        });
+        egui::Grid::new("readouts_modes").num_columns(2).spacing([10.0, 3.0]).show(ui, |ui| {
+            ui.label("distance to η*");
+            ui.label(format!("{dist:.2} m"));
+            ui.end_row();
+            ui.label("corrector").on_hover_text("The corrector mode of the last step.");
+            ui.label(last.mode.name());
+            ui.end_row();
+            ui.label("wave ω / ω^ / tuned").on_hover_text(
+                "The true wave frequency, the estimate ω^ and the frequency the corrector is tuned to \
+                 [rad/s].",
+            );
+            ui.label(format!(
+                "{:.3} / {:.3} / {:.3} rad/s",
+                last.w_true,
+                sim.omega_hat(),
+                sim.coeffs().omega_rad_s
+            ));
+            ui.end_row();
+        });
+        ui.add_space(4.0);
+        ui.label(RichText::new(mode_hint(last.mode)).small().weak());
+    }
+}
+
+/// The wave part of τ (the fitted amplitude at the wave frequency) and the wave-band τ (its
+/// standard deviation), over the last [`FIT_PERIODS`] wave periods.
+fn wave_rows(ui: &mut Ui, sim: &crate::sim::Simulation, fit_window_s: f64) {
+    let wave = sim.wave_thrust(FIT_PERIODS);
+    ui.label("wave part of τ").on_hover_text(format!(
+        "Amplitude of the thrust at the wave frequency, fitted over the last {FIT_PERIODS} wave \
+         periods ({fit_window_s:.0} s) with no event inside them. The astatic corrector passes \
+         the wave to the thrusters; the dynamical one, tuned to ω^ ≈ ω, removes it (the \
+         paper's claim)."
+    ));
+    match wave {
+        Some(WaveThrust::Fitted(a)) => {
+            ui.label(format!("{}N", kilo(a.x)));
+            ui.label(format!("{}N", kilo(a.y)));
+            ui.label(format!("{}N·m", kilo(a.z)));
+        }
+        Some(WaveThrust::Settling { ready_at_s }) => {
+            ui.label("settling…").on_hover_text(format!(
+                "Something changed less than {FIT_PERIODS} wave periods ago; its transient is not \
+                 the wave's response. The fit starts again at t = {ready_at_s:.0} s."
+            ));
+            ui.label("");
+            ui.label("");
+        }
+        None => {
+            for _ in 0..3 {
+                ui.label("—").on_hover_text("No step yet.");
+            }
+        }
+    }
+    ui.end_row();
+
+    ui.label("wave-band τ (std)").on_hover_text(format!(
+        "Standard deviation of the thrust about its mean and trend over the same \
+         {fit_window_s:.0} s: all the thrust variation, whatever its frequency. In the \
+         paper's regular sea it is the wave amplitude above over √2; in an irregular \
+         (JONSWAP) sea it is the honest measure, because a notch at ω^ removes one \
+         frequency, not the whole band."
+    ));
+    match sim.wave_band(FIT_PERIODS) {
+        Some(s) => {
+            ui.label(format!("{}N", kilo(s.x)));
+            ui.label(format!("{}N", kilo(s.y)));
+            ui.label(format!("{}N·m", kilo(s.z)));
+        }
+        None => {
+            for _ in 0..3 {
+                ui.label("—").on_hover_text("Settling, or no step yet.");
+            }
+        }
+    }
+    ui.end_row();
+}

@@ -1,0 +1,288 @@
+//! The drawing of the frequency-response view: the header, the Bode plot (magnitude and phase)
+//! of the three correctors, the measured spectra, and the markers of ω, ω̂ and the tuned ω, on
+//! one log-ω axis (egui_plot has no log axis: x is log10 ω with a decade grid and a 10^x
+//! formatter).
+
+use std::f64::consts::PI;
+
+use egui::{Color32, Id, RichText, Ui};
+use egui_plot::{Corner, GridInput, GridMark, HoverPosition, Legend, Line, LineStyle, Plot, VLine};
+
+use super::{Bode, Curve, Markers, OMEGA_FROM_RAD_S, OMEGA_TO_RAD_S, SEGMENT_S, Spectra};
+use crate::app::plots::{BLUE, GOLD, GREEN, GREY, ORANGE, PURPLE};
+use crate::sim::CorrectorMode;
+
+/// What is active, and what G(jω) means.
+pub(super) fn header_ui(ui: &mut Ui, mode: CorrectorMode, tuned: f64) {
+    ui.horizontal_wrapped(|ui| {
+        let active = match mode {
+            CorrectorMode::Fixed => format!("fixed notch at {tuned:.3} rad/s"),
+            CorrectorMode::Dynamical => format!("dynamical, tuned at {tuned:.3} rad/s"),
+            m => m.name().to_string(),
+        };
+        ui.label(RichText::new(format!("bold: {active} (active)")).strong()).on_hover_text(
+            "The bold curves are the corrector that drives the thrusters now; the faint ones are the \
+             other two, for comparison. Switch the mode in the control panel to swap them.",
+        );
+        ui.label(
+            RichText::new(
+                "G(jω): thrust τ per unit wave η_w in the measurement. A zero at ω0 means no thrust at the \
+                 wave frequency.",
+            )
+            .small(),
+        )
+        .on_hover_text(
+            "G = (P1 + P2 F) T_obs (spec §6): T_obs takes the wave into the innovation ỹ, P(s) is the \
+             PD loop (20), F(s) the corrector (8). The dynamical corrector is tuned so that \
+             F(jω0) = F*(ω0) = −P2⁻¹P1 (23): then τ(jω0) = 0, the ship is not driven at the wave \
+             frequency and the thrusters do not chase the waves. F(0) = K_Δ (14) keeps the astatic \
+             corrector's low-frequency behaviour, which cancels constant loads (current, wind) \
+             without an integrator. The astatic corrector F ≡ K_Δ has no zero: its thrust follows \
+             the wave.",
+        );
+    });
+}
+
+/// One vertical marker: its frequency, hover text, colour and legend name.
+struct MarkerLine {
+    rad_s: f64,
+    text: String,
+    color: Color32,
+    name: &'static str,
+}
+
+/// The markers of the true ω, the estimate ω̂ and the tuned ω.
+pub(super) struct MarkerLines([MarkerLine; 3]);
+
+impl MarkerLines {
+    pub(super) fn of(m: &Markers) -> Self {
+        Self([
+            MarkerLine {
+                rad_s: m.true_rad_s,
+                text: format!("true wave ω = {:.4} rad/s (the sea)", m.true_rad_s),
+                color: GREY,
+                name: "ω true",
+            },
+            MarkerLine {
+                rad_s: m.hat_rad_s,
+                text: format!(
+                    "ω^ = {:.4} rad/s: the online estimate (37)–(51) the tuning follows",
+                    m.hat_rad_s
+                ),
+                color: PURPLE,
+                name: "ω^ estimate",
+            },
+            MarkerLine {
+                rad_s: m.tuned_rad_s,
+                text: format!(
+                    "ω tuned = {:.4} rad/s: where the dynamical corrector's zero is",
+                    m.tuned_rad_s
+                ),
+                color: GOLD,
+                name: "ω tuned",
+            },
+        ])
+    }
+
+    /// The vertical lines, named in the legend if `legend`.
+    fn vlines(&self, legend: bool) -> impl Iterator<Item = VLine> + '_ {
+        self.0.iter().filter(|m| m.rad_s > 0.0 && m.rad_s.is_finite()).map(move |m| {
+            let style = if m.name == "ω tuned" { LineStyle::dashed_dense() } else { LineStyle::Solid };
+            VLine::new(if legend { m.name } else { "" }, m.rad_s.log10())
+                .color(m.color)
+                .width(1.2)
+                .style(style)
+        })
+    }
+
+    /// The hover text of a marker within 5 points of the pointer, as a tooltip.
+    fn hover(&self, plot: egui_plot::PlotResponse<()>) {
+        let Some(pos) = plot.response.hover_pos() else { return };
+        let near = self
+            .0
+            .iter()
+            .find(|m| (plot.transform.position_from_point_x(m.rad_s.log10()) - pos.x).abs() < 5.0);
+        if let Some(m) = near {
+            plot.response.on_hover_text_at_pointer(m.text.as_str());
+        }
+    }
+}
+
+const CHANNELS: [(&str, Color32); 3] = [("surge x", BLUE), ("sway y", ORANGE), ("yaw ψ", GREEN)];
+
+/// One plot on the shared log-ω axis; `last` shows the ω axis. Short y labels (the legends say
+/// what each line is): at the panel's default height a longer one ("PSD η_w [dB]") ran into its
+/// neighbour's.
+fn plot<'a>(
+    id: &'static str,
+    y_label: &'static str,
+    height: f32,
+    unit: &'static str,
+    last: bool,
+) -> Plot<'a> {
+    let group = Id::unique("dp_lab_omega_axis");
+    Plot::new(id)
+        .height(height)
+        .link_axis(group, [true, false])
+        .link_cursor(group, [true, false])
+        .y_axis_label(y_label)
+        .y_axis_min_width(44.0)
+        .x_grid_spacer(decade_grid)
+        .x_axis_formatter(omega_tick)
+        .show_axes([last, true])
+        .allow_drag(false)
+        .allow_zoom(false)
+        .allow_scroll(false)
+        .allow_boxed_zoom(false)
+        .allow_double_click_reset(false)
+        .legend(
+            Legend::default()
+                .position(Corner::RightBottom)
+                .background_alpha(0.6)
+                .text_style(egui::TextStyle::Small),
+        )
+        .label_formatter(move |hover| {
+            let (name, p) = match hover {
+                HoverPosition::NearDataPoint { plot_name, position, .. } => (*plot_name, *position),
+                HoverPosition::Elsewhere { position } => ("", *position),
+            };
+            Some(format!("{name}\nω = {:.4} rad/s\n{:.1} {unit}", 10f64.powf(p.x), p.y))
+        })
+}
+
+fn x_range() -> std::ops::RangeInclusive<f64> {
+    OMEGA_FROM_RAD_S.log10()..=OMEGA_TO_RAD_S.log10()
+}
+
+/// The Bode plot: |G_ii| in dB above, ∠G_ii below, the active mode's curves bold and named.
+pub(super) fn bode_ui(
+    ui: &mut Ui,
+    curves: [(Curve, &Bode); 3],
+    bold: Curve,
+    lines: &MarkerLines,
+    height: f32,
+) {
+    let r = plot("response_magnitude", "|G| [dB]", height, "dB", false).show(ui, |p| {
+        p.set_plot_bounds_x(x_range());
+        p.set_auto_bounds([false, true]);
+        for (c, b) in curves {
+            for (i, (name, color)) in CHANNELS.iter().enumerate() {
+                // Only the active mode's curves are named, so the legend lists three channels, not
+                // eighteen curves over the plot; the faint ones are told apart by the "bold: …" line.
+                let label =
+                    if c == bold { format!("G{0}{0} {name}, {1}", i + 1, c.label()) } else { String::new() };
+                p.line(styled(Line::new(label, &b.db[i][..]), *color, c == bold));
+            }
+        }
+        lines.vlines(true).for_each(|v| p.vline(v));
+    });
+    lines.hover(r);
+    let r = plot("response_phase", "∠G [deg]", height, "deg", true).show(ui, |p| {
+        p.set_plot_bounds_x(x_range());
+        p.set_auto_bounds([false, true]);
+        for (c, b) in curves {
+            for (i, (name, color)) in CHANNELS.iter().enumerate() {
+                let label = if c == bold { format!("∠G{0}{0} {name}", i + 1) } else { String::new() };
+                p.line(styled(Line::new(label, &b.phase[i][..]), *color, c == bold));
+            }
+        }
+        lines.vlines(false).for_each(|v| p.vline(v));
+    });
+    lines.hover(r);
+}
+
+/// The measured PSDs of η_w (above) and τ (below).
+pub(super) fn spectra_ui(ui: &mut Ui, sp: &Spectra, lines: &MarkerLines, height: f32) {
+    let r = plot("psd_eta_w", "η_w [dB]", height, "dB re 1 m²·s/rad", false).show(ui, |p| {
+        p.set_plot_bounds_x(x_range());
+        p.set_auto_bounds([false, true]);
+        for (i, (name, color)) in CHANNELS.iter().enumerate() {
+            p.line(Line::new(format!("η_w {name}"), &sp.eta_w[i][..]).color(*color).width(1.4));
+        }
+        lines.vlines(false).for_each(|v| p.vline(v));
+    });
+    lines.hover(r);
+    let r = plot("psd_tau", "τ [dB]", height, "dB re 1 N²·s/rad", true).show(ui, |p| {
+        p.set_plot_bounds_x(x_range());
+        p.set_auto_bounds([false, true]);
+        for (i, (name, color)) in CHANNELS.iter().enumerate() {
+            p.line(Line::new(format!("τ {name}"), &sp.tau[i][..]).color(*color).width(1.4));
+        }
+        lines.vlines(false).for_each(|v| p.vline(v));
+    });
+    lines.hover(r);
+}
+
+/// How the spectra were made (or what they wait for).
+pub(super) fn psd_note_ui(ui: &mut Ui, sp: &Spectra) {
+    let segment_s = sp.welch.as_ref().map_or(SEGMENT_S, |w| w.segment_len() as f64 * w.dt_s());
+    let psd_note = if sp.segments == 0 {
+        format!("PSD: collecting — needs {segment_s:.0} s of history")
+    } else {
+        format!(
+            "PSD: Welch, Hann, last {:.0} s ({} segments of {segment_s:.0} s, Δω = {:.3} rad/s); η_w: m²·s/rad (ψ: rad²·s/rad), τ: N²·s/rad (N: (N·m)²·s/rad)",
+            sp.record_s,
+            sp.segments,
+            2.0 * PI / SEGMENT_S
+        )
+    };
+    ui.label(RichText::new(psd_note).small().weak()).on_hover_text(
+        "One-sided power spectral density of the logged η_w (the wave in the measurement) and τ (the \
+         thrust). Under the dynamical corrector the wave's peak is in η_w but not in τ.",
+    );
+}
+
+/// Decade lines (thick) and the 2…9 multiples (thin) on a log10 ω axis.
+fn decade_grid(input: GridInput) -> Vec<GridMark> {
+    let (lo, hi) = input.bounds;
+    let mut marks = Vec::new();
+    if !(lo.is_finite() && hi.is_finite()) || hi - lo > 12.0 {
+        return marks;
+    }
+    for d in (lo.floor() as i32)..=(hi.ceil() as i32) {
+        for k in 1..10 {
+            let x = f64::from(d) + f64::from(k).log10();
+            if (lo..=hi).contains(&x) {
+                marks.push(GridMark { value: x, step_size: if k == 1 { 1.0 } else { 0.1 } });
+            }
+        }
+    }
+    marks
+}
+
+/// The 10^x formatter: a tick at x = log10 ω reads as ω (decades, 2× and 5×; the others unlabelled).
+fn omega_tick(mark: GridMark, _range: &std::ops::RangeInclusive<f64>) -> String {
+    let w = 10f64.powf(mark.value);
+    let mantissa = w / 10f64.powf(mark.value.floor());
+    if [1.0, 2.0, 5.0].iter().any(|m| (mantissa - m).abs() < 1e-6) {
+        format!("{}", round_sig(w))
+    } else {
+        String::new()
+    }
+}
+
+fn round_sig(w: f64) -> f64 {
+    let scale = 10f64.powf(w.log10().floor() - 3.0);
+    (w / scale).round() * scale
+}
+
+/// Bold (the active mode) or faint (the others).
+fn styled<'a>(line: Line<'a>, color: Color32, bold: bool) -> Line<'a> {
+    if bold { line.color(color).width(2.4) } else { line.color(color.gamma_multiply(0.35)).width(1.0) }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_decade_grid_has_thick_decades_and_labels_read_as_omega() {
+        let marks =
+            decade_grid(GridInput { bounds: (0.049f64.log10(), 2.01f64.log10()), base_step_size: 0.01 });
+        let decades: Vec<f64> = marks.iter().filter(|m| m.step_size == 1.0).map(|m| m.value).collect();
+        assert_eq!(decades, vec![-1.0, 0.0]);
+        let labels: Vec<String> =
+            marks.iter().map(|m| omega_tick(*m, &(0.0..=1.0))).filter(|s| !s.is_empty()).collect();
+        assert_eq!(labels, vec!["0.05", "0.1", "0.2", "0.5", "1", "2"]);
+    }
+}

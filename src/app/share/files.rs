@@ -1,0 +1,85 @@
+//! Bytes in and out: a file's bytes as scenario text, the PNG of the plots, and where an export
+//! goes (natively a file in the chosen folder, on the web a download).
+
+/// A file's bytes as scenario text: bounded, UTF-8.
+pub fn text_of(bytes: &[u8]) -> Result<String, String> {
+    let max = crate::sim::scenario::file::MAX_FILE_BYTES;
+    if bytes.len() > max {
+        return Err(format!("larger than {max} bytes (a scenario is about 2 kB)"));
+    }
+    String::from_utf8(bytes.to_vec()).map_err(|_| "not UTF-8 text (a TOML scenario is text)".to_string())
+}
+
+/// The whole link to share: the page's address with the fragment (web), or the fragment alone
+/// (native: `dp-lab '#…'` opens it, and it can be put after the page's address).
+pub fn share_url(fragment: &str) -> String {
+    #[cfg(target_arch = "wasm32")]
+    if let Some(base) = super::web::page_address() {
+        return format!("{base}#{fragment}");
+    }
+    format!("#{fragment}")
+}
+
+/// The PNG of `image` (cut to `crop` in pixels, if given), with the caption as its description.
+pub fn png_bytes(
+    image: &egui::ColorImage,
+    crop: Option<egui::Rect>,
+    caption: &str,
+) -> Result<Vec<u8>, String> {
+    let [w, h] = image.size;
+    let (x0, y0, x1, y1) = match crop {
+        Some(r) => {
+            let clamp = |v: f32, max: usize| (v.max(0.0) as usize).min(max);
+            (clamp(r.min.x, w), clamp(r.min.y, h), clamp(r.max.x, w), clamp(r.max.y, h))
+        }
+        None => (0, 0, w, h),
+    };
+    if x1 <= x0 || y1 <= y0 {
+        return Err("the plots are not on screen".into());
+    }
+    let mut data = Vec::with_capacity((x1 - x0) * (y1 - y0) * 4);
+    for y in y0..y1 {
+        for px in &image.pixels[y * w + x0..y * w + x1] {
+            data.extend_from_slice(&px.to_srgba_unmultiplied());
+        }
+    }
+    let mut out = Vec::new();
+    let (pw, ph) = (
+        u32::try_from(x1 - x0).map_err(|e| e.to_string())?,
+        u32::try_from(y1 - y0).map_err(|e| e.to_string())?,
+    );
+    let mut enc = png::Encoder::new(&mut out, pw, ph);
+    enc.set_color(png::ColorType::Rgba);
+    enc.set_depth(png::BitDepth::Eight);
+    enc.add_itxt_chunk("Description".into(), caption.into()).map_err(|e| e.to_string())?;
+    enc.add_itxt_chunk("Software".into(), "DP Lab".into()).map_err(|e| e.to_string())?;
+    let mut writer = enc.write_header().map_err(|e| e.to_string())?;
+    writer.write_image_data(&data).map_err(|e| e.to_string())?;
+    writer.finish().map_err(|e| e.to_string())?;
+    Ok(out)
+}
+
+/// Writes `bytes` to `folder/name` (natively; a new name if that file exists) and says where.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn save(folder: &str, name: &str, _mime: &str, bytes: &[u8]) -> Result<String, String> {
+    let dir = std::path::Path::new(folder.trim());
+    if !dir.is_dir() {
+        return Err(format!("the export folder {} is not a folder", dir.display()));
+    }
+    let (stem, ext) = name.rsplit_once('.').unwrap_or((name, ""));
+    let mut path = dir.join(name);
+    let mut n = 2;
+    while path.exists() && n < 1000 {
+        path = dir.join(format!("{stem}-{n}.{ext}"));
+        n += 1;
+    }
+    std::fs::write(&path, bytes).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    let shown = std::fs::canonicalize(&path).unwrap_or(path);
+    Ok(shown.display().to_string())
+}
+
+/// Hands `bytes` to the browser as a download named `name`.
+#[cfg(target_arch = "wasm32")]
+pub fn save(_folder: &str, name: &str, mime: &str, bytes: &[u8]) -> Result<String, String> {
+    super::web::download(name, mime, bytes).map(|()| format!("{name} (downloaded)"))
+}

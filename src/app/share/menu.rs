@@ -1,0 +1,195 @@
+//! The "Copy link" button, the Share menu (links, exports, import) and the native import window.
+
+use egui::{RichText, Ui};
+
+use super::{ExportKind, NoticeKind, Notices, Share, ShareCtx, say, share_url};
+use crate::export;
+use crate::link;
+use crate::session::Session;
+
+impl Share {
+    /// The "Copy link" button and the "Share" menu (in the toolbar).
+    pub fn toolbar_ui(
+        &mut self,
+        ui: &mut Ui,
+        session: &Session,
+        notices: &mut Notices,
+        window_from: Option<f64>,
+    ) {
+        if ui
+            .button("Copy link")
+            .on_hover_text(
+                "Copies a link to this set-up (scenario, edits and speed) to the clipboard: send it to a class; \
+                 it opens the same set-up in the browser, or natively with dp-lab 'LINK'.",
+            )
+            .accessible_name("Copy link")
+            .clicked()
+        {
+            copy_link(ui.ctx(), session, notices, false);
+        }
+        ui.menu_button("Share…", |ui| self.menu_ui(ui, session, notices, window_from))
+            .response
+            .on_hover_text(
+                "Share this set-up by link; export data, the scenario and a figure; import a scenario.",
+            );
+    }
+
+    fn menu_ui(&mut self, ui: &mut Ui, session: &Session, notices: &mut Notices, window_from: Option<f64>) {
+        if ui.button("Copy link").on_hover_text("A link to this set-up, from t = 0.").clicked() {
+            copy_link(ui.ctx(), session, notices, false);
+        }
+        if ui
+            .button(format!("Copy link at t = {:.0} s", session.sim().time()))
+            .on_hover_text(
+                "A link that opens paused at the present time (the simulation is run there first).",
+            )
+            .clicked()
+        {
+            copy_link(ui.ctx(), session, notices, true);
+        }
+        ui.separator();
+        if let Some(kind) = export_buttons(ui, session, window_from) {
+            self.export(ui.ctx(), session, notices, kind, window_from);
+        }
+        ui.separator();
+        if ui
+            .button("Import scenario (TOML)…")
+            .on_hover_text(
+                "Opens a TOML scenario (as exported, or as dp-sim config prints it; a partial file is laid over \
+                 paper1), validated; errors name the key and line. You can also drop the file on the window.",
+            )
+            .clicked()
+        {
+            self.open_import(ui.ctx(), notices);
+        }
+        #[cfg(not(target_arch = "wasm32"))]
+        {
+            ui.separator();
+            ui.horizontal(|ui| {
+                ui.label("Export folder:");
+                ui.add(egui::TextEdit::singleline(&mut self.folder).desired_width(160.0))
+                    .on_hover_text(
+                        "Exports are written into this folder (relative to where dp-lab was started).",
+                    )
+                    .accessible_name("Export folder");
+            });
+        }
+    }
+
+    #[cfg(not(target_arch = "wasm32"))]
+    fn open_import(&mut self, _ctx: &egui::Context, _notices: &mut Notices) {
+        self.import_window.get_or_insert_with(String::new);
+    }
+
+    #[cfg(target_arch = "wasm32")]
+    fn open_import(&mut self, ctx: &egui::Context, notices: &mut Notices) {
+        if let Err(e) = super::web::pick_file(self.inbox.clone(), ctx.clone()) {
+            say(notices, format!("cannot open the file picker: {e}"), true);
+        }
+    }
+
+    /// The import window (native: a path field; the web uses the browser's file picker).
+    pub fn windows_ui(&mut self, ctx: &egui::Context, cx: &mut ShareCtx<'_>) {
+        let Some(mut path) = self.import_window.take() else { return };
+        let mut open = true;
+        let mut import = false;
+        egui::Window::new("Import a scenario (TOML)").open(&mut open).collapsible(false).show(ctx, |ui| {
+            ui.label("Path of a TOML scenario file (as exported, or as dp-sim config prints it):");
+            let r = ui
+                .add(egui::TextEdit::singleline(&mut path).desired_width(320.0))
+                .accessible_name("Import path");
+            import = r.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
+            import |= ui.button("Import").clicked();
+            ui.label(RichText::new("Or drop the file on the window.").weak().small());
+        });
+        if import {
+            import_path(cx, &path);
+            open = cx.notices.get(NoticeKind::Export).is_some_and(|(_, error)| error);
+        }
+        if open {
+            self.import_window = Some(path);
+        }
+    }
+}
+
+/// The four export buttons, with the size of each CSV; the kind clicked.
+fn export_buttons(ui: &mut Ui, session: &Session, window_from: Option<f64>) -> Option<ExportKind> {
+    let h = session.sim().history();
+    let rows_window = window_from.map_or(h.len(), |t| h.since(t).count());
+    let size = |rows: usize| format!("{:.1} MB", (rows * export::CSV_ROW_BYTES) as f64 / 1e6);
+    let tip_csv = "The columns of spec §15 (SI units, angles in rad), one row per step: the rows dp-sim run --csv \
+                   writes for the same scenario and seed.";
+    let buttons = [
+        (
+            ExportKind::CsvWindow,
+            format!("Export CSV of the plotted window ({rows_window} rows, ~{})", size(rows_window)),
+            tip_csv,
+        ),
+        (
+            ExportKind::CsvAll,
+            format!("Export CSV of the whole history ({} rows, ~{})", h.len(), size(h.len())),
+            tip_csv,
+        ),
+        (
+            ExportKind::Toml,
+            "Export scenario as TOML".to_string(),
+            "The whole configuration in use: dp-sim run --config FILE runs it headless.",
+        ),
+        (
+            ExportKind::Png,
+            "Export PNG of the plots".to_string(),
+            "A picture of the plots as shown, with a caption naming the scenario, time and link.",
+        ),
+    ];
+    let mut clicked = None;
+    for (kind, text, tip) in buttons {
+        if ui.button(text).on_hover_text(tip).clicked() {
+            clicked = Some(kind);
+        }
+    }
+    clicked
+}
+
+fn copy_link(ctx: &egui::Context, session: &Session, notices: &mut Notices, with_time: bool) {
+    let url = share_url(&session.link(with_time));
+    let n = url.chars().count();
+    ctx.copy_text(url);
+    if n > link::LONG_LINK_CHARS {
+        say(
+            notices,
+            format!(
+                "Link copied, but it is long ({n} characters, over {}): some mail and chat programs cut such \
+                 links; export the scenario as TOML instead.",
+                link::LONG_LINK_CHARS
+            ),
+            true,
+        );
+    } else {
+        say(notices, format!("Link copied ({n} characters)."), false);
+    }
+}
+
+#[cfg(not(target_arch = "wasm32"))]
+fn import_path(cx: &mut ShareCtx<'_>, path: &str) {
+    let path = path.trim();
+    let max = crate::sim::scenario::file::MAX_FILE_BYTES;
+    let read = std::fs::metadata(path).map_err(|e| e.to_string()).and_then(|m| {
+        if !m.is_file() {
+            Err("not a regular file".to_string())
+        } else if m.len() > max as u64 {
+            Err(format!("larger than {max} bytes"))
+        } else {
+            std::fs::read(path).map_err(|e| e.to_string())
+        }
+    });
+    match read {
+        Ok(bytes) => match super::files::text_of(&bytes) {
+            Ok(text) => Share::import(cx, path, &text),
+            Err(e) => say(cx.notices, format!("{path} was not imported: {e}"), true),
+        },
+        Err(e) => say(cx.notices, format!("cannot read {path}: {e}"), true),
+    }
+}
+
+#[cfg(target_arch = "wasm32")]
+fn import_path(_cx: &mut ShareCtx<'_>, _path: &str) {}

@@ -1,0 +1,252 @@
+//! The teacher's workflow in the app: the share link ("Copy link"; on the web the address bar
+//! follows the scenario), the exports for a lab report — the history shown as the CSV of spec
+//! §15, the scenario as TOML for `dp-sim run --config`, a PNG of the plots with a caption — and
+//! the import of a TOML scenario (file picker, path field natively, drag-and-drop on the window
+//! or page), validated with errors that name the key and line.
+//!
+//! The text of every export comes from [`crate::export`] and [`crate::link`], shared with the CLI
+//! and `window.dpLab`; this module only moves bytes ([`files`]): natively into a file of the
+//! chosen folder (shown with its full path), on the web into a download (a `Blob`). The browser
+//! API's export requests wait in the session ([`Session::take_export_requests`]). Outcomes go to
+//! the app's one channel of notices ([`Notices`], kind [`NoticeKind::Export`]).
+//!
+//! - [`menu`]: the "Copy link" button, the Share menu and the import window;
+//! - [`files`]: bytes as scenario text, the PNG encoder, saving;
+//! - `web` (wasm32): the address bar, downloads, the file picker.
+
+pub mod files;
+mod menu;
+#[cfg(target_arch = "wasm32")]
+mod web;
+
+use std::sync::{Arc, Mutex};
+
+use super::Edits;
+use super::notices::{NoticeKind, Notices};
+use crate::export;
+pub use crate::export::ExportKind;
+use crate::session::Session;
+pub use files::{png_bytes, share_url};
+
+/// The screenshot a PNG export waits for (filled by egui's callback, on another thread natively).
+type Shot = Arc<Mutex<Option<Arc<egui::ColorImage>>>>;
+
+/// A PNG export on its way: the screenshot, its caption and file name.
+struct PendingPng {
+    shot: Shot,
+    caption: String,
+    name: String,
+    /// Frames waited so far (a backend that never answers is given up on).
+    frames: u32,
+}
+
+/// Scenario files read in the background (the web's file picker and dropped files): file name
+/// and text, or why it could not be read.
+#[cfg(target_arch = "wasm32")]
+type Inbox = std::rc::Rc<std::cell::RefCell<Vec<(String, Result<String, String>)>>>;
+
+/// The share/export/import state of the app.
+pub struct Share {
+    png: Option<PendingPng>,
+    /// Where the plots were drawn in the last frame \[points\]: the PNG is cut to it.
+    pub plots_rect: Option<egui::Rect>,
+    /// Natively: the folder exports are written to.
+    pub folder: String,
+    /// Natively: the import window is open, with the path typed into it.
+    import_window: Option<String>,
+    #[cfg(target_arch = "wasm32")]
+    inbox: Inbox,
+    #[cfg(target_arch = "wasm32")]
+    url: web::UrlSync,
+}
+
+impl Default for Share {
+    fn default() -> Self {
+        Self {
+            png: None,
+            plots_rect: None,
+            folder: ".".into(),
+            import_window: None,
+            #[cfg(target_arch = "wasm32")]
+            inbox: Inbox::default(),
+            #[cfg(target_arch = "wasm32")]
+            url: web::UrlSync::default(),
+        }
+    }
+}
+
+/// Frames a PNG export waits for its screenshot.
+const PNG_WAIT_FRAMES: u32 = 120;
+
+/// What a frame's share work needs: the session, its refused edits and the notices.
+pub struct ShareCtx<'a> {
+    /// The running session.
+    pub session: &'a mut Session,
+    /// Edits the core refused (an import forgets them).
+    pub edits: &'a mut Edits,
+    /// Where outcomes are told.
+    pub notices: &'a mut Notices,
+}
+
+fn say(notices: &mut Notices, text: impl Into<String>, error: bool) {
+    notices.post(NoticeKind::Export, text, error);
+}
+
+impl Share {
+    /// A PNG export is waiting for its screenshot (the caption is then drawn over the plots).
+    pub fn png_pending(&self) -> Option<&str> {
+        self.png.as_ref().map(|p| p.caption.as_str())
+    }
+
+    /// Work of one frame: files dropped on the window, files read in the background, a finished
+    /// screenshot, the browser API's export requests, and (web) the address bar.
+    pub fn frame(&mut self, ctx: &egui::Context, cx: &mut ShareCtx<'_>, window_from: Option<f64>) {
+        let dropped = ctx.input(|i| i.raw.dropped_files.clone());
+        for file in dropped {
+            self.dropped(file, cx);
+        }
+        #[cfg(target_arch = "wasm32")]
+        {
+            let read: Vec<_> = self.inbox.borrow_mut().drain(..).collect();
+            for (name, text) in read {
+                match text {
+                    Ok(text) => Self::import(cx, &name, &text),
+                    Err(e) => say(cx.notices, format!("cannot read {name}: {e}"), true),
+                }
+            }
+            self.url.frame(cx.session, cx.edits);
+        }
+        for kind in cx.session.take_export_requests() {
+            self.export(ctx, cx.session, cx.notices, kind, window_from);
+        }
+        self.finish_png(ctx, cx.notices);
+    }
+
+    /// Imports a scenario file's text (a full or partial TOML over paper1, as `dp-sim run
+    /// --config` reads it).
+    pub fn import(cx: &mut ShareCtx<'_>, name: &str, text: &str) {
+        match cx.session.import_toml(text) {
+            Ok(()) => {
+                cx.edits.clear();
+                let c = cx.session.sim().config();
+                say(
+                    cx.notices,
+                    format!("Imported {name}: scenario \"{}\", restarted at t = 0.", c.name),
+                    false,
+                );
+            }
+            Err(e) => say(cx.notices, format!("{name} was not imported: {e}"), true),
+        }
+    }
+
+    #[cfg(not(target_arch = "wasm32"))]
+    fn dropped(&mut self, file: egui::DroppedFileHandle, cx: &mut ShareCtx<'_>) {
+        let name = file.path().display().to_string();
+        match file.bytes() {
+            Ok(bytes) => Self::import_bytes(cx, &name, &bytes),
+            Err(e) => say(cx.notices, format!("cannot read {name}: {e}"), true),
+        }
+    }
+
+    #[cfg(target_arch = "wasm32")]
+    fn dropped(&mut self, file: egui::DroppedFileHandle, _cx: &mut ShareCtx<'_>) {
+        let inbox = self.inbox.clone();
+        wasm_bindgen_futures::spawn_local(async move {
+            let name = file.path().display().to_string();
+            let text = file.bytes_async().await.and_then(|b| files::text_of(&b));
+            inbox.borrow_mut().push((name, text));
+        });
+    }
+
+    #[cfg(not(target_arch = "wasm32"))]
+    fn import_bytes(cx: &mut ShareCtx<'_>, name: &str, bytes: &[u8]) {
+        match files::text_of(bytes) {
+            Ok(text) => Self::import(cx, name, &text),
+            Err(e) => say(cx.notices, format!("{name} was not imported: {e}"), true),
+        }
+    }
+
+    /// Starts an export; a PNG finishes a frame or two later, when the screenshot is there.
+    pub fn export(
+        &mut self,
+        ctx: &egui::Context,
+        session: &Session,
+        notices: &mut Notices,
+        kind: ExportKind,
+        window_from: Option<f64>,
+    ) {
+        let c = session.sim().config();
+        let t = session.sim().time();
+        match kind {
+            ExportKind::CsvWindow | ExportKind::CsvAll => {
+                let from = if kind == ExportKind::CsvWindow { window_from } else { None };
+                let text = export::history_csv(session.sim().history(), from);
+                let rows = text.lines().count().saturating_sub(1);
+                let what = if kind == ExportKind::CsvWindow { "window" } else { "history" };
+                let name = export::file_name(c, t, what, "csv");
+                let outcome = files::save(&self.folder, &name, "text/csv", text.as_bytes());
+                report(notices, outcome, &format!("{rows} rows of spec §15"));
+            }
+            ExportKind::Toml => {
+                let text = export::scenario_toml(c, &share_url(&session.link(false)));
+                let name = export::file_name(c, t, "", "toml");
+                let outcome = files::save(&self.folder, &name, "application/toml", text.as_bytes());
+                report(notices, outcome, "run it with dp-sim run --config FILE");
+            }
+            ExportKind::Png => {
+                let shot: Shot = Arc::default();
+                let filled = Arc::clone(&shot);
+                let repaint = ctx.clone();
+                ctx.request_screenshot(move |image| {
+                    if let Ok(mut slot) = filled.lock() {
+                        *slot = Some(image);
+                    }
+                    repaint.request_repaint();
+                });
+                let caption = export::caption(c, t, &share_url(&session.link(true)));
+                let name = export::file_name(c, t, "plots", "png");
+                self.png = Some(PendingPng { shot, caption, name, frames: 0 });
+            }
+        }
+    }
+
+    fn finish_png(&mut self, ctx: &egui::Context, notices: &mut Notices) {
+        let Some(p) = self.png.as_mut() else { return };
+        let image = p.shot.lock().ok().and_then(|mut s| s.take());
+        let Some(image) = image else {
+            p.frames += 1;
+            if p.frames > PNG_WAIT_FRAMES {
+                self.png = None;
+                say(notices, "Export failed: no screenshot came back from the graphics backend", true);
+            } else {
+                ctx.request_repaint();
+            }
+            return;
+        };
+        let Some(p) = self.png.take() else { return };
+        let crop = self.plots_rect.map(|r| r * ctx.pixels_per_point());
+        let outcome = png_bytes(&image, crop, &p.caption)
+            .and_then(|bytes| files::save(&self.folder, &p.name, "image/png", &bytes));
+        report(notices, outcome, "the plots, captioned");
+    }
+}
+
+/// Tells where an export went, or why it failed.
+fn report(notices: &mut Notices, outcome: Result<String, String>, what: &str) {
+    match outcome {
+        Ok(place) => say(notices, format!("Saved {place} ({what})."), false),
+        Err(e) => say(notices, format!("Export failed: {e}"), true),
+    }
+}
+
+/// The page's start-up link (its fragment), if it has one (web); natively none.
+pub fn start_link() -> Option<String> {
+    #[cfg(target_arch = "wasm32")]
+    {
+        let hash = web::hash();
+        if crate::link::has_link(&hash) {
+            return Some(hash);
+        }
+    }
+    None
+}

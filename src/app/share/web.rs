@@ -1,0 +1,144 @@
+//! The page's side of the share menu (wasm32 only): the address bar, downloads and the file
+//! picker.
+
+use wasm_bindgen::JsCast as _;
+use wasm_bindgen::prelude::*;
+
+use super::Inbox;
+use crate::app::Edits;
+use crate::link;
+use crate::session::Session;
+
+fn js(e: JsValue) -> String {
+    e.as_string().unwrap_or_else(|| format!("{e:?}"))
+}
+
+/// The page's address without its fragment.
+pub fn page_address() -> Option<String> {
+    let href = web_sys::window()?.location().href().ok()?;
+    Some(href.split('#').next().unwrap_or(&href).to_string())
+}
+
+/// The page's fragment, `#` included (empty if none).
+pub fn hash() -> String {
+    web_sys::window().and_then(|w| w.location().hash().ok()).unwrap_or_default()
+}
+
+/// Replaces the page's fragment without a new history entry (no reload, no `hashchange`).
+pub fn replace_hash(fragment: &str) -> Result<(), String> {
+    let window = web_sys::window().ok_or("no window")?;
+    let history = window.history().map_err(js)?;
+    history.replace_state_with_url(&JsValue::NULL, "", Some(&format!("#{fragment}"))).map_err(js)
+}
+
+pub fn download(name: &str, mime: &str, bytes: &[u8]) -> Result<(), String> {
+    let window = web_sys::window().ok_or("no window")?;
+    let document = window.document().ok_or("no document")?;
+    let parts = js_sys::Array::of1(&js_sys::Uint8Array::from(bytes));
+    let options = web_sys::BlobPropertyBag::new();
+    options.set_type(mime);
+    let blob = web_sys::Blob::new_with_u8_array_sequence_and_options(&parts, &options).map_err(js)?;
+    let url = web_sys::Url::create_object_url_with_blob(&blob).map_err(js)?;
+    let a: web_sys::HtmlAnchorElement =
+        document.create_element("a").map_err(js)?.dyn_into().map_err(|_| "not an anchor")?;
+    a.set_href(&url);
+    a.set_download(name);
+    a.click();
+    // Revoked a minute later: the download has long started by then.
+    let revoke = Closure::once_into_js(move || {
+        let _ = web_sys::Url::revoke_object_url(&url);
+    });
+    let _ = window.set_timeout_with_callback_and_timeout_and_arguments_0(revoke.unchecked_ref(), 60_000);
+    Ok(())
+}
+
+/// Opens the browser's file picker; the chosen file's text arrives in `inbox`.
+pub fn pick_file(inbox: Inbox, ctx: egui::Context) -> Result<(), String> {
+    let document = web_sys::window().and_then(|w| w.document()).ok_or("no document")?;
+    let input: web_sys::HtmlInputElement =
+        document.create_element("input").map_err(js)?.dyn_into().map_err(|_| "not an input")?;
+    input.set_type("file");
+    input.set_accept(".toml,text/plain,application/toml");
+    let chosen = input.clone();
+    let on_change = Closure::once_into_js(move || {
+        let Some(file) = chosen.files().and_then(|f| f.get(0)) else { return };
+        let name = file.name();
+        let max = crate::sim::scenario::file::MAX_FILE_BYTES;
+        if file.size() > max as f64 {
+            inbox.borrow_mut().push((name, Err(format!("larger than {max} bytes"))));
+            ctx.request_repaint();
+            return;
+        }
+        wasm_bindgen_futures::spawn_local(async move {
+            let text = wasm_bindgen_futures::JsFuture::from(file.text())
+                .await
+                .map_err(js)
+                .and_then(|t| t.as_string().ok_or_else(|| "not text".to_string()));
+            inbox.borrow_mut().push((name, text));
+            ctx.request_repaint();
+        });
+    });
+    input.set_onchange(Some(on_change.unchecked_ref()));
+    input.click();
+    Ok(())
+}
+
+/// Keeps the address bar's fragment in step with the scenario (web): a link typed into the
+/// address bar of the open page is opened; an edit, a preset or a new speed replaces the
+/// fragment (`history.replaceState`: no new history entry, and nothing is written while nothing
+/// changes). A refused link stays in the address bar until the user changes something, so that
+/// it can be looked at and fixed.
+#[derive(Default)]
+pub struct UrlSync {
+    /// The fragment last read from or written to the address bar (`None` before the first frame).
+    seen: Option<String>,
+    /// The session's link when the address bar was last read or written.
+    base: String,
+    /// The configuration and speed the fragment was last computed for.
+    config: Option<crate::sim::ScenarioConfig>,
+    speed: f64,
+}
+
+impl UrlSync {
+    pub fn frame(&mut self, session: &mut Session, edits: &mut Edits) {
+        let hash = hash();
+        if self.seen.as_deref() != Some(hash.as_str()) {
+            // The page's first frame (the start-up link was opened by the app already), or the user
+            // typed a new link into the address bar.
+            if self.seen.is_some() && link::has_link(&hash) {
+                session.open_link(&hash);
+                edits.clear();
+            }
+            self.seen = Some(hash.clone());
+            self.remember(session);
+            self.base = session.link(false);
+            if !link::has_link(&hash) {
+                let base = self.base.clone();
+                self.write(&base);
+            }
+            return;
+        }
+        let changed = self.config.as_ref() != Some(session.sim().config()) || self.speed != session.speed();
+        if !changed {
+            return;
+        }
+        self.remember(session);
+        let fragment = session.link(false);
+        if fragment != self.base {
+            self.write(&fragment);
+            self.base = fragment;
+        }
+    }
+
+    fn remember(&mut self, session: &Session) {
+        self.config = Some(session.sim().config().clone());
+        self.speed = session.speed();
+    }
+
+    fn write(&mut self, fragment: &str) {
+        match replace_hash(fragment) {
+            Ok(()) => self.seen = Some(hash()),
+            Err(e) => log::warn!("cannot update the address bar: {e}"),
+        }
+    }
+}

@@ -1,0 +1,74 @@
+//! The teacher's workflow through `window.dpLab`: share links, exports, imports, and what the
+//! app's last frame laid out. An export is a request that the session holds and the app carries
+//! out at its next frame (a PNG needs the frame's screenshot); the API builds no GUI type.
+
+use wasm_bindgen::prelude::*;
+
+use super::DpLab;
+use super::args::{done, short, text_arg, tidy};
+use crate::export::ExportKind;
+
+#[wasm_bindgen]
+impl DpLab {
+    /// The share link of the current scenario: the page's address and `#fragment` (only the keys
+    /// that differ from the preset, and the speed when it is not 1×); with `true`, also `t=`.
+    pub fn link(&self, with_time: JsValue) -> String {
+        let with_time = with_time.as_bool().unwrap_or(false);
+        let out = self.with(|s| s.link(with_time));
+        match out {
+            Ok(fragment) => {
+                let base = web_sys::window()
+                    .and_then(|w| w.location().href().ok())
+                    .map(|h| h.split('#').next().unwrap_or_default().to_string())
+                    .unwrap_or_default();
+                format!("{base}#{fragment}")
+            }
+            Err(e) => e,
+        }
+    }
+
+    /// Opens a share link (a whole URL, `#fragment` or a bare fragment) in the running page;
+    /// returns "" or the notice (the link's preset is then open as it is).
+    pub fn open(&self, text: JsValue) -> String {
+        let text = match text_arg(&text, "open", "link") {
+            Ok(t) => t,
+            Err(e) => return e,
+        };
+        let out = self.with(|s| s.open_link(&text));
+        tidy(out.unwrap_or_else(|e| e), &[&text])
+    }
+
+    /// Asks the app to export as its Share menu does (`csv` the plotted window, `csv_all`, `toml`,
+    /// `png`): the browser downloads the file at the next frame. Returns "" or the error.
+    pub fn export(&self, kind: JsValue) -> String {
+        let name = match text_arg(&kind, "export", "kind") {
+            Ok(k) => k,
+            Err(e) => return e,
+        };
+        let Some(kind) = ExportKind::parse(&name) else {
+            return format!(
+                "error: export: kind must be one of {}, got {:?}",
+                ExportKind::NAMES.join(", "),
+                short(&name)
+            );
+        };
+        done(self.with(|s| s.request_export(kind)), &[])
+    }
+
+    /// What the app's last frame laid out, as JSON: `{layout: "wide" | "landscape" | "portrait",
+    /// window, run_button: [x, y, w, h], plots: [x, y, w, h]}` in CSS px (the tablet checks).
+    #[cfg(feature = "gui")]
+    pub fn layout(&self) -> String {
+        crate::app::layout_report::report_json()
+    }
+
+    /// Imports a TOML scenario (as exported, or partial over paper1) and restarts on it; returns
+    /// "" or the error naming the key and line.
+    pub fn import_toml(&self, text: JsValue) -> String {
+        let text = match text_arg(&text, "import_toml", "text") {
+            Ok(t) => t,
+            Err(e) => return e,
+        };
+        done(self.with(|s| s.import_toml(&text)), &[])
+    }
+}

@@ -1,0 +1,33 @@
+//! The kittest harness of the GUI tests (`gui`, `teacher`): the app at 1280×800 over a session,
+//! with frames of a fixed wall time, and frames stepped one by one.
+
+use std::cell::RefCell;
+use std::rc::Rc;
+
+use dp_lab::app::{DpLabApp, SharedSession};
+use dp_lab::session::Session;
+use egui_kittest::Harness;
+
+/// Wall time of one harness frame \[s\]: at 1× and dt = 0.05 s, 5 steps a frame.
+pub const FRAME_DT: f32 = 0.25;
+
+/// The app over `session` in a window of `size` points.
+pub fn harness_sized(session: Session, size: [f32; 2]) -> Harness<'static, DpLabApp> {
+    let shared: SharedSession = Rc::new(RefCell::new(session));
+    Harness::builder()
+        .with_size(size)
+        .with_step_dt(FRAME_DT)
+        .build_eframe(move |cc| DpLabApp::from_session(cc, shared))
+}
+
+/// The app over `session` in a 1280×800 window.
+pub fn harness_on(session: Session) -> Harness<'static, DpLabApp> {
+    harness_sized(session, [1280.0, 800.0])
+}
+
+/// `n` frames.
+pub fn steps(h: &mut Harness<'_, DpLabApp>, n: usize) {
+    for _ in 0..n {
+        h.step();
+    }
+}
