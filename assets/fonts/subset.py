@@ -13,7 +13,7 @@ import), plus every non-ASCII character of a string or char literal in src/ and
 crates/dp-lab-core/src (so that a new label's symbol is not forgotten; tests/native/fonts.rs checks
 that each is drawn) and what egui's own widgets draw (EGUI); in Hack, ASCII and, of those literal
 and egui characters, what Ubuntu Light lacks (Hack's arrows, operators and shapes beyond them were
-41 KB of the fonts' 120 KB and 23 KB of the page's gzip size, issue 12). With the OpenType features
+41 KB of the fonts' 120 KB and 23 KB of the page's gzip size). With the OpenType features
 a shaper applies by itself, without the TrueType hinting programs (egui still hints, with skrifa's
 autohinter).
 
