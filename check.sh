@@ -67,12 +67,13 @@ not_run() {
   return 1
 }
 
-# CI reports only the tail of this output: a failed step's last lines (where cargo, web/e2e.mjs
-# and scripts/window-check.sh say what failed) are repeated after the summary, beside the verdict.
+# CI reports only the tail of this output: a failed step's last lines (where cargo, the browser
+# suite's summary of its failed tests and scripts/window-check.sh say what failed) are repeated
+# after the summary, beside the verdict.
 failed_tail() {
   echo
   echo "${bold}last lines of target/ci/$1.log:${reset}"
-  tail -n 15 "target/ci/$1.log" | cut -c 1-400 | sed 's/^/  | /'
+  tail -n 30 "target/ci/$1.log" | cut -c 1-400 | sed 's/^/  | /'
   echo
 }
 
@@ -162,7 +163,10 @@ step_wait() {
 
 # --- the checks that need more than a shell line -----------------------------------------------
 
-# The .wasm that trunk built, raw and gzip -9 (what a server would send).
+# The .wasm that trunk built, raw and gzip -9 (what a server would send). Above WASM_GZ_MAX bytes
+# gzip -9 the step fails: the page's size is what a first visit on a slow link waits for, and
+# each feature's share of it is measured before it lands (docs/PERFORMANCE.md).
+WASM_GZ_MAX=1200000
 wasm_size() {
   local wasm js
   wasm="$(ls dist/*_bg.wasm 2>/dev/null | head -n 1)"
@@ -177,6 +181,11 @@ wasm_size() {
     'BEGIN { printf "wasm size: %s %d bytes (%.2f MiB) raw, %d bytes (%.2f MiB) gzip -9\n", f, r, r / 1048576, g, g / 1048576 }'
   printf 'js glue:   %s %d bytes raw, %d bytes gzip -9\n' "$js" "$jsraw" "$jsgz"
   printf 'wasm\t%d\t%d\n' "$raw" "$gz" >target/ci/wasm-size.tsv
+  if [ "$gz" -gt "$WASM_GZ_MAX" ]; then
+    echo "the page's .wasm is $gz bytes gzip -9, above the limit of $WASM_GZ_MAX bytes (WASM_GZ_MAX in check.sh)"
+    return 1
+  fi
+  echo "within the limit of $WASM_GZ_MAX bytes gzip -9 ($((WASM_GZ_MAX - gz)) bytes to spare)"
 }
 
 trunk_build() {
@@ -225,7 +234,7 @@ step install "install missing system packages, rustup parts, node packages (idem
   scripts/install-tools.sh --system
 # The cargo-installed tools (wasm-bindgen-cli, wasm-pack, trunk: ~15 min of compiling on a fresh
 # machine) are needed only from the wasm steps on: they build beside fmt … cli-paper2 and are
-# waited for before the wasm steps (the cold run's figures: README, Performance).
+# waited for before the wasm steps (the cold run's figures: docs/PERFORMANCE.md).
 if [ "$QUICK" != 1 ]; then
   step_bg install-cargo "build missing cargo tools (wasm-bindgen-cli, wasm-pack, trunk; idempotent)" \
     scripts/install-tools.sh --cargo-tools
@@ -238,7 +247,7 @@ step clippy-wasm-tests "clippy, wasm32 test files (no gui), -D warnings" \
   cargo clippy --target wasm32-unknown-unknown --no-default-features --tests -- -D warnings
 # With the example, cargo resolves the dev-dependencies' features too (egui_kittest turns on
 # egui's accesskit), as the clippy step did: the doc step reuses clippy's checked dependencies
-# instead of checking 65 crates again (9 s against 83 s after a cold clippy; README, Performance).
+# instead of checking 65 crates again (9 s against 83 s after a cold clippy; docs/PERFORMANCE.md).
 # The `dp-lab` binary is left out, as plain `cargo doc` leaves it out: its docs would overwrite
 # the library's (the same name), and each run would document both again (11 s instead of 0.5 s).
 step doc "cargo doc --no-deps (library, dp-sim, example), warnings denied (broken intra-doc links fail)" \
@@ -265,14 +274,15 @@ step wasm-chrome "wasm-pack test --headless --chrome (tests/wasm_api.rs, wasm_co
   wasm-pack test --headless --chrome -- --no-default-features --test 'wasm_*'
 step wasm-node "wasm-pack test --node (tests/wasm_node.rs)" \
   wasm-pack test --node -- --no-default-features --test 'wasm_*'
-step trunk "trunk build --release (dist/) and the size of the .wasm" trunk_build
+step trunk "trunk build --release (dist/); the .wasm at most 1 200 000 bytes gzip -9" trunk_build
 # The memory soaks are shorter here than when the scripts run alone (60 s in the page, 30 s in
-# the window, instead of 180 s and 60 s): the history ring is full after 3–4 s of wall time at
-# maximum speed, so a minute of steady state still shows any growth, and a warm run stays short.
+# the window, instead of 180 s and 60 s): both wait for the history ring to be full (3–4 s of
+# wall time at maximum speed on an idle machine, longer on a busy one) before their samples
+# count, so a minute of steady state still shows any growth, and a warm run stays short.
 # E2E_SOAK_S=180 WINDOW_CHECK_SOAK_S=60 ./check.sh soaks as long as before.
-# The two run side by side (step_bg): neither checks a timing, and their outputs are printed
-# whole, one after the other, when both are done.
-step_bg e2e "browser end-to-end check of the page (web/run-e2e.sh)" \
+# The two run side by side (step_bg): neither checks a timing, each waits for states with
+# deadlines, and their outputs are printed whole, one after the other, when both are done.
+step_bg e2e "browser suite of the page (web/run-e2e.sh: Playwright Test, web/tests/)" \
   env E2E_SKIP_BUILD=1 E2E_SOAK_S="${E2E_SOAK_S:-60}" web/run-e2e.sh
 step_bg window "native window under Xvfb (scripts/window-check.sh)" \
   env WINDOW_CHECK_SOAK_S="${WINDOW_CHECK_SOAK_S:-30}" scripts/window-check.sh

@@ -8,13 +8,14 @@
 #   cargo install:   wasm-bindgen-cli 0.2.130 (must equal Cargo.toml's `wasm-bindgen = "=0.2.130"`,
 #                    else trunk and wasm-pack fetch or build another), wasm-pack 0.15.1,
 #                    trunk 0.21.14 (0.22 needs a newer rustc than 1.95)
-#   npm:             web/node_modules from web/package-lock.json (playwright-core, no browser
-#                    download: Playwright drives Debian's /usr/bin/chromium; binaryen 132, whose
+#   npm:             web/node_modules from web/package-lock.json (@playwright/test and
+#                    playwright-core, no browser download: Playwright drives Debian's
+#                    /usr/bin/chromium; pngjs for the suite's pictures; binaryen 132, whose
 #                    wasm-opt trunk runs on the page through scripts/bin/wasm-opt)
 #
 # Cold, on 2 cores, the cargo installs took 11 min alone with the crate sources already
-# downloaded (wasm-bindgen-cli 2m39, wasm-pack 1m41, trunk 6m54; an earlier session), and 16m24s
-# with the downloads, beside ./check.sh's native steps (README, Performance). Set
+# downloaded (wasm-bindgen-cli 2m39, wasm-pack 1m41, trunk 6m54), and 16m24s
+# with the downloads, beside ./check.sh's native steps (docs/PERFORMANCE.md). Set
 # INSTALL_TOOLS_DRY_RUN=1 to print what would be done and do nothing.
 #
 #   scripts/install-tools.sh                 everything
@@ -40,6 +41,7 @@ WASM_BINDGEN_VERSION=0.2.130
 TRUNK_VERSION=0.21.14
 WASM_PACK_VERSION=0.15.1
 PLAYWRIGHT_VERSION=1.64.1
+PNGJS_VERSION=7.0.0
 # wasm-opt for the page (scripts/bin/wasm-opt; Debian's binaryen 108 is too old for rustc 1.95).
 BINARYEN_VERSION=132.0.0
 
@@ -105,10 +107,13 @@ done
 node_version() {
   node -p "try { require('./web/node_modules/$1/package.json').version } catch (e) { '' }" 2>/dev/null || true
 }
-if [ "$(node_version playwright-core)" = "$PLAYWRIGHT_VERSION" ] && [ "$(node_version binaryen)" = "$BINARYEN_VERSION" ]; then
-  say "playwright-core $PLAYWRIGHT_VERSION and binaryen $BINARYEN_VERSION present (web/node_modules)"
+if [ "$(node_version playwright-core)" = "$PLAYWRIGHT_VERSION" ] &&
+  [ "$(node_version @playwright/test)" = "$PLAYWRIGHT_VERSION" ] &&
+  [ "$(node_version pngjs)" = "$PNGJS_VERSION" ] &&
+  [ "$(node_version binaryen)" = "$BINARYEN_VERSION" ]; then
+  say "@playwright/test $PLAYWRIGHT_VERSION, pngjs $PNGJS_VERSION and binaryen $BINARYEN_VERSION present (web/node_modules)"
 else
-  say "installing web/node_modules (playwright-core $PLAYWRIGHT_VERSION, no browser download; binaryen $BINARYEN_VERSION)"
+  say "installing web/node_modules (@playwright/test $PLAYWRIGHT_VERSION, no browser download; pngjs $PNGJS_VERSION; binaryen $BINARYEN_VERSION)"
   if [ "$DRY_RUN" != 1 ]; then
     (cd web && PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm ci --no-audit --no-fund --loglevel=error)
   fi
@@ -122,7 +127,7 @@ install_cargo_tools() {
 # One shared target directory lets the three installs reuse their common crates (serde, tokio,
 # clap, walrus, …), and the release profile is overridden for them only (cargo's environment
 # config beats each package's own [profile.release]): no LTO, 16 codegen units, opt-level 1, no
-# debug info. Measured cold on 2 cores: see README "Performance". The directory is removed after.
+# debug info. Measured cold on 2 cores: see docs/PERFORMANCE.md. The directory is removed after.
 TOOLS_TARGET="${TMPDIR:-/tmp}/dp-lab-tools-target"
 cargo_install() {
   run env CARGO_TARGET_DIR="$TOOLS_TARGET" \

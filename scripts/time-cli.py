@@ -4,7 +4,7 @@
     scripts/time-cli.py 10 target/release/dp-sim run --scenario paper1 --csv target/out.csv
     scripts/time-cli.py 10 target/release/dp-sim run --scenario paper1 --summary target/s.json
 
-What README "Performance" reports for the CLI (issue 12). Not a test: nothing here passes or fails.
+What docs/PERFORMANCE.md reports for the CLI. Not a test: nothing here passes or fails.
 """
 import statistics
 import subprocess

@@ -1,7 +1,7 @@
 // The core's speed in the page, warmed: loads the page at URL in headless Chromium, pauses the app,
 // and times RUNS stand-alone paper1 runs (`new DpLab(); lab.step(20000)`, the exports trunk puts on
 // window.wasmBindings). Prints each run's ms, the first run's steps/s and the median of the others.
-// A measurement, not a check (README, Performance):
+// A measurement, not a check (docs/PERFORMANCE.md):
 //
 //   python3 web/serve.py dist 0 --port-file /tmp/port & node web/bench.mjs http://127.0.0.1:$(cat /tmp/port)/ 40
 import { chromium } from 'playwright-core';

@@ -1,4 +1,4 @@
-// The headless Chromium that the browser check (e2e.mjs) and the page bench (bench.mjs) launch:
+// The headless Chromium that the browser suite (playwright.config.mjs) and the page bench (bench.mjs) launch:
 // Debian's, software WebGL (this machine has no GPU), none of Chromium's background networking
 // (the closed network refuses it).
 export const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';

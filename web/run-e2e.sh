@@ -1,17 +1,22 @@
 #!/usr/bin/env bash
-# Browser end-to-end check: builds the page (trunk build --release), serves dist/ on a free
-# 127.0.0.1 port, runs web/e2e.mjs in headless Chromium, stops the server. Exit code = result.
+# The browser suite (web/tests/*.spec.mjs, Playwright Test on Debian's headless Chromium): builds
+# the page (web/build.sh), writes the core's bounds for the fuzz (web/out/bounds.json, from
+# `dp-sim bounds --json`), and runs the suite, which serves dist/ on a free 127.0.0.1 port
+# (web/tests/global-setup.mjs). Exit code = result; the last lines name every failed test.
 #
-#   web/run-e2e.sh                      build + check
-#   E2E_SKIP_BUILD=1 web/run-e2e.sh     check the dist/ that is there (check.sh builds it just before)
-#   UPDATE_SCREENSHOTS=1 web/run-e2e.sh also write assets/screenshot-web.png
+#   web/run-e2e.sh                      build + suite
+#   E2E_SKIP_BUILD=1 web/run-e2e.sh     the suite on the dist/ that is there (check.sh builds it just before)
+#   E2E_SOAK_S=60 web/run-e2e.sh        a soak of 60 s of wall time (default 180; 0 skips it)
+#   E2E_WORKERS=1 web/run-e2e.sh        one browser at a time (default 2)
+#   UPDATE_SCREENSHOTS=1 web/run-e2e.sh also write the README's pictures in assets/
+#   web/run-e2e.sh fuzz tablet          only the spec files whose names match (Playwright's filter)
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
 say() { printf '\033[1m[run-e2e]\033[0m %s\n' "$*" >&2; }
 
-if [ ! -d web/node_modules/playwright-core ] || ! command -v trunk >/dev/null 2>&1; then
-  scripts/install-tools.sh
+if [ ! -d web/node_modules/@playwright/test ] || [ ! -d web/node_modules/pngjs ]; then
+  scripts/install-tools.sh --system
 fi
 
 if [ "${E2E_SKIP_BUILD:-0}" != 1 ]; then
@@ -20,26 +25,18 @@ if [ "${E2E_SKIP_BUILD:-0}" != 1 ]; then
 fi
 [ -f dist/index.html ] || { say "dist/index.html is missing: run web/build.sh"; exit 1; }
 
+# The fuzz judges accepted values against the core's own bounds. dp-sim is the binary that
+# check.sh's test step builds for the CLI tests (the test profile); a plain `cargo build` would
+# compile every dependency a second time in the dev profile.
 mkdir -p web/out
-port_file="$(mktemp -u /tmp/dp-lab-e2e-port.XXXXXX)"
-python3 web/serve.py dist 0 --quiet --port-file "$port_file" >web/out/server.log 2>&1 &
-server_pid=$!
-cleanup() {
-  kill "$server_pid" 2>/dev/null || true
-  wait "$server_pid" 2>/dev/null || true
-  rm -f "$port_file"
-}
-trap cleanup EXIT
+dp_sim="${CARGO_TARGET_DIR:-target}/debug/dp-sim"
+if ! "$dp_sim" bounds --json >web/out/bounds.json 2>web/out/bounds.err; then
+  say "$dp_sim bounds --json failed ($(head -c 300 web/out/bounds.err)): building it (cargo test --no-run --test native)"
+  cargo test --no-run --test native
+  "$dp_sim" bounds --json >web/out/bounds.json || { say "\`dp-sim bounds --json\` failed: the fuzz needs the core's bounds"; exit 1; }
+fi
+say "the core's bounds: web/out/bounds.json ($(wc -c <web/out/bounds.json) bytes)"
 
-for _ in $(seq 100); do
-  [ -s "$port_file" ] && break
-  kill -0 "$server_pid" 2>/dev/null || { cat web/out/server.log >&2; say "the server did not start"; exit 1; }
-  sleep 0.1
-done
-[ -s "$port_file" ] || { say "the server did not report its port in 10 s"; exit 1; }
-port="$(cat "$port_file")"
-say "serving dist/ on http://127.0.0.1:$port/ (pid $server_pid)"
-
-status=0
-node web/e2e.mjs "http://127.0.0.1:$port/" || status=$?
-exit "$status"
+say "Playwright Test, $(node -p "require('./web/node_modules/@playwright/test/package.json').version"), on ${CHROMIUM:-/usr/bin/chromium}; soak ${E2E_SOAK_S:-180} s"
+cd web
+exec node node_modules/@playwright/test/cli.js test --config playwright.config.mjs "$@"

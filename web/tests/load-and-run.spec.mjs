@@ -1,0 +1,172 @@
+// Load and run: the page loads cleanly and starts running; at 100× paper1 reaches its dynamical
+// phase; with the corrector off the wave-frequency thrust gets through (the paper's claim); the
+// sea switches to JONSWAP and back; bad calls are refused and the page stays alive.
+import { test, expect, openLab, measure, imageStats, writeOut, cut, LOAD_MS } from './lab.mjs';
+
+test.describe.configure({ mode: 'serial' });
+
+let lab;
+let tNavigation;
+test.beforeAll(async ({ browser, served }) => {
+  lab = await openLab(browser, served, { ready: false });
+  tNavigation = Date.now();
+  await lab.page.goto(served, { waitUntil: 'load', timeout: LOAD_MS });
+});
+test.afterAll(async () => lab?.close());
+
+test('window.dpLab appears and the loading message goes away', async () => {
+  await lab.waitFor(() => typeof window.dpLab === 'object' && window.dpLab !== null, null, 'window.dpLab', LOAD_MS);
+  measure('load_s', (Date.now() - tNavigation) / 1000);
+  await lab.waitFor(() => !document.getElementById('loading_text'), null, 'the loading message is removed', LOAD_MS);
+});
+
+test('the first frame is drawn (performance.mark dp-lab-first-frame)', async () => {
+  // src/app/mod.rs marks the end of the first frame's ui(); startTime counts from the navigation.
+  await lab.waitFor(() => performance.getEntriesByName('dp-lab-first-frame').length > 0, null, 'the first-frame mark', LOAD_MS);
+  measure('first_frame_s', await lab.page.evaluate(() => performance.getEntriesByName('dp-lab-first-frame')[0].startTime / 1000));
+});
+
+test('the error overlay #dp_fault is in the page and hidden', async () => {
+  const ov = await lab.overlay();
+  expect(ov, JSON.stringify(ov)).toMatchObject({ exists: true, visible: false });
+});
+
+test('the app starts on paper1, running at 1×', async () => {
+  // A fresh browser profile: the default UI state runs at 1× (a paused start is a failure).
+  const s = await lab.state();
+  const seen = `scenario ${s.scenario}, running ${s.running}, speed ${s.speed}, error ${s.error}`;
+  expect(s.scenario, seen).toBe('paper1');
+  expect(s.running === true && s.speed === 1 && !s.error, seen).toBe(true);
+});
+
+test('at start the app is alive: t advances and the plots are redrawn', async () => {
+  const alive = await lab.expectAlive('at start, 1×');
+  measure('t_advance', alive.t);
+  measure('start_changed_pixels', alive.changed);
+  // Animation frames per second over one second of the page's clock: a figure, not a condition.
+  measure(
+    'raf_per_s',
+    await lab.page.evaluate(
+      () =>
+        new Promise((resolve) => {
+          let n = 0;
+          const t0 = performance.now();
+          const tick = () => {
+            n += 1;
+            if (performance.now() - t0 < 1000) requestAnimationFrame(tick);
+            else resolve(Number((n / ((performance.now() - t0) / 1000)).toFixed(1)));
+          };
+          requestAnimationFrame(tick);
+        }),
+    ),
+  );
+});
+
+test('stand-alone paper1 runs (window.wasmBindings.DpLab) take 20 000 steps each to t = 1000 s', async () => {
+  // The core's speed in this browser on stand-alone instances (reported, never checked). The app is
+  // paused meanwhile so that its frames are not drawn between the runs. The first run is partly
+  // in V8's baseline compiler; the figure to compare with native is the median of the others.
+  const bench = await lab.page.evaluate((runs) => {
+    const B = window.wasmBindings;
+    if (!B || typeof B.DpLab !== 'function') return null;
+    window.dpLab.speed(0);
+    const out = [];
+    for (let i = 0; i < runs; i++) {
+      const one = new B.DpLab();
+      const t0 = performance.now();
+      const n = one.step(20000);
+      const ms = performance.now() - t0;
+      const st = JSON.parse(one.state());
+      one.free();
+      out.push({ steps: n, ms, t: st.t, error: st.error });
+    }
+    window.dpLab.speed(1);
+    return out;
+  }, 7);
+  expect(bench, 'window.wasmBindings.DpLab is a function').not.toBeNull();
+  const rate = (r) => (r.steps / r.ms) * 1000;
+  const warm = bench.slice(1).map(rate).sort((a, b) => a - b);
+  measure('wasm_run_ms', bench.map((r) => Number(r.ms.toFixed(1))));
+  measure('wasm_steps_per_s_first', Math.round(rate(bench[0])));
+  measure('wasm_steps_per_s', Math.round(warm[Math.floor(warm.length / 2)]));
+  for (const r of bench) expect(r.steps === 20000 && Math.abs(r.t - 1000) < 1e-6 && !r.error, JSON.stringify(r)).toBe(true);
+});
+
+let on;
+test('at 100× paper1 reaches its dynamical phase (t > 320 s)', async () => {
+  expect(await lab.call('speed', 100)).toBe('');
+  const t0 = Date.now();
+  await lab.waitState((s) => s.t > 320, 't > 320 s at 100×', 10 * 60_000);
+  expect(await lab.call('speed', 0), 'dpLab.speed(0) pauses').toBe('');
+  measure('wall_s_to_320', (Date.now() - t0) / 1000);
+  // One slow frame at 100× advances tens of seconds, so the run stops somewhere past 320 s.
+  // paper1's set-point steps at 500 s, and the PD law answers it for about 100 s: the fit over
+  // the last four wave periods is the wave's response again only from about 650 s. When the
+  // 70 s of the next test would reach 500 s, or the run stopped before 650 s, it is first
+  // stepped (deterministically) to 650 s.
+  const tPaused = (await lab.state()).t;
+  if (tPaused + 70 >= 500 && tPaused < 650) await lab.call('step', Math.ceil((650 - tPaused) / 0.05));
+  on = await lab.state();
+  const seen = `t ${on.t}, mode ${on.mode}, running ${on.running}, ω̂ ${on.omega_hat}, ω ${on.omega}, wave_thrust_amp ${JSON.stringify(on.wave_thrust_amp)}`;
+  expect(on.running, seen).toBe(false);
+  expect(on.mode, seen).toBe('dynamical');
+  expect(Array.isArray(on.wave_thrust_amp), seen).toBe(true);
+  measure('dynamical', { t: on.t, omega_hat: on.omega_hat, wave_thrust_amp: on.wave_thrust_amp });
+  writeOut('web-dynamical.png', await lab.page.screenshot({ type: 'png' }));
+});
+
+test('with the corrector off for 70 s the wave-frequency thrust in surge and yaw grows > 100×', async () => {
+  const r = await lab.call('set', 'corrector.mode', 'off');
+  expect(r, "dpLab.set('corrector.mode', 'off')").toBe('');
+  const tOff = (await lab.state()).t;
+  // Exactly 70 s (≈ 5 wave periods of 13.8 s; the amplitude is fitted over the last 4), stepped
+  // while paused: at a speed the run could overshoot into the next event.
+  expect(await lab.call('step', 1400)).toBe(1400);
+  const off = await lab.state();
+  expect(off.mode, `mode at t = ${off.t} s, ${off.t - tOff} s after the switch`).toBe('off');
+  const ratio = off.wave_thrust_amp.map((a, i) => a / on.wave_thrust_amp[i]);
+  measure('wave_thrust_ratio_off_on', ratio.map((x) => Number(x.toFixed(1))));
+  const seen = `${JSON.stringify(on.wave_thrust_amp)} → ${JSON.stringify(off.wave_thrust_amp)}`;
+  expect(ratio[0], `X (surge) ${seen}`).toBeGreaterThan(100);
+  expect(ratio[2], `N (yaw) ${seen}`).toBeGreaterThan(100);
+});
+
+test('a screenshot of the page is not blank', async () => {
+  const shot = await lab.page.screenshot({ type: 'png' });
+  writeOut('web.png', shot, 'screenshot-web.png');
+  const st = imageStats(shot);
+  measure('screenshot', { size: `${st.width}x${st.height}`, colours: st.colours, std: Number(st.std.toFixed(1)) });
+  expect(st.colours, JSON.stringify(st)).toBeGreaterThanOrEqual(64);
+  expect(st.std, JSON.stringify(st)).toBeGreaterThanOrEqual(8);
+});
+
+test('the sea switches to JONSWAP and back while running, without a restart', async () => {
+  const before = await lab.state();
+  expect(await lab.call('set', 'wave.spectrum', 'jonswap')).toBe('');
+  await lab.call('step', 400);
+  const irregular = await lab.state();
+  const seen = `spectrum ${irregular.spectrum}, t ${before.t} → ${irregular.t}, error ${irregular.error}`;
+  expect(irregular.spectrum === 'jonswap' && irregular.t > before.t && irregular.error === null, seen).toBe(true);
+  const aw = irregular.sample.eta_w_x / JSON.parse(await lab.call('get', 'wave.amplitude'))[0];
+  expect(Number.isFinite(aw), `η_w,x/A = ${aw}`).toBe(true);
+  expect(await lab.call('set', 'wave.spectrum', 'regular')).toBe('');
+  await lab.call('step', 1);
+  expect((await lab.state()).spectrum).toBe('regular');
+});
+
+test('a bad key and a bad value are refused with a message naming them', async () => {
+  const bad = await lab.call('set', 'no.such.key', '1');
+  expect(bad, cut(bad)).toContain('no.such.key');
+  const badValue = await lab.call('set', 'estimator.h', '4.01');
+  expect(badValue, cut(badValue)).toContain('estimator.h');
+});
+
+test('after the bad calls the page resumes at 1× and is alive', async () => {
+  expect(await lab.call('speed', 1)).toBe('');
+  await lab.expectAlive('after the bad calls');
+});
+
+test('no console error, page error or failed request', async () => {
+  expect(lab.errors, lab.errors.slice(0, 10).join('\n')).toEqual([]);
+});
+

@@ -1,0 +1,92 @@
+// Tablets: at 1024×768 and 768×1024 with touch emulation the layout is the compact one, the
+// Run/Pause button is a touch target, a tap pauses and resumes, a touch drag moves the ω slider
+// with the finger, a tap on the map moves the set-point, the plots are redrawn while running
+// (web/out/tablet-*.png).
+import { test, expect, openLab, writeOut, MIN_CHANGED_PIXELS } from './lab.mjs';
+
+for (const [w, h, want] of [[1024, 768, 'landscape'], [768, 1024, 'portrait']]) {
+  test.describe(`${w}×${h} touch`, () => {
+    test.describe.configure({ mode: 'serial' });
+    let T;
+    let lay;
+    test.beforeAll(async ({ browser, served }) => {
+      T = await openLab(browser, served, { contextOptions: { viewport: { width: w, height: h }, hasTouch: true, isMobile: true } });
+    });
+    test.afterAll(async () => T?.close());
+    const layout = async () => JSON.parse(await T.call('layout'));
+
+    test(`the ${want} layout`, async () => {
+      lay = await layout();
+      expect(lay.layout, JSON.stringify(lay)).toBe(want);
+    });
+
+    test('the Run/Pause button is a touch target ≥ 40 px', async () => {
+      const [, , bw, bh] = lay.run_button || [0, 0, 0, 0];
+      expect(bw >= 40 && bh >= 40, `${bw}×${bh}`).toBe(true);
+    });
+
+    test('the plots keep ≥ 500 px of width and ≥ 40 % of the height', async () => {
+      const [, , pw, ph] = lay.plots || [0, 0, 0, 0];
+      expect(pw >= 500 && ph >= 0.4 * h, `${pw}×${ph}`).toBe(true);
+    });
+
+    test('a touch tap on the button pauses, a second resumes', async () => {
+      const [bx, by, bw, bh] = lay.run_button;
+      expect((await T.state()).running, 'running before the tap').toBe(true);
+      await T.page.touchscreen.tap(bx + bw / 2, by + bh / 2);
+      await T.waitState((s) => s.running === false, 'paused after the first tap');
+      await T.page.touchscreen.tap(bx + bw / 2, by + bh / 2);
+      await T.waitState((s) => s.running === true, 'running after the second tap');
+    });
+
+    test('a touch drag of 40 px on the ω slider moves ω with the finger', async () => {
+      const [sx, sy, sw, sh] = (await layout()).omega_slider || [0, 0, 0, 0];
+      // The rail 0.05 … 1.5 rad/s spans the slider's width less a handle radius (egui: height /
+      // 2.5) at each end; the value follows the finger.
+      const radius = sh / 2.5;
+      expect(sw, `the slider's width against its handle radius ${radius}`).toBeGreaterThan(2 * radius);
+      const omega = async () => Number(await T.call('get', 'wave.omega'));
+      const w0 = await omega();
+      const perPx = (1.5 - 0.05) / (sw - 2 * radius);
+      const handle = sx + radius + (w0 - 0.05) / perPx;
+      const DRAG_PX = 40;
+      const at = (px) => Math.min(1.5, w0 + px * perPx);
+      const cdp = await T.context.newCDPSession(T.page);
+      const touch = (type, x) => cdp.send('Input.dispatchTouchEvent', { type, touchPoints: type === 'touchEnd' ? [] : [{ x, y: sy + sh / 2 }] });
+      await touch('touchStart', handle);
+      // Each move is waited for: the app's value reaches the finger's before the next one.
+      for (let k = 1; k <= 8; k++) {
+        const px = (DRAG_PX * k) / 8;
+        await touch('touchMove', handle + px);
+        await T.waitFor((e) => Math.abs(Number(window.dpLab.get('wave.omega')) - e) < 0.02, at(px), `ω follows the finger ${px} px along (${at(px).toFixed(3)} rad/s)`);
+      }
+      await touch('touchEnd', handle + DRAG_PX);
+      const w1 = await omega();
+      expect(w1 > w0 + 0.05 && Math.abs(w1 - at(DRAG_PX)) < 0.02, `${w0} → ${w1} rad/s (${at(DRAG_PX).toFixed(3)} ± 0.02 expected)`).toBe(true);
+    });
+
+    test('a touch tap on the vessel map (its drawer tab first) moves the set-point there', async () => {
+      const vesselTab = ((await layout()).tabs || []).find(([name]) => name.startsWith('tab Vessel'));
+      expect(vesselTab, 'the Vessel tab in dpLab.layout().tabs').toBeTruthy();
+      const [tx, ty, tw, th] = vesselTab[1];
+      await T.page.touchscreen.tap(tx + tw / 2, ty + th / 2);
+      await T.waitFor(() => (JSON.parse(window.dpLab.layout()).map || [0, 0, 0, 0])[2] > 0, null, 'the map is shown');
+      const [mx, my, mw, mh] = (await layout()).map;
+      const sp0 = await T.call('get', 'setpoint');
+      await T.page.touchscreen.tap(mx + mw * 0.75, my + mh * 0.25);
+      await T.waitFor((sp0) => window.dpLab.get('setpoint') !== sp0, sp0, `the set-point moves from ${sp0}`);
+    });
+
+    test('the plots are redrawn while running', async () => {
+      const [px, py, pw, ph] = lay.plots;
+      const clip = { x: px + 5, y: py + 5, width: Math.max(10, pw - 10), height: Math.max(10, ph - 10) };
+      const alive = await T.expectAlive(`${w}×${h}`, clip);
+      expect(alive.changed).toBeGreaterThanOrEqual(MIN_CHANGED_PIXELS);
+      writeOut(`tablet-${w}x${h}.png`, await T.page.screenshot({ type: 'png' }), `screenshot-tablet-${w}x${h}.png`);
+    });
+
+    test('no console error', async () => {
+      expect(T.errors, T.errors.slice(0, 5).join('\n')).toEqual([]);
+    });
+  });
+}

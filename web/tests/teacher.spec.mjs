@@ -1,0 +1,193 @@
+// The teacher's workflow: a share link opens the same set-up in a fresh browser context, the
+// address bar follows an edit without new history entries, a link beats the saved settings, a bad
+// link opens its preset with a notice naming the keys and a working page, a link typed into the
+// address bar of the open page is opened; CSV, TOML and PNG exports arrive as downloads, the TOML
+// imports back, a TOML file dropped on the canvas is imported.
+import fs from 'node:fs';
+import { test, expect, openLab, measure, imageStats, writeOut, cut, STATE_MS } from './lab.mjs';
+
+test.describe.configure({ mode: 'serial' });
+
+const FRAGMENT = 'preset=paper2&wave.omega=0.3&wave.noise=0.2&corrector.mode=fixed&corrector.fixed_omega=0.455&speed=10';
+let base;
+let A;
+let B;
+let C;
+let keysA;
+let link;
+let tomlText;
+
+test.beforeAll(async ({ browser, served }) => {
+  base = served;
+  A = await openLab(browser, `${base}#${FRAGMENT}`);
+});
+test.afterAll(async () => {
+  for (const x of [A, B, C]) await x?.close();
+});
+
+function sameKeys(a, b) {
+  const diff = Object.keys(a).filter((k) => a[k] !== b[k]);
+  return { ok: diff.length === 0 && Object.keys(a).length === Object.keys(b).length, diff: diff.map((k) => `${k}: ${cut(a[k], 40)} vs ${cut(b[k], 40)}`).slice(0, 5).join('; ') };
+}
+
+async function download(lab, kind) {
+  const [dl, answer] = await Promise.all([lab.page.waitForEvent('download', { timeout: STATE_MS }), lab.call('export', kind)]);
+  return { answer, name: dl.suggestedFilename(), bytes: fs.readFileSync(await dl.path()) };
+}
+
+test('a link opens its set-up: paper2 at 10×, running, no notice', async () => {
+  const s = await A.state();
+  expect(s.scenario === 'paper2' && s.speed === 10 && s.notice === '' && s.running, JSON.stringify({ scenario: s.scenario, speed: s.speed, notice: s.notice, running: s.running })).toBe(true);
+  expect(await A.call('get', 'corrector.mode')).toBe('"fixed"');
+  expect(await A.call('get', 'wave.omega')).toBe('0.3');
+});
+
+test('the address bar follows an edit without new history entries', async () => {
+  const hist0 = await A.page.evaluate(() => history.length);
+  expect(await A.call('set', 'estimator.gain', '0.2')).toBe('');
+  await A.waitFor(() => location.hash.includes('estimator.gain=0.2'), null, 'the address bar shows estimator.gain=0.2');
+  const hist1 = await A.page.evaluate(() => history.length);
+  expect(hist1, `history ${hist0} → ${hist1}`).toBe(hist0);
+});
+
+test('dpLab.link() is the page address with the fragment, and short', async () => {
+  link = await A.call('link');
+  measure('link_chars', link.length);
+  expect(link.startsWith(base) && link.includes('#preset=paper2') && link.includes('estimator.gain=0.2'), cut(link, 300)).toBe(true);
+  expect(link.length, cut(link, 300)).toBeLessThan(2000);
+  keysA = await A.allKeys();
+});
+
+test('the link opens the same set-up and state in a fresh browser context', async ({ browser }) => {
+  const sA = await A.state();
+  B = await openLab(browser, link);
+  const same = sameKeys(keysA, await B.allKeys());
+  expect(same.ok, `${Object.keys(keysA).length} keys compared: ${same.diff}`).toBe(true);
+  const sB = await B.state();
+  expect(sB.scenario === sA.scenario && sB.speed === sA.speed && sB.mode === sA.mode && sB.notice === '', JSON.stringify({ scenario: sB.scenario, speed: sB.speed, mode: sB.mode, notice: sB.notice })).toBe(true);
+});
+
+test('the page opened from the link is alive', async () => {
+  await B.expectAlive('the page opened from the link');
+});
+
+test('the app saves its settings (localStorage dp_lab.scenario)', async () => {
+  expect(await B.call('preset', 'paper1')).toBe('');
+  expect(await B.call('set', 'estimator.gain', '0.3')).toBe('');
+  // The app saves every 5 s of its clock.
+  await B.waitFor(() => /^gain = 0\.3$/m.test(localStorage.getItem('dp_lab.scenario') || ''), null, 'the saved settings have gain = 0.3');
+});
+
+async function reload(lab, url) {
+  await lab.page.goto('about:blank');
+  await lab.goto(url);
+}
+
+test('without a link the saved settings are restored, and the address bar shows their link', async () => {
+  await reload(B, base);
+  const s = await B.state();
+  expect(s.scenario).toBe('paper1');
+  expect(await B.call('get', 'estimator.gain')).toBe('0.3');
+  await B.waitFor(() => location.hash.includes('preset=paper1') && location.hash.includes('estimator.gain=0.3'), null, 'the address bar shows the restored settings');
+});
+
+test('a link beats the saved settings', async () => {
+  await reload(B, link);
+  const beats = sameKeys(keysA, await B.allKeys());
+  expect(beats.ok, beats.diff).toBe(true);
+  expect(B.errors, B.errors.slice(0, 5).join('\n')).toEqual([]);
+  await B.close();
+  B = null;
+});
+
+test('a bad link opens its preset as it is, with a notice naming the bad keys', async ({ browser }) => {
+  C = await openLab(browser, `${base}#preset=paper2&wave.omega=99&corrector.mode=sideways`);
+  const s = await C.state();
+  expect(s.scenario === 'paper2' && s.notice.includes('wave.omega') && s.notice.includes('corrector.mode'), `scenario ${s.scenario}, notice “${cut(s.notice, 200)}”`).toBe(true);
+  const keysC = await C.allKeys();
+  expect(await C.call('preset', 'paper2')).toBe('');
+  const p2 = sameKeys(keysC, await C.allKeys());
+  expect(p2.ok, p2.diff).toBe(true);
+});
+
+test('a bad link leaves a working page', async () => {
+  await C.expectAlive('the page opened from a bad link');
+});
+
+test('a link typed into the address bar of the open page is opened', async () => {
+  await C.page.evaluate(() => (location.hash = '#preset=paper1&wave.noise=0.1&speed=100'));
+  const s = await C.waitState((x) => x.speed === 100, 'the typed link’s speed 100');
+  expect(s.scenario === 'paper1' && s.notice === '', `scenario ${s.scenario}, notice ${s.notice}`).toBe(true);
+  expect(await C.call('get', 'wave.noise')).toBe('0.1');
+  expect(C.errors, C.errors.slice(0, 5).join('\n')).toEqual([]);
+  await C.close();
+  C = null;
+});
+
+test('the CSV export downloads the spec §15 header and rows of equal width', async () => {
+  expect(await A.call('speed', 0)).toBe('');
+  const csv = await download(A, 'csv');
+  const rows = csv.bytes.toString('utf8').trim().split('\n');
+  const head = rows[0];
+  expect(csv.answer).toBe('');
+  expect(csv.name).toMatch(/\.csv$/);
+  expect(head.startsWith('t,eta_x_m,eta_y_m,eta_psi_rad') && head.includes(',w_tuned,mode,') && head.endsWith(',u6_N'), cut(head, 300)).toBe(true);
+  expect(rows.length).toBeGreaterThan(10);
+  const cols = head.split(',').length;
+  const ragged = rows.slice(1).findIndex((l) => l.split(',').length !== cols);
+  expect(ragged, `row ${ragged + 1} of ${rows.length - 1} has not the ${cols} columns`).toBe(-1);
+  measure('csv', { rows: rows.length - 1, columns: cols });
+});
+
+test('the TOML export downloads a config for dp-sim', async () => {
+  const toml = await download(A, 'toml');
+  tomlText = toml.bytes.toString('utf8');
+  expect(toml.name).toMatch(/\.toml$/);
+  expect(tomlText.includes('dp-sim run --config') && tomlText.includes('[wave]'), cut(tomlText, 300)).toBe(true);
+});
+
+test('the PNG export downloads a captioned picture of the plots', async () => {
+  const png = await download(A, 'png');
+  writeOut('export-plots.png', png.bytes);
+  const st = imageStats(png.bytes);
+  measure('export_png', { size: `${st.width}x${st.height}`, colours: st.colours });
+  expect(png.name).toMatch(/\.png$/);
+  expect(st.width > 200 && st.height > 200 && st.colours >= 16, JSON.stringify(st)).toBe(true);
+  expect(png.bytes.includes(Buffer.from('Description')), 'a Description text chunk').toBe(true);
+});
+
+test('export("pdf") is refused naming the kinds', async () => {
+  const r = await A.call('export', 'pdf');
+  expect(r, r).toContain('csv, csv_all, toml, png');
+});
+
+test('the exported TOML imports back to the same set-up', async () => {
+  expect(await A.call('preset', 'paper1')).toBe('');
+  expect(await A.call('import_toml', tomlText)).toBe('');
+  const keysImported = await A.allKeys();
+  const without = (o) => Object.fromEntries(Object.entries(o).filter(([k]) => k !== 'estimator.gain'));
+  const back = sameKeys(without(keysA), without(keysImported));
+  expect(back.ok, back.diff).toBe(true);
+  expect(keysImported['estimator.gain']).toBe('0.2');
+});
+
+test('a bad TOML is refused naming the key and the line', async () => {
+  const r = await A.call('import_toml', '[wave]\nnoise = 0.1\namplitude = [1, 2]\n');
+  expect(r.includes('line 3') && r.includes('wave.amplitude'), cut(r)).toBe(true);
+});
+
+test('a TOML file dropped on the canvas is imported', async () => {
+  const dropped = tomlText.replace(/^name = .*$/m, 'name = "dropped-lab"');
+  await A.page.evaluate((text) => {
+    const dt = new DataTransfer();
+    dt.items.add(new File([text], 'lab.toml', { type: 'application/toml' }));
+    const canvas = document.getElementById('the_canvas_id');
+    canvas.dispatchEvent(new DragEvent('dragover', { dataTransfer: dt, bubbles: true, cancelable: true }));
+    canvas.dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true, cancelable: true }));
+  }, dropped);
+  await A.waitState((s) => s.scenario === 'dropped-lab', 'the scenario named dropped-lab');
+});
+
+test('no console error in the teacher’s page', async () => {
+  expect(A.errors, A.errors.slice(0, 5).join('\n')).toEqual([]);
+});
