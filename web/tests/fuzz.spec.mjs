@@ -27,9 +27,15 @@ const installFuzzValues = (page) =>
 
 // --- the core's bounds -----------------------------------------------------------------------------
 // web/out/bounds.json: {"bounds": {NAME: {min, max, unit, meaning}}, "keys": {dotted key: NAME or
-// [NAME, …]}}. A key's numbers are judged against its bounds: with several names, component i
-// against name i (cyclically, for rows such as [t, x, y, ψ]), else against any of them.
+// [NAME, …]}}; a missing min or max is no bound on that side. A key's numbers are judged against
+// its bounds: with several names, component i against name i (cyclically, for rows such as
+// [t, x, y, ψ]), else against any of them. Keys that the table does not name (their rules
+// combine several values: w_lo < w_hi, multiples of dt) are judged by the core alone.
 const BOUNDS_FILE = path.join(OUT, 'bounds.json');
+// Bounds on a property of the whole value, not on each of its numbers: the eigenvalues of Kp and
+// Kd (the matrices' conditioning). The core decides those; the fuzz checks that the page answers
+// and stays finite.
+const WHOLE_VALUE_BOUNDS = new Set(['GAIN_EIGEN']);
 function loadBounds() {
   if (!fs.existsSync(BOUNDS_FILE)) throw new Error(`${BOUNDS_FILE} is missing: web/run-e2e.sh writes it with \`dp-sim bounds --json\``);
   const b = JSON.parse(fs.readFileSync(BOUNDS_FILE, 'utf8'));
@@ -45,10 +51,7 @@ const parseValue = (text) => {
   }
 };
 function range(bound) {
-  const max = typeof bound?.max === 'number' ? bound.max : Infinity;
-  // A bound given by its largest magnitude alone (positions, loads) is symmetric.
-  const min = typeof bound?.min === 'number' ? bound.min : -max;
-  return [min, max];
+  return [typeof bound?.min === 'number' ? bound.min : -Infinity, typeof bound?.max === 'number' ? bound.max : Infinity];
 }
 /** Every number of `cfg` (key → dpLab.get text) outside its exported bounds, and every
  * non-finite value, as lines naming the key, the value and the bound. */
@@ -58,7 +61,7 @@ function boundsViolations(cfg, bounds) {
     if (/\b(nan|inf|infinity)\b/i.test(text)) out.push(`${key} = ${cut(text, 60)} is not finite`);
     const names = bounds.keys[key];
     if (names === undefined) continue;
-    const list = (Array.isArray(names) ? names : [names]).filter((n) => bounds.bounds[n]);
+    const list = (Array.isArray(names) ? names : [names]).filter((n) => bounds.bounds[n] && !WHOLE_VALUE_BOUNDS.has(n));
     const nums = numbersIn(parseValue(text));
     if (!list.length || !nums.length) continue;
     nums.forEach((x, i) => {
