@@ -5,6 +5,7 @@
 #
 #   scripts/window-check.sh                       build target/debug/dp-lab (cargo test's), check
 #   WINDOW_CHECK_PROFILE=release ...              check the release build instead
+#   WINDOW_CHECK_BIN=path/to/dp-lab ...           check that binary (no build)
 #   UPDATE_SCREENSHOTS=1 scripts/window-check.sh  also write assets/screenshot-native.png
 #   WINDOW_CHECK_SPEED=100 ...                    simulation speed of the picture (DP_LAB_SPEED)
 #   WINDOW_CHECK_SHOT_T=300 ...                   simulated seconds the picture shows, at least
@@ -52,7 +53,7 @@ case "$PROFILE" in
   test) PROFILE_DIR=debug ;;
   *) PROFILE_DIR="$PROFILE" ;;
 esac
-BIN="${CARGO_TARGET_DIR:-target}/$PROFILE_DIR/dp-lab"
+BIN="${WINDOW_CHECK_BIN:-${CARGO_TARGET_DIR:-target}/$PROFILE_DIR/dp-lab}"
 OUT=web/out
 mkdir -p "$OUT"
 
@@ -61,7 +62,9 @@ for tool in Xvfb import identify; do
 done
 
 # Cargo rebuilds only what changed (a second or so when the binary is up to date).
-if [ "$PROFILE" = test ]; then
+if [ -n "${WINDOW_CHECK_BIN:-}" ]; then
+  [ -x "$BIN" ] || fail "WINDOW_CHECK_BIN=$BIN is not an executable"
+elif [ "$PROFILE" = test ]; then
   say "cargo test --no-run --test native (builds $BIN)"
   cargo test --no-run --test native
 else
