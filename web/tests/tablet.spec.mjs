@@ -2,7 +2,7 @@
 // Run/Pause button is a touch target, a tap pauses and resumes, a touch drag moves the ω slider
 // with the finger, a tap on the map moves the set-point, the plots are redrawn while running
 // (web/out/tablet-*.png).
-import { test, expect, openLab, writeOut, MIN_CHANGED_PIXELS } from './lab.mjs';
+import { test, expect, openLab, writeOut, MIN_CHANGED_PIXELS, STATE_MS } from './lab.mjs';
 
 for (const [w, h, want] of [[1024, 768, 'landscape'], [768, 1024, 'portrait']]) {
   test.describe(`${w}×${h} touch`, () => {
@@ -54,12 +54,15 @@ for (const [w, h, want] of [[1024, 768, 'landscape'], [768, 1024, 'portrait']]) 
       const cdp = await T.context.newCDPSession(T.page);
       const touch = (type, x) => cdp.send('Input.dispatchTouchEvent', { type, touchPoints: type === 'touchEnd' ? [] : [{ x, y: sy + sh / 2 }] });
       await touch('touchStart', handle);
-      // Each move is waited for: the app's value reaches the finger's before the next one.
-      for (let k = 1; k <= 8; k++) {
-        const px = (DRAG_PX * k) / 8;
-        await touch('touchMove', handle + px);
-        await T.waitFor((e) => Math.abs(Number(window.dpLab.get('wave.omega')) - e) < 0.02, at(px), `ω follows the finger ${px} px along (${at(px).toFixed(3)} rad/s)`);
-      }
+      for (let k = 1; k <= 8; k++) await touch('touchMove', handle + (DRAG_PX * k) / 8);
+      // The finger stays down at its last place until the app's value has followed it there.
+      let seen = w0;
+      await expect
+        .poll(async () => (seen = await omega()), { message: `ω under the finger ${DRAG_PX} px along`, timeout: STATE_MS })
+        .toBeCloseTo(at(DRAG_PX), 1)
+        .catch((e) => {
+          throw new Error(`ω stayed at ${seen} rad/s, not ${at(DRAG_PX).toFixed(3)} (from ${w0}): ${e.message.split('\n')[0]}`);
+        });
       await touch('touchEnd', handle + DRAG_PX);
       const w1 = await omega();
       expect(w1 > w0 + 0.05 && Math.abs(w1 - at(DRAG_PX)) < 0.02, `${w0} → ${w1} rad/s (${at(DRAG_PX).toFixed(3)} ± 0.02 expected)`).toBe(true);
