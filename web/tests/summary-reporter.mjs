@@ -18,8 +18,10 @@ export default class SummaryReporter {
 
   onTestEnd(test, result) {
     const name = test.titlePath().filter(Boolean).slice(1).join(' › ');
-    for (const a of test.annotations.concat(result.annotations ?? [])) {
-      if (a.type === 'measured') this.measured.push(`${name}: ${a.description}`);
+    // A test's annotations are in its result (and, in some versions, on the test too): once each.
+    for (const a of new Set([...(result.annotations ?? []), ...test.annotations].map((x) => `${x.type}\u0000${x.description}`))) {
+      const [type, description] = a.split('\u0000');
+      if (type === 'measured') this.measured.push(`${name}: ${description}`);
     }
     if (result.status === 'passed') this.counts.passed += 1;
     else if (result.status === 'skipped') this.counts.skipped += 1;
