@@ -1,4 +1,4 @@
-// Shared fixtures and helpers of the browser suite: the served page, a page's `window.dpLab`
+// Shared fixtures and functions of the browser suite: the served page, a page's `window.dpLab`
 // handle (src/web_api.rs), waits on the app's state, the PNG measures (pngjs).
 //
 // Every wait here is a wait for a state of the page (dpLab.state(), the DOM, a redrawn picture)
