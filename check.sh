@@ -4,7 +4,7 @@
 # "FAILED: <step>" and a non-zero exit code.
 #
 #   ./check.sh            everything (what CI runs, through .ci/run)
-#   ./check.sh --quick    skip the wasm, browser and window steps (fmt, clippy, tests, CLI only)
+#   ./check.sh --quick    skip the wasm, browser and window steps (fmt, clippy, docs, tests)
 #   ./check.sh --list     print the steps and exit
 #   CHECK_SKIP="e2e window" ./check.sh    skip the named steps (names as in --list)
 #
@@ -192,40 +192,6 @@ trunk_build() {
   web/build.sh && wasm_size
 }
 
-# dp-sim on a preset, then a sanity check of its JSON summary and CSV. The binary is the one the
-# `test` step built for the CLI tests (the test profile: opt-level 3, no LTO): a separate release
-# or no-gui build of the same code would cost CI minutes for nothing new (the `no-gui` step checks
-# that it builds without egui; the wasm steps run the core without it).
-cli_preset() {
-  local preset="$1" bin="${CARGO_TARGET_DIR:-target}/debug/dp-sim"
-  [ -x "$bin" ] || cargo test --no-run --test native
-  "$bin" run --scenario "$preset" --csv "target/ci/$preset.csv" --summary "target/ci/$preset.json"
-  python3 - "$preset" <<'EOF'
-import json, math, sys
-name = sys.argv[1]
-s = json.load(open(f"target/ci/{name}.json"))
-with open(f"target/ci/{name}.csv") as f:
-    lines = sum(1 for _ in f)
-problems = []
-def need(ok, what):
-    if not ok:
-        problems.append(what)
-need(s.get("scenario") == name, f"scenario is {s.get('scenario')!r}")
-need(s.get("steps") == 20000, f"steps = {s.get('steps')} (1000 s at dt = 0.05 s is 20000)")
-need(s.get("rows") == s.get("steps"), f"rows = {s.get('rows')} != steps")
-need(lines == s.get("rows", -1) + 1, f"the CSV has {lines} lines, not rows + 1 (header)")
-need(s.get("tuning_failures") == 0, f"tuning_failures = {s.get('tuning_failures')}")
-eta = s.get("final_eta", [])
-need(len(eta) == 3 and all(math.isfinite(x) for x in eta), f"final_eta = {eta}")
-w_hat, w = s.get("final_omega_hat", float("nan")), s.get("final_w_true", float("nan"))
-need(math.isfinite(w_hat) and abs(w_hat - w) <= 0.25 * w, f"final ω̂ = {w_hat} is far from ω = {w}")
-print(f"{name}: {s.get('steps')} steps, {s.get('steps_per_second', 0):.0f} steps/s, final η = "
-      f"[{', '.join(f'{x:.3f}' for x in eta)}], ω̂ = {w_hat:.4f} (ω = {w})")
-if problems:
-    print(f"{name}: summary check failed: " + "; ".join(problems))
-    sys.exit(1)
-EOF
-}
 
 # --- the steps -----------------------------------------------------------------------------------
 [ "$LIST" = 1 ] && echo "steps of ./check.sh:"
@@ -233,7 +199,7 @@ EOF
 step install "install missing system packages, rustup parts, node packages (idempotent)" \
   scripts/install-tools.sh --system
 # The cargo-installed tools (wasm-bindgen-cli, wasm-pack, trunk: ~15 min of compiling on a fresh
-# machine) are needed only from the wasm steps on: they build beside fmt … cli-paper2 and are
+# machine) are needed only from the wasm steps on: they build beside fmt … test and are
 # waited for before the wasm steps (the cold run's figures: docs/PERFORMANCE.md).
 if [ "$QUICK" != 1 ]; then
   step_bg install-cargo "build missing cargo tools (wasm-bindgen-cli, wasm-pack, trunk; idempotent)" \
@@ -255,8 +221,6 @@ step doc "cargo doc --no-deps (library, dp-sim, example), warnings denied (broke
 step no-gui "cargo check --no-default-features: the core and CLI need no egui" \
   cargo check --no-default-features --all-targets
 step test "cargo test: every native test (core, CLI, GUI with kittest, doc tests)" cargo test
-step cli-paper1 "dp-sim run --scenario paper1 + summary sanity check" cli_preset paper1
-step cli-paper2 "dp-sim run --scenario paper2 + summary sanity check" cli_preset paper2
 
 [ "$LIST" = 1 ] && echo "  (--quick stops here)"
 if [ "$QUICK" = 1 ] && [ "$LIST" != 1 ]; then
@@ -270,7 +234,7 @@ step_wait
 
 # wasm-pack builds only the wasm test files (tests/wasm_*.rs) without the gui feature: the
 # library's API and core are what they test, and egui would triple the wasm32 build time.
-step wasm-chrome "wasm-pack test --headless --chrome (tests/wasm_api.rs, wasm_core.rs)" \
+step wasm-chrome "wasm-pack test --headless --chrome (tests/wasm_browser.rs)" \
   wasm-pack test --headless --chrome -- --no-default-features --test 'wasm_*'
 step wasm-node "wasm-pack test --node (tests/wasm_node.rs)" \
   wasm-pack test --node -- --no-default-features --test 'wasm_*'

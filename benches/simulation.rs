@@ -1,6 +1,6 @@
 //! Criterion benchmarks of the core: one tuning (F* and β, μ), one simulation step with re-tuning,
 //! and the whole `paper1` run (20 000 steps, re-tuned every step, no CSV), bare and as the page
-//! runs it (a `Session`, with its history: the native figure that `web/e2e.mjs`'s
+//! runs it (a `Session`, with its history: the native figure that the browser suite's (`web/tests/`)
 //! `wasm_steps_per_s` is compared with).
 #![allow(missing_docs)] // criterion_group! generates an undocumented pub fn
 
@@ -46,7 +46,7 @@ fn whole_run(c: &mut Criterion) {
             black_box(sim.omega_hat())
         })
     });
-    // What `new DpLab(); lab.step(20000)` does in the page (web/e2e.mjs): a fresh paper1 session,
+    // What `new DpLab(); lab.step(20000)` does in the page (web/tests/): a fresh paper1 session,
     // its history ring and fit windows included.
     group.bench_function("session: DpLab::new + step(20000), as in the page", |b| {
         b.iter(|| {

@@ -12,7 +12,7 @@
 //!
 //! The API never throws: every method returns text (`step` a number or text), and takes its
 //! arguments as `JsValue`s whose types it checks, so these tests also pass it hostile types.
-//! (The panic-recovery path, `__test_panic`, is tested on the page by `web/e2e.mjs`: a panic here
+//! (The panic-recovery path, `__test_panic`, is tested on the page by the browser suite, `web/tests/recovery.spec.mjs`: a panic here
 //! would end this test run.)
 #![cfg(target_arch = "wasm32")]
 

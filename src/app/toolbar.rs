@@ -11,6 +11,7 @@ use super::share::Share;
 use super::{Edits, UiState, controls, state};
 use crate::session::{MAX_STEPS_PER_FRAME, SPEEDS, Session};
 use crate::sim::ConfigError;
+use crate::sim::scenario::{PRESETS, PresetInfo};
 
 /// What the toolbar works on.
 pub struct Bar<'a> {
@@ -137,7 +138,7 @@ fn time_ui(ui: &mut Ui, session: &Session, diverged: bool) {
 /// The presets, and reset all.
 fn scenario_ui(ui: &mut Ui, bar: &mut Bar<'_>) {
     ui.label("Scenario:");
-    for (name, tip) in PRESETS {
+    for &PresetInfo { name, description: tip, .. } in PRESETS {
         let current = bar.session.sim().config().name == name;
         if ui.selectable_label(current, name).on_hover_text(format!("{tip} Loads it and restarts.")).clicked()
         {
@@ -160,23 +161,6 @@ fn scenario_ui(ui: &mut Ui, bar: &mut Bar<'_>) {
         log::error!("cannot reset to defaults: {e}");
     }
 }
-
-/// The presets of the toolbar and what each shows.
-const PRESETS: [(&str, &str); 3] = [
-    (
-        "paper1",
-        "The paper's first experiment: ω = 0.455 rad/s, no noise, astatic → dynamical at 200 s, new set-point at 500 s.",
-    ),
-    (
-        "paper2",
-        "The paper's second experiment: ω = 0.455 → 0.3 rad/s at 300 s (phase jump), 20 % noise, sway force 5·10⁶ N.",
-    ),
-    (
-        "jonswap",
-        "paper1 in an irregular JONSWAP sea peaking at 0.455 rad/s (γ = 3.3, 100 components): a notch removes one \
-         frequency, not a band.",
-    ),
-];
 
 /// Reset all (PhET's reset-all): `paper1`, 1×, default UI state, no refused edits, no notice.
 /// The saved state follows at the next save, and on the web the address bar at the next frame.

@@ -16,7 +16,7 @@
 //!
 //! The FFT is the textbook one, written here ([`RealFft`]): segments are a power of two long, a
 //! real segment of `L` samples is one complex radix-2 FFT of `L/2` points and a split. A general
-//! FFT crate (rustfft, any length, SIMD kernels per length) was 191 KB of the page's code for six
+//! FFT crate (rustfft, any length, SIMD kernels per length) made the page 181 KB larger (69 KB gzip) for six
 //! spectra redrawn four times a second. The twiddles and all buffers are made once, so
 //! [`Welch::psd`] does not allocate.
 

@@ -272,6 +272,8 @@ impl ScenarioConfig {
         within("estimator.tp", e.tp, TP_S.0, TP_S.1, "s")?;
         within("estimator.eps", e.eps, 0.0, EPS_MAX, "")?;
         within("estimator.prefilter_zeta", e.prefilter_zeta, ZETA.0, ZETA.1, "")?;
+        // The washout passes the wave band only if its corner lies below it (zero: no washout).
+        within("estimator.washout_rad_s", e.washout_rad_s, 0.0, e.w_lo, "rad/s (≤ estimator.w_lo; 0 = off)")?;
         rule(
             e.channels.iter().any(|&c| c),
             "estimator.channels",
