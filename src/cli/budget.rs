@@ -12,9 +12,9 @@ use crate::sim::ScenarioConfig;
 use crate::sim::error::num;
 use crate::sim::scenario::validate::bounds::{CSV_BYTES_MAX, WINDOW_STEP_COST, WORK_MAX};
 
-/// The bytes of one CSV row, estimated: paper1's rows average 381 bytes; a row of larger or
-/// less round numbers is longer (41 columns of at most 24 characters would be 984).
-pub(super) const CSV_ROW_BYTES: u64 = 400;
+/// The bytes of one CSV row, estimated: paper1's rows average 724 bytes (41 columns of shortest
+/// round-trip numbers; at most 24 characters each, 984 a row).
+pub(super) const CSV_ROW_BYTES: u64 = 740;
 
 /// The work of one run of `c` with `windows` fit windows, in paper1 steps.
 pub(super) fn run_work(c: &ScenarioConfig, windows: usize) -> f64 {

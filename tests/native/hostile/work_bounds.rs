@@ -60,7 +60,7 @@ fn a_sweep_whose_runs_multiply_past_the_cap_is_refused() {
 fn a_csv_above_the_cap_needs_allow_large() {
     let dir = tempfile::tempdir().expect("tmp");
     let csv = dir.path().join("big.csv");
-    // 2·10⁷ rows of about 400 bytes: 8 GB, above the 2 GB cap (and a light run of paper1's cost).
+    // 2·10⁷ rows of about 740 bytes: 15 GB, above the 2 GB cap (and a light run of paper1's cost).
     let args = ["run", "--set", "t_end=1e6", "--csv", &p(&csv)];
     refused(&args, 2, &["--csv", "GB", "--every", "--allow-large"]);
     assert!(!csv.exists());
@@ -72,13 +72,13 @@ fn a_csv_larger_than_the_free_space_is_refused_even_with_allow_large() {
     let dir = ["/dev/shm", "/tmp"]
         .iter()
         .filter_map(|d| tempfile::tempdir_in(d).ok())
-        .find(|d| fs4::available_space(d.path()).is_ok_and(|free| free < 40_000_000_000));
+        .find(|d| fs4::available_space(d.path()).is_ok_and(|free| free < 70_000_000_000));
     let Some(dir) = dir else {
-        eprintln!("skipped: no file system here with less than 40 GB free");
+        eprintln!("skipped: no file system here with less than 70 GB free");
         return;
     };
     let csv = dir.path().join("huge.csv");
-    // 10⁸ rows of about 400 bytes: 40 GB.
+    // 10⁸ rows of about 740 bytes: 74 GB.
     let args = ["run", "--set", "dt=0.1", "--set", "t_end=1e7", "--csv", &p(&csv), "--allow-large"];
     refused(&args, 2, &["--csv", "free"]);
     assert!(!csv.exists());

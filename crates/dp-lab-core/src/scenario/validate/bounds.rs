@@ -97,7 +97,7 @@ pub const WINDOW_STEP_COST: f64 = 1.0 / 16.0;
 pub const WORK_MAX: f64 = 2.5e8;
 /// Most work of a share link's start-up steps `t=`, in paper1 steps (about 1 s in a browser).
 pub const LINK_START_COST_MAX: f64 = 2e5;
-/// Largest estimated CSV written without `--allow-large` \[bytes\] (paper1 is 8 MB).
+/// Largest estimated CSV written without `--allow-large` \[bytes\] (paper1 is 14 MB).
 pub const CSV_BYTES_MAX: f64 = 2e9;
 /// Most frequencies of one `dp-sim response` or `sweep`.
 pub const SWEEP_FREQUENCIES_MAX: usize = 10_000;
