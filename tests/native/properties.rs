@@ -212,7 +212,7 @@ const SET_POOL: [(&str, &str, &[&str], &str); 6] = [
     ("wave.noise", "0.2", &["wave.noise"], "wave.noise = 0.2"),
     ("t_end", "20", &["t_end"], "t_end = 20"),
     ("corrector.mode", "fixed", &["corrector.mode"], "corrector.mode = \"fixed\""),
-    ("estimator.w_hi", "0.9", &["estimator.w_hi"], "estimator.w_hi = 0.9"),
+    ("estimator.w_hi", "0.75", &["estimator.w_hi"], "estimator.w_hi = 0.75"),
 ];
 
 /// Keys and values (valid and not) for the order property: pairs that only pass together are the

@@ -124,7 +124,8 @@ fn long_numbers_and_values_are_clipped_and_control_characters_escaped() {
     short_and_safe(&["run", "--every", &huge], &["--every"]);
     short_and_safe(&["run", &format!("--{huge}")], &[]);
     short_and_safe(&["config", "--set", &format!("name={huge}")], &["name"]);
-    for nasty in ["\u{1b}[31mred", "a\u{0}b", "two\nlines"] {
+    // (A NUL cannot be passed in an argument; the core refuses it in values: `Edit::parse`.)
+    for nasty in ["\u{1b}[31mred", "a\u{7}b", "two\nlines"] {
         short_and_safe(&["config", "--set", &format!("{nasty}=1")], &["unknown key"]);
         short_and_safe(&["config", "--scenario", nasty], &["unknown scenario"]);
         short_and_safe(&["config", "--config", &format!("/nonexistent/{nasty}.toml")], &["--config"]);

@@ -69,12 +69,12 @@ fn a_key_set_twice_is_refused_naming_it() {
 #[test]
 fn a_value_with_a_pasted_second_line_is_refused_not_cut() {
     for value in
-        ["wave.schedule=[[0, 0.3]]\nx = 1", "wave.noise=0.1\n0.2", "name=lab\r\n", "wave.noise=0.1\u{0}"]
+        ["wave.schedule=[[0, 0.3]]\nx = 1", "wave.noise=0.1\n0.2", "name=lab\r\n", "wave.noise=0.1\u{7}"]
     {
         let r = refused(&["config", "--set", value], 2, &["--set", value.split('=').next().unwrap_or("")]);
         assert!(r.stderr.contains("one line"), "{}", r.stderr);
         assert!(
-            !r.stderr.trim_end().contains('\n') && !r.stderr.contains('\u{0}'),
+            !r.stderr.trim_end().contains('\n') && !r.stderr.contains('\u{7}'),
             "escaped: {:?}",
             r.stderr
         );
