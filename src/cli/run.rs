@@ -170,7 +170,7 @@ fn step(plan: &mut Plan, csv: &mut Option<CsvSink>, interrupt: &Interrupt) -> Re
         };
         plan.fits.iter_mut().for_each(|w| w.add(&s));
         plan.thruster_windows.iter_mut().for_each(|w| w.add(&s));
-        if k % plan.every == 0 {
+        if k.is_multiple_of(plan.every) {
             if let Some(sink) = csv.as_mut() {
                 if sink.push(&s).is_err() {
                     return Err(writer_stopped(plan, csv.take()));
@@ -179,7 +179,7 @@ fn step(plan: &mut Plan, csv: &mut Option<CsvSink>, interrupt: &Interrupt) -> Re
             }
             out.rows += 1;
         }
-        if k % 500 == 0 {
+        if k.is_multiple_of(500) {
             progress.set(k);
             if interrupt.caught().is_some() {
                 break;

@@ -57,7 +57,10 @@ impl std::fmt::Display for Field {
 
 impl PartialEq<str> for Field {
     fn eq(&self, other: &str) -> bool {
-        self.to_string() == other
+        match self.index {
+            Some(i) => other.strip_prefix(self.name) == Some(format!("[{i}]").as_str()),
+            None => self.name == other,
+        }
     }
 }
 
