@@ -152,7 +152,7 @@ pub fn grid(painter: &Painter, tf: &Transform, visuals: &Visuals) {
     );
 }
 
-/// The recent track of the true position (the last [`TRACK_S`], at most about 600 points).
+/// The recent track of the true position (the last `TRACK_S` = 300 s, at most about 600 points).
 pub fn track(painter: &Painter, tf: &Transform, history: &History, t_now: f64) {
     let recent: Vec<Pos2> = history.since(t_now - TRACK_S).map(|s| tf.screen(s.eta.x, s.eta.y)).collect();
     let step = (recent.len() / 600).max(1);
@@ -202,7 +202,7 @@ pub fn thrusters(painter: &Painter, tf: &Transform, eta: &Vector3<f64>, th: &Thr
 }
 
 /// The thrust: τ_X along the hull and τ_Y across it (body frame), 30 % of the map's width `side`
-/// for [`THRUST_REF_N`]; the yaw moment τ_N as an arc around the hull, clockwise (as ψ) when
+/// for `THRUST_REF_N`; the yaw moment τ_N as an arc around the hull, clockwise (as ψ) when
 /// positive.
 pub fn thrust(painter: &Painter, tf: &Transform, eta: &Vector3<f64>, tau: &Vector3<f64>, side: f32) {
     let centre = tf.screen(eta.x, eta.y);

@@ -1,4 +1,4 @@
-//! A panic inside a frame (natively it unwinds to [`DpLabApp::guarded_frame`]; its message is on
+//! A panic inside a frame (natively it unwinds to `DpLabApp::guarded_frame`; its message is on
 //! stderr through the default hook): the app then shows what happened and offers a restart from
 //! the last settings that worked, instead of closing. On the web a panic aborts the module:
 //! `web_api` handles that case.

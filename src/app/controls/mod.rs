@@ -196,7 +196,7 @@ fn term(ui: &mut Ui, text: &str, tip: &str) {
 
 /// One row of a control grid: the term (explained on hover), then the control with, under it,
 /// the core's message when the control's edit was refused. `control` gets the refused edits to
-/// show and apply its value ([`keyed_number`], [`keyed_bool`], [`keyed_triplet`]).
+/// show and apply its value (`keyed_number`, `keyed_bool`, `keyed_triplet`).
 pub fn row(
     ui: &mut Ui,
     edits: &mut Edits,

@@ -8,7 +8,7 @@
 //! axis: x is log10 ω with a decade grid and a 10^x formatter). Vertical markers show the true ω,
 //! the estimate ω̂ and the tuned ω: as ω̂ converges the notch slides onto the wave.
 //!
-//! [`draw`] draws what this module computes. Nothing is recomputed per frame when nothing changed: the curves are cached by what they depend
+//! `draw` draws what this module computes. Nothing is recomputed per frame when nothing changed: the curves are cached by what they depend
 //! on (the model, the set-point heading, the tuned ω to 1e-4 relative), the PSDs by the newest
 //! sample (at most once per simulated second).
 

@@ -10,7 +10,7 @@
 //! API's export requests wait in the session ([`Session::take_export_requests`]). Outcomes go to
 //! the app's one channel of notices ([`Notices`], kind [`NoticeKind::Export`]).
 //!
-//! - [`menu`]: the "Copy link" button, the Share menu and the import window;
+//! - `menu`: the "Copy link" button, the Share menu and the import window;
 //! - [`files`]: bytes as scenario text, the PNG encoder, saving;
 //! - `web` (wasm32): the address bar, downloads, the file picker.
 

@@ -192,7 +192,7 @@ impl Simulation {
         e
     }
 
-    /// Steps until the end of a headless run ([`ScenarioConfig::steps`]), calling `each` with every
+    /// Steps until the end of a headless run ([`ScenarioConfig::steps`](crate::scenario::ScenarioConfig::steps)), calling `each` with every
     /// sample.
     pub fn run(&mut self, mut each: impl FnMut(&Sample)) -> Result<(), SimError> {
         let n = self.config.steps();
