@@ -314,6 +314,16 @@ struct Axis {
 
 /// One plot of the stack; `(first, last)`: the first names the markers in its legend, the last
 /// shows the time axis.
+/// A plot whose view the app sets: no drag, zoom, scroll, boxed zoom or double-click reset (the
+/// time plots follow the run, the response plots their fixed ω decades).
+pub fn fixed_view(plot: Plot<'_>) -> Plot<'_> {
+    plot.allow_drag(false)
+        .allow_zoom(false)
+        .allow_scroll(false)
+        .allow_boxed_zoom(false)
+        .allow_double_click_reset(false)
+}
+
 fn plot_ui(
     ui: &mut Ui,
     spec: &PlotSpec,
@@ -336,21 +346,16 @@ fn plot_ui(
         .y_axis_label(spec.y_label)
         .y_axis_min_width(Y_AXIS_WIDTH)
         .y_axis_formatter(si_tick)
-        .show_axes([last, true])
-        // The time axis follows the run; dragging or zooming would be undone next frame.
-        .allow_drag(false)
-        .allow_zoom(false)
-        .allow_scroll(false)
-        .allow_boxed_zoom(false)
-        .allow_double_click_reset(false)
-        .label_formatter(move |hover| {
-            Some(match hover {
-                HoverPosition::NearDataPoint { plot_name, position, .. } => {
-                    format!("{plot_name}\nt = {:.1} s\n{:.4e} {unit}", position.x, position.y)
-                }
-                HoverPosition::Elsewhere { position } => format!("t = {:.1} s", position.x),
-            })
-        });
+        .show_axes([last, true]);
+    // The time axis follows the run; dragging or zooming would be undone next frame.
+    plot = fixed_view(plot).label_formatter(move |hover| {
+        Some(match hover {
+            HoverPosition::NearDataPoint { plot_name, position, .. } => {
+                format!("{plot_name}\nt = {:.1} s\n{:.4e} {unit}", position.x, position.y)
+            }
+            HoverPosition::Elsewhere { position } => format!("t = {:.1} s", position.x),
+        })
+    });
     // y follows the data, but never spans less than `min_span` around it.
     let (y_lo, y_hi) = spec
         .series

@@ -121,7 +121,7 @@ fn plot<'a>(
     last: bool,
 ) -> Plot<'a> {
     let group = Id::unique("dp_lab_omega_axis");
-    Plot::new(id)
+    let plot = Plot::new(id)
         .height(height)
         .link_axis(group, [true, false])
         .link_cursor(group, [true, false])
@@ -129,12 +129,8 @@ fn plot<'a>(
         .y_axis_min_width(44.0)
         .x_grid_spacer(decade_grid)
         .x_axis_formatter(omega_tick)
-        .show_axes([last, true])
-        .allow_drag(false)
-        .allow_zoom(false)
-        .allow_scroll(false)
-        .allow_boxed_zoom(false)
-        .allow_double_click_reset(false)
+        .show_axes([last, true]);
+    crate::app::plots::fixed_view(plot)
         .legend(
             Legend::default()
                 .position(Corner::RightBottom)
