@@ -1,5 +1,5 @@
 // Shared fixtures and functions of the browser suite: the served page, a page's `window.dpLab`
-// handle (src/web_api.rs), waits on the app's state, the PNG measures (pngjs).
+// handle (src/web_api/), waits on the app's state, the PNG measures (pngjs).
 //
 // Every wait here is a wait for a state of the page (dpLab.state(), the DOM, a redrawn picture)
 // with a generous deadline: on a busy two-core machine one frame of software WebGL can take most

@@ -1,6 +1,7 @@
 //! The seeded random numbers of the core: the measurement noise δ of (57) ([`super::waves`]) and
 //! the frequencies and phases of an irregular sea ([`super::jonswap`]) draw from it. A module of
-//! its own so that neither of those depends on the other.
+//! its own so that the dependency between them runs one way (`waves` uses the sea of `jonswap`,
+//! `jonswap` needs nothing of `waves`).
 
 /// SplitMix64: a tiny, seedable generator whose sequence is the same on every target.
 #[derive(Debug, Clone, PartialEq)]
