@@ -41,8 +41,8 @@ pub const MAX_PARAMS: usize = 200;
 pub const LINK_START_COST_MAX: f64 = bounds::LINK_START_COST_MAX;
 /// The most steps `t=` may ask for (a step costs at least one paper1 step).
 pub const MAX_START_STEPS: u64 = bounds::LINK_START_COST_MAX as u64;
-/// The fastest finite `speed=` (simulated s per wall s), as `dpLab.speed`.
-pub const MAX_SPEED: f64 = 1e6;
+/// The fastest finite `speed=` (simulated s per wall s): the session's, as `dpLab.speed`.
+pub use crate::session::MAX_SPEED;
 /// Bad parameters named in one notice; the rest are counted.
 const MAX_NAMED: usize = 4;
 

@@ -2,11 +2,8 @@
 
 use std::fmt::Write as _;
 
-/// A number as the core reads it back exactly: integers without a fraction, others in Rust's
-/// shortest round-trip form (`0.455`, `1e-12`).
-pub(super) fn number_text(x: f64) -> String {
-    if x.fract() == 0.0 && x.abs() < 1e15 { format!("{}", x as i64) } else { format!("{x:?}") }
-}
+/// A number as the core reads it back exactly: the exports' one formatter (`0.455`, `1e-12`).
+pub(super) use crate::export::exact_number as number_text;
 
 /// A TOML value as short text that [`Edit::parse`] reads back: bare words, numbers in their
 /// shortest form, a top-level list of scalars without brackets (`2.7,1.75,1.5`).
