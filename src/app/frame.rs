@@ -97,9 +97,10 @@ impl DpLabApp {
                 edits: &mut self.edits,
                 notices: &mut self.notices,
                 share: &mut self.share,
+                undo: &mut self.undo_reset,
             };
             toolbar::toolbar_ui(ui, &mut bar);
-            toolbar::status_ui(ui, bar.session, bar.notices);
+            toolbar::status_ui(ui, bar.session);
         });
         egui::Panel::bottom("help").show(ui, |ui| toolbar::help_ui(ui, &self.edits));
         let wide = layout == Layout::Wide;
@@ -142,6 +143,15 @@ impl DpLabApp {
             }
             plots.ui(ui, &mut lab);
         });
+        let mut bar = Bar {
+            session,
+            ui_state: &mut self.ui_state,
+            edits: &mut self.edits,
+            notices: &mut self.notices,
+            share: &mut self.share,
+            undo: &mut self.undo_reset,
+        };
+        toolbar::toasts_ui(ui.ctx(), &mut bar);
     }
 
     /// Keeps the configuration and running speed a frame ended with, for a restart after an

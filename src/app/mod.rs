@@ -107,6 +107,8 @@ pub struct DpLabApp {
     /// The layout of the last frame, and the drawer's tab in the compact ones.
     layout: Option<layout::Layout>,
     drawer_tab: usize,
+    /// What Reset all replaced, while "Undo reset" is offered.
+    undo_reset: Option<toolbar::UndoReset>,
 }
 
 impl DpLabApp {
@@ -162,6 +164,7 @@ impl DpLabApp {
             share: share::Share::default(),
             layout: None,
             drawer_tab: 0,
+            undo_reset: None,
         }
     }
 

@@ -73,6 +73,11 @@ impl Notices {
         self.list.retain(|n| n.kind != kind);
     }
 
+    /// No notice.
+    pub fn is_empty(&self) -> bool {
+        self.list.is_empty()
+    }
+
     /// Forgets every notice.
     pub fn clear(&mut self) {
         self.list.clear();

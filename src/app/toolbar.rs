@@ -1,9 +1,14 @@
-//! The toolbar (run, step, restart, speed, scenario, reset all, share), the status lines under it
-//! (a divergence, the notices), the help line at the bottom and the keyboard shortcuts.
+//! The toolbar (run, step, restart, speed, scenario, share), the status line under it (a
+//! divergence), the help line at the bottom and the keyboard shortcuts.
+//!
+//! The toolbar's items keep their places whatever the run does: the paused state is shown inside
+//! the run button, the time field has a fixed width, and "edited" has its own fixed-width field,
+//! so that a button a teacher aimed at is still there a frame later. Reset all is in the View
+//! menu, away from Share and Copy link, and can be undone for [`UNDO_RESET_S`] seconds.
 //!
 //! The speed is the session's ([`Session::speed`]); the toolbar only reads and sets it there.
 
-use egui::{Key, Modifiers, RichText, Ui};
+use egui::{Color32, Key, Modifiers, RichText, Ui};
 
 use super::layout_report::{report, xywh};
 use super::notices::Notices;
@@ -25,6 +30,21 @@ pub struct Bar<'a> {
     pub notices: &'a mut Notices,
     /// Share link, exports and imports.
     pub share: &'a mut Share,
+    /// What Reset all replaced, while it can still be undone.
+    pub undo: &'a mut Option<UndoReset>,
+}
+
+/// How long "Undo reset" is offered after Reset all \[s of wall time\].
+pub const UNDO_RESET_S: f64 = 10.0;
+
+/// Everything Reset all replaced: the whole session (its run, history and events included), the
+/// UI state and the refused edits, so that an undo loses nothing.
+pub struct UndoReset {
+    session: Box<Session>,
+    ui_state: UiState,
+    edits: Edits,
+    /// Wall time (egui's `input.time`) until which the undo is offered \[s\].
+    until_s: f64,
 }
 
 /// The toolbar.
@@ -32,14 +52,14 @@ pub fn toolbar_ui(ui: &mut Ui, bar: &mut Bar<'_>) {
     ui.horizontal_wrapped(|ui| {
         ui.heading(RichText::new("DP Lab").strong())
             .on_hover_text("Dynamic positioning under sea waves — Vedyakova (2020).");
-        view_menu_ui(ui, bar.ui_state);
+        view_menu_ui(ui, bar);
         ui.separator();
         let diverged = bar.session.sim().error().is_some();
         run_buttons_ui(ui, bar.session, diverged);
         ui.separator();
         speed_ui(ui, bar.session, diverged);
         ui.separator();
-        time_ui(ui, bar.session, diverged);
+        time_ui(ui, bar.session);
         ui.separator();
         scenario_ui(ui, bar);
         ui.separator();
@@ -48,28 +68,59 @@ pub fn toolbar_ui(ui: &mut Ui, bar: &mut Bar<'_>) {
     });
 }
 
-fn view_menu_ui(ui: &mut Ui, ui_state: &mut UiState) {
+fn view_menu_ui(ui: &mut Ui, bar: &mut Bar<'_>) {
     ui.menu_button("View", |ui| {
-        let p = &mut ui_state.panels;
+        let p = &mut bar.ui_state.panels;
         ui.checkbox(&mut p.controls, "Control panel");
         ui.checkbox(&mut p.side, "Vessel map and readouts");
         ui.checkbox(&mut p.markers, "Event markers on the plots");
         ui.checkbox(&mut p.frequency_plot, "Frequency plot");
         ui.checkbox(&mut p.response, "Frequency response");
+        ui.separator();
+        if ui
+            .button("↺ Reset all")
+            .on_hover_text(format!(
+                "Back to paper1 at 1×, with the default plot window and panels; forgets every edit, refused \
+                 edits and the saved settings. \"Undo reset\" brings everything back for {UNDO_RESET_S} s."
+            ))
+            .accessible_name("Reset all")
+            .clicked()
+        {
+            let now = ui.input(|i| i.time);
+            if let Err(e) = reset_to_defaults(bar, now) {
+                log::error!("cannot reset to defaults: {e}");
+            }
+            ui.close();
+        }
     })
     .response
-    .on_hover_text("Show or hide parts of the window.");
+    .on_hover_text("Show or hide parts of the window; Reset all.");
 }
 
-/// Run/Pause, Step, Restart.
+/// Width of the run button, which holds the longer of its two labels: the buttons after it
+/// must not move when the run is paused \[points\].
+const RUN_BUTTON_W: f32 = 128.0;
+
+/// Colour of the paused state (the run button's fill), where a class can see it.
+const PAUSED_FILL: Color32 = Color32::from_rgb(0xff, 0xd0, 0x40);
+
+/// Run/Pause, Step, Restart. A paused run says so inside the run button.
 fn run_buttons_ui(ui: &mut Ui, session: &mut Session, diverged: bool) {
-    let (text, name, tip) = if session.running() {
-        ("‖ Pause", "Pause", "Pause the simulation (space).")
+    let paused = !session.running() && !diverged;
+    let button = if session.running() {
+        egui::Button::new("‖ Pause")
+    } else if paused {
+        egui::Button::new(RichText::new("▶ Run · PAUSED").strong().color(Color32::BLACK)).fill(PAUSED_FILL)
     } else {
-        ("▶ Run", "Run", "Run the simulation at the chosen speed (space).")
+        egui::Button::new("▶ Run")
+    };
+    let (name, tip) = if session.running() {
+        ("Pause", "Pause the simulation (space).")
+    } else {
+        ("Run", "The simulation is paused: run it at the chosen speed (space).")
     };
     let run = ui
-        .add_enabled(!diverged, egui::Button::new(text).min_size(egui::vec2(72.0, 0.0)))
+        .add_enabled(!diverged, button.min_size(egui::vec2(RUN_BUTTON_W, 0.0)))
         .on_hover_text(tip)
         .accessible_name(name);
     report(|r| r.run_button = xywh(run.rect));
@@ -120,24 +171,25 @@ fn speed_ui(ui: &mut Ui, session: &mut Session, diverged: bool) {
     }
 }
 
-/// The simulated time, and a paused run says so where a class can see it.
-fn time_ui(ui: &mut Ui, session: &Session, diverged: bool) {
-    ui.label(RichText::new(format!("t = {:.1} s", session.sim().time())).monospace())
-        .on_hover_text("Simulated time.");
-    if !session.running() && !diverged {
-        ui.label(
-            RichText::new("‖ PAUSED")
-                .strong()
-                .color(egui::Color32::BLACK)
-                .background_color(egui::Color32::from_rgb(0xff, 0xd0, 0x40)),
-        )
-        .on_hover_text("The simulation is paused: press Run (space) to go on.");
-    }
+/// The simulated time, in a field of fixed width (monospace, padded to nine digits: up to
+/// 10⁷ s, four months of simulated time) so that t = 10 s and t = 1000 s move nothing.
+fn time_ui(ui: &mut Ui, session: &Session) {
+    ui.label(RichText::new(time_text(session.sim().time())).monospace())
+        .on_hover_text("Simulated time.")
+        .accessible_name("simulated time");
 }
 
-/// The presets, and reset all.
+/// The time field's text: always the same number of characters below 10⁷ s.
+pub fn time_text(t_s: f64) -> String {
+    format!("t = {t_s:>9.1} s")
+}
+
+/// The presets, and whether the running one was edited since it was loaded (in a field of its own
+/// width, so that nothing moves when it appears).
 fn scenario_ui(ui: &mut Ui, bar: &mut Bar<'_>) {
     ui.label("Scenario:");
+    let config = bar.session.sim().config();
+    let edited = PRESETS.iter().find(|p| p.name == config.name).is_some_and(|p| &(p.build)() != config);
     for &PresetInfo { name, description: tip, .. } in PRESETS {
         let current = bar.session.sim().config().name == name;
         if ui.selectable_label(current, name).on_hover_text(format!("{tip} Loads it and restarts.")).clicked()
@@ -148,29 +200,71 @@ fn scenario_ui(ui: &mut Ui, bar: &mut Bar<'_>) {
             }
         }
     }
-    if ui
-        .button("↺ Reset all")
-        .on_hover_text(
-            "Back to paper1 at 1×, with the default plot window and panels; forgets every edit, refused edits \
-             and the saved settings.",
-        )
-        .accessible_name("Reset all")
-        .clicked()
-        && let Err(e) = reset_to_defaults(bar)
-    {
-        log::error!("cannot reset to defaults: {e}");
-    }
+    let text = RichText::new(if edited { "edited" } else { "" }).small().italics();
+    ui.add_sized([44.0, ui.spacing().interact_size.y], egui::Label::new(text))
+        .on_hover_text("The running scenario differs from its preset: the preset's button loads it afresh.")
+        .accessible_name(if edited { "scenario edited" } else { "scenario as its preset" });
 }
 
 /// Reset all (PhET's reset-all): `paper1`, 1×, default UI state, no refused edits, no notice.
-/// The saved state follows at the next save, and on the web the address bar at the next frame.
-fn reset_to_defaults(bar: &mut Bar<'_>) -> Result<(), ConfigError> {
+/// What it replaced is kept for "Undo reset"; on the web the address bar gets a new history entry,
+/// so that Back brings the old link back too.
+fn reset_to_defaults(bar: &mut Bar<'_>, now_s: f64) -> Result<(), ConfigError> {
+    let before = bar.session.clone();
     bar.session.load_preset(state::DEFAULT_PRESET)?;
-    *bar.ui_state = UiState::default();
-    bar.edits.clear();
+    *bar.undo = Some(UndoReset {
+        session: Box::new(before),
+        ui_state: std::mem::take(bar.ui_state),
+        edits: std::mem::take(bar.edits),
+        until_s: now_s + UNDO_RESET_S,
+    });
     bar.session.set_notice("");
     bar.notices.clear();
+    bar.share.new_history_entry();
     bar.session.set_speed(1.0)
+}
+
+/// The toasts at the bottom of the window, over the plots rather than above them (a message
+/// must not push every panel down): the notices, then "Undo reset" while it is offered.
+pub fn toasts_ui(ctx: &egui::Context, bar: &mut Bar<'_>) {
+    let now = ctx.input(|i| i.time);
+    if bar.undo.as_ref().is_some_and(|u| now > u.until_s) {
+        *bar.undo = None;
+    }
+    bar.notices.follow(bar.session);
+    if bar.notices.is_empty() && bar.undo.is_none() {
+        return;
+    }
+    let mut undo_clicked = false;
+    let width = (ctx.content_rect().width() - 40.0).clamp(200.0, 720.0);
+    egui::Area::new(egui::Id::unique("toasts"))
+        .anchor(egui::Align2::CENTER_BOTTOM, egui::vec2(0.0, -40.0))
+        .order(egui::Order::Foreground)
+        // At once: a message that fades in is missed by a class watching the plots.
+        .fade_in(false)
+        .show(ctx, |ui| {
+            ui.set_max_width(width);
+            egui::Frame::popup(ui.style()).show(ui, |ui| {
+                bar.notices.ui(ui, bar.session);
+                if let Some(undo) = bar.undo.as_ref() {
+                    let left = (undo.until_s - now).ceil().max(0.0);
+                    ui.horizontal_wrapped(|ui| {
+                        ui.label(format!("Everything was reset to paper1 ({left:.0} s to undo)."));
+                        undo_clicked = ui.button("Undo reset").accessible_name("Undo reset").clicked();
+                    });
+                }
+            });
+        });
+    if bar.undo.is_some() {
+        // Offered for a limited time: repaint so that it goes away on time, paused or not.
+        ctx.request_repaint_after(std::time::Duration::from_millis(500));
+    }
+    if undo_clicked && let Some(u) = bar.undo.take() {
+        *bar.session = *u.session;
+        *bar.ui_state = u.ui_state;
+        *bar.edits = u.edits;
+        bar.share.new_history_entry();
+    }
 }
 
 /// Pauses and advances by one step.
@@ -213,8 +307,8 @@ pub fn shortcuts_ui(ui: &Ui, session: &mut Session) {
     }
 }
 
-/// Under the toolbar: a divergence with its restart, then the notices.
-pub fn status_ui(ui: &mut Ui, session: &mut Session, notices: &mut Notices) {
+/// Under the toolbar: a divergence with its restart (it stops the run, so it may move the panels).
+pub fn status_ui(ui: &mut Ui, session: &mut Session) {
     let mut reset = false;
     if let Some(e) = session.sim().error() {
         ui.horizontal_wrapped(|ui| {
@@ -233,8 +327,6 @@ pub fn status_ui(ui: &mut Ui, session: &mut Session, notices: &mut Notices) {
     if reset {
         session.reset();
     }
-    notices.follow(session);
-    notices.ui(ui, session);
 }
 
 /// The help line at the bottom, and how many edits were refused.

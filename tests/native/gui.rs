@@ -313,6 +313,8 @@ fn reset_all_restores_paper1_at_1x() {
     h.get_by_label("speed 100×").click();
     steps(&mut h, 2);
     h.state().session().borrow_mut().set_notice("a notice from a link");
+    h.get_by_label("View").click();
+    steps(&mut h, 3);
     h.get_by_label("Reset all").click();
     steps(&mut h, 1);
     let s = h.state().session().borrow();

@@ -7,6 +7,8 @@
 
 mod common;
 
+#[cfg(feature = "gui")]
+mod classroom;
 mod cli;
 #[cfg(feature = "gui")]
 mod fonts;

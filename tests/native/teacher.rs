@@ -237,10 +237,11 @@ mod app {
             assert_eq!(s.sim().config().omega_at(0.0), 0.3);
             assert_eq!((s.sim().time(), s.speed()), (10.0, 0.0), "paused at t = 10 s");
         }
-        assert!(h.query_by_label_contains("PAUSED").is_some(), "a visible paused state");
+        assert!(h.query_by_label("Run").is_some(), "the run button offers to run: the link opens paused");
         let notice = h.state_mut().open_link("#preset=paper2&wave.omega=banana");
         assert!(notice.contains("wave.omega"), "{notice}");
-        steps(&mut h, 1);
+        // The notices are a toast: an area, laid out in one frame and shown in the next.
+        steps(&mut h, 2);
         assert!(h.query_by_label_contains("The link was not used").is_some(), "the notice is shown");
         assert_eq!(h.state().session().borrow().sim().config(), &ScenarioConfig::paper2());
         h.get_by_label("dismiss link notice").click();
@@ -276,7 +277,7 @@ mod app {
             let (msg, error) = h.state().notices().get(NoticeKind::Export).expect("a message");
             assert!(!error && msg.starts_with("Saved "), "{msg}");
         }
-        steps(&mut h, 1);
+        steps(&mut h, 2);
         assert!(h.query_by_label_contains("Saved ").is_some(), "the app says where the file went");
         let files: Vec<PathBuf> =
             std::fs::read_dir(dir.path()).expect("dir").map(|e| e.expect("entry").path()).collect();

@@ -75,6 +75,17 @@ impl Default for Share {
     }
 }
 
+impl Share {
+    /// The next change of the address bar makes a new history entry (web), so that the browser's
+    /// Back brings the link before it back: Reset all and its undo. Natively nothing.
+    pub fn new_history_entry(&mut self) {
+        #[cfg(target_arch = "wasm32")]
+        {
+            self.url.push_next = true;
+        }
+    }
+}
+
 /// Frames a PNG export waits for its screenshot.
 const PNG_WAIT_FRAMES: u32 = 120;
 

@@ -24,11 +24,17 @@ pub fn hash() -> String {
     web_sys::window().and_then(|w| w.location().hash().ok()).unwrap_or_default()
 }
 
-/// Replaces the page's fragment without a new history entry (no reload, no `hashchange`).
-pub fn replace_hash(fragment: &str) -> Result<(), String> {
+/// Replaces the page's fragment without a new history entry (no reload, no `hashchange`), or,
+/// with `push`, in a new one (Back returns to the fragment before).
+pub fn replace_hash(fragment: &str, push: bool) -> Result<(), String> {
     let window = web_sys::window().ok_or("no window")?;
     let history = window.history().map_err(js)?;
-    history.replace_state_with_url(&JsValue::NULL, "", Some(&format!("#{fragment}"))).map_err(js)
+    let url = format!("#{fragment}");
+    if push {
+        history.push_state_with_url(&JsValue::NULL, "", Some(&url)).map_err(js)
+    } else {
+        history.replace_state_with_url(&JsValue::NULL, "", Some(&url)).map_err(js)
+    }
 }
 
 pub fn download(name: &str, mime: &str, bytes: &[u8]) -> Result<(), String> {
@@ -97,6 +103,8 @@ pub struct UrlSync {
     /// The configuration and speed the fragment was last computed for.
     config: Option<crate::sim::ScenarioConfig>,
     speed: f64,
+    /// The next write makes a new history entry (after Reset all or its undo).
+    pub push_next: bool,
 }
 
 impl UrlSync {
@@ -136,7 +144,8 @@ impl UrlSync {
     }
 
     fn write(&mut self, fragment: &str) {
-        match replace_hash(fragment) {
+        let push = std::mem::take(&mut self.push_next);
+        match replace_hash(fragment, push) {
             Ok(()) => self.seen = Some(hash()),
             Err(e) => log::warn!("cannot update the address bar: {e}"),
         }

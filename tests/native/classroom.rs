@@ -1,0 +1,94 @@
+//! What a class sees in the GUI: a toolbar whose buttons stay where the teacher aimed, a Reset
+//! all that can be undone, messages that do not push the panels down.
+
+use dp_lab::app::DpLabApp;
+use dp_lab::session::Session;
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable as _;
+
+use crate::common::harness::{harness_on, steps};
+
+/// The left edges of the toolbar's buttons that come after the run button and the time field.
+fn toolbar_xs(h: &Harness<'_, DpLabApp>) -> Vec<(String, f32)> {
+    ["speed 1×", "speed max", "Restart", "Copy link", "Share…", "View"]
+        .iter()
+        .map(|name| (name.to_string(), h.get_by_label(name).rect().left()))
+        .collect()
+}
+
+#[test]
+fn toolbar_buttons_keep_their_places_when_pausing_and_as_time_grows() {
+    let mut h = harness_on(Session::preset("paper1").expect("preset"));
+    steps(&mut h, 2);
+    let running = toolbar_xs(&h);
+    h.get_by_label("Pause").click();
+    steps(&mut h, 2);
+    assert_eq!(toolbar_xs(&h), running, "pausing moved the toolbar");
+    for t_s in [12.0, 1234.0, 98_765.0] {
+        {
+            let mut s = h.state().session().borrow_mut();
+            let n = ((t_s - s.sim().time()) / s.sim().config().dt) as usize;
+            s.steps(n);
+        }
+        steps(&mut h, 1);
+        assert_eq!(toolbar_xs(&h), running, "t = {t_s} s moved the toolbar");
+    }
+    // And an edit, which marks the scenario "edited" in a field of its own.
+    h.state().session().borrow_mut().set("wave.omega", "0.3").expect("a valid edit");
+    steps(&mut h, 2);
+    assert!(h.query_by_label("edited").is_some(), "the scenario is marked edited");
+    assert_eq!(toolbar_xs(&h), running, "the edited mark moved the toolbar");
+}
+
+#[test]
+fn reset_all_is_in_the_view_menu_and_undo_brings_everything_back() {
+    let mut h = harness_on(Session::preset("paper2").expect("preset"));
+    steps(&mut h, 4);
+    h.state().session().borrow_mut().set("wave.omega", "0.3").expect("a valid edit");
+    h.get_by_label("speed 10×").click();
+    steps(&mut h, 4);
+    let (t_before, config_before) = {
+        let s = h.state().session().borrow();
+        (s.sim().time(), s.sim().config().clone())
+    };
+    assert!(h.query_by_label("Reset all").is_none(), "not in the toolbar, away from Copy link");
+    h.get_by_label("View").click();
+    steps(&mut h, 3);
+    h.get_by_label("Reset all").click();
+    // The toast is an area: laid out in one frame, shown in the next.
+    steps(&mut h, 3);
+    assert_eq!(h.state().session().borrow().sim().config().name, "paper1");
+    h.get_by_label("Undo reset").click();
+    steps(&mut h, 1);
+    let s = h.state().session().borrow();
+    assert_eq!(s.sim().config(), &config_before, "the edited paper2 is back");
+    assert!(s.sim().time() >= t_before, "with its run: t = {} s", s.sim().time());
+    assert_eq!(s.speed(), 10.0);
+}
+
+#[test]
+fn undo_reset_is_offered_for_a_limited_time() {
+    let mut h = harness_on(Session::preset("paper2").expect("preset"));
+    steps(&mut h, 1);
+    h.get_by_label("View").click();
+    steps(&mut h, 3);
+    h.get_by_label("Reset all").click();
+    // The toast is an area: laid out in one frame, shown in the next.
+    steps(&mut h, 3);
+    assert!(h.query_by_label("Undo reset").is_some());
+    // Frames of 0.25 s: 48 of them are 12 s, past the 10 s offer.
+    steps(&mut h, 48);
+    assert!(h.query_by_label("Undo reset").is_none(), "the offer went away");
+}
+
+#[test]
+fn a_message_does_not_push_the_plots_down() {
+    let mut h = harness_on(Session::preset("paper1").expect("preset"));
+    steps(&mut h, 2);
+    let before = h.get_by_label("window 300 s").rect().top();
+    h.state().session().borrow_mut().set_notice("The link was not used: a test notice");
+    steps(&mut h, 3);
+    // A label is found by its text (kittest matches a label's value, not its accessible name).
+    assert!(h.query_by_label_contains("a test notice").is_some(), "the notice is shown");
+    assert_eq!(h.get_by_label("window 300 s").rect().top(), before, "the plots moved");
+}
