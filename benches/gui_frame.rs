@@ -34,7 +34,7 @@ fn harness(window: TimeWindow) -> Harness<'static, DpLabApp> {
         let ui = app.ui_state_mut();
         ui.window = window;
         ui.panels =
-            PanelToggles { controls: true, side: true, markers: true, frequency_plot: true, response: true };
+            PanelToggles { controls: true, side: true, markers: true, frequency_plot: true, response: false };
         app.session().borrow_mut().set_speed(100.0).expect("100× is a speed");
     }
     // A few frames so that every cache (Bode curves, decimation, fonts) is warm.

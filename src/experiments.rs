@@ -17,7 +17,7 @@ pub struct Experiment {
 }
 
 /// The experiments, in the order of the panel.
-pub const EXPERIMENTS: [Experiment; 7] = [
+pub const EXPERIMENTS: [Experiment; 8] = [
     Experiment {
         id: "switch",
         title: "The switch at 200 s",
@@ -30,10 +30,21 @@ pub const EXPERIMENTS: [Experiment; 7] = [
     Experiment {
         id: "load-off",
         title: "Corrector off under a constant load",
-        link: "preset=paper1&corrector.mode=off&load.d0=100000,50000,0&speed=10",
+        link: "preset=paper1&corrector.mode=off&load.d0=100000,50000,0&estimator.washout_rad_s=0.05&speed=10",
         watch: "A constant load d0 (current, wind) pushes the ship; the PD law (7) alone only balances it with a \
                 steady offset from the set-point (metres, on the map). Switch the corrector to Astatic or \
-                Dynamical: F(0) = K_Δ (14) adds the missing static gain and the offset goes away.",
+                Dynamical: F(0) = K_Δ (14) adds the missing static gain and the offset goes away (the \
+                estimator's washout keeps the load out of ω̂: see the next experiment).",
+    },
+    Experiment {
+        id: "load-bias",
+        title: "A constant load pulls ω̂ down",
+        link: "preset=paper1&load.d0=100000,50000,0&t=380&speed=10",
+        watch: "The same load under the paper's dynamical corrector: watch the frequency plot and the thrust. \
+                The load leaves a constant part in ỹ, the delay regression reads it as a slow wave, ω̂ settles \
+                near 0.29 instead of 0.455 rad/s, and about 1 MN of wave thrust gets through. Turn on the washout \
+                in the frequency estimator (0.05 rad/s): does ω̂ come back to the sea, and how much wave thrust \
+                is left?",
     },
     Experiment {
         id: "wrong-notch",

@@ -37,6 +37,7 @@ pub mod app;
 pub mod cli;
 pub mod experiments;
 pub mod export;
+pub mod hints;
 pub mod link;
 pub mod session;
 /// The simulation core, the crate `dp-lab-core` (crates/dp-lab-core): no GUI, IO or clock.

@@ -12,8 +12,8 @@
 //! preset with a notice in the window (as in the browser), also printed on stderr.
 //!
 //! Native only, for measurements and demos: `DP_LAB_SPEED` (`0`, `0.25`, `1`, `10`, `100`, `max`),
-//! `DP_LAB_WINDOW` (`30`, `100`, `300`, `all`), `DP_LAB_PRESET` (`paper1`, `paper2`, `jonswap`) override
-//! the saved state at start-up, and `DP_LAB_FRAME_STATS=1` prints frame times to stderr every 2 s
+//! `DP_LAB_WINDOW` (`30`, `100`, `300`, `all`), `DP_LAB_PRESET` (`paper1`, `paper2`, `jonswap`) and
+//! `DP_LAB_VIEW` (`plots`, `response`: the middle of the window) override the saved state at start-up, and `DP_LAB_FRAME_STATS=1` prints frame times to stderr every 2 s
 //! of wall time and when the history becomes full (the line's format: `dp_lab::app::frame_stats`).
 
 #![cfg_attr(not(debug_assertions), windows_subsystem = "windows")] // no console window on Windows
@@ -140,6 +140,13 @@ fn native_overrides(app: &mut dp_lab::app::DpLabApp) {
         match w {
             Some(w) => app.ui_state_mut().window = w,
             None => log::warn!("DP_LAB_WINDOW={v}: use one of 30, 100, 300, all"),
+        }
+    }
+    if let Ok(v) = std::env::var("DP_LAB_VIEW") {
+        match v.as_str() {
+            "plots" => app.ui_state_mut().panels.response = false,
+            "response" => app.ui_state_mut().panels.response = true,
+            _ => log::warn!("DP_LAB_VIEW={v}: use plots or response"),
         }
     }
     if std::env::var("DP_LAB_FRAME_STATS").is_ok_and(|v| v == "1") {

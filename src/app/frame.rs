@@ -122,26 +122,26 @@ impl DpLabApp {
         } else if wide && show_side {
             side_ui(ui, views, &mut lab);
         }
-        // In the compact layouts the frequency response is the drawer's last tab instead.
-        if wide && lab.ui.panels.response {
-            let response = &mut self.response;
-            egui::Panel::bottom("response").resizable(true).default_size(330.0).min_size(200.0).show(
-                ui,
-                |ui| {
-                    response.ui(ui, &mut lab);
-                },
-            );
-        }
         let share = &mut self.share;
         let plots = &mut self.plots;
+        let response = &mut self.response;
         egui::CentralPanel::default().show(ui, |ui| {
+            // In the compact layouts the frequency response is the drawer's last tab instead; in the
+            // wide one it takes the time plots' room, all of it: it is the why of the lab.
+            if wide {
+                central_tabs_ui(ui, &mut lab.ui.panels.response);
+            }
             // The PNG export is cut to this rectangle, captioned while it waits.
             share.plots_rect = Some(ui.max_rect());
             report(|r| r.plots = xywh(ui.max_rect()));
             if let Some(caption) = share.png_pending() {
                 ui.label(RichText::new(caption).small().strong());
             }
-            plots.ui(ui, &mut lab);
+            if wide && lab.ui.panels.response {
+                response.ui(ui, &mut lab);
+            } else {
+                plots.ui(ui, &mut lab);
+            }
         });
         let mut bar = Bar {
             session,
@@ -165,6 +165,22 @@ impl DpLabApp {
         #[cfg(target_arch = "wasm32")]
         crate::web_api::remember(session);
     }
+}
+
+/// The two tabs of the middle of the wide layout: the time plots, or the frequency response.
+fn central_tabs_ui(ui: &mut Ui, response: &mut bool) {
+    ui.horizontal(|ui| {
+        ui.selectable_value(response, false, RichText::new("Time plots").strong())
+            .on_hover_text("τ, position, heading and ω^ against time.")
+            .accessible_name("time plots tab");
+        ui.selectable_value(response, true, RichText::new("Frequency response G(jω) and spectra").strong())
+            .on_hover_text(
+                "Why the dynamical corrector works: the thrust per unit wave against ω, with its notch at \
+                 the tuned ω, and the measured spectra of the wave and the thrust.",
+            )
+            .accessible_name("frequency response view");
+    });
+    ui.separator();
 }
 
 /// The right-hand column of the wide layout: each view under its collapsible title.

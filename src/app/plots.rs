@@ -9,7 +9,7 @@
 use std::ops::RangeInclusive;
 
 use egui::{Color32, Id, RichText, Ui};
-use egui_plot::{Corner, GridMark, HoverPosition, Legend, Line, LineStyle, Plot, VLine};
+use egui_plot::{GridMark, HoverPosition, Line, LineStyle, Plot, VLine};
 
 use super::decimate::{BLOCK, Blocks, Decimator};
 use super::state::TimeWindow;
@@ -53,15 +53,17 @@ fn signals(s: &crate::sim::Sample) -> [f64; N_SIGNALS] {
     PLOTTED.map(|(i, scale)| (SIGNALS[i].read)(s) * scale)
 }
 
-/// Colours of the signals: x-like blue, y-like orange, heading green, estimates purple.
-pub(super) const BLUE: Color32 = Color32::from_rgb(0x3d, 0x8b, 0xe6);
-pub(super) const ORANGE: Color32 = Color32::from_rgb(0xf0, 0x8c, 0x2a);
-pub(super) const GREEN: Color32 = Color32::from_rgb(0x3c, 0xb3, 0x71);
-pub(super) const PURPLE: Color32 = Color32::from_rgb(0xb0, 0x6c, 0xe8);
-pub(super) const GREY: Color32 = Color32::from_rgb(0x9a, 0x9a, 0x9a);
-const RED: Color32 = Color32::from_rgb(0xe0, 0x40, 0x40);
-const TEAL: Color32 = Color32::from_rgb(0x2a, 0xb7, 0xb0);
-pub(super) const GOLD: Color32 = Color32::from_rgb(0xd4, 0xb0, 0x2a);
+/// Colours of the signals, from the Okabe–Ito palette (distinguishable with the common colour
+/// vision deficiencies, where sway's orange and yaw's green of the usual palettes merge):
+/// x-like sky blue, y-like orange, heading bluish green, estimates reddish purple, tuned yellow.
+pub(super) const BLUE: Color32 = Color32::from_rgb(0x56, 0xb4, 0xe9);
+pub(super) const ORANGE: Color32 = Color32::from_rgb(0xe6, 0x9f, 0x00);
+pub(super) const GREEN: Color32 = Color32::from_rgb(0x00, 0x9e, 0x73);
+pub(super) const PURPLE: Color32 = Color32::from_rgb(0xcc, 0x79, 0xa7);
+pub(super) const GREY: Color32 = Color32::from_rgb(0xa8, 0xa8, 0xa8);
+const RED: Color32 = Color32::from_rgb(0xd5, 0x5e, 0x00);
+const TEAL: Color32 = Color32::from_rgb(0x00, 0x72, 0xb2);
+pub(super) const GOLD: Color32 = Color32::from_rgb(0xf0, 0xe4, 0x42);
 
 /// One line of a plot.
 struct Series {
@@ -131,9 +133,10 @@ const PLOTS: [PlotSpec; 5] = [
         unit: "rad/s",
         min_span: 0.2,
         series: &[
-            // Tuned first and dashed: with re-tuning at every step it lies under ω^.
+            // Tuned first and dashed: with re-tuning at every step it lies under ω^. The true ω's
+            // name follows the sea (`legend_name`).
             target("ω tuned", OMEGA_TUNED, GOLD),
-            target("ω true (peak ω_p of an irregular sea)", OMEGA, GREY),
+            target("ω true", OMEGA, GREY),
             line("ω^ estimate", OMEGA_HAT, PURPLE),
         ],
     },
@@ -210,6 +213,73 @@ fn si_tick(mark: GridMark, range: &RangeInclusive<f64>) -> String {
     format!("{:.*}{prefix}", decimals, mark.value / div)
 }
 
+/// Room between two labelled y ticks \[points\]: small enough that the shortest plot (60 points)
+/// labels three ticks.
+const Y_LABEL_SPACING: f32 = 11.0;
+
+/// A plot's y axis: its range and the step of its labelled ticks.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct YAxis {
+    /// The range shown.
+    pub lo: f64,
+    /// The range shown.
+    pub hi: f64,
+    /// The step of the labelled ticks, from the 1-2-5 ladder.
+    pub step: f64,
+}
+
+/// The y axis of a plot `height` points tall: the data's range, at least `min_span` wide, with
+/// 10 % of it free above and below so that no line runs along an edge; then a step of the 1-2-5
+/// ladder for about one labelled tick per 28 points (three at least), and the range widened to
+/// whole steps (and 2 % of a step more, so that the edge ticks' labels are drawn), which puts at
+/// least three labelled ticks on every plot and at least `Y_LABEL_SPACING` points between them.
+pub fn y_axis(data_lo: f64, data_hi: f64, min_span: f64, height: f32) -> YAxis {
+    let (mid, span) = if data_lo.is_finite() && data_hi.is_finite() {
+        (0.5 * (data_lo + data_hi), (data_hi - data_lo).max(min_span))
+    } else {
+        (0.0, min_span)
+    };
+    let span = if span > 0.0 && span.is_finite() { span } else { 1.0 };
+    let (lo, hi) = (mid - 0.6 * span, mid + 0.6 * span);
+    let wanted = f64::from((height / 28.0).clamp(3.0, 8.0));
+    let step = step_125((hi - lo) / wanted);
+    let pad = 0.02 * step;
+    YAxis { lo: (lo / step).floor() * step - pad, hi: (hi / step).ceil() * step + pad, step }
+}
+
+/// The smallest step of the 1-2-5 ladder (…, 0.5, 1, 2, 5, 10, …) at or above `at_least`.
+fn step_125(at_least: f64) -> f64 {
+    let decade = 10f64.powf(at_least.log10().floor());
+    [1.0, 2.0, 5.0, 10.0]
+        .into_iter()
+        .map(|m| m * decade)
+        .find(|s| *s >= at_least * (1.0 - 1e-9))
+        .unwrap_or(10.0 * decade)
+}
+
+/// The y grid of `axis` within `bounds`: labelled ticks at whole steps, minor lines at a fifth of
+/// a step (a half for a step of 2).
+pub fn ticks_125(bounds: (f64, f64), step: f64) -> Vec<GridMark> {
+    if !(step > 0.0 && bounds.1 > bounds.0) {
+        return Vec::new();
+    }
+    let mantissa = step / 10f64.powf(step.log10().floor());
+    let minor = if (mantissa - 2.0).abs() < 1e-6 { step / 2.0 } else { step / 5.0 };
+    let first = (bounds.0 / minor).ceil() as i64;
+    let last = ((bounds.1 / minor).floor() as i64).min(first + 400);
+    (first..=last)
+        .map(|k| {
+            let value = k as f64 * minor;
+            let major = (value / step).round() * step;
+            if (value - major).abs() < minor * 1e-6 {
+                GridMark { value: major, step_size: step }
+            } else {
+                GridMark { value, step_size: minor }
+            }
+        })
+        .collect()
+}
+
 /// The stack of time plots.
 #[derive(Debug, Default)]
 pub struct PlotsView {
@@ -237,12 +307,14 @@ impl View for PlotsView {
 
         let shown: Vec<&PlotSpec> =
             PLOTS.iter().filter(|p| lab.ui.panels.frequency_plot || p.id != "plot_frequency").collect();
+        let irregular = sim.config().wave.spectrum != crate::sim::scenario::SeaSpectrum::Regular;
+        legend_row_ui(ui, &shown, &markers, irregular);
         let spacing = ui.spacing().item_spacing.y;
         let height =
             ((ui.available_height() - spacing * (shown.len() as f32 - 1.0)) / shown.len() as f32).max(60.0);
         let axis = Axis { lo, hi, height, group: Id::unique("dp_lab_time_axis") };
         for (i, spec) in shown.iter().enumerate() {
-            plot_ui(ui, spec, &data, &markers, &axis, (i == 0, i + 1 == shown.len()));
+            plot_ui(ui, spec, &data, &markers, &axis, i + 1 == shown.len());
         }
     }
 }
@@ -294,12 +366,6 @@ fn window_row_ui(ui: &mut Ui, lab: &mut Lab<'_>) {
         ui.checkbox(&mut lab.ui.panels.frequency_plot, "ω^ plot")
             .on_hover_text("Show the frequency estimate plot.")
             .accessible_name("frequency plot");
-        ui.checkbox(&mut lab.ui.panels.response, "G(jω) and spectra")
-            .on_hover_text(
-                "Show the frequency response from the wave to the thrust and the measured spectra \
-                 below the plots.",
-            )
-            .accessible_name("frequency response view");
     });
 }
 
@@ -312,8 +378,6 @@ struct Axis {
     group: Id,
 }
 
-/// One plot of the stack; `(first, last)`: the first names the markers in its legend, the last
-/// shows the time axis.
 /// A plot whose view the app sets: no drag, zoom, scroll, boxed zoom or double-click reset (the
 /// time plots follow the run, the response plots their fixed ω decades).
 pub fn fixed_view(plot: Plot<'_>) -> Plot<'_> {
@@ -324,28 +388,34 @@ pub fn fixed_view(plot: Plot<'_>) -> Plot<'_> {
         .allow_double_click_reset(false)
 }
 
+/// One plot of the stack; `last` shows the time axis.
 fn plot_ui(
     ui: &mut Ui,
     spec: &PlotSpec,
     data: &[Vec<[f64; 2]>; N_SIGNALS],
     markers: &[Marker],
     axis: &Axis,
-    (first, last): (bool, bool),
+    last: bool,
 ) {
     let unit = spec.unit;
+    // y follows the data, never spans less than `min_span`, and keeps 10 % free at each edge.
+    let (data_lo, data_hi) = spec
+        .series
+        .iter()
+        .flat_map(|s| data[s.signal].iter().map(|p| p[1]))
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), y| (a.min(y), b.max(y)));
+    let y = y_axis(data_lo, data_hi, spec.min_span, axis.height);
+    let y_axis = egui_plot::AxisHints::new_y()
+        .label(spec.y_label)
+        .formatter(si_tick)
+        .min_thickness(Y_AXIS_WIDTH)
+        .label_spacing(Y_LABEL_SPACING..=Y_LABEL_SPACING + 6.0);
     let mut plot = Plot::new(spec.id)
         .height(axis.height)
         .link_axis(axis.group, [true, false])
         .link_cursor(axis.group, [true, false])
-        .legend(
-            Legend::default()
-                .position(Corner::LeftTop)
-                .background_alpha(0.6)
-                .text_style(egui::TextStyle::Small),
-        )
-        .y_axis_label(spec.y_label)
-        .y_axis_min_width(Y_AXIS_WIDTH)
-        .y_axis_formatter(si_tick)
+        .custom_y_axes(vec![y_axis])
+        .y_grid_spacer(move |input| ticks_125(input.bounds, y.step))
         .show_axes([last, true]);
     // The time axis follows the run; dragging or zooming would be undone next frame.
     plot = fixed_view(plot).label_formatter(move |hover| {
@@ -356,16 +426,6 @@ fn plot_ui(
             HoverPosition::Elsewhere { position } => format!("t = {:.1} s", position.x),
         })
     });
-    // y follows the data, but never spans less than `min_span` around it.
-    let (y_lo, y_hi) = spec
-        .series
-        .iter()
-        .flat_map(|s| data[s.signal].iter().map(|p| p[1]))
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), y| (a.min(y), b.max(y)));
-    if y_lo.is_finite() && y_hi - y_lo < spec.min_span {
-        let mid = 0.5 * (y_lo + y_hi);
-        plot = plot.include_y(mid - 0.5 * spec.min_span).include_y(mid + 0.5 * spec.min_span);
-    }
     if last {
         // Labels every ≥ 30 px (egui_plot's default wants 60): a narrow plot of a whole run
         // would otherwise label only t = 0.
@@ -376,21 +436,68 @@ fn plot_ui(
     let (lo, hi) = (axis.lo, axis.hi);
     plot.show(ui, |p| {
         p.set_plot_bounds_x(lo..=hi);
-        p.set_auto_bounds([false, true]);
+        p.set_plot_bounds_y(y.lo..=y.hi);
+        p.set_auto_bounds([false, false]);
         for s in spec.series {
             let l = Line::new(s.name, data[s.signal].clone()).color(s.color);
             p.line(if s.dashed { l.style(LineStyle::dashed_dense()).width(1.2) } else { l.width(1.6) });
         }
-        // Marker names go to the legend of the first plot only, so that the others stay clear.
         for m in markers {
             p.vline(
-                VLine::new(if first { m.group } else { "" }, m.t)
+                VLine::new(m.group, m.t)
                     .color(m.color.gamma_multiply(0.7))
                     .width(1.0)
                     .style(LineStyle::dotted_dense()),
             );
         }
     });
+}
+
+/// The one legend of the stack, in a row above it, outside the data: each line's colour and dash
+/// with its name, then the marker kinds shown. The true ω is named after the sea.
+fn legend_row_ui(ui: &mut Ui, shown: &[&PlotSpec], markers: &[Marker], irregular_sea: bool) {
+    ui.horizontal_wrapped(|ui| {
+        ui.spacing_mut().item_spacing.x = 6.0;
+        for spec in shown {
+            for s in spec.series {
+                legend_item_ui(ui, &legend_name(s, irregular_sea), s.color, s.dashed);
+            }
+        }
+        let mut groups: Vec<(&str, Color32)> = Vec::new();
+        for m in markers {
+            if !groups.iter().any(|(g, _)| *g == m.group) {
+                groups.push((m.group, m.color));
+            }
+        }
+        for (group, color) in groups {
+            legend_item_ui(ui, group, color, true);
+        }
+    });
+}
+
+/// A series' name in the legend: the true ω says which ω it is.
+fn legend_name(s: &Series, irregular_sea: bool) -> String {
+    match (s.signal, irregular_sea) {
+        (OMEGA, true) => "ω_p true (peak of the irregular sea)".into(),
+        (OMEGA, false) => "ω true (the regular sea)".into(),
+        _ => s.name.into(),
+    }
+}
+
+/// One legend entry: a short line in the series' colour (dashed if the series is) and its name.
+fn legend_item_ui(ui: &mut Ui, name: &str, color: Color32, dashed: bool) {
+    let (rect, _) = ui.allocate_exact_size(egui::vec2(18.0, 10.0), egui::Sense::hover());
+    let y = rect.center().y;
+    let stroke = egui::Stroke::new(2.0, color);
+    if dashed {
+        for k in 0..3 {
+            let x = rect.left() + 7.0 * k as f32;
+            ui.painter().line_segment([egui::pos2(x, y), egui::pos2((x + 4.0).min(rect.right()), y)], stroke);
+        }
+    } else {
+        ui.painter().line_segment([egui::pos2(rect.left(), y), egui::pos2(rect.right(), y)], stroke);
+    }
+    ui.label(RichText::new(name).small());
 }
 
 #[cfg(test)]
@@ -430,6 +537,27 @@ mod tests {
         );
         assert!(m[2].text.contains("off"));
         assert_eq!(m[0].text, "wave.omega = 0.4");
+    }
+
+    #[test]
+    fn every_plot_labels_at_least_three_ticks_in_steps_of_1_2_5_with_room_at_the_edges() {
+        for height in [60.0, 85.0, 120.0, 200.0, 400.0] {
+            for (lo, hi) in
+                [(-4.2e5, 4.4e5), (0.0, 1.0), (-1.2e6, 3.7e6), (0.28, 0.52), (-2.0, 2.0), (7.0, 9.5)]
+            {
+                let y = y_axis(lo, hi, 0.0, height);
+                let marks = ticks_125((y.lo, y.hi), y.step);
+                let labelled: Vec<f64> =
+                    marks.iter().filter(|m| m.step_size == y.step).map(|m| m.value).collect();
+                assert!(labelled.len() >= 3, "{lo}..{hi} at {height} px: {labelled:?}");
+                let px = f64::from(height) * y.step / (y.hi - y.lo);
+                assert!(px >= f64::from(Y_LABEL_SPACING), "{lo}..{hi} at {height} px: {px} px apart");
+                let mantissa = y.step / 10f64.powf(y.step.log10().floor());
+                assert!([1.0, 2.0, 5.0].iter().any(|m| (m - mantissa).abs() < 1e-6), "a step of {}", y.step);
+                let margin = 0.1 * (hi - lo) - 1e-9;
+                assert!(lo - y.lo >= margin && y.hi - hi >= margin, "{lo}..{hi}: {y:?}");
+            }
+        }
     }
 
     #[test]

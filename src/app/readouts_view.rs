@@ -4,34 +4,13 @@
 use egui::{RichText, Ui};
 
 use super::{Lab, View};
+use crate::hints::Hint;
 use crate::session::FIT_PERIODS;
-use crate::sim::{CorrectorMode, WaveThrust};
+use crate::sim::WaveThrust;
 
 /// The readouts: errors, thrust, wave-frequency thrust.
 #[derive(Debug, Default)]
 pub struct ReadoutsView;
-
-/// What to look for in the current mode, in the paper's terms.
-fn mode_hint(mode: CorrectorMode) -> &'static str {
-    match mode {
-        CorrectorMode::Astatic => {
-            "Astatic corrector (58): the load is rejected, but the wave passes to the thrusters — \
-             τ oscillates at ω and the wave part of τ is large."
-        }
-        CorrectorMode::Dynamical => {
-            "Dynamical corrector: tuned to ω^ by (27)–(33), it cancels the thrust at the wave frequency. \
-             Once ω^ has converged to ω the wave part of τ drops to almost nothing."
-        }
-        CorrectorMode::Off => {
-            "No corrector: the PD law alone. The wave reaches the thrusters, and a constant load d0 \
-             leaves a steady position error."
-        }
-        CorrectorMode::Fixed => {
-            "Fixed notch: tuned once to ω_f. It works while the sea stays at ω_f; change ω and the \
-             wave part of τ comes back."
-        }
-    }
-}
 
 fn kilo(v: f64) -> String {
     format!("{:.0} k", v / 1e3)
@@ -97,7 +76,15 @@ impl View for ReadoutsView {
             ui.end_row();
         });
         ui.add_space(4.0);
-        ui.label(RichText::new(mode_hint(last.mode)).small().weak());
+        // Chosen from the run's state (`hints`): it names what is wrong before what should happen.
+        let hint = Hint::of(sim);
+        let text = RichText::new(super::fonts::on_screen(&hint.text()).into_owned()).small();
+        ui.label(if matches!(hint, Hint::Mode(_)) {
+            text.weak()
+        } else {
+            text.color(super::controls::ERROR_RED)
+        })
+        .on_hover_text("What to look at now, from the state of the run.");
     }
 }
 

@@ -79,13 +79,14 @@ pub struct PanelToggles {
     pub markers: bool,
     /// The plot of the estimated wave frequency.
     pub frequency_plot: bool,
-    /// The frequency-response view (G(jω) and the measured spectra) below the time plots.
+    /// The frequency-response tab (G(jω) and the measured spectra) is shown in the middle of the
+    /// window instead of the time plots (wide layout; the compact ones have it in the drawer).
     pub response: bool,
 }
 
 impl Default for PanelToggles {
     fn default() -> Self {
-        Self { controls: true, side: true, markers: true, frequency_plot: true, response: true }
+        Self { controls: true, side: true, markers: true, frequency_plot: true, response: false }
     }
 }
 

@@ -567,17 +567,25 @@ fn the_thruster_panel_shows_bars_and_counters_and_toggles_the_model() {
 
 // --- the frequency-response view ---
 
+/// paper1 at `speed` with the frequency-response tab open.
 fn running_at(speed: f64) -> Harness<'static, DpLabApp> {
     let mut s = Session::preset("paper1").expect("preset");
     s.set_speed(speed).expect("speed");
-    harness_on(s)
+    let mut h = harness_on(s);
+    h.state_mut().ui_state_mut().panels.response = true;
+    h
 }
 
 #[test]
 fn the_frequency_response_view_shows_with_its_markers_and_spectra() {
-    let mut h = running_at(10.0);
+    let mut s = Session::preset("paper1").expect("preset");
+    s.set_speed(10.0).expect("speed");
+    let mut h = harness_on(s);
     steps(&mut h, 2);
-    assert!(h.state().ui_state().panels.response, "open by default");
+    assert!(!h.state().ui_state().panels.response, "the time plots come first");
+    h.get_by_label("frequency response view").click();
+    steps(&mut h, 2);
+    assert!(h.state().ui_state().panels.response, "its tab opens it");
     assert!(h.query_by_label_contains("bold: astatic (active)").is_some(), "paper1 starts astatic");
     assert!(h.query_by_label_contains("G(jω): thrust τ per unit wave").is_some(), "the explanation");
     let m = h.state().response_view().markers().expect("markers drawn");
@@ -587,9 +595,8 @@ fn the_frequency_response_view_shows_with_its_markers_and_spectra() {
     steps(&mut h, 44);
     assert!(h.query_by_label_contains("PSD: Welch, Hann").is_some(), "after {} s", time(&h));
 
-    // Closing it from its checkbox removes it (the checkbox is drawn after the panel: one frame
-    // more).
-    h.get_by_label("frequency response view").click();
+    // The time plots' tab brings them back in its place.
+    h.get_by_label("time plots tab").click();
     steps(&mut h, 2);
     assert!(!h.state().ui_state().panels.response);
     assert!(h.query_by_label_contains("bold: astatic").is_none());

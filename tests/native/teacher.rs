@@ -103,11 +103,30 @@ fn the_load_experiment_leaves_an_offset_that_the_corrector_removes() {
     let s = opened("load-off");
     let c = s.sim().config().clone();
     assert_eq!((c.corrector.mode, c.load.d0), (ModeSetting::Off, [1e5, 5e4, 0.0]));
+    assert_eq!(c.estimator.washout_rad_s, 0.05, "the load kept out of the estimate");
     let off = max_offset_m(&c, 150.0, 200.0);
     let mut with = c.clone();
     with.corrector.mode = ModeSetting::Astatic;
     let astatic = max_offset_m(&with, 150.0, 200.0);
     assert!(off > 5.0 && off > 5.0 * astatic, "off {off} m, astatic {astatic} m");
+}
+
+#[test]
+fn the_load_bias_experiment_shows_the_estimate_pulled_down_and_the_washout_brings_it_back() {
+    let s = opened("load-bias");
+    let c = s.sim().config().clone();
+    assert_eq!((c.load.d0, c.estimator.washout_rad_s), ([1e5, 5e4, 0.0], 0.0), "the paper's raw ỹ");
+    assert_eq!(s.sim().time(), 380.0);
+    let (raw, raw_hat) = run_window(&c, 500.0, 400.0, 500.0);
+    let mut washed = c.clone();
+    washed.estimator.washout_rad_s = 0.05;
+    let (cured, cured_hat) = run_window(&washed, 500.0, 400.0, 500.0);
+    // "ω̂ settles near 0.29", "about 1 MN of wave thrust".
+    assert!((0.27..0.31).contains(&raw_hat), "raw ω̂ {raw_hat}");
+    assert!(raw[0] > 5e5, "raw wave thrust {raw:?}");
+    // The washout: within 0.5 % of the sea, and what is left is far less (the finding's 8.5 kN).
+    assert!((cured_hat / 0.455 - 1.0).abs() < 0.005, "washed ω̂ {cured_hat}");
+    assert!(cured[0] < raw[0] / 20.0, "{cured:?} against {raw:?}");
 }
 
 #[test]
@@ -259,7 +278,10 @@ mod app {
         h.get_by_label("Try: A fixed notch at the wrong frequency").click();
         steps(&mut h, 1);
         let s = h.state().session().borrow();
-        let want = dp_lab::link::parse(dp_lab::experiments::EXPERIMENTS[2].link).expect("link").config;
+        let want =
+            dp_lab::link::parse(dp_lab::experiments::experiment("wrong-notch").expect("the experiment").link)
+                .expect("link")
+                .config;
         assert_eq!(s.sim().config(), &want);
         assert_eq!(s.speed(), 10.0);
     }

@@ -6,10 +6,10 @@
 use std::f64::consts::PI;
 
 use egui::{Color32, Id, RichText, Ui};
-use egui_plot::{Corner, GridInput, GridMark, HoverPosition, Legend, Line, LineStyle, Plot, VLine};
+use egui_plot::{GridInput, GridMark, HoverPosition, Line, LineStyle, Plot, PlotPoint, Text, VLine};
 
 use super::{Bode, Curve, Markers, OMEGA_FROM_RAD_S, OMEGA_TO_RAD_S, SEGMENT_S, Spectra};
-use crate::app::plots::{BLUE, GOLD, GREEN, GREY, ORANGE, PURPLE};
+use crate::app::plots::{BLUE, GOLD, GREEN, GREY, ORANGE, PURPLE, ticks_125, y_axis};
 use crate::sim::CorrectorMode;
 
 /// What is active, and what G(jω) means.
@@ -84,14 +84,11 @@ impl MarkerLines {
         ])
     }
 
-    /// The vertical lines, named in the legend if `legend`.
-    fn vlines(&self, legend: bool) -> impl Iterator<Item = VLine> + '_ {
+    /// The vertical lines (the legend row above the plots names them).
+    fn vlines(&self) -> impl Iterator<Item = VLine> + '_ {
         self.0.iter().filter(|m| m.rad_s > 0.0 && m.rad_s.is_finite()).map(move |m| {
             let style = if m.name == "ω tuned" { LineStyle::dashed_dense() } else { LineStyle::Solid };
-            VLine::new(if legend { m.name } else { "" }, m.rad_s.log10())
-                .color(m.color)
-                .width(1.2)
-                .style(style)
+            VLine::new(m.name, m.rad_s.log10()).color(m.color).width(1.2).style(style)
         })
     }
 
@@ -108,49 +105,119 @@ impl MarkerLines {
     }
 }
 
-const CHANNELS: [(&str, Color32); 3] = [("surge x", BLUE), ("sway y", ORANGE), ("yaw ψ", GREEN)];
+/// The three channels: colour and a dash of their own, so that they are told apart without colour.
+const CHANNELS: [(&str, Color32, Dash); 3] =
+    [("surge x", BLUE, Dash::Solid), ("sway y", ORANGE, Dash::Dashed), ("yaw ψ", GREEN, Dash::Dotted)];
 
-/// One plot on the shared log-ω axis; `last` shows the ω axis. Short y labels (the legends say
-/// what each line is): at the panel's default height a longer one ("PSD η_w [dB]") ran into its
-/// neighbour's.
+#[derive(Debug, Clone, Copy)]
+enum Dash {
+    Solid,
+    Dashed,
+    Dotted,
+}
+
+impl Dash {
+    fn style(self) -> LineStyle {
+        match self {
+            Dash::Solid => LineStyle::Solid,
+            Dash::Dashed => LineStyle::dashed_loose(),
+            Dash::Dotted => LineStyle::dotted_loose(),
+        }
+    }
+}
+
+/// The smallest height of each of the four plots \[points\]: the Bode plot must be readable.
+pub(super) const MIN_PLOT_H: f32 = 150.0;
+
+/// One legend row above the four plots, outside the data: the channels (colour and dash), bold
+/// against faint, and the three markers.
+pub(super) fn legend_ui(ui: &mut Ui, lines: &MarkerLines) {
+    ui.horizontal_wrapped(|ui| {
+        for (name, color, dash) in CHANNELS {
+            swatch_ui(ui, color, dash, 2.0);
+            ui.label(RichText::new(name).small());
+        }
+        ui.separator();
+        swatch_ui(ui, GREY, Dash::Solid, 2.4);
+        ui.label(RichText::new("active corrector").small());
+        swatch_ui(ui, GREY.gamma_multiply(0.35), Dash::Solid, 1.0);
+        ui.label(RichText::new("the other two").small());
+        ui.separator();
+        for m in &lines.0 {
+            swatch_ui(ui, m.color, Dash::Dashed, 1.5);
+            ui.label(RichText::new(m.name).small());
+        }
+    });
+}
+
+fn swatch_ui(ui: &mut Ui, color: Color32, dash: Dash, width: f32) {
+    let (rect, _) = ui.allocate_exact_size(egui::vec2(22.0, 10.0), egui::Sense::hover());
+    let y = rect.center().y;
+    let stroke = egui::Stroke::new(width, color);
+    let pieces: &[(f32, f32)] = match dash {
+        Dash::Solid => &[(0.0, 22.0)],
+        Dash::Dashed => &[(0.0, 6.0), (8.0, 14.0), (16.0, 22.0)],
+        Dash::Dotted => &[(0.0, 2.0), (5.0, 7.0), (10.0, 12.0), (15.0, 17.0), (20.0, 22.0)],
+    };
+    for (a, b) in pieces {
+        ui.painter().line_segment([egui::pos2(rect.left() + a, y), egui::pos2(rect.left() + b, y)], stroke);
+    }
+}
+
+/// One plot on the shared log-ω axis; `last` shows the ω axis with its name. y has labelled
+/// 1-2-5 ticks over the data's range (`data`: its smallest and largest value).
 fn plot<'a>(
     id: &'static str,
     y_label: &'static str,
     height: f32,
     unit: &'static str,
     last: bool,
-) -> Plot<'a> {
+    data: (f64, f64),
+) -> (Plot<'a>, (f64, f64)) {
     let group = Id::unique("dp_lab_omega_axis");
-    let plot = Plot::new(id)
+    let y = y_axis(data.0, data.1, 10.0, height);
+    let mut plot = Plot::new(id)
         .height(height)
         .link_axis(group, [true, false])
         .link_cursor(group, [true, false])
-        .y_axis_label(y_label)
-        .y_axis_min_width(44.0)
+        .custom_y_axes(vec![
+            egui_plot::AxisHints::new_y().label(y_label).min_thickness(44.0).label_spacing(11.0..=17.0),
+        ])
+        .y_grid_spacer(move |input| ticks_125(input.bounds, y.step))
         .x_grid_spacer(decade_grid)
-        .x_axis_formatter(omega_tick)
         .show_axes([last, true]);
-    crate::app::plots::fixed_view(plot)
-        .legend(
-            Legend::default()
-                .position(Corner::RightBottom)
-                .background_alpha(0.6)
-                .text_style(egui::TextStyle::Small),
-        )
-        .label_formatter(move |hover| {
-            let (name, p) = match hover {
-                HoverPosition::NearDataPoint { plot_name, position, .. } => (*plot_name, *position),
-                HoverPosition::Elsewhere { position } => ("", *position),
-            };
-            Some(format!("{name}\nω = {:.4} rad/s\n{:.1} {unit}", 10f64.powf(p.x), p.y))
-        })
+    if last {
+        plot = plot.custom_x_axes(vec![
+            egui_plot::AxisHints::new_x().label("ω [rad/s]").formatter(omega_tick).label_spacing(24.0..=40.0),
+        ]);
+    } else {
+        plot = plot.x_axis_formatter(omega_tick);
+    }
+    let plot = crate::app::plots::fixed_view(plot).label_formatter(move |hover| {
+        let (name, p) = match hover {
+            HoverPosition::NearDataPoint { plot_name, position, .. } => (*plot_name, *position),
+            HoverPosition::Elsewhere { position } => ("", *position),
+        };
+        Some(format!("{name}\nω = {:.4} rad/s\n{:.1} {unit}", 10f64.powf(p.x), p.y))
+    });
+    (plot, (y.lo, y.hi))
+}
+
+/// The smallest and largest finite y of some curves.
+fn extent<'a>(curves: impl Iterator<Item = &'a [PlotPoint]>) -> (f64, f64) {
+    curves
+        .flatten()
+        .map(|p| p.y)
+        .filter(|y| y.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), y| (a.min(y), b.max(y)))
 }
 
 fn x_range() -> std::ops::RangeInclusive<f64> {
     OMEGA_FROM_RAD_S.log10()..=OMEGA_TO_RAD_S.log10()
 }
 
-/// The Bode plot: |G_ii| in dB above, ∠G_ii below, the active mode's curves bold and named.
+/// The Bode plot: |G_ii| in dB above, ∠G_ii below, the active mode's curves bold and named; the
+/// notch is annotated where it is (at the tuned ω, which follows ω̂).
 pub(super) fn bode_ui(
     ui: &mut Ui,
     curves: [(Curve, &Bode); 3],
@@ -158,55 +225,78 @@ pub(super) fn bode_ui(
     lines: &MarkerLines,
     height: f32,
 ) {
-    let r = plot("response_magnitude", "|G| [dB]", height, "dB", false).show(ui, |p| {
+    // The notch's depth goes to −∞ dB: the range is the curves' above 120 dB below their peak.
+    let (lo, hi) = extent(curves.iter().flat_map(|(_, b)| b.db.iter().map(|v| &v[..])));
+    let data = (lo.max(hi - 120.0), hi);
+    let (magnitude, (_, y_hi)) = plot("response_magnitude", "|G| [dB]", height, "dB", false, data);
+    let tuned = lines.0[2].rad_s;
+    let r = magnitude.show(ui, |p| {
         p.set_plot_bounds_x(x_range());
-        p.set_auto_bounds([false, true]);
+        p.set_plot_bounds_y(data.0..=y_hi);
+        p.set_auto_bounds([false, false]);
         for (c, b) in curves {
-            for (i, (name, color)) in CHANNELS.iter().enumerate() {
-                // Only the active mode's curves are named, so the legend lists three channels, not
-                // eighteen curves over the plot; the faint ones are told apart by the "bold: …" line.
-                let label =
-                    if c == bold { format!("G{0}{0} {name}, {1}", i + 1, c.label()) } else { String::new() };
-                p.line(styled(Line::new(label, &b.db[i][..]), *color, c == bold));
+            for (i, (name, color, dash)) in CHANNELS.iter().enumerate() {
+                let label = format!("G{0}{0} {name}, {1}", i + 1, c.label());
+                p.line(styled(Line::new(label, &b.db[i][..]), *color, *dash, c == bold));
             }
         }
-        lines.vlines(true).for_each(|v| p.vline(v));
+        lines.vlines().for_each(|v| p.vline(v));
+        if bold == Curve::Notch && tuned.is_finite() && tuned > 0.0 {
+            let at = PlotPoint::new(tuned.log10(), data.0 + 0.12 * (y_hi - data.0));
+            p.text(
+                Text::new(
+                    "notch",
+                    at,
+                    RichText::new(format!(" notch at {tuned:.3} rad/s (follows ω^)")).small(),
+                )
+                .anchor(egui::Align2::LEFT_CENTER)
+                .color(GOLD),
+            );
+        }
     });
     lines.hover(r);
-    let r = plot("response_phase", "∠G [deg]", height, "deg", true).show(ui, |p| {
+    let data = extent(curves.iter().flat_map(|(_, b)| b.phase.iter().map(|v| &v[..])));
+    let (phase, (y_lo, y_hi)) = plot("response_phase", "∠G [deg]", height, "deg", true, data);
+    let r = phase.show(ui, |p| {
         p.set_plot_bounds_x(x_range());
-        p.set_auto_bounds([false, true]);
+        p.set_plot_bounds_y(y_lo..=y_hi);
+        p.set_auto_bounds([false, false]);
         for (c, b) in curves {
-            for (i, (name, color)) in CHANNELS.iter().enumerate() {
-                let label = if c == bold { format!("∠G{0}{0} {name}", i + 1) } else { String::new() };
-                p.line(styled(Line::new(label, &b.phase[i][..]), *color, c == bold));
+            for (i, (name, color, dash)) in CHANNELS.iter().enumerate() {
+                let label = format!("∠G{0}{0} {name}, {1}", i + 1, c.label());
+                p.line(styled(Line::new(label, &b.phase[i][..]), *color, *dash, c == bold));
             }
         }
-        lines.vlines(false).for_each(|v| p.vline(v));
+        lines.vlines().for_each(|v| p.vline(v));
     });
     lines.hover(r);
 }
 
 /// The measured PSDs of η_w (above) and τ (below).
 pub(super) fn spectra_ui(ui: &mut Ui, sp: &Spectra, lines: &MarkerLines, height: f32) {
-    let r = plot("psd_eta_w", "η_w [dB]", height, "dB re 1 m²·s/rad", false).show(ui, |p| {
-        p.set_plot_bounds_x(x_range());
-        p.set_auto_bounds([false, true]);
-        for (i, (name, color)) in CHANNELS.iter().enumerate() {
-            p.line(Line::new(format!("η_w {name}"), &sp.eta_w[i][..]).color(*color).width(1.4));
-        }
-        lines.vlines(false).for_each(|v| p.vline(v));
-    });
-    lines.hover(r);
-    let r = plot("psd_tau", "τ [dB]", height, "dB re 1 N²·s/rad", true).show(ui, |p| {
-        p.set_plot_bounds_x(x_range());
-        p.set_auto_bounds([false, true]);
-        for (i, (name, color)) in CHANNELS.iter().enumerate() {
-            p.line(Line::new(format!("τ {name}"), &sp.tau[i][..]).color(*color).width(1.4));
-        }
-        lines.vlines(false).for_each(|v| p.vline(v));
-    });
-    lines.hover(r);
+    for (id, y_label, unit, series, last) in [
+        ("psd_eta_w", "η_w PSD [dB]", "dB re 1 m²·s/rad", &sp.eta_w, false),
+        ("psd_tau", "τ PSD [dB]", "dB re 1 N²·s/rad", &sp.tau, true),
+    ] {
+        let data = extent(series.iter().map(|v| &v[..]));
+        let (plot, (y_lo, y_hi)) = plot(id, y_label, height, unit, last, data);
+        let prefix = if last { "τ" } else { "η_w" };
+        let r = plot.show(ui, |p| {
+            p.set_plot_bounds_x(x_range());
+            p.set_plot_bounds_y(y_lo..=y_hi);
+            p.set_auto_bounds([false, false]);
+            for (i, (name, color, dash)) in CHANNELS.iter().enumerate() {
+                p.line(
+                    Line::new(format!("{prefix} {name}"), &series[i][..])
+                        .color(*color)
+                        .style(dash.style())
+                        .width(1.4),
+                );
+            }
+            lines.vlines().for_each(|v| p.vline(v));
+        });
+        lines.hover(r);
+    }
 }
 
 /// How the spectra were made (or what they wait for).
@@ -262,8 +352,9 @@ fn round_sig(w: f64) -> f64 {
     (w / scale).round() * scale
 }
 
-/// Bold (the active mode) or faint (the others).
-fn styled<'a>(line: Line<'a>, color: Color32, bold: bool) -> Line<'a> {
+/// Bold (the active mode) or faint (the others), in the channel's dash.
+fn styled<'a>(line: Line<'a>, color: Color32, dash: Dash, bold: bool) -> Line<'a> {
+    let line = line.style(dash.style());
     if bold { line.color(color).width(2.4) } else { line.color(color.gamma_multiply(0.35)).width(1.0) }
 }
 

@@ -281,12 +281,18 @@ impl View for ResponseView {
 
         draw::header_ui(ui, mode, tuned);
         let lines = draw::MarkerLines::of(&markers);
-        let height = ((ui.available_height() - 40.0) / 2.0).max(70.0);
-        ui.columns(2, |cols| {
-            draw::bode_ui(&mut cols[0], Curve::ALL.map(|c| (c, self.bode(c))), bold, &lines, height);
-            draw::spectra_ui(&mut cols[1], &self.spectra, &lines, height);
+        draw::legend_ui(ui, &lines);
+        // Two plots a column, each at least MIN_PLOT_H tall: below that a scroll bar, not a
+        // squeezed plot.
+        let note_h = 2.5 * ui.text_style_height(&egui::TextStyle::Small) + ui.spacing().item_spacing.y;
+        let height = ((ui.available_height() - note_h - 34.0) / 2.0).max(draw::MIN_PLOT_H);
+        egui::ScrollArea::vertical().id_salt("response_scroll").show(ui, |ui| {
+            ui.columns(2, |cols| {
+                draw::bode_ui(&mut cols[0], Curve::ALL.map(|c| (c, self.bode(c))), bold, &lines, height);
+                draw::spectra_ui(&mut cols[1], &self.spectra, &lines, height);
+            });
+            draw::psd_note_ui(ui, &self.spectra);
         });
-        draw::psd_note_ui(ui, &self.spectra);
     }
 }
 

@@ -1,0 +1,194 @@
+//! What a student should look at now: the hint under the readouts, chosen from the state of the
+//! run rather than from the mode alone, so that it never promises what the run does not show.
+//!
+//! The delay regression (37)–(48) is exact for a sinusoid, but a constant part of its input ỹ
+//! (a constant load seen through the paper's observer) pulls ω̂ down; a notch away from the wave
+//! lets wave-frequency thrust through. Each hint names what the screen shows and, where there
+//! is one, the control that changes it. Plain data: the GUI draws the text, the tests drive it.
+
+use crate::sim::{CorrectorMode, Simulation};
+
+/// A hint and why it was chosen.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Hint {
+    /// ỹ has a constant part the estimator sees (no washout): ω̂ is pulled away from ω.
+    ConstantPartInResidual {
+        /// |mean| / std of the estimator's input over the last wave periods, the largest channel.
+        ratio: f64,
+    },
+    /// The dynamical corrector's notch is not on the sea: ω̂ is far from ω.
+    NotchMisplaced {
+        /// The estimate ω̂ \[rad/s\].
+        omega_hat_rad_s: f64,
+        /// The sea's ω (peak ω_p of an irregular sea) \[rad/s\].
+        omega_rad_s: f64,
+    },
+    /// A fixed notch away from the sea.
+    FixedNotchOff {
+        /// The notch ω_f \[rad/s\].
+        notch_rad_s: f64,
+        /// The sea's ω \[rad/s\].
+        omega_rad_s: f64,
+    },
+    /// Nothing is wrong: what the mode does.
+    Mode(CorrectorMode),
+}
+
+/// ω̂ further than this from ω (relative) is a misplaced notch: at 3 % the dynamical corrector's
+/// residual wave thrust is already a tenth of the astatic one's (the notch is narrow).
+pub const OFF_BY: f64 = 0.03;
+
+/// A constant part of ỹ this large against its oscillation biases the regression visibly.
+pub const CONSTANT_PART: f64 = 0.5;
+
+/// Wave periods of history the constant part is judged over.
+const PERIODS: f64 = 4.0;
+
+impl Hint {
+    /// The hint for the run's state now.
+    pub fn of(sim: &Simulation) -> Self {
+        let Some(last) = sim.last_sample() else { return Hint::Mode(sim.mode()) };
+        let omega = last.w_true;
+        let estimator = &sim.config().estimator;
+        if estimator.washout_rad_s == 0.0
+            && !estimator.prefilter
+            && matches!(last.mode, CorrectorMode::Dynamical)
+            && let Some(ratio) = constant_part(sim, omega)
+            && ratio > CONSTANT_PART
+        {
+            return Hint::ConstantPartInResidual { ratio };
+        }
+        match last.mode {
+            CorrectorMode::Dynamical if ((last.omega_hat - omega) / omega).abs() > OFF_BY => {
+                Hint::NotchMisplaced { omega_hat_rad_s: last.omega_hat, omega_rad_s: omega }
+            }
+            CorrectorMode::Fixed if ((last.w_tuned - omega) / omega).abs() > OFF_BY => {
+                Hint::FixedNotchOff { notch_rad_s: last.w_tuned, omega_rad_s: omega }
+            }
+            mode => Hint::Mode(mode),
+        }
+    }
+
+    /// The sentence shown.
+    pub fn text(&self) -> String {
+        match self {
+            Hint::ConstantPartInResidual { ratio } => format!(
+                "ỹ has a constant part ({ratio:.1}× its oscillation): a constant load seen through the \
+                 observer. The delay regression reads it as a slow wave and pulls ω^ down, so the notch \
+                 misses the sea. Turn on the washout in the frequency estimator to remove it."
+            ),
+            Hint::NotchMisplaced { omega_hat_rad_s, omega_rad_s } => format!(
+                "ω^ = {omega_hat_rad_s:.3} rad/s is far from the sea's ω = {omega_rad_s:.3} rad/s: the notch \
+                 is misplaced and the wave part of τ gets through. Watch ω^ in the frequency plot."
+            ),
+            Hint::FixedNotchOff { notch_rad_s, omega_rad_s } => format!(
+                "The fixed notch is at {notch_rad_s:.3} rad/s but the sea is at {omega_rad_s:.3} rad/s: \
+                 F(jω) = F*(ω) holds only at the tuned frequency, so the wave part of τ comes back."
+            ),
+            Hint::Mode(mode) => mode_text(*mode).to_string(),
+        }
+    }
+}
+
+/// What the mode does when nothing is wrong, in the paper's terms.
+fn mode_text(mode: CorrectorMode) -> &'static str {
+    match mode {
+        CorrectorMode::Astatic => {
+            "Astatic corrector (58): the load is rejected, but the wave passes to the thrusters: τ \
+             oscillates at ω and the wave part of τ is large."
+        }
+        CorrectorMode::Dynamical => {
+            "Dynamical corrector: tuned to ω^ ≈ ω by (27)–(33), its notch sits on the wave. What is left \
+             of the wave part of τ is in the table above."
+        }
+        CorrectorMode::Off => {
+            "No corrector: the PD law alone. The wave reaches the thrusters, and a constant load d0 \
+             leaves a steady position error."
+        }
+        CorrectorMode::Fixed => {
+            "Fixed notch: tuned once to ω_f, on the sea now. Change ω and the wave part of τ comes back."
+        }
+    }
+}
+
+/// The largest |mean| / std of the estimator's channels of ỹ over the last [`PERIODS`] wave
+/// periods (`None` before there are that many samples).
+fn constant_part(sim: &Simulation, omega_rad_s: f64) -> Option<f64> {
+    let history = sim.history();
+    let latest = history.latest()?;
+    let span_s = PERIODS * std::f64::consts::TAU / omega_rad_s;
+    let first = history.get(0)?.t;
+    if latest.t - first < span_s {
+        return None;
+    }
+    let channels = sim.config().estimator.channels;
+    let mut sums = [(0.0f64, 0.0f64); 3];
+    let mut n = 0.0;
+    for s in history.since(latest.t - span_s) {
+        for (j, sum) in sums.iter_mut().enumerate() {
+            sum.0 += s.y_tilde[j];
+            sum.1 += s.y_tilde[j] * s.y_tilde[j];
+        }
+        n += 1.0;
+    }
+    let ratio = |(sum, sq): (f64, f64)| {
+        let mean = sum / n;
+        let var = (sq / n - mean * mean).max(0.0);
+        if var > 0.0 { mean.abs() / var.sqrt() } else { 0.0 }
+    };
+    (0..3).filter(|&j| channels[j]).map(|j| ratio(sums[j])).reduce(f64::max)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sim::ScenarioConfig;
+
+    fn run(config: ScenarioConfig, to_s: f64) -> Simulation {
+        let mut sim = Simulation::new(config).expect("valid");
+        while sim.time() < to_s {
+            sim.step().expect("step");
+        }
+        sim
+    }
+
+    fn with(edits: &[(&str, &str)]) -> ScenarioConfig {
+        edits.iter().fold(ScenarioConfig::paper1(), |c, (k, v)| c.with_set(k, v).expect("a valid edit"))
+    }
+
+    #[test]
+    fn the_dynamical_corrector_on_the_sea_gets_the_plain_hint() {
+        let sim = run(ScenarioConfig::paper1(), 450.0);
+        assert_eq!(Hint::of(&sim), Hint::Mode(CorrectorMode::Dynamical));
+    }
+
+    #[test]
+    fn a_constant_load_is_named_as_the_cause_of_the_biased_estimate() {
+        let sim = run(with(&[("load.d0", "[1e5,5e4,0]")]), 450.0);
+        let hint = Hint::of(&sim);
+        assert!(matches!(hint, Hint::ConstantPartInResidual { .. }), "{hint:?}");
+        assert!(hint.text().contains("washout"));
+    }
+
+    #[test]
+    fn with_the_washout_the_load_leaves_the_estimate_alone() {
+        let sim = run(with(&[("load.d0", "[1e5,5e4,0]"), ("estimator.washout_rad_s", "0.05")]), 450.0);
+        assert_eq!(Hint::of(&sim), Hint::Mode(CorrectorMode::Dynamical));
+    }
+
+    #[test]
+    fn an_estimate_away_from_the_sea_is_a_misplaced_notch() {
+        // paper2's sea drops from 0.455 to 0.3 rad/s at 300 s: a second later ω̂ is still near 0.455.
+        let sim = run(ScenarioConfig::paper2(), 301.0);
+        let hint = Hint::of(&sim);
+        assert!(matches!(hint, Hint::NotchMisplaced { .. }), "{hint:?}");
+        assert!(hint.text().contains("misplaced"));
+    }
+
+    #[test]
+    fn a_fixed_notch_off_the_sea_says_so() {
+        let sim = run(with(&[("corrector.mode", "fixed"), ("corrector.fixed_omega", "0.3")]), 100.0);
+        let hint = Hint::of(&sim);
+        assert!(matches!(hint, Hint::FixedNotchOff { .. }), "{hint:?}");
+    }
+}
