@@ -69,6 +69,11 @@ pub fn force_equivalent_amplitude(force: [f64; 3], omega0: f64) -> [f64; 3] {
     [a(0), a(1), a(2).to_degrees()]
 }
 
+/// The washout corner of the presets that are not the paper's \[rad/s\]: a decade below the
+/// sea's 0.455 rad/s, where it passes the wave band (a 1 % gain error at ω_p) and removes a
+/// constant load's part of ỹ (docs/FINDINGS.md, the constant-load bias).
+pub const JONSWAP_WASHOUT_RAD_S: f64 = 0.05;
+
 impl ScenarioConfig {
     /// `paper1`: constant ω = 0.455 rad/s, no noise, switch at 200 s (spec §13).
     pub fn paper1() -> Self {
@@ -136,11 +141,15 @@ impl ScenarioConfig {
 
     /// `jonswap`: paper1's set-points and corrector schedule in an irregular JONSWAP sea with peak
     /// ω_p = 0.455 rad/s, γ = 3.3, 100 components over [0.3, 3] ω_p (irregular sea). The amplitudes are
-    /// paper1's: a significant wave (4σ = 2A) of the same size as paper1's sinusoid.
+    /// paper1's: a significant wave (4σ = 2A) of the same size as paper1's sinusoid. Not a paper
+    /// preset, so its estimator has the washout (ω_w = 0.05 rad/s, a decade below the sea) that
+    /// keeps a constant part of ỹ (a load added to the sea) out of ω̂; the paper presets keep the
+    /// paper's raw ỹ and every paper number.
     pub fn jonswap() -> Self {
         let mut c = Self::paper1();
         c.name = "jonswap".into();
         c.wave.spectrum = SeaSpectrum::Jonswap;
+        c.estimator.washout_rad_s = JONSWAP_WASHOUT_RAD_S;
         c
     }
 
