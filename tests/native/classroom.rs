@@ -92,3 +92,55 @@ fn a_message_does_not_push_the_plots_down() {
     assert!(h.query_by_label_contains("a test notice").is_some(), "the notice is shown");
     assert_eq!(h.get_by_label("window 300 s").rect().top(), before, "the plots moved");
 }
+
+/// A vertical swipe from `from` by `dy` points, as a finger on a touch screen (press, move in
+/// steps, release), one frame per move.
+fn swipe(h: &mut Harness<'_, DpLabApp>, from: egui::Pos2, dy: f32) {
+    use egui::{Event, PointerButton};
+    let press = |pos, pressed| Event::PointerButton {
+        pos,
+        button: PointerButton::Primary,
+        pressed,
+        modifiers: egui::Modifiers::NONE,
+    };
+    h.event(Event::PointerMoved(from));
+    h.event(press(from, true));
+    h.step();
+    for k in 1..=8 {
+        h.event(Event::PointerMoved(from + egui::vec2(0.0, dy * k as f32 / 8.0)));
+        h.step();
+    }
+    h.event(press(from + egui::vec2(0.0, dy), false));
+    h.step();
+}
+
+#[test]
+fn on_a_tablet_a_vertical_swipe_on_a_number_scrolls_and_a_tap_edits_it() {
+    let mut h =
+        crate::common::harness::harness_sized(Session::preset("paper1").expect("preset"), [1024.0, 768.0]);
+    steps(&mut h, 2);
+    h.get_by_label("tab Controls").click();
+    steps(&mut h, 2);
+    let before = h.state().session().borrow().sim().config().wave.amplitude;
+    let at = h.get_by_label("Wave amplitude x").rect().center();
+    swipe(&mut h, at, -150.0);
+    steps(&mut h, 2);
+    assert_eq!(
+        h.state().session().borrow().sim().config().wave.amplitude,
+        before,
+        "a swipe edited the value"
+    );
+
+    // A tap opens the editor; its + stepper applies one step (a hundredth, on the 1-2-5 ladder).
+    h.get_by_label("Wave amplitude x").scroll_to_me();
+    steps(&mut h, 4);
+    h.get_by_label("Wave amplitude x").click();
+    steps(&mut h, 2);
+    h.get_by_label("Wave amplitude x plus").click();
+    steps(&mut h, 2);
+    let after = h.state().session().borrow().sim().config().wave.amplitude;
+    assert!((after[0] - before[0] - 0.05).abs() < 1e-9, "{before:?} → {after:?}");
+    h.get_by_label("Wave amplitude x OK").click();
+    steps(&mut h, 2);
+    assert!(h.query_by_label("Wave amplitude x editor").is_none(), "OK closes the editor");
+}

@@ -19,6 +19,7 @@ mod load;
 mod scenario;
 mod sea;
 mod setpoint;
+mod touch;
 
 use std::collections::BTreeMap;
 
@@ -171,6 +172,10 @@ pub fn controls_ui(ui: &mut Ui, session: &mut Session, edits: &mut Edits) {
 /// A number field that does not clamp (the core judges the value) and applies on Enter or when the
 /// field loses focus, so that half-typed numbers are not sent.
 fn number(ui: &mut Ui, value: &mut f64, speed: f64, suffix: &str, name: &str, tip: &str) -> Response {
+    // The touch layouts have touch-sized targets: there a swipe scrolls and a tap edits.
+    if ui.spacing().interact_size.y >= super::layout::TOUCH_TARGET {
+        return touch::touch_number(ui, value, speed, suffix, name, tip);
+    }
     ui.add(DragValue::new(value).speed(speed).suffix(suffix).max_decimals(4).update_while_editing(false))
         .on_hover_text(tip)
         .accessible_name(name)
