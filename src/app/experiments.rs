@@ -7,12 +7,10 @@ use super::fonts::on_screen;
 use super::{Lab, View};
 use crate::experiments::EXPERIMENTS;
 
-/// The "Try this" view of the right-hand column.
+/// The "Try this" view of the right-hand column (the open experiment's guide is at the top of
+/// the plots, [`super::guide`]).
 #[derive(Debug, Default)]
-pub struct TryThisView {
-    /// The experiment opened last (its text is shown open).
-    open: Option<&'static str>,
-}
+pub struct TryThisView;
 
 impl View for TryThisView {
     fn title(&self) -> &'static str {
@@ -26,7 +24,7 @@ impl View for TryThisView {
                 .small(),
         );
         for e in &EXPERIMENTS {
-            let current = self.open == Some(e.id);
+            let current = lab.ui.experiment == Some(e.id);
             ui.horizontal_wrapped(|ui| {
                 if ui
                     .add(egui::Button::new(on_screen(e.title)).selected(current))
@@ -34,15 +32,11 @@ impl View for TryThisView {
                     .accessible_name(format!("Try: {}", e.title))
                     .clicked()
                 {
-                    let notice = lab.session.open_link(e.link);
-                    lab.edits.clear();
-                    if notice.is_empty() {
-                        self.open = Some(e.id);
-                    }
+                    super::guide::open(lab.session, lab.edits, lab.ui, e);
                 }
             });
             if current {
-                ui.label(RichText::new(on_screen(e.watch)).small());
+                ui.label(RichText::new(on_screen(e.first)).small());
             }
         }
     }

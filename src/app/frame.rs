@@ -131,6 +131,7 @@ impl DpLabApp {
             if wide {
                 central_tabs_ui(ui, &mut lab.ui.panels.response);
             }
+            super::guide::guide_ui(ui, lab.session, lab.edits, lab.ui);
             // The PNG export is cut to this rectangle, captioned while it waits.
             share.plots_rect = Some(ui.max_rect());
             report(|r| r.plots = xywh(ui.max_rect()));

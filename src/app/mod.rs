@@ -35,6 +35,7 @@ pub mod fonts;
 pub mod frame;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod frame_stats;
+pub mod guide;
 pub mod layout;
 pub mod layout_report;
 pub mod map_paint;

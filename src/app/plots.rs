@@ -313,8 +313,13 @@ impl View for PlotsView {
         let height =
             ((ui.available_height() - spacing * (shown.len() as f32 - 1.0)) / shown.len() as f32).max(60.0);
         let axis = Axis { lo, hi, height, group: Id::unique("dp_lab_time_axis") };
+        let watched = lab.ui.experiment.and_then(crate::experiments::experiment).map(|e| e.plot);
         for (i, spec) in shown.iter().enumerate() {
-            plot_ui(ui, spec, &data, &markers, &axis, i + 1 == shown.len());
+            let rect = plot_ui(ui, spec, &data, &markers, &axis, i + 1 == shown.len());
+            if watched == Some(spec.id) {
+                // The open experiment's plot: framed, so that a class finds it at a glance.
+                ui.painter().rect_stroke(rect, 3.0, egui::Stroke::new(2.5, GOLD), egui::StrokeKind::Outside);
+            }
         }
     }
 }
@@ -388,7 +393,7 @@ pub fn fixed_view(plot: Plot<'_>) -> Plot<'_> {
         .allow_double_click_reset(false)
 }
 
-/// One plot of the stack; `last` shows the time axis.
+/// One plot of the stack; `last` shows the time axis. Returns where it was drawn.
 fn plot_ui(
     ui: &mut Ui,
     spec: &PlotSpec,
@@ -396,7 +401,7 @@ fn plot_ui(
     markers: &[Marker],
     axis: &Axis,
     last: bool,
-) {
+) -> egui::Rect {
     let unit = spec.unit;
     // y follows the data, never spans less than `min_span`, and keeps 10 % free at each edge.
     let (data_lo, data_hi) = spec
@@ -434,7 +439,7 @@ fn plot_ui(
         ]);
     }
     let (lo, hi) = (axis.lo, axis.hi);
-    plot.show(ui, |p| {
+    let shown = plot.show(ui, |p| {
         p.set_plot_bounds_x(lo..=hi);
         p.set_plot_bounds_y(y.lo..=y.hi);
         p.set_auto_bounds([false, false]);
@@ -451,6 +456,7 @@ fn plot_ui(
             );
         }
     });
+    shown.response.rect
 }
 
 /// The one legend of the stack, in a row above it, outside the data: each line's colour and dash

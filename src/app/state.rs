@@ -99,6 +99,10 @@ pub struct UiState {
     pub window: TimeWindow,
     /// Shown panels.
     pub panels: PanelToggles,
+    /// The guided experiment whose guide is open (its id), if any: not saved, a new visit starts
+    /// without one.
+    #[serde(skip)]
+    pub experiment: Option<&'static str>,
 }
 
 /// What is saved under [`UI_STATE_KEY`]: the UI state and the session's speed, as one JSON

@@ -53,6 +53,7 @@ pub fn toolbar_ui(ui: &mut Ui, bar: &mut Bar<'_>) {
         ui.heading(RichText::new("DP Lab").strong())
             .on_hover_text("Dynamic positioning under sea waves — Vedyakova (2020).");
         view_menu_ui(ui, bar);
+        super::guide::menu_ui(ui, bar.session, bar.edits, bar.ui_state);
         ui.separator();
         let diverged = bar.session.sim().error().is_some();
         run_buttons_ui(ui, bar.session, diverged);

@@ -283,7 +283,16 @@ mod app {
                 .expect("link")
                 .config;
         assert_eq!(s.sim().config(), &want);
-        assert_eq!(s.speed(), 10.0);
+        assert_eq!((s.speed(), s.run_speed()), (0.0, 10.0), "opened paused, to start at the link's speed");
+        drop(s);
+        // The guide is at the top of the plots: its first sentence, and Start.
+        assert!(h.query_by_label_contains("Watch the thrust plot").is_some(), "the guide's first sentence");
+        h.get_by_label("Start experiment").click();
+        steps(&mut h, 1);
+        assert_eq!(h.state().session().borrow().speed(), 10.0);
+        h.get_by_label("Next experiment").click();
+        steps(&mut h, 1);
+        assert_eq!(h.state().ui_state().experiment, Some("sea-change"), "the next one opens");
     }
 
     #[test]
@@ -391,7 +400,7 @@ mod app {
             let omega = h.get_by_label("Wave frequency ω");
             assert!(omega.rect().height() >= 40.0 - 0.5, "{size:?}: slider {:?}", omega.rect());
             let tab = h.get_by_label("tab Controls").rect();
-            let run = h.get_by_label_contains("Pause").rect();
+            let run = h.get_by_label("Run").rect();
             assert!((tab.min.y > 0.5 * size[1]) == drawer_below, "{size:?}: drawer at y = {}", tab.min.y);
             assert!(run.min.y < 100.0, "{size:?}: the toolbar stays on top");
         }

@@ -1,0 +1,93 @@
+//! The guide of a guided experiment, where a class looks: a strip at the top of the middle of the
+//! window with one plain sentence (which plot, which moment), Start, the why, a question and the
+//! next experiment; the plot to watch is framed in the stack ([`crate::app::plots`]).
+//!
+//! An experiment opens paused at its moment (its link's time), so that the switch it is about does
+//! not come while the student still reads; Start runs it at the link's speed.
+
+use egui::{RichText, Ui};
+
+use super::fonts::on_screen;
+use super::{Edits, UiState};
+use crate::experiments::{EXPERIMENTS, Experiment, experiment};
+use crate::session::Session;
+
+/// Opens `e`: its link, paused (Start or Run goes on at the link's speed), its guide shown.
+pub fn open(
+    session: &mut Session,
+    edits: &mut Edits,
+    ui_state: &mut UiState,
+    e: &'static Experiment,
+) -> String {
+    let notice = session.open_link(e.link);
+    edits.clear();
+    if notice.is_empty() {
+        // Zero is a speed; the link's speed stays the run speed.
+        let _ = session.set_speed(0.0);
+        ui_state.experiment = Some(e.id);
+    }
+    notice
+}
+
+/// The experiments menu of the toolbar: every experiment one click from the first screen.
+pub fn menu_ui(ui: &mut Ui, session: &mut Session, edits: &mut Edits, ui_state: &mut UiState) {
+    ui.menu_button("Experiments", |ui| {
+        for e in &EXPERIMENTS {
+            if ui
+                .button(on_screen(e.title))
+                .on_hover_text(on_screen(e.first))
+                .accessible_name(format!("Try: {}", e.title))
+                .clicked()
+            {
+                open(session, edits, ui_state, e);
+                ui.close();
+            }
+        }
+    })
+    .response
+    .on_hover_text("Guided experiments: each sets up a run, paused at its moment, with what to watch.");
+}
+
+/// The guide strip, if an experiment is open.
+pub fn guide_ui(ui: &mut Ui, session: &mut Session, edits: &mut Edits, ui_state: &mut UiState) {
+    let Some(e) = ui_state.experiment.and_then(experiment) else { return };
+    let mut close = false;
+    let mut next = None;
+    egui::Frame::group(ui.style()).fill(ui.visuals().faint_bg_color).show(ui, |ui| {
+        ui.horizontal_wrapped(|ui| {
+            ui.label(RichText::new(on_screen(e.title)).strong());
+            ui.label(RichText::new(on_screen(e.first)).strong().color(super::plots::GOLD));
+        });
+        ui.horizontal_wrapped(|ui| {
+            // Always there (disabled while running), so that the buttons after it keep their places.
+            let label = format!("▶ Start at {}×", session.run_speed());
+            let start = ui.add_enabled(!session.running(), egui::Button::new(RichText::new(label).strong()));
+            if start.accessible_name("Start experiment").clicked() {
+                session.toggle_run();
+            }
+            let i = EXPERIMENTS.iter().position(|x| x.id == e.id).unwrap_or(0);
+            let after = &EXPERIMENTS[(i + 1) % EXPERIMENTS.len()];
+            if ui
+                .button("Next experiment ›")
+                .on_hover_text(on_screen(after.title))
+                .accessible_name("Next experiment")
+                .clicked()
+            {
+                next = Some(after);
+            }
+            close = ui.button("Close guide").accessible_name("Close guide").clicked();
+        });
+        egui::CollapsingHeader::new("Why (in the paper's terms)").id_salt(("guide_why", e.id)).show(
+            ui,
+            |ui| {
+                ui.label(on_screen(e.watch));
+            },
+        );
+        ui.label(RichText::new(format!("Question: {}", on_screen(e.question))).italics());
+    });
+    if let Some(after) = next {
+        open(session, edits, ui_state, after);
+    } else if close {
+        ui_state.experiment = None;
+    }
+}
