@@ -58,7 +58,11 @@ pub fn set_touch_style(ctx: &egui::Context, touch: bool) {
             sp.icon_width = 22.0;
             sp.icon_width_inner = 12.0;
             sp.slider_width = normal.slider_width.max(160.0);
+            // The drawer's edge is grabbed by a finger: a band of TOUCH_TARGET, not egui's 6 px.
+            s.interaction.resize_grab_radius_side = 0.5 * TOUCH_TARGET;
         } else {
+            s.interaction.resize_grab_radius_side =
+                egui::style::Interaction::default().resize_grab_radius_side;
             sp.interact_size = normal.interact_size;
             sp.button_padding = normal.button_padding;
             sp.item_spacing = normal.item_spacing;
@@ -117,23 +121,52 @@ pub fn drawer_ui(
             },
         });
     };
-    match layout {
+    let rect = match layout {
         Layout::Portrait => {
             let h = ui.ctx().content_rect().height();
-            egui::Panel::bottom("drawer").resizable(true).default_size(0.42 * h).min_size(160.0).show(
-                ui,
-                |ui| {
+            egui::Panel::bottom("drawer")
+                .resizable(true)
+                .default_size(0.42 * h)
+                .min_size(160.0)
+                .show(ui, |ui| {
                     content(ui, tab, views, lab);
-                },
-            );
+                })
+                .response
+                .rect
         }
         Layout::Landscape | Layout::Wide => {
-            egui::Panel::left("drawer").resizable(true).default_size(320.0).min_size(260.0).show(ui, |ui| {
-                content(ui, tab, views, lab);
-            });
+            egui::Panel::left("drawer")
+                .resizable(true)
+                .default_size(320.0)
+                .min_size(260.0)
+                .show(ui, |ui| {
+                    content(ui, tab, views, lab);
+                })
+                .response
+                .rect
         }
-    }
+    };
+    handle_ui(ui, rect, layout == Layout::Portrait);
 }
+
+/// The drawer's handle: a grip at the middle of the edge that resizes it, [`HANDLE_LEN`] long,
+/// so that a finger sees where to grab (egui draws nothing there).
+fn handle_ui(ui: &Ui, drawer: egui::Rect, top_edge: bool) {
+    let (center, size) = if top_edge {
+        (egui::pos2(drawer.center().x, drawer.top()), egui::vec2(HANDLE_LEN, 8.0))
+    } else {
+        (egui::pos2(drawer.right(), drawer.center().y), egui::vec2(8.0, HANDLE_LEN))
+    };
+    let grip = egui::Rect::from_center_size(center, size);
+    let painter = ui
+        .ctx()
+        .layer_painter(egui::LayerId::new(egui::Order::Foreground, egui::Id::unique("drawer_handle")));
+    painter.rect_filled(grip, 4.0, ui.visuals().widgets.inactive.fg_stroke.color);
+    report(|r| r.drawer_handle = Some(xywh(grip)));
+}
+
+/// The length of the drawer's handle \[points\]: at least a touch target.
+pub const HANDLE_LEN: f32 = 48.0;
 
 /// A tab's label: the view's title up to a colon or bracket ("Vessel (top-down, north up)" → "Vessel").
 fn short_title(title: &str) -> &str {

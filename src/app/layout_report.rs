@@ -22,6 +22,8 @@ pub struct LayoutReport {
     pub map: [f32; 4],
     /// The drawer's tabs in the compact layouts: accessible name and rectangle.
     pub tabs: Vec<(String, [f32; 4])>,
+    /// The drawer's handle (the grip on its resizable edge) in the compact layouts.
+    pub drawer_handle: Option<[f32; 4]>,
 }
 
 thread_local! {
@@ -31,6 +33,11 @@ thread_local! {
 /// Updates the layout report.
 pub fn report(f: impl FnOnce(&mut LayoutReport)) {
     let _ = REPORT.try_with(|r| r.try_borrow_mut().map(|mut r| f(&mut r)));
+}
+
+/// A copy of the layout report (tests).
+pub fn last_report() -> LayoutReport {
+    REPORT.try_with(|r| r.try_borrow().map(|r| r.clone()).unwrap_or_default()).unwrap_or_default()
 }
 
 /// The layout report as JSON.

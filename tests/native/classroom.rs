@@ -144,3 +144,16 @@ fn on_a_tablet_a_vertical_swipe_on_a_number_scrolls_and_a_tap_edits_it() {
     steps(&mut h, 2);
     assert!(h.query_by_label("Wave amplitude x editor").is_none(), "OK closes the editor");
 }
+
+#[test]
+fn the_tablet_drawer_has_a_visible_handle_a_finger_can_grab() {
+    for size in [[1024.0, 768.0], [768.0, 1024.0]] {
+        let mut h = crate::common::harness::harness_sized(Session::preset("paper1").expect("preset"), size);
+        steps(&mut h, 3);
+        let r = dp_lab::app::layout_report::last_report();
+        let [_, _, w, hh] = r.drawer_handle.expect("a handle is drawn");
+        assert!(w.max(hh) >= 40.0, "{size:?}: a {w}×{hh} handle");
+        let grab = h.ctx.global_style().interaction.resize_grab_radius_side;
+        assert!(2.0 * grab >= 40.0, "{size:?}: a {grab} px grab radius");
+    }
+}
