@@ -4,7 +4,7 @@
 //! ([`crate::sim::thrusters::ThrusterWindow`], the same code as the CLI summary); this file only
 //! keeps the segments and draws them.
 
-use egui::{Color32, ProgressBar, RichText, Ui};
+use egui::{Color32, RichText, Ui};
 
 use super::controls::{keyed_number, row};
 use super::{Lab, View};
@@ -232,21 +232,47 @@ fn bars_ui(ui: &mut Ui, sim: &Simulation) {
                 100.0 * fraction,
                 if saturated { "  SAT" } else { "" }
             );
-            ui.add(
-                ProgressBar::new(fraction.clamp(0.0, 1.0) as f32)
-                    .desired_width(110.0)
-                    .fill(load_colour(fraction, saturated)),
-            )
-            .on_hover_text(
-                "|u_i| / max: the thrust this thruster gives now (ideal: the demand). Red: at or beyond \
+            load_bar_ui(ui, fraction, load_colour(fraction, saturated))
+                .on_hover_text(
+                    "|u_i| / max: the thrust this thruster gives now (ideal: the demand). Red: at or beyond \
                  its maximum.",
-            )
-            .accessible_name(format!("{name} load"));
+                )
+                .accessible_name(format!("{name} load"));
             let colour = if saturated { SATURATED } else { ui.visuals().text_color() };
             ui.label(RichText::new(text).small().monospace().color(colour));
             ui.end_row();
         }
     });
+}
+
+/// Width of a thruster's load bar \[points\].
+const BAR_W: f32 = 110.0;
+
+/// A load bar with square ends: its fill is exactly `fraction` of its width, so that 0 %, 18 % and
+/// 36 % look different (a rounded bar's fill is a pill at least as wide as it is tall).
+fn load_bar_ui(ui: &mut Ui, fraction: f64, colour: egui::Color32) -> egui::Response {
+    let height = ui.spacing().interact_size.y.min(18.0);
+    let (rect, response) = ui.allocate_exact_size(egui::vec2(BAR_W, height), egui::Sense::hover());
+    let painter = ui.painter();
+    painter.rect_filled(rect, 0.0, ui.visuals().extreme_bg_color);
+    let w = fill_width(fraction, rect.width());
+    if w > 0.0 {
+        painter.rect_filled(egui::Rect::from_min_size(rect.min, egui::vec2(w, rect.height())), 0.0, colour);
+    }
+    painter.rect_stroke(rect, 0.0, ui.visuals().widgets.inactive.bg_stroke, egui::StrokeKind::Inside);
+    // In the accessibility tree as the progress bar it looks like.
+    let percent = format!("{:.0} %", 100.0 * fraction);
+    response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::ProgressIndicator, true, percent.clone()));
+    response
+}
+
+/// The fill of a bar of `width` at `fraction` of the maximum: nothing below 1 % (a sliver would
+/// read as load), the bar's width at and above 100 %.
+fn fill_width(fraction: f64, width: f32) -> f32 {
+    if !(fraction >= 0.01) {
+        return 0.0;
+    }
+    (fraction.min(1.0) as f32) * width
 }
 
 fn counters_ui(ui: &mut Ui, counters: &Counters) {
@@ -327,6 +353,16 @@ impl View for ThrustersView {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_bar_fills_in_proportion_and_shows_nothing_below_one_percent() {
+        assert_eq!(fill_width(0.0, 110.0), 0.0);
+        assert_eq!(fill_width(0.009, 110.0), 0.0);
+        assert!((fill_width(0.18, 110.0) - 19.8).abs() < 1e-4);
+        assert!((fill_width(0.36, 110.0) - 2.0 * fill_width(0.18, 110.0)).abs() < 1e-4, "36 % is twice 18 %");
+        assert_eq!(fill_width(1.7, 110.0), 110.0);
+        assert_eq!(fill_width(f64::NAN, 110.0), 0.0);
+    }
     use crate::sim::ScenarioConfig;
 
     #[test]
