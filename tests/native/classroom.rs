@@ -157,3 +157,19 @@ fn the_tablet_drawer_has_a_visible_handle_a_finger_can_grab() {
         assert!(2.0 * grab >= 40.0, "{size:?}: a {grab} px grab radius");
     }
 }
+
+#[test]
+fn the_share_menu_says_that_a_link_at_t_replays_the_runs_edits_from_zero() {
+    let mut h = harness_on(Session::preset("paper1").expect("preset"));
+    steps(&mut h, 2);
+    h.get_by_label("Share…").click();
+    steps(&mut h, 3);
+    assert!(h.query_by_label_contains("edit(s) during the run").is_none(), "no edit yet");
+    h.key_press(egui::Key::Escape);
+    steps(&mut h, 2);
+    h.state().session().borrow_mut().set("wave.omega", "0.3").expect("a valid edit");
+    steps(&mut h, 1);
+    h.get_by_label("Share…").click();
+    steps(&mut h, 3);
+    assert!(h.query_by_label_contains("1 edit(s) during the run").is_some(), "the menu says so");
+}

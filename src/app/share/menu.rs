@@ -38,14 +38,33 @@ impl Share {
         if ui.button("Copy link").on_hover_text("A link to this set-up, from t = 0.").clicked() {
             copy_link(ui.ctx(), session, notices, false);
         }
-        if ui
-            .button(format!("Copy link at t = {:.0} s", session.sim().time()))
-            .on_hover_text(
-                "A link that opens paused at the present time (the simulation is run there first).",
+        // A link carries a configuration, not a history: edits made during the run are in it as
+        // if made at t = 0, so the recipient's run up to t is another one. Said where it is chosen.
+        let timed_edits = session
+            .sim()
+            .events()
+            .filter(|e| e.t > 0.0 && matches!(e.kind, crate::sim::events::EventKind::Edited(_)))
+            .count();
+        let tip = if timed_edits == 0 {
+            "A link that opens paused at the present time (the simulation is run there first).".to_string()
+        } else {
+            format!(
+                "A link that opens paused at the present time. The {timed_edits} edit(s) made during this run \
+                 are in the link as if made at t = 0: the recipient's run before t differs from yours."
             )
-            .clicked()
-        {
+        };
+        if ui.button(format!("Copy link at t = {:.0} s", session.sim().time())).on_hover_text(tip).clicked() {
             copy_link(ui.ctx(), session, notices, true);
+        }
+        if timed_edits > 0 {
+            ui.label(
+                egui::RichText::new(format!(
+                    "{timed_edits} edit(s) during the run: the link replays them from t = 0."
+                ))
+                .small()
+                .color(crate::app::controls::ERROR_RED),
+            )
+            .on_hover_text("A link holds the configuration, not the history of edits.");
         }
         ui.separator();
         if let Some(kind) = export_buttons(ui, session, window_from) {
