@@ -11,6 +11,8 @@
 //!   preset that needs the fewest), `wave.omega`/`setpoint` for a one-row schedule;
 //! - `t=` (optional, seconds): the page starts paused at t, having run the simulation there
 //!   (at most [`LINK_START_COST_MAX`] steps of paper1's cost: [`start_cost`]);
+//! - `zoom=` (optional): the presentation zoom of text and widgets, in [0.5, 3] (`zoom=1.5` for a
+//!   projector); a link without it keeps the zoom the viewer has.
 //! - `speed=` (optional): simulated s per wall s, `0` (paused) … `1e6` or `max`. With `t=` and a
 //!   speed > 0, the run goes on from t at that speed.
 //!
@@ -41,6 +43,9 @@ pub const MAX_PARAMS: usize = 200;
 pub const LINK_START_COST_MAX: f64 = bounds::LINK_START_COST_MAX;
 /// The most steps `t=` may ask for (a step costs at least one paper1 step).
 pub const MAX_START_STEPS: u64 = bounds::LINK_START_COST_MAX as u64;
+/// The presentation zooms a link may ask for (`zoom=`): egui's zoom factor of text and widgets.
+pub const ZOOM_RANGE: std::ops::RangeInclusive<f32> = 0.5..=3.0;
+
 /// The fastest finite `speed=` (simulated s per wall s): the session's, as `dpLab.speed`.
 pub use crate::session::MAX_SPEED;
 /// Bad parameters named in one notice; the rest are counted.
@@ -57,6 +62,8 @@ pub struct Link {
     pub t_s: Option<f64>,
     /// `speed=`: simulated s per wall s (∞ = as fast as possible).
     pub speed: Option<f64>,
+    /// `zoom=`: the presentation zoom of the text and widgets ([`ZOOM_RANGE`]).
+    pub zoom: Option<f32>,
     /// The configuration: the preset with the edits, validated.
     pub config: ScenarioConfig,
 }
@@ -95,6 +102,8 @@ pub struct Opened {
     pub t_s: Option<f64>,
     /// The speed to run at (a good link's `speed=`).
     pub speed: Option<f64>,
+    /// The presentation zoom (a good link's `zoom=`).
+    pub zoom: Option<f32>,
     /// Empty, or why the link was not used (naming each bad key).
     pub notice: String,
 }
@@ -135,7 +144,7 @@ pub fn parse(text: &str) -> Result<Link, LinkError> {
         Ok(c) if p.problems.is_empty() => c,
         _ => return Err(LinkError { preset, problems: p.problems, without_start: None }),
     };
-    let link = Link { preset, edits: p.edits, t_s: p.t_s, speed: p.speed, config };
+    let link = Link { preset, edits: p.edits, t_s: p.t_s, speed: p.speed, zoom: p.zoom, config };
     match link.t_s.map(|t| (t, start_cost(&link.config, t))) {
         Some((t, cost)) if cost > LINK_START_COST_MAX => Err(too_costly(link, t, cost)),
         _ => Ok(link),
@@ -195,6 +204,7 @@ struct Params {
     preset: Option<String>,
     t_s: Option<f64>,
     speed: Option<f64>,
+    zoom: Option<f32>,
     edits: Vec<Edit>,
     seen: Vec<String>,
     problems: Vec<String>,
@@ -240,6 +250,15 @@ impl Params {
                     got()
                 )),
             },
+            "zoom" => match value.trim().parse::<f32>() {
+                Ok(z) if ZOOM_RANGE.contains(&z) => self.zoom = Some(z),
+                _ => self.problems.push(format!(
+                    "zoom: must be a factor in [{}, {}] (presentation mode, e.g. zoom=1.5; got {})",
+                    ZOOM_RANGE.start(),
+                    ZOOM_RANGE.end(),
+                    got()
+                )),
+            },
             _ => match Edit::parse(&key, &value) {
                 Ok(e) => self.edits.push(e),
                 Err(e) => self.problems.push(short_message(&e)),
@@ -253,15 +272,21 @@ impl Params {
 /// much opens at t = 0, saying so. Never fails.
 pub fn open(text: &str) -> Opened {
     match parse(text) {
-        Ok(link) => Opened { config: link.config, t_s: link.t_s, speed: link.speed, notice: String::new() },
+        Ok(link) => Opened {
+            config: link.config,
+            t_s: link.t_s,
+            speed: link.speed,
+            zoom: link.zoom,
+            notice: String::new(),
+        },
         Err(LinkError { without_start: Some(link), problems, .. }) => {
             let notice = format!("The link opened at t = 0 s, without its start-up: {}", problems.join("; "));
-            Opened { config: link.config, t_s: None, speed: link.speed, notice }
+            Opened { config: link.config, t_s: None, speed: link.speed, zoom: link.zoom, notice }
         }
         Err(e) => {
             let config = ScenarioConfig::preset(&e.preset).unwrap_or_else(|_| ScenarioConfig::paper1());
             let notice = format!("The link was not used; {} opened as it is. {e}", config.name);
-            Opened { config, t_s: None, speed: None, notice }
+            Opened { config, t_s: None, speed: None, zoom: None, notice }
         }
     }
 }

@@ -102,6 +102,8 @@ pub struct Session {
     notice: String,
     /// Exports asked for (by the browser API) that the app carries out at its next frame.
     exports: Vec<ExportKind>,
+    /// The presentation zoom of the app's text and widgets (1 = normal), as links carry it.
+    zoom: f32,
 }
 
 impl Session {
@@ -114,7 +116,22 @@ impl Session {
             carry_steps: 0.0,
             notice: String::new(),
             exports: Vec::new(),
+            zoom: 1.0,
         })
+    }
+
+    /// The presentation zoom (1 = normal): egui's zoom factor, in links as `zoom=`.
+    pub fn zoom(&self) -> f32 {
+        self.zoom
+    }
+
+    /// Sets the presentation zoom; outside [`crate::link::ZOOM_RANGE`] it is refused.
+    pub fn set_zoom(&mut self, zoom: f32) -> Result<(), ConfigError> {
+        if !crate::link::ZOOM_RANGE.contains(&zoom) {
+            return Err(ConfigError::invalid("zoom", "must be in [0.5, 3] (1 = normal)", f64::from(zoom)));
+        }
+        self.zoom = zoom;
+        Ok(())
     }
 
     /// A session on a preset (`paper1`, `paper2`, `jonswap`).
@@ -299,6 +316,9 @@ impl Session {
             self.speed = 0.0;
             self.steps(n);
         }
+        if let Some(z) = opened.zoom {
+            self.zoom = z;
+        }
         match opened.speed {
             Some(s) => self.speed_to(s),
             None if opened.t_s.is_some() => self.speed = 0.0,
@@ -311,7 +331,12 @@ impl Session {
     /// configuration, its speed when running at other than 1×, and the time if `with_time`.
     pub fn link(&self, with_time: bool) -> String {
         let speed = (self.speed > 0.0 && self.speed != 1.0).then_some(self.speed);
-        crate::link::fragment(self.sim.config(), with_time.then(|| self.sim.time()), speed)
+        let mut fragment =
+            crate::link::fragment(self.sim.config(), with_time.then(|| self.sim.time()), speed);
+        if self.zoom != 1.0 {
+            fragment.push_str(&format!("&zoom={}", self.zoom));
+        }
+        fragment
     }
 
     /// Imports a TOML scenario (a full file as exported, or a partial one laid over `paper1`, as

@@ -31,6 +31,7 @@ impl DpLabApp {
         #[cfg(target_arch = "wasm32")]
         let _frame = crate::web_api::frame_begin();
 
+        self.follow_zoom(ui.ctx(), session);
         let (steps, advance_s) = self.logic(ui, session);
         let layout = self.layout_of(ui.ctx());
         self.panels_ui(ui, session, layout);
@@ -69,6 +70,19 @@ impl DpLabApp {
         self.share.frame(ui.ctx(), &mut cx, from);
         self.share.windows_ui(ui.ctx(), &mut cx);
         (steps, advance_s)
+    }
+
+    /// The presentation zoom: the session's (from a link or the View menu) becomes egui's zoom
+    /// factor, and a zoom the user changed with egui's keys (Ctrl + / −) becomes the session's, so
+    /// that a link carries what is on the screen.
+    fn follow_zoom(&mut self, ctx: &egui::Context, session: &mut Session) {
+        let on_screen = ctx.zoom_factor();
+        if on_screen != self.applied_zoom && session.set_zoom(on_screen).is_ok() {
+            self.applied_zoom = on_screen;
+        } else if session.zoom() != on_screen {
+            ctx.set_zoom_factor(session.zoom());
+            self.applied_zoom = session.zoom();
+        }
     }
 
     /// The layout for this window: tablets and narrow windows get one drawer with tabs instead of

@@ -28,6 +28,7 @@
 //! The session is shared ([`SharedSession`]) with the browser API `window.dpLab` on the web; the
 //! app borrows it only inside a frame.
 
+pub mod contrast;
 pub mod controls;
 pub mod decimate;
 pub mod experiments;
@@ -110,6 +111,8 @@ pub struct DpLabApp {
     drawer_tab: usize,
     /// What Reset all replaced, while "Undo reset" is offered.
     undo_reset: Option<toolbar::UndoReset>,
+    /// The zoom factor last set on egui's context (the session's presentation zoom).
+    applied_zoom: f32,
 }
 
 impl DpLabApp {
@@ -122,6 +125,7 @@ impl DpLabApp {
         };
         let (ui_state, session, notice) = state::restore(ui, scenario);
         fonts::install(&cc.egui_ctx);
+        contrast::install(&cc.egui_ctx);
         let mut app = Self::build(Rc::new(RefCell::new(session)), ui_state);
         if let Some(notice) = notice {
             app.notices.post(NoticeKind::Startup, notice, true);
@@ -137,6 +141,7 @@ impl DpLabApp {
     /// restored.
     pub fn from_session(cc: &eframe::CreationContext<'_>, session: SharedSession) -> Self {
         fonts::install(&cc.egui_ctx);
+        contrast::install(&cc.egui_ctx);
         Self::build(session, UiState::default())
     }
 
@@ -158,7 +163,7 @@ impl DpLabApp {
                 Box::new(vessel_view::VesselView::default()),
                 Box::new(vessel_view::ReadoutsView),
                 Box::new(thrusters_view::ThrustersView::default()),
-                Box::new(experiments::TryThisView::default()),
+                Box::new(experiments::TryThisView),
             ],
             #[cfg(not(target_arch = "wasm32"))]
             stats: None,
@@ -166,6 +171,7 @@ impl DpLabApp {
             layout: None,
             drawer_tab: 0,
             undo_reset: None,
+            applied_zoom: 1.0,
         }
     }
 

@@ -269,7 +269,7 @@ fn load_bar_ui(ui: &mut Ui, fraction: f64, colour: egui::Color32) -> egui::Respo
 /// The fill of a bar of `width` at `fraction` of the maximum: nothing below 1 % (a sliver would
 /// read as load), the bar's width at and above 100 %.
 fn fill_width(fraction: f64, width: f32) -> f32 {
-    if !(fraction >= 0.01) {
+    if fraction.is_nan() || fraction < 0.01 {
         return 0.0;
     }
     (fraction.min(1.0) as f32) * width

@@ -34,6 +34,9 @@ pub struct Bar<'a> {
     pub undo: &'a mut Option<UndoReset>,
 }
 
+/// The zoom of the presentation mode: text and controls half as large again.
+pub const PRESENTATION_ZOOM: f32 = 1.5;
+
 /// How long "Undo reset" is offered after Reset all \[s of wall time\].
 pub const UNDO_RESET_S: f64 = 10.0;
 
@@ -77,6 +80,15 @@ fn view_menu_ui(ui: &mut Ui, bar: &mut Bar<'_>) {
         ui.checkbox(&mut p.markers, "Event markers on the plots");
         ui.checkbox(&mut p.frequency_plot, "Frequency plot");
         ui.checkbox(&mut p.response, "Frequency response");
+        let mut presenting = bar.session.zoom() > 1.0;
+        if ui
+            .checkbox(&mut presenting, "Presentation mode (text and controls 1.5×)")
+            .on_hover_text("Larger text for a projector; a share link carries it (zoom=1.5).")
+            .changed()
+        {
+            // Both factors are in the zoom range.
+            let _ = bar.session.set_zoom(if presenting { PRESENTATION_ZOOM } else { 1.0 });
+        }
         ui.separator();
         if ui
             .button("↺ Reset all")

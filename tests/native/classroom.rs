@@ -173,3 +173,23 @@ fn the_share_menu_says_that_a_link_at_t_replays_the_runs_edits_from_zero() {
     steps(&mut h, 3);
     assert!(h.query_by_label_contains("1 edit(s) during the run").is_some(), "the menu says so");
 }
+
+#[test]
+fn presentation_mode_zooms_the_app_and_travels_in_the_link() {
+    let mut h = harness_on(Session::preset("paper1").expect("preset"));
+    steps(&mut h, 1);
+    h.get_by_label("View").click();
+    steps(&mut h, 3);
+    h.get_by_label("Presentation mode (text and controls 1.5×)").click();
+    // The click, then egui's zoom set, then applied at the start of the next pass.
+    steps(&mut h, 4);
+    assert_eq!(h.ctx.zoom_factor(), 1.5, "egui's zoom follows the session's");
+    let link = h.state().session().borrow().link(false);
+    assert!(link.contains("zoom=1.5"), "{link}");
+    // A link carries it to another viewer; a bad one names the key.
+    let mut other = Session::preset("paper1").expect("preset");
+    assert_eq!(other.open_link(&link), "");
+    assert_eq!(other.zoom(), 1.5);
+    let notice = other.open_link("preset=paper1&zoom=9");
+    assert!(notice.contains("zoom"), "{notice}");
+}

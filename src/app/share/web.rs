@@ -103,6 +103,7 @@ pub struct UrlSync {
     /// The configuration and speed the fragment was last computed for.
     config: Option<crate::sim::ScenarioConfig>,
     speed: f64,
+    zoom: f32,
     /// The next write makes a new history entry (after Reset all or its undo).
     pub push_next: bool,
 }
@@ -126,7 +127,9 @@ impl UrlSync {
             }
             return;
         }
-        let changed = self.config.as_ref() != Some(session.sim().config()) || self.speed != session.speed();
+        let changed = self.config.as_ref() != Some(session.sim().config())
+            || self.speed != session.speed()
+            || self.zoom != session.zoom();
         if !changed {
             return;
         }
@@ -141,6 +144,7 @@ impl UrlSync {
     fn remember(&mut self, session: &Session) {
         self.config = Some(session.sim().config().clone());
         self.speed = session.speed();
+        self.zoom = session.zoom();
     }
 
     fn write(&mut self, fragment: &str) {
