@@ -41,6 +41,7 @@ pub mod layout;
 pub mod layout_report;
 pub mod map_paint;
 pub mod notices;
+pub mod plot_axis;
 pub mod plots;
 pub mod readouts_view;
 pub mod recovery;

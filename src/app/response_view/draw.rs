@@ -9,7 +9,8 @@ use egui::{Color32, Id, RichText, Ui};
 use egui_plot::{GridInput, GridMark, HoverPosition, Line, LineStyle, Plot, PlotPoint, Text, VLine};
 
 use super::{Bode, Curve, Markers, OMEGA_FROM_RAD_S, OMEGA_TO_RAD_S, SEGMENT_S, Spectra};
-use crate::app::plots::{BLUE, GOLD, GREEN, GREY, ORANGE, PURPLE, ticks_125, y_axis};
+use crate::app::plot_axis::{ticks_125, y_axis};
+use crate::app::plots::{BLUE, GOLD, GREEN, GREY, ORANGE, PURPLE};
 use crate::sim::CorrectorMode;
 
 /// What is active, and what G(jω) means.
