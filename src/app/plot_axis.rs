@@ -8,7 +8,7 @@ use egui_plot::GridMark;
 
 /// Room between two labelled y ticks \[points\]: small enough that the shortest plot (60 points)
 /// labels three ticks.
-pub const Y_LABEL_SPACING: f32 = 11.0;
+pub const Y_LABEL_SPACING: f32 = 10.0;
 
 /// A plot's y axis: its range and the step of its labelled ticks.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -24,7 +24,7 @@ pub struct YAxis {
 /// The y axis of a plot `height` points tall: the data's range, at least `min_span` wide, with
 /// 10 % of it free above and below so that no line runs along an edge; then a step of the 1-2-5
 /// ladder for about one labelled tick per 28 points (three at least), and the range widened to
-/// whole steps (and 2 % of a step more, so that the edge ticks' labels are drawn), which puts at
+/// whole steps and a fifth of a step more (so that the edge ticks' labels are drawn whole), which puts at
 /// least three labelled ticks on every plot and at least `Y_LABEL_SPACING` points between them.
 pub fn y_axis(data_lo: f64, data_hi: f64, min_span: f64, height: f32) -> YAxis {
     let (mid, span) = if data_lo.is_finite() && data_hi.is_finite() {
@@ -36,7 +36,7 @@ pub fn y_axis(data_lo: f64, data_hi: f64, min_span: f64, height: f32) -> YAxis {
     let (lo, hi) = (mid - 0.6 * span, mid + 0.6 * span);
     let wanted = f64::from((height / 28.0).clamp(3.0, 8.0));
     let step = step_125((hi - lo) / wanted);
-    let pad = 0.02 * step;
+    let pad = 0.2 * step;
     YAxis { lo: (lo / step).floor() * step - pad, hi: (hi / step).ceil() * step + pad, step }
 }
 

@@ -141,6 +141,9 @@ const PLOTS: [PlotSpec; 5] = [
     },
 ];
 
+/// The smallest height of a time plot \[points\]: below it the stack scrolls.
+pub const MIN_PLOT_H: f32 = 90.0;
+
 /// Room for the y axis' tick labels, the same on every plot so that their time axes line up.
 const Y_AXIS_WIDTH: f32 = 58.0;
 
@@ -224,16 +227,29 @@ impl View for PlotsView {
         let irregular = sim.config().wave.spectrum != crate::sim::scenario::SeaSpectrum::Regular;
         legend_row_ui(ui, &shown, &markers, irregular);
         let spacing = ui.spacing().item_spacing.y;
-        let height =
-            ((ui.available_height() - spacing * (shown.len() as f32 - 1.0)) / shown.len() as f32).max(60.0);
+        let fit = (ui.available_height() - spacing * (shown.len() as f32 - 1.0)) / shown.len() as f32;
+        // Too little room (a phone): plots of a readable height that scroll, rather than squeezed.
+        let height = fit.max(MIN_PLOT_H);
         let axis = Axis { lo, hi, height, group: Id::unique("dp_lab_time_axis") };
         let watched = lab.ui.experiment.and_then(crate::experiments::experiment).map(|e| e.plot);
-        for (i, spec) in shown.iter().enumerate() {
-            let rect = plot_ui(ui, spec, &data, &markers, &axis, i + 1 == shown.len());
-            if watched == Some(spec.id) {
-                // The open experiment's plot: framed, so that a class finds it at a glance.
-                ui.painter().rect_stroke(rect, 3.0, egui::Stroke::new(2.5, GOLD), egui::StrokeKind::Outside);
+        let stack = |ui: &mut Ui| {
+            for (i, spec) in shown.iter().enumerate() {
+                let rect = plot_ui(ui, spec, &data, &markers, &axis, i + 1 == shown.len());
+                if watched == Some(spec.id) {
+                    // The open experiment's plot: framed, so that a class finds it at a glance.
+                    ui.painter().rect_stroke(
+                        rect,
+                        3.0,
+                        egui::Stroke::new(2.5, GOLD),
+                        egui::StrokeKind::Outside,
+                    );
+                }
             }
+        };
+        if fit < MIN_PLOT_H {
+            egui::ScrollArea::vertical().id_salt("plots_scroll").show(ui, stack);
+        } else {
+            stack(ui);
         }
     }
 }

@@ -50,8 +50,15 @@ pub struct UndoReset {
     until_s: f64,
 }
 
+/// Below this width \[points\] (a phone) the toolbar is one row: run, step, time and a menu
+/// with the rest, instead of four wrapped rows that push the plots off the screen.
+pub const ONE_ROW_WIDTH: f32 = 760.0;
+
 /// The toolbar.
 pub fn toolbar_ui(ui: &mut Ui, bar: &mut Bar<'_>) {
+    if ui.available_width() < ONE_ROW_WIDTH {
+        return one_row_ui(ui, bar);
+    }
     ui.horizontal_wrapped(|ui| {
         ui.heading(RichText::new("DP Lab").strong())
             .on_hover_text("Dynamic positioning under sea waves — Vedyakova (2020).");
@@ -70,6 +77,57 @@ pub fn toolbar_ui(ui: &mut Ui, bar: &mut Bar<'_>) {
         let from = window_from(bar.session, bar.ui_state);
         bar.share.toolbar_ui(ui, bar.session, bar.notices, from);
     });
+}
+
+/// The phone's toolbar: run, step, time, then "≡ More", which opens a panel with the speed, the
+/// scenario, the views, the experiments and sharing (a panel of its own, not a pop-up menu: its
+/// own menus open inside it).
+fn one_row_ui(ui: &mut Ui, bar: &mut Bar<'_>) {
+    let id = egui::Id::unique("toolbar_more_open");
+    let mut open = ui.data(|d| d.get_temp::<bool>(id)).unwrap_or(false);
+    let more = ui
+        .horizontal(|ui| {
+            let diverged = bar.session.sim().error().is_some();
+            run_button_ui(ui, bar.session, diverged);
+            ui.label(RichText::new(format!("t = {:.0} s", bar.session.sim().time())).monospace())
+                .on_hover_text("Simulated time.");
+            let r = ui
+                .add(egui::Button::new("≡ More").selected(open))
+                .on_hover_text("Speed, scenario, views, experiments and sharing.")
+                .accessible_name("More");
+            if r.clicked() {
+                open = !open;
+            }
+            r
+        })
+        .inner;
+    if open {
+        let diverged = bar.session.sim().error().is_some();
+        egui::Area::new(egui::Id::unique("toolbar_more"))
+            .fixed_pos(more.rect.left_bottom() + egui::vec2(0.0, 4.0))
+            .order(egui::Order::Foreground)
+            .fade_in(false)
+            .show(ui.ctx(), |ui| {
+                egui::Frame::popup(ui.style()).show(ui, |ui| {
+                    ui.set_max_width((ui.ctx().content_rect().width() - 16.0).max(200.0));
+                    ui.horizontal_wrapped(|ui| step_restart_ui(ui, bar.session, diverged));
+                    ui.horizontal_wrapped(|ui| speed_ui(ui, bar.session, diverged));
+                    ui.separator();
+                    ui.horizontal_wrapped(|ui| scenario_ui(ui, bar));
+                    ui.separator();
+                    ui.horizontal_wrapped(|ui| {
+                        view_menu_ui(ui, bar);
+                        super::guide::menu_ui(ui, bar.session, bar.edits, bar.ui_state);
+                        let from = window_from(bar.session, bar.ui_state);
+                        bar.share.toolbar_ui(ui, bar.session, bar.notices, from);
+                    });
+                    if ui.button("Close").accessible_name("Close more").clicked() {
+                        open = false;
+                    }
+                });
+            });
+    }
+    ui.data_mut(|d| d.insert_temp(id, open));
 }
 
 fn view_menu_ui(ui: &mut Ui, bar: &mut Bar<'_>) {
@@ -117,8 +175,14 @@ const RUN_BUTTON_W: f32 = 128.0;
 /// Colour of the paused state (the run button's fill), where a class can see it.
 const PAUSED_FILL: Color32 = Color32::from_rgb(0xff, 0xd0, 0x40);
 
-/// Run/Pause, Step, Restart. A paused run says so inside the run button.
+/// Run/Pause, Step, Restart.
 fn run_buttons_ui(ui: &mut Ui, session: &mut Session, diverged: bool) {
+    run_button_ui(ui, session, diverged);
+    step_restart_ui(ui, session, diverged);
+}
+
+/// Run/Pause: a paused run says so inside the button.
+fn run_button_ui(ui: &mut Ui, session: &mut Session, diverged: bool) {
     let paused = !session.running() && !diverged;
     let button = if session.running() {
         egui::Button::new("‖ Pause")
@@ -140,6 +204,10 @@ fn run_buttons_ui(ui: &mut Ui, session: &mut Session, diverged: bool) {
     if run.clicked() {
         session.toggle_run();
     }
+}
+
+/// Step and Restart.
+fn step_restart_ui(ui: &mut Ui, session: &mut Session, diverged: bool) {
     if ui
         .add_enabled(!diverged, egui::Button::new("▶| Step"))
         .on_hover_text("Pause and advance by one step dt (s).")

@@ -193,3 +193,20 @@ fn presentation_mode_zooms_the_app_and_travels_in_the_link() {
     let notice = other.open_link("preset=paper1&zoom=9");
     assert!(notice.contains("zoom"), "{notice}");
 }
+
+#[test]
+fn on_a_phone_the_toolbar_is_one_row_and_the_plots_scroll_at_a_readable_height() {
+    let mut h =
+        crate::common::harness::harness_sized(Session::preset("paper1").expect("preset"), [390.0, 844.0]);
+    steps(&mut h, 3);
+    let run = h.get_by_label("Pause").rect();
+    let more = h.get_by_label("More").rect();
+    assert!((run.center().y - more.center().y).abs() < 1.0, "one row: {run:?} and {more:?}");
+    assert!(h.query_by_label("Copy link").is_none(), "the rest is in the menu");
+    h.get_by_label("More").click();
+    steps(&mut h, 3);
+    assert!(h.query_by_label("speed 10×").is_some(), "the speeds in the menu");
+    assert!(h.query_by_label("Copy link").is_some(), "sharing in the menu");
+    let plots = dp_lab::app::layout_report::last_report().plots;
+    assert!(plots[1] < 120.0, "the plots start under one toolbar row: {plots:?}");
+}
