@@ -210,3 +210,14 @@ fn on_a_phone_the_toolbar_is_one_row_and_the_plots_scroll_at_a_readable_height()
     let plots = dp_lab::app::layout_report::last_report().plots;
     assert!(plots[1] < 120.0, "the plots start under one toolbar row: {plots:?}");
 }
+
+#[test]
+fn the_corrector_rows_stay_in_place_when_the_mode_changes() {
+    let mut h = harness_on(Session::preset("paper1").expect("preset"));
+    steps(&mut h, 2);
+    let notch = h.get_by_label("Fixed notch frequency").rect().top();
+    h.get_by_label("Astatic").click();
+    steps(&mut h, 2);
+    assert!(h.query_by_label("Switch time").is_some(), "disabled, not removed");
+    assert_eq!(h.get_by_label("Fixed notch frequency").rect().top(), notch, "the rows below moved");
+}

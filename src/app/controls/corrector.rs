@@ -24,14 +24,17 @@ pub(super) fn corrector_ui(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits)
     ui.label(RichText::new(format!("active now: {}", active.name())).small());
 
     egui::Grid::new("corrector_grid").num_columns(2).spacing([8.0, 6.0]).show(ui, |ui| {
-        if current == ModeSetting::Switch {
-            let tip = "Time of the paper's switch from the astatic to the dynamical corrector [s].";
-            row(ui, edits, Key::SwitchTime, "Switch at", tip, |ui, edits| {
-                let current = sim.config().corrector.switch_time;
+        // Always there, disabled outside its mode: rows that come and go move the panel under the
+        // pointer.
+        let tip = "Time of the paper's switch from the astatic to the dynamical corrector [s]. Used in the \
+                   'Paper schedule' mode.";
+        row(ui, edits, Key::SwitchTime, "Switch at", tip, |ui, edits| {
+            ui.add_enabled_ui(current == ModeSetting::Switch, |ui| {
+                let switch = sim.config().corrector.switch_time;
                 let draw = |ui: &mut Ui, v: &mut f64| number(ui, v, 1.0, " s", "Switch time", tip);
-                keyed_number(ui, sim, edits, Key::SwitchTime, current, draw, Edit::SwitchTime);
+                keyed_number(ui, sim, edits, Key::SwitchTime, switch, draw, Edit::SwitchTime);
             });
-        }
+        });
         let tip = "Frequency of the fixed notch: the dynamical corrector is tuned once, by (27)–(33), \
                    to this ω instead of following ω^. Used in the 'Fixed notch' mode.";
         row(ui, edits, Key::FixedOmega, "Notch ω_f", tip, |ui, edits| {
