@@ -67,6 +67,26 @@ pub fn history_csv(history: &History, from_s: Option<f64>) -> String {
     out
 }
 
+/// The bytes a CSV of `rows` rows like `sample`'s takes (header excluded): the row's own length,
+/// not a bound, so that the size shown before an export is the size written.
+pub fn csv_bytes(sample: Option<&crate::sim::Sample>, rows: usize) -> usize {
+    let Some(s) = sample else { return 0 };
+    let mut row = String::with_capacity(CSV_ROW_BYTES);
+    write_csv_row(s, &mut row);
+    rows * row.len()
+}
+
+/// The configuration to export after a run to `t_now_s`: its `t_end` at least that far (the CLI
+/// then runs as far as the app did), within the headless runs' bound.
+pub fn config_to_export(c: &ScenarioConfig, t_now_s: f64) -> ScenarioConfig {
+    let mut out = c.clone();
+    if t_now_s > out.t_end && t_now_s.is_finite() {
+        let steps = (t_now_s / c.dt).ceil();
+        out.t_end = (steps * c.dt).min(crate::sim::scenario::validate::bounds::T_END_MAX_S);
+    }
+    out
+}
+
 /// The scenario as a TOML file that `dp-sim run --config FILE` runs, with a comment saying so and
 /// the share link it came from.
 pub fn scenario_toml(c: &ScenarioConfig, link: &str) -> String {
@@ -113,6 +133,20 @@ mod tests {
     use crate::sim::Simulation;
 
     #[test]
+    fn the_size_shown_before_an_export_is_within_three_percent_of_the_file() {
+        let mut sim = Simulation::with_history(ScenarioConfig::paper1(), 5000).expect("sim");
+        for _ in 0..5000 {
+            sim.step().expect("step");
+        }
+        let text = history_csv(sim.history(), None);
+        let header = csv_header().len() + 1;
+        let estimate = csv_bytes(sim.history().latest(), sim.history().len());
+        let actual = text.len() - header;
+        let off = (estimate as f64 / actual as f64 - 1.0).abs();
+        assert!(off < 0.03, "estimated {estimate} B, written {actual} B");
+    }
+
+    #[test]
     fn the_csv_is_the_history_from_a_time_on() {
         let mut sim = Simulation::with_history(ScenarioConfig::paper1(), 1000).expect("sim");
         for _ in 0..100 {
@@ -132,6 +166,9 @@ mod tests {
         c.name = "Lab 3: wrong/notch".into();
         c.wave.noise = 0.3;
         let text = scenario_toml(&c, "#preset=paper2&wave.noise=0.3");
+        let longer = config_to_export(&c, 1139.01);
+        assert_eq!(longer.t_end, 1139.05, "the app's run length, whole steps");
+        assert_eq!(config_to_export(&c, 10.0).t_end, c.t_end, "never shorter than the scenario");
         assert_eq!(ScenarioConfig::from_toml(&text).expect("parses"), c);
         assert_eq!(file_name(&c, 249.6, "plots", "png"), "dp-lab-Lab_3__wrong_notch-t250s-plots.png");
     }

@@ -135,7 +135,7 @@ impl Share {
 fn export_buttons(ui: &mut Ui, session: &Session, window_from: Option<f64>) -> Option<ExportKind> {
     let h = session.sim().history();
     let rows_window = window_from.map_or(h.len(), |t| h.since(t).count());
-    let size = |rows: usize| format!("{:.1} MB", (rows * export::CSV_ROW_BYTES) as f64 / 1e6);
+    let size = |rows: usize| format!("{:.1} MB", export::csv_bytes(h.latest(), rows) as f64 / 1e6);
     let tip_csv = "The columns of spec §15 (SI units, angles in rad), one row per step: the rows dp-sim run --csv \
                    writes for the same scenario and seed.";
     let buttons = [

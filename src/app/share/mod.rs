@@ -199,7 +199,8 @@ impl Share {
                 report(notices, outcome, &format!("{rows} rows of spec §15"));
             }
             ExportKind::Toml => {
-                let text = export::scenario_toml(c, &share_url(&session.link(false)));
+                let exported = export::config_to_export(c, session.sim().time());
+                let text = export::scenario_toml(&exported, &share_url(&session.link(false)));
                 let name = export::file_name(c, t, "", "toml");
                 let outcome = files::save(&self.folder, &name, "application/toml", text.as_bytes());
                 report(notices, outcome, "run it with dp-sim run --config FILE");
