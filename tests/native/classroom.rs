@@ -221,3 +221,13 @@ fn the_corrector_rows_stay_in_place_when_the_mode_changes() {
     assert!(h.query_by_label("Switch time").is_some(), "disabled, not removed");
     assert_eq!(h.get_by_label("Fixed notch frequency").rect().top(), notch, "the rows below moved");
 }
+
+#[test]
+fn a_sea_type_switch_says_why_the_thrust_jumps() {
+    let mut h = harness_on(Session::preset("paper1").expect("preset"));
+    steps(&mut h, 4);
+    assert!(h.query_by_label_contains("The sea type changed").is_none());
+    h.get_by_label("JONSWAP sea").click();
+    steps(&mut h, 2);
+    assert!(h.query_by_label_contains("The sea type changed").is_some(), "the note after the switch");
+}

@@ -6,6 +6,7 @@ use egui::{RichText, Slider, SliderClamping, Ui};
 
 use super::{Edits, frequency_slider, keyed_bool, keyed_number, keyed_triplet, radio_pair, row};
 use crate::app::layout_report::{report, xywh};
+use crate::sim::events::EventKind;
 use crate::sim::scenario::SeaSpectrum;
 use crate::sim::{Edit, Key, Simulation};
 
@@ -27,7 +28,35 @@ pub(super) fn sea_ui(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits) {
         amplitude_and_noise_rows(ui, sim, edits);
         phase_row(ui, sim, edits);
     });
+    sea_switch_note_ui(ui, sim);
 }
+
+/// After a switch of the sea type during a run, for [`SWITCH_NOTE_PERIODS`] wave periods: why the
+/// thrust jumps (the new sea enters the measurement at once, a step the loop answers).
+fn sea_switch_note_ui(ui: &mut Ui, sim: &Simulation) {
+    let t = sim.time();
+    let period_s = TAU / sim.config().omega_at(t);
+    let switched = sim
+        .events()
+        .filter(|e| matches!(&e.kind, EventKind::Edited(Edit::WaveSpectrum(_))))
+        .map(|e| e.t)
+        .filter(|&at| at > 0.0 && t - at < SWITCH_NOTE_PERIODS * period_s)
+        .last();
+    if let Some(at) = switched {
+        ui.label(
+            RichText::new(format!(
+                "The sea type changed at t = {at:.0} s: the new wave enters the measurement at once, so τ \
+                 jumps (up to millions of N) for a few periods. A transient of the step, not a failure of the \
+                 corrector."
+            ))
+            .small()
+            .color(super::ERROR_RED),
+        );
+    }
+}
+
+/// How long the note after a sea-type switch stays \[wave periods\].
+const SWITCH_NOTE_PERIODS: f64 = 6.0;
 
 fn spectrum_row(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits, irregular: bool) {
     let tip = "Regular: the paper's single sinusoid (57). JONSWAP: a real, irregular sea whose \
