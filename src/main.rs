@@ -248,11 +248,8 @@ mod web {
                 )
                 .await;
             match (start_result, first) {
-                (Ok(()), true) => {
-                    if let Some(loading) = document().and_then(|d| d.get_element_by_id("loading_text")) {
-                        loading.remove();
-                    }
-                }
+                // The spinner stays until the first painted frame (`app::frame::mark_first_frame`).
+                (Ok(()), true) => log::info!("DP Lab started"),
                 (Ok(()), false) => log::info!("DP Lab restarted"),
                 (Err(e), true) => start_failed(&format!("{e:?}")),
                 (Err(e), false) => {

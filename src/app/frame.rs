@@ -213,13 +213,21 @@ fn side_ui(ui: &mut Ui, views: &mut [Box<dyn View>], lab: &mut Lab<'_>) {
 
 /// `performance.mark("dp-lab-first-frame")` once per page, at the end of the first frame's `ui()`
 /// (eframe paints it right after, in the same animation frame): the browser check reads its time
-/// since navigation as `first_frame_s`.
+/// since navigation as `first_frame_s`. The loading spinner goes here too, in the same animation
+/// frame as the first painted one: removed when the runner had merely started, it left a blank
+/// page for up to a second.
 #[cfg(target_arch = "wasm32")]
 pub fn mark_first_frame() {
     static ONCE: std::sync::Once = std::sync::Once::new();
     ONCE.call_once(|| {
-        if let Some(p) = web_sys::window().and_then(|w| w.performance()) {
+        let window = web_sys::window();
+        if let Some(p) = window.as_ref().and_then(|w| w.performance()) {
             let _ = p.mark("dp-lab-first-frame");
+        }
+        if let Some(loading) =
+            window.and_then(|w| w.document()).and_then(|d| d.get_element_by_id("loading_text"))
+        {
+            loading.remove();
         }
     });
 }
