@@ -1,6 +1,9 @@
-//! The closed loop of spec §8: the 18 continuous states `X = (ν, η, ν̂, η̂, x_f)`, the parameters
-//! derived from a configuration, the nonlinear right-hand side and one classical RK4 step with the
-//! inputs held over it (spec §14 step 5).
+//! The closed loop of spec §8: the 18 continuous states `X = (ν, η, ν̂, η̂, x_f)` and the 18 of the
+//! wave-filtering observer (states 18–35, [`super::wave_filter`]), the parameters derived from a
+//! configuration, the nonlinear right-hand side and one classical RK4 step with the inputs held
+//! over it (spec §14 step 5). The wave filter's states are computed in every mode and reach τ only
+//! in `wave_filter` mode; RK4 acts element by element, so the first 18 states are the same bits
+//! as without them.
 //!
 //! ```text
 //! M ν' = −D ν + τ + d0,  η' = R(ψ) ν                                            (1)–(2)
@@ -19,13 +22,19 @@ use super::scenario::ScenarioConfig;
 use super::thrusters::{ThrusterModel, Thrusters, Thrusts};
 use super::tuning::WaveToThrust;
 use super::vessel::Vessel;
+use super::wave_filter::{self, FilterState, WaveFilter};
 use super::waves::{WaveSegment, wave_motion};
 
-/// The 18 continuous states `(ν, η, ν̂, η̂, x_f)`.
-pub type State = SVector<f64, 18>;
+/// The paper's states `(ν, η, ν̂, η̂, x_f)` come first.
+pub const PAPER_STATES: usize = 18;
 
-/// Names of the 18 states, as in the CSV header (the corrector states have no CSV column).
-pub const STATE_NAMES: [&str; 18] = [
+/// The 36 continuous states: the paper's `(ν, η, ν̂, η̂, x_f)`, then the wave filter's
+/// `(ν̂_w, η̂_w, ξ₁, ξ₂, b̂, z)`.
+pub type State = SVector<f64, { PAPER_STATES + wave_filter::STATES }>;
+
+/// Names of the 36 states, as in the CSV header (the corrector's and the wave filter's states have
+/// no CSV column).
+pub const STATE_NAMES: [&str; PAPER_STATES + wave_filter::STATES] = [
     "nu_u_mps",
     "nu_v_mps",
     "nu_r_radps",
@@ -44,6 +53,24 @@ pub const STATE_NAMES: [&str; 18] = [
     "x_f_4",
     "x_f_5",
     "x_f_6",
+    "wf_nu_hat_u_mps",
+    "wf_nu_hat_v_mps",
+    "wf_nu_hat_r_radps",
+    "wf_eta_hat_x_m",
+    "wf_eta_hat_y_m",
+    "wf_eta_hat_psi_rad",
+    "wf_xi_1_x_m",
+    "wf_xi_1_y_m",
+    "wf_xi_1_psi_rad",
+    "wf_xi_2_x_m",
+    "wf_xi_2_y_m",
+    "wf_xi_2_psi_rad",
+    "wf_bias_x_n",
+    "wf_bias_y_n",
+    "wf_bias_psi_nm",
+    "wf_integral_x_ms",
+    "wf_integral_y_ms",
+    "wf_integral_psi_rads",
 ];
 
 /// What is held over one step (spec §14 steps 1–2).
@@ -105,6 +132,8 @@ pub struct ClosedLoop {
     pub amplitude: Vector3<f64>,
     /// The thrusters: allocation, and in `limited` the τ the vessel actually receives.
     pub thrusters: Thrusters,
+    /// The wave-filtering observer's own parameters (λ, T_b, K3, Ki).
+    pub wave_filter: WaveFilter,
 }
 
 impl ClosedLoop {
@@ -126,6 +155,12 @@ impl ClosedLoop {
             load: Vector3::from(c.load.d0),
             amplitude: Vector3::new(a[0], a[1], a[2].to_radians()),
             thrusters: Thrusters::from_config(&c.thrusters)?,
+            wave_filter: WaveFilter {
+                lambda: c.observer.lambda,
+                bias_time_s: c.observer.bias_time_s,
+                k3: Vector3::from(c.observer.k3),
+                ki: Vector3::from(c.controller.ki),
+            },
         })
     }
 
@@ -153,6 +188,7 @@ impl ClosedLoop {
         let nu_hat = x.fixed_rows::<3>(6).into_owned();
         let eta_hat = x.fixed_rows::<3>(9).into_owned();
         let x_f = x.fixed_rows::<6>(12).into_owned();
+        let filter: FilterState = x.fixed_rows::<{ wave_filter::STATES }>(PAPER_STATES).into_owned();
 
         let eta_w = *eta_w;
         let y = eta + eta_w;
@@ -161,7 +197,10 @@ impl ClosedLoop {
         let tau_dp = self.pd.tau_dp(&nu_hat, &eta_hat, &held.eta_star, &r_y);
         let tau_f =
             corrector::output(held.mode, &self.structure, &held.coeffs, &held.k_delta, &x_f, &y_tilde);
-        let tau = tau_dp + tau_f;
+        let tau = match held.mode {
+            CorrectorMode::WaveFilter => self.wave_filter.thrust(&self.pd, &r_y, &held.eta_star, &filter),
+            _ => tau_dp + tau_f,
+        };
         // The vessel and the observer get what the thrusters give: τ itself in `ideal`, T u with
         // each thrust clipped in `limited` (the same τ for both, so it still cancels in spec §2).
         // The command is needed for the logged outputs, and for the τ of `limited` thrusters
@@ -186,6 +225,16 @@ impl ClosedLoop {
             &held.coeffs,
             &x_f,
             &y_tilde,
+        ));
+        dx.fixed_rows_mut::<{ wave_filter::STATES }>(PAPER_STATES).copy_from(&self.wave_filter.derivative(
+            &self.vessel,
+            &self.observer,
+            &r_y,
+            held.coeffs.omega_rad_s,
+            &tau_applied,
+            &y,
+            &held.eta_star,
+            &filter,
         ));
         (dx, Outputs { eta_w, y, y_tilde, tau_f, tau, u, demand })
     }

@@ -1,4 +1,5 @@
-//! The corrector `τ_f = F(s) ỹ` of (7)–(8) and its four modes, spec §3.
+//! The corrector `τ_f = F(s) ỹ` of (7)–(8) and its four modes, spec §3, and the mode without
+//! one, `wave_filter` ([`super::wave_filter`]).
 //!
 //! ```text
 //! x_f' = α x_f + β ỹ,   τ_f = γ x_f + μ ỹ,   F(s) = γ (sI₆ − α)⁻¹ β + μ       (8)
@@ -30,20 +31,34 @@ pub enum CorrectorMode {
     Off,
     /// The dynamical corrector tuned once to a frequency the user gives (a fixed notch).
     Fixed,
+    /// No corrector: the wave-filtering observer of Fossen & Strand (1999) and PID on its
+    /// low-frequency estimate ([`super::wave_filter`]), its wave model at the tuning frequency.
+    WaveFilter,
 }
 
 impl CorrectorMode {
     /// All modes, in the order of their CSV codes.
-    pub const ALL: [CorrectorMode; 4] =
+    pub const ALL: [CorrectorMode; 5] = [
+        CorrectorMode::Astatic,
+        CorrectorMode::Dynamical,
+        CorrectorMode::Off,
+        CorrectorMode::Fixed,
+        CorrectorMode::WaveFilter,
+    ];
+
+    /// The modes of the paper's loop `τ = τ_dp + τ_f` (every mode but `wave_filter`): the ones the
+    /// 18-state linearisation of spec §8 realises.
+    pub const CORRECTORS: [CorrectorMode; 4] =
         [CorrectorMode::Astatic, CorrectorMode::Dynamical, CorrectorMode::Off, CorrectorMode::Fixed];
 
-    /// The CSV code of spec §15: 0 astatic, 1 dynamical, 2 off, 3 fixed notch.
+    /// The CSV code of spec §15: 0 astatic, 1 dynamical, 2 off, 3 fixed notch, 4 wave filter.
     pub fn code(self) -> u8 {
         match self {
             CorrectorMode::Astatic => 0,
             CorrectorMode::Dynamical => 1,
             CorrectorMode::Off => 2,
             CorrectorMode::Fixed => 3,
+            CorrectorMode::WaveFilter => 4,
         }
     }
 
@@ -54,6 +69,7 @@ impl CorrectorMode {
             CorrectorMode::Dynamical => "dynamical",
             CorrectorMode::Off => "off",
             CorrectorMode::Fixed => "fixed",
+            CorrectorMode::WaveFilter => "wave_filter",
         }
     }
 
@@ -158,7 +174,8 @@ pub fn output(
             }
             tau_f
         }
-        CorrectorMode::Off => Vector3::zeros(),
+        // `wave_filter` has no corrector: its thrust is the PID of `wave_filter`.
+        CorrectorMode::Off | CorrectorMode::WaveFilter => Vector3::zeros(),
     }
 }
 

@@ -134,10 +134,18 @@ config_keys! {
     ObserverK1([f64; 3]) = "observer.k1", observer.k1, "3 numbers, e.g. 0.1,0.1,0.01";
     /// `observer.k2`: diag K2 \[1/s\].
     ObserverK2([f64; 3]) = "observer.k2", observer.k2, "3 numbers [1/s], e.g. 1.1,1.1,1.1";
+    /// `observer.lambda`: the wave filter's relative damping λ.
+    ObserverLambda(f64) = "observer.lambda", observer.lambda, "a number in [0.01, 0.99], e.g. 0.1";
+    /// `observer.bias_time_s` \[s\]: the wave filter's bias time constant T_b.
+    ObserverBiasTime(f64) = "observer.bias_time_s", observer.bias_time_s, "a number [s], e.g. 1000";
+    /// `observer.k3`: the wave filter's diag K3.
+    ObserverK3([f64; 3]) = "observer.k3", observer.k3, "3 numbers ≥ 0, e.g. 0.01,0.01,0.001";
     /// `controller.kd`: Kd.
     ControllerKd([[f64; 3]; 3]) = "controller.kd", controller.kd, "a 3×3 matrix, e.g. [[1, 0, 0], [0, 1, 0], [0, 0, 1]]";
     /// `controller.kp`: Kp.
     ControllerKp([[f64; 3]; 3]) = "controller.kp", controller.kp, "a 3×3 matrix, e.g. [[1, 0, 0], [0, 1, 0], [0, 0, 1]]";
+    /// `controller.ki`: diag Ki of the wave filter's PID.
+    ControllerKi([f64; 3]) = "controller.ki", controller.ki, "3 numbers ≥ 0 (0,0,0: no integral action), e.g. 8.53e3,2.17e3,9.83e5";
     /// `wave.amplitude`: A (x m, y m, ψ deg).
     WaveAmplitude([f64; 3]) = "wave.amplitude", wave.amplitude, "3 numbers x m, y m, ψ deg, e.g. 2.7,1.75,1.5";
     /// `wave.schedule`: rows `[t s, ω rad/s]`.
@@ -159,7 +167,7 @@ config_keys! {
     /// `load.d0` \[N, N, N·m\].
     LoadD0([f64; 3]) = "load.d0", load.d0, "3 numbers X N, Y N, N N·m, e.g. 1e5,0,0";
     /// `corrector.mode`.
-    CorrectorMode(ModeSetting) = "corrector.mode", corrector.mode, "one of switch, astatic, dynamical, off, fixed";
+    CorrectorMode(ModeSetting) = "corrector.mode", corrector.mode, "one of switch, astatic, dynamical, off, fixed, wave_filter";
     /// `corrector.switch_time` \[s\].
     SwitchTime(f64) = "corrector.switch_time", corrector.switch_time, "a number [s], e.g. 200";
     /// `corrector.fixed_omega` \[rad/s\].

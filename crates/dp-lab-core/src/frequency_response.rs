@@ -19,7 +19,10 @@
 //! wave-to-thrust path at the wave frequency (Proposition 3, (16), (21)–(23)), while `F(0) = K_Δ`
 //! (14) keeps `G(0)` equal to the astatic corrector's, which rejects constant loads.
 //!
-//! Evaluating G at one frequency is an LU solve of a fixed-size complex 18×18 system: no heap
+//! The wave filter (mode `wave_filter`, [`super::wave_filter`]) reads none of the paper's observer
+//! and corrector states: its G is realised on the plant and its own states, 24 in all, exactly.
+//!
+//! Evaluating G at one frequency is an LU solve of a fixed-size complex 18×18 (24×24) system: no heap
 //! allocation, no panic (a singular `jωI − A_cl`, impossible for the Hurwitz `A_cl` of a valid
 //! configuration, gives `None`).
 
@@ -33,32 +36,85 @@ use super::tuning::tune_at;
 
 type C64 = Complex<f64>;
 
-/// The index of the first η state in `X = (ν, η, ν̂, η̂, x_f)`.
+/// The index of the first η state in `X = (ν, η, ν̂, η̂, x_f)` (and in the wave filter's loop).
 const ETA: usize = 3;
+
+/// A balanced state-space realisation `(A, B, C, D)` of `η_w → τ` with N states.
+#[derive(Debug, Clone, PartialEq)]
+struct Realisation<const N: usize> {
+    /// `D⁻¹ A_cl D` with the balancing diagonal D (the spectrum and G are unchanged; the entries,
+    /// which span 1e-10…1e9 in SI units, are brought to similar sizes for the LU).
+    a: SMatrix<f64, N, N>,
+    /// `D⁻¹ B`.
+    b: SMatrix<f64, N, 3>,
+    /// `C D`.
+    c: SMatrix<f64, 3, N>,
+    /// The direct feed-through `∂τ/∂y` \[N/m, N·m/rad\].
+    d: Matrix3<f64>,
+}
+
+// nalgebra's LU of a generic `Const<N>` needs bounds that only concrete sizes meet: the two sizes
+// get the same code by this macro.
+macro_rules! realisation_of_size {
+    ($n:literal) => {
+impl Realisation<$n> {
+    /// From the linearisation `(A_cl, ∂τ/∂X)`, whose η-columns are B and D; `None` if not finite.
+    fn new(mut a: SMatrix<f64, $n, $n>, dtau: SMatrix<f64, 3, $n>) -> Option<Self> {
+        let b = a.fixed_columns::<3>(ETA).into_owned();
+        let d = dtau.fixed_columns::<3>(ETA).into_owned();
+        if !(a.iter().chain(dtau.iter()).all(|v| v.is_finite())) {
+            return None;
+        }
+        // Balancing (Parlett–Reinsch, powers of two, so it is exact): A ← D⁻¹AD.
+        let scale: SVector<f64, $n> = nalgebra::linalg::balancing::balance_parlett_reinsch(&mut a);
+        let b = SMatrix::<f64, $n, 3>::from_fn(|i, j| b[(i, j)] / scale[i]);
+        let c = SMatrix::<f64, 3, $n>::from_fn(|i, j| dtau[(i, j)] * scale[j]);
+        Some(Self { a, b, c, d })
+    }
+
+    /// `C (sI − A)⁻¹ B + D` at `s = jω`.
+    fn at(&self, omega_rad_s: f64) -> Option<Matrix3<C64>> {
+        let s = Complex::new(0.0, omega_rad_s);
+        let m = SMatrix::<C64, $n, $n>::from_fn(|i, j| {
+            let aij = Complex::new(-self.a[(i, j)], 0.0);
+            if i == j { s + aij } else { aij }
+        });
+        let x = m.lu().solve(&self.b.map(|v| Complex::new(v, 0.0)))?;
+        let g = self.c.map(|v| Complex::new(v, 0.0)) * x + self.d.map(|v| Complex::new(v, 0.0));
+        g.iter().all(|z| z.re.is_finite() && z.im.is_finite()).then_some(g)
+    }
+}
+    };
+}
+
+realisation_of_size!(18);
+realisation_of_size!(24);
+
+/// The realisation of a mode: the paper's 18 states, or the wave filter's loop of 24
+/// ([`crate::wave_filter::WaveFilter::linearise`]: the plant and the filter's 18 states).
+#[derive(Debug, Clone, PartialEq)]
+enum Loop {
+    Paper(Realisation<18>),
+    WaveFilter(Realisation<24>),
+}
 
 /// The linear map `η_w → τ` of the closed loop in one corrector mode at one operating point.
 #[derive(Debug, Clone, PartialEq)]
 pub struct WaveToThrustResponse {
-    /// `D⁻¹ A_cl D` with the balancing diagonal D (the spectrum and G are unchanged; the entries,
-    /// which span 1e-10…1e9 in SI units, are brought to similar sizes for the LU).
-    a: SMatrix<f64, 18, 18>,
-    /// `D⁻¹ B`.
-    b: SMatrix<f64, 18, 3>,
-    /// `C D`.
-    c: SMatrix<f64, 3, 18>,
-    /// The direct feed-through `∂τ/∂y` \[N/m, N·m/rad\].
-    d: Matrix3<f64>,
+    realisation: Loop,
     /// The mode the response is of.
     pub mode: CorrectorMode,
-    /// The frequency the notch modes are tuned to \[rad/s\] (ignored by astatic and off).
+    /// The frequency the notch modes are tuned to, and the wave filter's ω_o \[rad/s\] (ignored
+    /// by astatic and off).
     pub tuned_rad_s: f64,
     /// The heading of the linearisation \[rad\].
     pub psi_star_rad: f64,
 }
 
 impl WaveToThrustResponse {
-    /// The response with a given tuning (β, μ) and K_Δ(ψ*), as the running simulation holds them.
-    /// `None` if the linearisation is not finite.
+    /// The response with a given tuning (β, μ) and K_Δ(ψ*), as the running simulation holds them
+    /// (`wave_filter`: its ω_o is the tuning's frequency). `None` if the linearisation is not
+    /// finite (or ω_o is not positive).
     pub fn new(
         model: &ClosedLoop,
         mode: CorrectorMode,
@@ -66,22 +122,25 @@ impl WaveToThrustResponse {
         k_delta: &Matrix3<f64>,
         psi_star_rad: f64,
     ) -> Option<Self> {
-        let (mut a, dtau) = linearise(model, mode, coeffs, k_delta, psi_star_rad);
-        let b = a.fixed_columns::<3>(ETA).into_owned();
-        let d = dtau.fixed_columns::<3>(ETA).into_owned();
-        if !(a.iter().chain(dtau.iter()).all(|v| v.is_finite())) {
-            return None;
-        }
-        // Balancing (Parlett–Reinsch, powers of two, so it is exact): A ← D⁻¹AD.
-        let scale: SVector<f64, 18> = nalgebra::linalg::balancing::balance_parlett_reinsch(&mut a);
-        let b = SMatrix::<f64, 18, 3>::from_fn(|i, j| b[(i, j)] / scale[i]);
-        let c = SMatrix::<f64, 3, 18>::from_fn(|i, j| dtau[(i, j)] * scale[j]);
-        Some(Self { a, b, c, d, mode, tuned_rad_s: coeffs.omega_rad_s, psi_star_rad })
+        let realisation = if mode == CorrectorMode::WaveFilter {
+            let omega_o = coeffs.omega_rad_s;
+            if !(omega_o > 0.0) {
+                return None;
+            }
+            let (a, dtau) =
+                model.wave_filter.linearise(&model.vessel, &model.observer, &model.pd, omega_o, psi_star_rad);
+            Loop::WaveFilter(Realisation::<24>::new(a, dtau)?)
+        } else {
+            let (a, dtau) = linearise(model, mode, coeffs, k_delta, psi_star_rad);
+            Loop::Paper(Realisation::<18>::new(a, dtau)?)
+        };
+        Some(Self { realisation, mode, tuned_rad_s: coeffs.omega_rad_s, psi_star_rad })
     }
 
     /// The response of `mode` at heading ψ*, the notch modes (dynamical, fixed) tuned at
-    /// `tuned_rad_s` by the corrector's own tuning [`tune_at`] (F(0) = K_Δ, F(jω0) = F*(ω0)).
-    /// Astatic and off do not use β, μ (x_f does not reach τ), so they are never tuned.
+    /// `tuned_rad_s` by the corrector's own tuning [`tune_at`] (F(0) = K_Δ, F(jω0) = F*(ω0)), the
+    /// wave filter's wave model at ω_o = `tuned_rad_s`. Astatic, off and the wave filter do not use
+    /// β, μ (x_f does not reach τ), so they are never tuned.
     pub fn for_mode(
         model: &ClosedLoop,
         mode: CorrectorMode,
@@ -93,7 +152,7 @@ impl WaveToThrustResponse {
             CorrectorMode::Dynamical | CorrectorMode::Fixed => {
                 tune_at(&model.wave_to_thrust(psi_star_rad), &model.structure, &k_delta, tuned_rad_s)?
             }
-            CorrectorMode::Astatic | CorrectorMode::Off => {
+            CorrectorMode::Astatic | CorrectorMode::Off | CorrectorMode::WaveFilter => {
                 CorrectorCoeffs { beta: SMatrix::zeros(), mu: Matrix3::zeros(), omega_rad_s: tuned_rad_s }
             }
         };
@@ -107,14 +166,10 @@ impl WaveToThrustResponse {
         if !(omega_rad_s.is_finite() && omega_rad_s >= 0.0) {
             return None;
         }
-        let s = Complex::new(0.0, omega_rad_s);
-        let m = SMatrix::<C64, 18, 18>::from_fn(|i, j| {
-            let aij = Complex::new(-self.a[(i, j)], 0.0);
-            if i == j { s + aij } else { aij }
-        });
-        let x = m.lu().solve(&self.b.map(|v| Complex::new(v, 0.0)))?;
-        let g = self.c.map(|v| Complex::new(v, 0.0)) * x + self.d.map(|v| Complex::new(v, 0.0));
-        g.iter().all(|z| z.re.is_finite() && z.im.is_finite()).then_some(g)
+        match &self.realisation {
+            Loop::Paper(r) => r.at(omega_rad_s),
+            Loop::WaveFilter(r) => r.at(omega_rad_s),
+        }
     }
 }
 
@@ -210,7 +265,7 @@ mod tests {
         let eta_star = Vector3::new(10.0, 20.0, 30f64.to_radians());
         let k_delta = m.k_delta(eta_star.z);
         let coeffs = tune_at(&m.wave_to_thrust(eta_star.z), &m.structure, &k_delta, 0.455).expect("tune");
-        for mode in CorrectorMode::ALL {
+        for mode in CorrectorMode::CORRECTORS {
             let (a, dtau) = linearise(&m, mode, &coeffs, &k_delta, eta_star.z);
             let mut x0 = State::zeros();
             x0.fixed_rows_mut::<3>(3).copy_from(&eta_star);
@@ -231,7 +286,7 @@ mod tests {
                 e[j] = h;
                 let (fp, op) = m.rhs(&held(e), 0.0, &x0);
                 let (fm, om) = m.rhs(&held(-e), 0.0, &x0);
-                let df = (fp - fm) / (2.0 * h);
+                let df = ((fp - fm) / (2.0 * h)).fixed_rows::<18>(0).into_owned();
                 let dt = (op.tau - om.tau) / (2.0 * h);
                 let col = a.column(ETA + j);
                 let err = (col - df).norm() / col.norm().max(1e-12);

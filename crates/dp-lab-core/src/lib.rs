@@ -9,6 +9,7 @@
 //! | R(ψ) (2) | [`frames`] |
 //! | vessel (1)–(2) | [`vessel`] |
 //! | observer (5)–(6) | [`observer`] |
+//! | wave-filtering observer of Fossen & Strand (1999), PID (mode `wave_filter`) | [`wave_filter`] |
 //! | PD law (7), K_Δ (14) | [`controller`] |
 //! | corrector (7)–(8), modes | [`corrector`] |
 //! | P(s) (18)–(20), F* (23), β, μ (27)–(33) | [`tuning`] |
@@ -59,6 +60,7 @@ pub mod simulation;
 pub mod thrusters;
 pub mod tuning;
 pub mod vessel;
+pub mod wave_filter;
 pub mod waves;
 
 pub use corrector::CorrectorMode;

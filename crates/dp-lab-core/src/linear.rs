@@ -40,7 +40,9 @@ pub fn linearise(
     let (f_y, f_x) = match mode {
         CorrectorMode::Astatic => (*k_delta, SMatrix::<f64, 3, 6>::zeros()),
         CorrectorMode::Dynamical | CorrectorMode::Fixed => (coeffs.mu, model.structure.gamma),
-        CorrectorMode::Off => (Matrix3::zeros(), SMatrix::<f64, 3, 6>::zeros()),
+        // `wave_filter`'s τ reads none of these states: realised on its own states by
+        // `WaveFilter::linearise`; here, as `off`, the paper's loop with no corrector.
+        CorrectorMode::Off | CorrectorMode::WaveFilter => (Matrix3::zeros(), SMatrix::<f64, 3, 6>::zeros()),
     };
     // Row blocks of dτ/d(ν, η, ν̂, η̂, x_f).
     let mut dtau = SMatrix::<f64, 3, 18>::zeros();

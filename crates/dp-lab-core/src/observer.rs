@@ -48,6 +48,16 @@ impl ObserverGains {
         Matrix3::from_diagonal(&self.k2)
     }
 
+    /// diag K1 \[N/m, N/m, N·m/rad\].
+    pub fn k1_diagonal(&self) -> Vector3<f64> {
+        self.k1
+    }
+
+    /// diag K2 \[1/s\].
+    pub fn k2_diagonal(&self) -> Vector3<f64> {
+        self.k2
+    }
+
     /// `(ν̂', η̂')` of (5) for the measured heading `y₃` (`r_y` = R(y₃)), the applied thrust τ and
     /// innovation ỹ.
     pub fn derivatives(

@@ -40,6 +40,8 @@ pub enum ModeSetting {
     Off,
     /// Always the fixed notch at `corrector.fixed_omega`.
     Fixed,
+    /// Always the wave-filtering observer with PID (Fossen & Strand 1999), no corrector.
+    WaveFilter,
 }
 
 impl ModeSetting {
@@ -56,6 +58,7 @@ impl ModeSetting {
             ModeSetting::Astatic => one(CorrectorMode::Astatic),
             ModeSetting::Off => one(CorrectorMode::Off),
             ModeSetting::Fixed => one(CorrectorMode::Fixed),
+            ModeSetting::WaveFilter => one(CorrectorMode::WaveFilter),
         }
     }
 }
@@ -67,6 +70,7 @@ impl From<CorrectorMode> for ModeSetting {
             CorrectorMode::Dynamical => ModeSetting::Dynamical,
             CorrectorMode::Off => ModeSetting::Off,
             CorrectorMode::Fixed => ModeSetting::Fixed,
+            CorrectorMode::WaveFilter => ModeSetting::WaveFilter,
         }
     }
 }
@@ -103,17 +107,40 @@ pub struct VesselConfig {
     pub damping: [[f64; 3]; 3],
 }
 
-/// The observer gains of (5), diagonals.
+fn default_lambda() -> f64 {
+    super::wave_filter::DEFAULT_LAMBDA
+}
+fn default_bias_time() -> f64 {
+    super::wave_filter::DEFAULT_BIAS_TIME_S
+}
+fn default_k3() -> [f64; 3] {
+    super::wave_filter::DEFAULT_K3
+}
+fn default_ki() -> [f64; 3] {
+    super::wave_filter::DEFAULT_KI
+}
+
+/// The observer gains of (5), diagonals, and the wave-filtering observer's own parameters (mode
+/// `wave_filter`; absent in older files, which get MSS's defaults).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ObserverConfig {
     /// diag K1 \[N/m, N/m, N·m/rad\], > 0.
     pub k1: [f64; 3],
-    /// diag K2 \[1/s\], > 0.
+    /// diag K2 \[1/s\], > 0 (also the wave filter's cut-off ω_c).
     pub k2: [f64; 3],
+    /// λ, the relative damping of the wave filter's wave model.
+    #[serde(default = "default_lambda")]
+    pub lambda: f64,
+    /// T_b \[s\], the time constant of the wave filter's leaky bias.
+    #[serde(default = "default_bias_time")]
+    pub bias_time_s: f64,
+    /// diag K3 \[N/(m·s), N/(m·s), N·m/(rad·s)\], ≥ 0: the wave filter's bias gain.
+    #[serde(default = "default_k3")]
+    pub k3: [f64; 3],
 }
 
-/// The PD law (7).
+/// The PD law (7), and the integral gain of the wave filter's PID.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ControllerConfig {
@@ -121,6 +148,9 @@ pub struct ControllerConfig {
     pub kd: [[f64; 3]; 3],
     /// Kp, symmetric positive definite.
     pub kp: [[f64; 3]; 3],
+    /// diag Ki \[N/(m·s), N/(m·s), N·m/(rad·s)\], ≥ 0 (0: PD on the wave filter's estimate).
+    #[serde(default = "default_ki")]
+    pub ki: [f64; 3],
 }
 
 /// The kind of sea: the paper's sinusoid, or an irregular JONSWAP sea around the same ω.

@@ -8,6 +8,7 @@ use super::super::error::ConfigError;
 use super::super::observer::{PAPER_K1, PAPER_K2};
 use super::super::schedule::Schedule;
 use super::super::vessel::{NORTHERN_CLIPPER_D, NORTHERN_CLIPPER_M};
+use super::super::wave_filter;
 use super::{
     ControllerConfig, CorrectorConfig, EstimatorConfig, LoadConfig, ModeSetting, ObserverConfig, PsiA,
     RetunePolicy, ScenarioConfig, SeaSpectrum, ThrustersConfig, VesselConfig, WaveConfig,
@@ -80,8 +81,14 @@ impl ScenarioConfig {
             setpoints: Schedule::new(vec![(0.0, [10.0, 20.0, 30.0]), (500.0, [30.0, 30.0, 15.0])])
                 .unwrap_or_else(|| Schedule::constant([10.0, 20.0, 30.0])),
             vessel: VesselConfig { mass: NORTHERN_CLIPPER_M, damping: NORTHERN_CLIPPER_D },
-            observer: ObserverConfig { k1: PAPER_K1, k2: PAPER_K2 },
-            controller: ControllerConfig { kd: PAPER_KD, kp: PAPER_KP },
+            observer: ObserverConfig {
+                k1: PAPER_K1,
+                k2: PAPER_K2,
+                lambda: wave_filter::DEFAULT_LAMBDA,
+                bias_time_s: wave_filter::DEFAULT_BIAS_TIME_S,
+                k3: wave_filter::DEFAULT_K3,
+            },
+            controller: ControllerConfig { kd: PAPER_KD, kp: PAPER_KP, ki: wave_filter::DEFAULT_KI },
             wave: WaveConfig {
                 amplitude: force_equivalent_amplitude([3e6, 3e6, 2e7], 0.455),
                 schedule: Schedule::constant(0.455),

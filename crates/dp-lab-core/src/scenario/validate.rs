@@ -156,6 +156,10 @@ impl ScenarioConfig {
         all_within("observer.k2", &self.observer.k2, K2.0, K2.1, "1/s")?;
         symmetric_positive_definite(&self.controller.kd, "controller.kd", GAIN_EIGEN)?;
         symmetric_positive_definite(&self.controller.kp, "controller.kp", GAIN_EIGEN)?;
+        within("observer.lambda", self.observer.lambda, WAVE_LAMBDA.0, WAVE_LAMBDA.1, "")?;
+        within("observer.bias_time_s", self.observer.bias_time_s, BIAS_TIME_S.0, BIAS_TIME_S.1, "s")?;
+        all_within("observer.k3", &self.observer.k3, 0.0, K3_MAX, "")?;
+        all_within("controller.ki", &self.controller.ki, 0.0, KI_MAX, "")?;
         let l = self.load.d0;
         all_within("load.d0", &l[..2], -LOAD_FORCE_N, LOAD_FORCE_N, "N (X, Y)")?;
         within("load.d0", l[2], -LOAD_MOMENT_NM, LOAD_MOMENT_NM, "N·m (N)")

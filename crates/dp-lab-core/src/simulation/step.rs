@@ -1,11 +1,12 @@
 //! One step of spec §14, as its five steps: hold the inputs, tune from ω̂, evaluate the outputs
-//! at t_k, update the estimator with ỹ_k, integrate the 18 states by RK4. Each step is a function
+//! at t_k, update the estimator with ỹ_k, integrate the 36 states (the paper's 18, the wave
+//! filter's 18) by RK4. Each step is a function
 //! below, called in that order by [`Simulation::step`]; the floating-point operations are those
 //! of the schedule, in its order.
 
 use nalgebra::Vector3;
 
-use crate::closed_loop::{Held, Outputs, STATE_NAMES, State, rk4_step};
+use crate::closed_loop::{Held, Outputs, PAPER_STATES, STATE_NAMES, State, rk4_step};
 use crate::corrector::CorrectorMode;
 use crate::error::SimError;
 use crate::events::EventKind;
@@ -60,7 +61,7 @@ impl Simulation {
         }
         // 4. Estimator update with ỹ_k.
         self.estimator.update(&out.y_tilde);
-        // 5. Classical RK4 of the 18 states with the held inputs.
+        // 5. Classical RK4 of the states with the held inputs.
         let next = rk4_step(&self.model, &held, t, dt, &self.x, &k1);
         self.advance(t, next, thrust, &out, sample)
     }
@@ -163,7 +164,11 @@ impl Simulation {
         out: &Outputs,
         sample: Sample,
     ) -> Result<Sample, SimError> {
-        if let Some(i) = next.iter().position(|v| !v.is_finite()) {
+        // The wave filter's states reach τ only in its own mode: elsewhere they are not judged, so
+        // a filter that cannot follow (ω_o·dt beyond RK4's reach) never stops a run of the paper's
+        // modes; a switch to it then meets the non-finite τ it gives.
+        let judged = if self.mode == Some(CorrectorMode::WaveFilter) { next.len() } else { PAPER_STATES };
+        if let Some(i) = next.iter().take(judged).position(|v| !v.is_finite()) {
             let e = SimError::NonFinite { t: t + self.config.dt, step: self.step, quantity: STATE_NAMES[i] };
             return Err(self.fail(e));
         }

@@ -66,6 +66,15 @@ pub const MASS_COND: f64 = 1e12;
 pub const ALPHA_ENTRY: f64 = 1e3;
 /// Entries of γ.
 pub const GAMMA_ENTRY: f64 = 1e6;
+/// The wave filter's relative damping λ of its wave model (1 would switch its gains K_ξ off).
+pub const WAVE_LAMBDA: (f64, f64) = (0.01, 0.99);
+/// The wave filter's bias time constant T_b \[s\] (≥ 1 s, so that −b̂/T_b is resolved by RK4 at
+/// any dt ≤ 1 s).
+pub const BIAS_TIME_S: (f64, f64) = (1.0, 1e7);
+/// The wave filter's bias gains diag K3 (0: no bias estimation).
+pub const K3_MAX: f64 = 1e12;
+/// The wave filter's integral gains diag Ki (0: PD on the estimate, the leaky bias's offset shows).
+pub const KI_MAX: f64 = 1e14;
 /// Retune threshold \[rad/s\].
 pub const RETUNE_THRESHOLD_MAX: f64 = 10.0;
 /// Length of a scenario name.
@@ -181,6 +190,10 @@ fn rows() -> Vec<Row> {
         ("MASS_COND", max(MASS_COND), "", "condition number of M"),
         ("ALPHA_ENTRY", sym(ALPHA_ENTRY), "", "entries of the corrector's α_i (Hurwitz)"),
         ("GAMMA_ENTRY", sym(GAMMA_ENTRY), "", "entries of the corrector's γ_i"),
+        ("WAVE_LAMBDA", range(WAVE_LAMBDA), "", "relative damping λ of the wave filter's wave model"),
+        ("BIAS_TIME_S", range(BIAS_TIME_S), "s", "time constant T_b of the wave filter's bias"),
+        ("K3_MAX", upto(K3_MAX), "", "the wave filter's bias gains diag K3"),
+        ("KI_MAX", upto(KI_MAX), "", "the wave filter's integral gains diag Ki"),
         ("RETUNE_THRESHOLD_MAX", upto(RETUNE_THRESHOLD_MAX), "rad/s", "retune threshold"),
         ("NAME_MAX", max(NAME_MAX as f64), "characters", "length of a scenario name"),
         ("THRUSTER_POSITION_M", sym(THRUSTER_POSITION_M), "m", "thruster positions x, y"),
@@ -221,6 +234,10 @@ const KEY_BOUNDS: &[(&str, &str)] = &[
     ("observer.k2", "K2"),
     ("controller.kd", "GAIN_EIGEN"),
     ("controller.kp", "GAIN_EIGEN"),
+    ("controller.ki", "KI_MAX"),
+    ("observer.lambda", "WAVE_LAMBDA"),
+    ("observer.bias_time_s", "BIAS_TIME_S"),
+    ("observer.k3", "K3_MAX"),
     ("wave.omega", "OMEGA_RAD_S"),
     ("wave.noise", "NOISE_MAX"),
     ("wave.noise_hold", "NOISE_HOLD_MAX_S"),
