@@ -48,7 +48,7 @@ pub struct StateReport {
     pub running: bool,
     /// The divergence message, if the run stopped.
     pub error: Option<String>,
-    /// Active corrector mode: `astatic` | `dynamical` | `off` | `fixed`.
+    /// Active corrector mode: `astatic` | `dynamical` | `off` | `fixed` | `wave_filter`.
     pub mode: &'static str,
     /// True wave frequency \[rad/s\].
     pub omega: f64,

@@ -30,6 +30,10 @@ fn mode_hint(mode: CorrectorMode) -> &'static str {
             "Fixed notch: tuned once to ω_f. It works while the sea stays at ω_f; change ω and the \
              wave part of τ comes back."
         }
+        CorrectorMode::WaveFilter => {
+            "Wave filter (Fossen & Strand 1999): the observer removes a model of the wave from the \
+             estimate and PID acts on what is left; a band around ω is filtered, not one frequency."
+        }
     }
 }
 

@@ -58,6 +58,22 @@ pub(super) fn check_sweep_work(configs: &[&ScenarioConfig], omegas: usize) -> Re
     ))
 }
 
+/// Refuses a comparison whose arms together cost more than [`WORK_MAX`].
+pub(super) fn check_compare_work(configs: &[ScenarioConfig]) -> Result<()> {
+    let work: f64 = configs.iter().map(|c| run_work(c, 1)).sum();
+    if work <= WORK_MAX {
+        return Ok(());
+    }
+    Err(anyhow!(
+        "the comparison would cost {} steps of paper1 ({} arms of {} steps each), more than {} (about \
+         10 minutes of one core): give fewer --arm, a shorter t_end or a larger dt",
+        num(work),
+        configs.len(),
+        configs.first().map_or(0, ScenarioConfig::steps),
+        num(WORK_MAX)
+    ))
+}
+
 /// Refuses a CSV of `rows` rows that would be larger than [`CSV_BYTES_MAX`] (unless
 /// `allow_large`) or than the free space of its file system (always: the write would fail).
 pub(super) fn check_csv_size(o: &OutputPath, rows: u64, every: u64, allow_large: bool) -> Result<()> {

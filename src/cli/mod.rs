@@ -2,7 +2,7 @@
 //!
 //! `dp-sim run --scenario paper1 --set corrector.mode=off --csv out.csv --summary out.json`;
 //! `dp-sim response` and `dp-sim sweep` compute and measure the frequency response G(jω)
-//! (module `response`).
+//! (module `response`); `dp-sim compare` runs arms of one scenario side by side (module `compare`).
 //!
 //! Hostile input is refused before anything is written: the configuration file must be a regular
 //! file of at most 1 MiB of UTF-8, outputs must be regular files (or not exist yet) that are
@@ -14,6 +14,7 @@
 //! 2 bad usage or configuration (nothing written), 128 + the signal's number when interrupted.
 
 mod budget;
+mod compare;
 mod csv_sink;
 mod exit;
 mod files;
@@ -81,13 +82,19 @@ enum Command {
     Keys,
     /// The closed-loop frequency response G(jω) from the wave η_w (added to the measurement) to the
     /// thrust τ, linearised at the first set-point heading, for the astatic, dynamical (tuned at
-    /// --tuned) and off correctors: |G_ii| [N/m, N/m, N·m/rad] and phase [deg] per row.
+    /// --tuned) and off correctors and the wave filter (ω_o = --tuned): |G_ii| [N/m, N/m,
+    /// N·m/rad] and phase [deg] per row.
     Response(response::ResponseArgs),
     /// Measure |G(jω)| with the nonlinear simulation: for each ω and each DOF j one run with a
     /// constant wave at ω in DOF j only (noise off, the first set-point held), the amplitude of
     /// each τ_i fitted over the last third of the run [from, t_end), divided by A_j. The runs are
     /// independent and run in parallel on all cores.
     Sweep(response::SweepArgs),
+    /// Run two or more arms of one scenario in parallel (each arm: KEY=VALUE edits over it, the
+    /// same seed, sea and events) and print, per arm, the wave-band thrust, the position error's
+    /// mean and RMS over a window, the thrusters' wear, power and energy, and the largest position
+    /// error since the last event.
+    Compare(compare::CompareArgs),
 }
 
 #[derive(Debug, clap::Args)]
@@ -185,6 +192,7 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
         Command::Run(args) => run::run_scenario(&args),
         Command::Response(args) => response::response(&args),
         Command::Sweep(args) => response::sweep(&args),
+        Command::Compare(args) => compare::compare(&args),
     }
 }
 

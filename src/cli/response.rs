@@ -32,8 +32,8 @@ pub const MAX_OMEGA_RAD_S: f64 = 1e4;
 pub(super) struct ResponseArgs {
     #[command(flatten)]
     scenario: ScenarioArgs,
-    /// Frequency the dynamical corrector is tuned to [rad/s] (F(jω0) = F*(ω0)); default: the
-    /// scenario's first wave ω.
+    /// Frequency the dynamical corrector is tuned to [rad/s] (F(jω0) = F*(ω0)), and the wave
+    /// filter's ω_o; default: the scenario's first wave ω.
     #[arg(long, allow_negative_numbers = true)]
     tuned: Option<f64>,
     /// Lowest frequency [rad/s] of the log-spaced axis.
@@ -61,14 +61,16 @@ pub(super) struct SweepArgs {
     /// Wave frequencies [rad/s], e.g. 0.2,0.3,0.455,0.7.
     #[arg(long, value_delimiter = ',', required = true, allow_negative_numbers = true)]
     omega: Vec<f64>,
-    /// Corrector mode: astatic, dynamical, off or fixed. `dynamical` runs the fixed notch at
-    /// --tuned (corrector.mode = fixed, corrector.fixed_omega = --tuned): the same corrector as the
-    /// dynamical one tuned at that frequency, but it does not follow ω̂, which would otherwise
-    /// re-tune to each swept sea and measure a notch that moves with the wave.
+    /// Corrector mode: astatic, dynamical, off, fixed or wave_filter. `dynamical` runs the fixed
+    /// notch at --tuned (corrector.mode = fixed, corrector.fixed_omega = --tuned): the same corrector
+    /// as the dynamical one tuned at that frequency, but it does not follow ω̂, which would otherwise
+    /// re-tune to each swept sea and measure a notch that moves with the wave. `wave_filter` holds
+    /// its ω_o at --tuned for the same reason (corrector.wave_filter_omega_rad_s = --tuned).
     #[arg(long)]
     mode: String,
-    /// Frequency the notch is held at [rad/s]; default: the scenario's first wave ω (for `fixed`:
-    /// corrector.fixed_omega).
+    /// Frequency the notch (or the wave filter's ω_o) is held at [rad/s]; default: the scenario's
+    /// first wave ω (for `fixed`: corrector.fixed_omega; for `wave_filter`:
+    /// corrector.wave_filter_omega_rad_s if set).
     #[arg(long, allow_negative_numbers = true)]
     tuned: Option<f64>,
     /// CSV output file (a regular file, replaced only at the end); default: stdout.
@@ -77,8 +79,8 @@ pub(super) struct SweepArgs {
 }
 
 /// The modes `response` writes, in this order.
-const RESPONSE_MODES: [CorrectorMode; 3] =
-    [CorrectorMode::Astatic, CorrectorMode::Dynamical, CorrectorMode::Off];
+const RESPONSE_MODES: [CorrectorMode; 4] =
+    [CorrectorMode::Astatic, CorrectorMode::Dynamical, CorrectorMode::Off, CorrectorMode::WaveFilter];
 
 fn check_omega(what: &str, w: f64) -> Result<f64> {
     if !(w.is_finite() && w > 0.0 && w <= MAX_OMEGA_RAD_S) {
@@ -101,7 +103,9 @@ fn parse_mode(text: &str) -> Result<CorrectorMode> {
     CorrectorMode::ALL
         .into_iter()
         .find(|m| m.name() == text.trim())
-        .ok_or_else(|| anyhow!("--mode {}: must be one of astatic, dynamical, off, fixed", clip_40(text)))
+        .ok_or_else(|| {
+            anyhow!("--mode {}: must be one of astatic, dynamical, off, fixed, wave_filter", clip_40(text))
+        })
 }
 
 /// Where the CSV goes: a checked output file, or stdout.
@@ -118,8 +122,8 @@ fn write_csv(csv: Option<&PathBuf>, config: Option<&std::path::Path>, text: &str
     }
 }
 
-/// `dp-sim response`: G(jω) of astatic, dynamical (tuned at --tuned) and off, linearised at the
-/// scenario's first set-point heading.
+/// `dp-sim response`: G(jω) of astatic, dynamical (tuned at --tuned), off and the wave filter (ω_o
+/// = --tuned), linearised at the scenario's first set-point heading.
 pub(super) fn response(args: &ResponseArgs) -> Result<(), Failure> {
     let sim = args.scenario.simulation()?;
     let config = sim.config();
@@ -184,9 +188,12 @@ pub(super) fn sweep_config(
         CorrectorMode::Astatic => ModeSetting::Astatic,
         CorrectorMode::Off => ModeSetting::Off,
         CorrectorMode::Dynamical | CorrectorMode::Fixed => ModeSetting::Fixed,
+        CorrectorMode::WaveFilter => ModeSetting::WaveFilter,
     };
-    if matches!(mode, CorrectorMode::Dynamical | CorrectorMode::Fixed) {
-        c.corrector.fixed_omega = tuned;
+    match mode {
+        CorrectorMode::Dynamical | CorrectorMode::Fixed => c.corrector.fixed_omega = tuned,
+        CorrectorMode::WaveFilter => c.corrector.wave_filter_omega_rad_s = tuned,
+        CorrectorMode::Astatic | CorrectorMode::Off => {}
     }
     c
 }
@@ -220,7 +227,7 @@ fn sweep_run(c: ScenarioConfig, progress: &Mutex<Progress>, done: &AtomicU64) ->
 /// `f` of every job on a pool of worker threads, in order. The pool is built here, never rayon's
 /// global one (whose start panics when threads cannot be started: a process or address-space
 /// limit): if no worker can start, the jobs run on this thread, with a note.
-fn in_parallel<J: Sync, R: Send>(
+pub(super) fn in_parallel<J: Sync, R: Send>(
     jobs: &[J],
     f: impl Fn(&J) -> R + Sync,
     progress: &Mutex<Progress>,
@@ -250,6 +257,9 @@ pub(super) fn sweep(args: &SweepArgs) -> Result<(), Failure> {
     let omegas = check_list(&args.omega)?;
     let default_tuned = match mode {
         CorrectorMode::Fixed => base.corrector.fixed_omega,
+        CorrectorMode::WaveFilter if base.corrector.wave_filter_omega_rad_s > 0.0 => {
+            base.corrector.wave_filter_omega_rad_s
+        }
         _ => *base.wave.schedule.first(),
     };
     let tuned = check_omega("--tuned", args.tuned.unwrap_or(default_tuned))?;

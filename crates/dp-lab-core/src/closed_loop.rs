@@ -22,7 +22,7 @@ use super::scenario::ScenarioConfig;
 use super::thrusters::{ThrusterModel, Thrusters, Thrusts};
 use super::tuning::WaveToThrust;
 use super::vessel::Vessel;
-use super::wave_filter::{self, FilterState, WaveFilter};
+use super::wave_filter::{self, Drive, FilterState, WaveFilter};
 use super::waves::{WaveSegment, wave_motion};
 
 /// The paper's states `(ν, η, ν̂, η̂, x_f)` come first.
@@ -160,6 +160,8 @@ impl ClosedLoop {
                 bias_time_s: c.observer.bias_time_s,
                 k3: Vector3::from(c.observer.k3),
                 ki: Vector3::from(c.controller.ki),
+                fixed_omega_o_rad_s: (c.corrector.wave_filter_omega_rad_s > 0.0)
+                    .then_some(c.corrector.wave_filter_omega_rad_s),
             },
         })
     }
@@ -226,14 +228,19 @@ impl ClosedLoop {
             &x_f,
             &y_tilde,
         ));
+        let drive = Drive {
+            r_y: &r_y,
+            omega_o_rad_s: self.wave_filter.omega_o(held.coeffs.omega_rad_s),
+            tau_applied,
+            tau_commanded: tau,
+            y,
+            eta_star: held.eta_star,
+        };
         dx.fixed_rows_mut::<{ wave_filter::STATES }>(PAPER_STATES).copy_from(&self.wave_filter.derivative(
             &self.vessel,
             &self.observer,
-            &r_y,
-            held.coeffs.omega_rad_s,
-            &tau_applied,
-            &y,
-            &held.eta_star,
+            &self.pd,
+            &drive,
             &filter,
         ));
         (dx, Outputs { eta_w, y, y_tilde, tau_f, tau, u, demand })

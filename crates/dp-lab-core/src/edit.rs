@@ -172,6 +172,9 @@ config_keys! {
     SwitchTime(f64) = "corrector.switch_time", corrector.switch_time, "a number [s], e.g. 200";
     /// `corrector.fixed_omega` \[rad/s\].
     FixedOmega(f64) = "corrector.fixed_omega", corrector.fixed_omega, "a number [rad/s], e.g. 0.455";
+    /// `corrector.wave_filter_omega_rad_s` \[rad/s\]: the wave filter's ω_o, 0 = the tuning's.
+    WaveFilterOmega(f64) = "corrector.wave_filter_omega_rad_s", corrector.wave_filter_omega_rad_s,
+        "a number [rad/s], 0 = follow the tuning, e.g. 0.455";
     /// `corrector.retune`.
     Retune(RetunePolicy) = "corrector.retune", corrector.retune, "one of every_step, threshold, fixed";
     /// `corrector.retune_threshold` \[rad/s\].

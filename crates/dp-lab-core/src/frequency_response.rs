@@ -122,8 +122,20 @@ impl WaveToThrustResponse {
         k_delta: &Matrix3<f64>,
         psi_star_rad: f64,
     ) -> Option<Self> {
+        let omega_o = model.wave_filter.omega_o(coeffs.omega_rad_s);
+        Self::with_omega_o(model, mode, coeffs, k_delta, psi_star_rad, omega_o)
+    }
+
+    /// As [`WaveToThrustResponse::new`], the wave filter's wave model at `omega_o_rad_s`.
+    fn with_omega_o(
+        model: &ClosedLoop,
+        mode: CorrectorMode,
+        coeffs: &CorrectorCoeffs,
+        k_delta: &Matrix3<f64>,
+        psi_star_rad: f64,
+        omega_o: f64,
+    ) -> Option<Self> {
         let realisation = if mode == CorrectorMode::WaveFilter {
-            let omega_o = coeffs.omega_rad_s;
             if !(omega_o > 0.0) {
                 return None;
             }
@@ -134,12 +146,13 @@ impl WaveToThrustResponse {
             let (a, dtau) = linearise(model, mode, coeffs, k_delta, psi_star_rad);
             Loop::Paper(Realisation::<18>::new(a, dtau)?)
         };
-        Some(Self { realisation, mode, tuned_rad_s: coeffs.omega_rad_s, psi_star_rad })
+        let tuned_rad_s = if mode == CorrectorMode::WaveFilter { omega_o } else { coeffs.omega_rad_s };
+        Some(Self { realisation, mode, tuned_rad_s, psi_star_rad })
     }
 
     /// The response of `mode` at heading ψ*, the notch modes (dynamical, fixed) tuned at
     /// `tuned_rad_s` by the corrector's own tuning [`tune_at`] (F(0) = K_Δ, F(jω0) = F*(ω0)), the
-    /// wave filter's wave model at ω_o = `tuned_rad_s`. Astatic, off and the wave filter do not use
+    /// wave filter's wave model at ω_o = `tuned_rad_s` (whatever the model's own ω_o). Astatic, off and the wave filter do not use
     /// β, μ (x_f does not reach τ), so they are never tuned.
     pub fn for_mode(
         model: &ClosedLoop,
@@ -156,7 +169,7 @@ impl WaveToThrustResponse {
                 CorrectorCoeffs { beta: SMatrix::zeros(), mu: Matrix3::zeros(), omega_rad_s: tuned_rad_s }
             }
         };
-        Self::new(model, mode, &coeffs, &k_delta, psi_star_rad)
+        Self::with_omega_o(model, mode, &coeffs, &k_delta, psi_star_rad, tuned_rad_s)
             .ok_or(TuningError::NonFinite { omega: tuned_rad_s })
     }
 

@@ -14,17 +14,28 @@
 //! τ_wf = −Kd ν̂ − Rᵀ(y₃) Kp (η̂ − η*) − Rᵀ(y₃) b̂ − Ki z
 //! ```
 //!
-//! ω_o, the wave model's frequency, is the frequency of the corrector's tuning in use (the CSV's
-//! `w_tuned`): ω̂ through the re-tuning policy of spec §10 (or the true ω under the oracle policy),
-//! so the wave filter follows the sea exactly as the dynamical corrector's notch does.
+//! ω_o, the wave model's frequency, is by default the frequency of the corrector's tuning in use
+//! (the CSV's `w_tuned`): ω̂ through the re-tuning policy of spec §10 (or the true ω under the
+//! oracle policy), so the wave filter follows the sea exactly as the dynamical corrector's notch
+//! does; in `wave_filter` mode the tuning follows the policy as in `dynamical`. The key
+//! `corrector.wave_filter_omega_rad_s` > 0 holds ω_o fixed instead (the wave filter's counterpart of
+//! the `fixed` notch); `corrector.fixed_omega` belongs to the `fixed` mode alone and never sets ω_o.
 //!
 //! The 18 states `(ν̂_w, η̂_w, ξ₁, ξ₂, b̂, z)` are the closed loop's states 18–35. They are
 //! integrated in every mode, driven by the applied thrust and the measurement as in `wave_filter`
 //! mode, so that a switch to it finds them converged (as `x_f` is for the dynamical corrector);
 //! they reach τ only in `wave_filter` mode, so the other modes' arithmetic is that of the paper.
-//! The integrator z sums the measured position error in every mode: in `off` under a constant
-//! load the error does not vanish and z winds up, so a switch from `off` to `wave_filter` then
-//! starts with a large integral thrust.
+//! In the other modes the integrator would wind up (it sums an error the active law does not act
+//! on: the transit to a new set-point, or the offset of `off` under a load), so there z also
+//! tracks the active law (back-calculation over [`TRACKING_TIME_S`]):
+//!
+//! ```text
+//! z' = Rᵀ(y₃)(y − η*) + (τ_wf − τ) ⊘ (Ki T_t)    (per DOF with Ki > 0; the term is zero in `wave_filter` mode)
+//! ```
+//!
+//! so that at a live switch τ_wf already equals the old law's low-frequency τ: the switch keeps the
+//! thrust's low-frequency part and changes its wave part from the old law's to the filter's (no
+//! step from a cold observer or a wound-up integral).
 
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 
@@ -55,6 +66,29 @@ pub const DEFAULT_K3: [f64; 3] = [0.01, 0.01, 0.001];
 /// diag Ki \[N/(m·s), N/(m·s), N·m/(rad·s)\]: the integral gain of the PID on the estimate.
 pub const DEFAULT_KI: [f64; 3] = [8.53e3, 2.17e3, 9.83e5];
 
+/// The time constant of the integrator's tracking in the other modes \[s\]: z follows the value
+/// that makes τ_wf equal the active law's τ (back-calculation, Åström & Hägglund), slowly enough
+/// that the wave part of an astatic τ moves Ki·z by little (|τ_f|/(ω T_t): about 1.5e4 N in
+/// paper1's astatic phase against its 7e5 N wave thrust).
+pub const TRACKING_TIME_S: f64 = 100.0;
+
+/// What the loop gives the wave filter at one instant.
+#[derive(Debug, Clone, Copy)]
+pub struct Drive<'a> {
+    /// R(y₃).
+    pub r_y: &'a Rotation,
+    /// ω_o \[rad/s\].
+    pub omega_o_rad_s: f64,
+    /// The thrust the vessel receives (the model input of ν̂_w).
+    pub tau_applied: Vector3<f64>,
+    /// The thrust the active law commands (τ_wf itself in `wave_filter` mode).
+    pub tau_commanded: Vector3<f64>,
+    /// The measurement y.
+    pub y: Vector3<f64>,
+    /// η* (ψ in rad).
+    pub eta_star: Vector3<f64>,
+}
+
 /// The wave filter's own parameters (K1, K2 are the observer's, Kp, Kd the PD law's).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct WaveFilter {
@@ -66,6 +100,8 @@ pub struct WaveFilter {
     pub k3: Vector3<f64>,
     /// diag Ki \[N/(m·s), N/(m·s), N·m/(rad·s)\].
     pub ki: Vector3<f64>,
+    /// ω_o held fixed \[rad/s\], or `None`: the frequency of the tuning in use.
+    pub fixed_omega_o_rad_s: Option<f64>,
 }
 
 /// The named blocks of a [`FilterState`].
@@ -93,6 +129,11 @@ impl Blocks {
 }
 
 impl WaveFilter {
+    /// ω_o when the corrector's tuning in use is at `tuned_rad_s`.
+    pub fn omega_o(&self, tuned_rad_s: f64) -> f64 {
+        self.fixed_omega_o_rad_s.unwrap_or(tuned_rad_s)
+    }
+
     /// The gains `K_ξ` at ω_o: the rows of ξ₁ (per DOF, from ω_c = diag K2) and of ξ₂.
     fn k_xi(&self, observer: &ObserverGains, omega_o_rad_s: f64) -> (Vector3<f64>, f64) {
         let k_xi_1 = observer.k2_diagonal() * (-2.0 * (1.0 - self.lambda) / omega_o_rad_s);
@@ -125,34 +166,36 @@ impl WaveFilter {
             - self.ki.component_mul(&x.integral)
     }
 
-    /// The state derivative for the measurement y (`r_y` = R(y₃)), the applied thrust τ and the
-    /// filter's frequency ω_o.
-    #[allow(clippy::too_many_arguments)]
+    /// The state derivative (`drive`: what the loop gives the filter at this instant).
     pub fn derivative(
         &self,
         vessel: &Vessel,
         observer: &ObserverGains,
-        r_y: &Rotation,
-        omega_o_rad_s: f64,
-        tau: &Vector3<f64>,
-        y: &Vector3<f64>,
-        eta_star: &Vector3<f64>,
+        pd: &PdGains,
+        drive: &Drive<'_>,
         s: &FilterState,
     ) -> FilterState {
         let x = Blocks::of(s);
+        let (r_y, y, omega_o) = (drive.r_y, &drive.y, drive.omega_o_rad_s);
         let y_tilde = y - x.eta_hat - x.xi_2;
-        let (k_xi_1, k_xi_2) = self.k_xi(observer, omega_o_rad_s);
-        let w2 = omega_o_rad_s * omega_o_rad_s;
-        let damping = 2.0 * self.lambda * omega_o_rad_s;
+        let (k_xi_1, k_xi_2) = self.k_xi(observer, omega_o);
+        let w2 = omega_o * omega_o;
+        let damping = 2.0 * self.lambda * omega_o;
         let force = r_y.body_from_ned(&(x.bias + observer.k1_diagonal().component_mul(&y_tilde)));
+        // Tracking: zero in `wave_filter` mode, where the law's τ is τ_wf itself.
+        let mismatch = self.thrust(pd, r_y, &drive.eta_star, s) - drive.tau_commanded;
+        let tracking = Vector3::from_fn(|i, _| match self.ki[i] > 0.0 {
+            true => mismatch[i] / (self.ki[i] * TRACKING_TIME_S),
+            false => 0.0,
+        });
         let mut d = FilterState::zeros();
         let mut put = |i: usize, v: Vector3<f64>| d.fixed_rows_mut::<3>(i).copy_from(&v);
-        put(NU_HAT, vessel.m_inv * (tau - vessel.d * x.nu_hat + force));
+        put(NU_HAT, vessel.m_inv * (drive.tau_applied - vessel.d * x.nu_hat + force));
         put(ETA_HAT, r_y.ned_from_body(&x.nu_hat) + observer.k2_diagonal().component_mul(&y_tilde));
         put(XI_1, x.xi_2 + k_xi_1.component_mul(&y_tilde));
         put(XI_2, -x.xi_1 * w2 - x.xi_2 * damping + y_tilde * k_xi_2);
         put(BIAS, -x.bias / self.bias_time_s + self.k3.component_mul(&y_tilde));
-        put(INTEGRAL, r_y.body_from_ned(&(y - eta_star)));
+        put(INTEGRAL, r_y.body_from_ned(&(y - drive.eta_star)) + tracking);
         d
     }
 

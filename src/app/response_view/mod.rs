@@ -63,7 +63,8 @@ impl Curve {
         match mode {
             CorrectorMode::Astatic => Curve::Astatic,
             CorrectorMode::Dynamical | CorrectorMode::Fixed => Curve::Notch,
-            CorrectorMode::Off => Curve::Off,
+            // The Bode view draws the paper's three loops; the wave filter's G is `dp-sim response`'s.
+            CorrectorMode::Off | CorrectorMode::WaveFilter => Curve::Off,
         }
     }
 

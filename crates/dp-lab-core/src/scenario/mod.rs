@@ -230,6 +230,11 @@ pub struct CorrectorConfig {
     pub switch_time: f64,
     /// Notch frequency of the `fixed` mode \[rad/s\].
     pub fixed_omega: f64,
+    /// The wave filter's ω_o \[rad/s\]: 0 (default) follows the tuning in use (ω̂ through
+    /// `retune`, as the dynamical notch does); otherwise held at this value, as `fixed_omega` holds
+    /// the fixed notch (which it does not touch). Absent in older files.
+    #[serde(default)]
+    pub wave_filter_omega_rad_s: f64,
     /// Re-tuning policy of the dynamical corrector.
     pub retune: RetunePolicy,
     /// Threshold of the `threshold` policy \[rad/s\].

@@ -105,6 +105,7 @@ impl ScenarioConfig {
                 mode: ModeSetting::Switch,
                 switch_time: 200.0,
                 fixed_omega: 0.455,
+                wave_filter_omega_rad_s: 0.0,
                 retune: RetunePolicy::EveryStep,
                 retune_threshold: 1e-4,
                 psi_a: PsiA::Setpoint,

@@ -220,6 +220,10 @@ impl ScenarioConfig {
         let c = &self.corrector;
         within("corrector.switch_time", c.switch_time, 0.0, TIME_MAX_S, "s")?;
         within("corrector.fixed_omega", c.fixed_omega, OMEGA_RAD_S.0, OMEGA_RAD_S.1, "rad/s")?;
+        let w = c.wave_filter_omega_rad_s;
+        if w != 0.0 {
+            within("corrector.wave_filter_omega_rad_s", w, OMEGA_RAD_S.0, OMEGA_RAD_S.1, "rad/s (or 0: the tuning's)")?;
+        }
         within("corrector.retune_threshold", c.retune_threshold, 0.0, RETUNE_THRESHOLD_MAX, "rad/s")?;
         for i in 0..3 {
             let a = c.alpha[i];

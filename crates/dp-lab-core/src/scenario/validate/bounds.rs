@@ -114,6 +114,8 @@ pub const SWEEP_FREQUENCIES_MAX: usize = 10_000;
 pub const WINDOWS_MAX: usize = 100;
 /// Most `--set` options of one command (every key is about 50).
 pub const SETS_MAX: usize = 200;
+/// Most `--arm` options of one `dp-sim compare`.
+pub const ARMS_MAX: usize = 16;
 
 /// One bound of this module as data: its limits where it has fixed ones, its unit and meaning.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -220,6 +222,7 @@ fn rows() -> Vec<Row> {
         ),
         ("WINDOWS_MAX", max(WINDOWS_MAX as f64), "", "--window options of one run"),
         ("SETS_MAX", max(SETS_MAX as f64), "", "--set options of one command"),
+        ("ARMS_MAX", max(ARMS_MAX as f64), "", "--arm options of one compare"),
     ]
 }
 
