@@ -147,9 +147,8 @@ fn arm_edits(text: &str) -> Result<Vec<Edit>> {
     let edits = parts
         .iter()
         .map(|kv| {
-            let (k, v) = kv
-                .split_once('=')
-                .ok_or_else(|| anyhow!("--arm {}: expected KEY=VALUE", clip_40(kv)))?;
+            let (k, v) =
+                kv.split_once('=').ok_or_else(|| anyhow!("--arm {}: expected KEY=VALUE", clip_40(kv)))?;
             Edit::parse(k.trim(), v).map_err(|e| anyhow!("--arm {}: {e}", clip_40(kv)))
         })
         .collect::<Result<Vec<_>>>()?;
@@ -172,7 +171,12 @@ fn arm_configs(base: &ScenarioConfig, arms: &[String]) -> Result<Vec<ScenarioCon
 }
 
 /// One arm's run and its measures over `[from, to)`.
-fn run_arm(c: &ScenarioConfig, window: (f64, f64), progress: &Mutex<Progress>, done: &AtomicU64) -> ArmSummary {
+fn run_arm(
+    c: &ScenarioConfig,
+    window: (f64, f64),
+    progress: &Mutex<Progress>,
+    done: &AtomicU64,
+) -> ArmSummary {
     let mut sim = match Simulation::with_history(c.clone(), 1) {
         Ok(sim) => sim,
         Err(e) => return failed(e.to_string()),
@@ -278,12 +282,7 @@ pub(super) fn compare(args: &CompareArgs) -> Result<(), Failure> {
 
 /// The readable table: one block per arm, the columns X, Y, N (thrusters: totals).
 fn table(s: &CompareSummary) -> String {
-    let mut t = format!(
-        "{}: window [{}, {}) s\n",
-        s.scenario,
-        num(s.window_s[0]),
-        num(s.window_s[1])
-    );
+    let mut t = format!("{}: window [{}, {}) s\n", s.scenario, num(s.window_s[0]), num(s.window_s[1]));
     let row = |name: &str, unit: &str, v: Option<[f64; 3]>| match v {
         Some(v) => format!("  {name:<34} {:>11} {:>11} {:>11}  {unit}\n", e3(v[0]), e3(v[1]), e3(v[2])),
         None => format!("  {name:<34} {:>11}\n", "-"),

@@ -100,12 +100,9 @@ fn check_list(list: &[f64]) -> Result<Vec<f64>> {
 }
 
 fn parse_mode(text: &str) -> Result<CorrectorMode> {
-    CorrectorMode::ALL
-        .into_iter()
-        .find(|m| m.name() == text.trim())
-        .ok_or_else(|| {
-            anyhow!("--mode {}: must be one of astatic, dynamical, off, fixed, wave_filter", clip_40(text))
-        })
+    CorrectorMode::ALL.into_iter().find(|m| m.name() == text.trim()).ok_or_else(|| {
+        anyhow!("--mode {}: must be one of astatic, dynamical, off, fixed, wave_filter", clip_40(text))
+    })
 }
 
 /// Where the CSV goes: a checked output file, or stdout.

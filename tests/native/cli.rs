@@ -259,9 +259,9 @@ fn sweep_measures_the_response_within_two_percent_away_from_the_notch() {
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
     let linear = response_rows(&resp, "omega_radps,mode,g11,g22,g33,phase11_deg,phase22_deg,phase33_deg");
-    assert_eq!(linear.len(), 15, "5 frequencies × astatic, dynamical, off");
+    assert_eq!(linear.len(), 20, "5 frequencies × astatic, dynamical, off, wave_filter");
     let astatic_at = |w: f64| linear.iter().find(|r| r.0 == w && r.1 == "astatic").map(|r| r.2.clone());
-    for mode in ["astatic", "dynamical", "off"] {
+    for mode in ["astatic", "dynamical", "off", "wave_filter"] {
         let out = path(dir.path(), &format!("sweep-{mode}.csv"));
         let o = dp_sim(&[
             "sweep",
@@ -375,4 +375,55 @@ fn paper1_runs_to_a_sane_summary() {
 #[test]
 fn paper2_runs_to_a_sane_summary() {
     a_paper_preset_runs_to_a_sane_summary("paper2");
+}
+
+#[test]
+fn compare_runs_two_arms_over_the_same_sea_and_reports_each() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let out = path(dir.path(), "compare.json");
+    let o = dp_sim(&[
+        "compare",
+        "--scenario",
+        "paper1",
+        "--set",
+        "t_end=400",
+        "--arm",
+        "corrector.mode=dynamical",
+        "--arm",
+        "corrector.mode=wave_filter; controller.ki=0,0,0",
+        "--window",
+        "300:400",
+        "--json",
+        &out,
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let table = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        table.contains("arm 1: corrector.mode=dynamical")
+            && table.contains("arm 2: corrector.mode=wave_filter"),
+        "{table}"
+    );
+    assert!(table.contains("wave-band thrust std") && table.contains("thrusters: wear"), "{table}");
+    let j: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&out).expect("json")).expect("JSON");
+    assert_eq!(j["window_s"], serde_json::json!([300.0, 400.0]));
+    let arms = j["arms"].as_array().expect("arms");
+    assert_eq!(arms.len(), 2);
+    assert_eq!(arms[1]["edits"], serde_json::json!(["corrector.mode=wave_filter", "controller.ki=0,0,0"]));
+    for a in arms {
+        assert_eq!(a["status"], "ok");
+        for key in
+            ["wave_band_std", "position_error_mean", "position_error_rms", "largest_error_after_last_event"]
+        {
+            assert_eq!(a[key].as_array().map(Vec::len), Some(3), "{key}: {a}");
+        }
+        assert_eq!(a["thruster_power_kW"].as_array().map(Vec::len), Some(6));
+        // Each arm holds one mode and paper1's set-point step comes at 500 s: no event in
+        // [0, 400), so the largest error is measured from the start.
+        assert_eq!(a["last_event_s"], 0.0);
+    }
+    // The dynamical notch removes the wave from the thrust, the filter a band: at one sinusoid the
+    // notch is far quieter in surge.
+    let std = |i: usize| arms[i]["wave_band_std"][0].as_f64().expect("number");
+    assert!(std(0) < std(1), "dynamical {} vs wave filter {}", std(0), std(1));
 }

@@ -24,3 +24,4 @@ mod spectrum;
 mod teacher;
 mod tuning;
 mod validation;
+mod wave_filter;

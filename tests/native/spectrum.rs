@@ -47,7 +47,7 @@ fn closed_loop_spectrum_is_observer_union_loop_union_corrector_and_stable() {
         let want = union_spectrum(&m, psi);
         for w in [0.3, 0.455, 0.6] {
             let coeffs = tune_at(&m.wave_to_thrust(psi), &m.structure, &k_delta, w).expect("tuning");
-            for mode in CorrectorMode::ALL {
+            for mode in CorrectorMode::CORRECTORS {
                 let mut a = closed_loop_linear(&m, mode, &coeffs, &k_delta, psi);
                 // β spans 1e-7…1e9: balance (a diagonal similarity, spectrum unchanged) so that the
                 // QR iteration resolves the clustered eigenvalues near −0.1 and −1.1.
@@ -68,7 +68,7 @@ fn analytic_linearisation_matches_the_nonlinear_rhs() {
     let eta_star = Vector3::new(10.0, 20.0, 30f64.to_radians());
     let k_delta = m.k_delta(eta_star.z);
     let coeffs = tune_at(&m.wave_to_thrust(eta_star.z), &m.structure, &k_delta, 0.455).expect("tuning");
-    for mode in CorrectorMode::ALL {
+    for mode in CorrectorMode::CORRECTORS {
         let held = Held {
             segment: WaveSegment { omega_rad_s: 0.455, phase_rad: 0.0 },
             irregular: None,
@@ -82,6 +82,8 @@ fn analytic_linearisation_matches_the_nonlinear_rhs() {
         let mut x0 = State::zeros();
         x0.fixed_rows_mut::<3>(3).copy_from(&eta_star);
         x0.fixed_rows_mut::<3>(9).copy_from(&eta_star);
+        // The wave filter at rest on the set-point too (its η̂_w, state 21).
+        x0.fixed_rows_mut::<3>(21).copy_from(&eta_star);
         let (f0, _) = m.rhs(&held, 0.0, &x0);
         assert!(f0.norm() < 1e-9, "the set-point is an equilibrium: {f0}");
         let mut fd = SMatrix::<f64, 18, 18>::zeros();
@@ -90,7 +92,9 @@ fn analytic_linearisation_matches_the_nonlinear_rhs() {
             let (mut xp, mut xm) = (x0, x0);
             xp[j] += h;
             xm[j] -= h;
-            let col = (m.rhs(&held, 0.0, &xp).0 - m.rhs(&held, 0.0, &xm).0) / (2.0 * h);
+            let col = ((m.rhs(&held, 0.0, &xp).0 - m.rhs(&held, 0.0, &xm).0) / (2.0 * h))
+                .fixed_rows::<18>(0)
+                .into_owned();
             fd.set_column(j, &col);
         }
         let a = closed_loop_linear(&m, mode, &coeffs, &k_delta, eta_star.z);

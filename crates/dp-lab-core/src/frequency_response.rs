@@ -57,33 +57,33 @@ struct Realisation<const N: usize> {
 // get the same code by this macro.
 macro_rules! realisation_of_size {
     ($n:literal) => {
-impl Realisation<$n> {
-    /// From the linearisation `(A_cl, ∂τ/∂X)`, whose η-columns are B and D; `None` if not finite.
-    fn new(mut a: SMatrix<f64, $n, $n>, dtau: SMatrix<f64, 3, $n>) -> Option<Self> {
-        let b = a.fixed_columns::<3>(ETA).into_owned();
-        let d = dtau.fixed_columns::<3>(ETA).into_owned();
-        if !(a.iter().chain(dtau.iter()).all(|v| v.is_finite())) {
-            return None;
-        }
-        // Balancing (Parlett–Reinsch, powers of two, so it is exact): A ← D⁻¹AD.
-        let scale: SVector<f64, $n> = nalgebra::linalg::balancing::balance_parlett_reinsch(&mut a);
-        let b = SMatrix::<f64, $n, 3>::from_fn(|i, j| b[(i, j)] / scale[i]);
-        let c = SMatrix::<f64, 3, $n>::from_fn(|i, j| dtau[(i, j)] * scale[j]);
-        Some(Self { a, b, c, d })
-    }
+        impl Realisation<$n> {
+            /// From the linearisation `(A_cl, ∂τ/∂X)`, whose η-columns are B and D; `None` if not finite.
+            fn new(mut a: SMatrix<f64, $n, $n>, dtau: SMatrix<f64, 3, $n>) -> Option<Self> {
+                let b = a.fixed_columns::<3>(ETA).into_owned();
+                let d = dtau.fixed_columns::<3>(ETA).into_owned();
+                if !(a.iter().chain(dtau.iter()).all(|v| v.is_finite())) {
+                    return None;
+                }
+                // Balancing (Parlett–Reinsch, powers of two, so it is exact): A ← D⁻¹AD.
+                let scale: SVector<f64, $n> = nalgebra::linalg::balancing::balance_parlett_reinsch(&mut a);
+                let b = SMatrix::<f64, $n, 3>::from_fn(|i, j| b[(i, j)] / scale[i]);
+                let c = SMatrix::<f64, 3, $n>::from_fn(|i, j| dtau[(i, j)] * scale[j]);
+                Some(Self { a, b, c, d })
+            }
 
-    /// `C (sI − A)⁻¹ B + D` at `s = jω`.
-    fn at(&self, omega_rad_s: f64) -> Option<Matrix3<C64>> {
-        let s = Complex::new(0.0, omega_rad_s);
-        let m = SMatrix::<C64, $n, $n>::from_fn(|i, j| {
-            let aij = Complex::new(-self.a[(i, j)], 0.0);
-            if i == j { s + aij } else { aij }
-        });
-        let x = m.lu().solve(&self.b.map(|v| Complex::new(v, 0.0)))?;
-        let g = self.c.map(|v| Complex::new(v, 0.0)) * x + self.d.map(|v| Complex::new(v, 0.0));
-        g.iter().all(|z| z.re.is_finite() && z.im.is_finite()).then_some(g)
-    }
-}
+            /// `C (sI − A)⁻¹ B + D` at `s = jω`.
+            fn at(&self, omega_rad_s: f64) -> Option<Matrix3<C64>> {
+                let s = Complex::new(0.0, omega_rad_s);
+                let m = SMatrix::<C64, $n, $n>::from_fn(|i, j| {
+                    let aij = Complex::new(-self.a[(i, j)], 0.0);
+                    if i == j { s + aij } else { aij }
+                });
+                let x = m.lu().solve(&self.b.map(|v| Complex::new(v, 0.0)))?;
+                let g = self.c.map(|v| Complex::new(v, 0.0)) * x + self.d.map(|v| Complex::new(v, 0.0));
+                g.iter().all(|z| z.re.is_finite() && z.im.is_finite()).then_some(g)
+            }
+        }
     };
 }
 

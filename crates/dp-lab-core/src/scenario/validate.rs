@@ -222,7 +222,13 @@ impl ScenarioConfig {
         within("corrector.fixed_omega", c.fixed_omega, OMEGA_RAD_S.0, OMEGA_RAD_S.1, "rad/s")?;
         let w = c.wave_filter_omega_rad_s;
         if w != 0.0 {
-            within("corrector.wave_filter_omega_rad_s", w, OMEGA_RAD_S.0, OMEGA_RAD_S.1, "rad/s (or 0: the tuning's)")?;
+            within(
+                "corrector.wave_filter_omega_rad_s",
+                w,
+                OMEGA_RAD_S.0,
+                OMEGA_RAD_S.1,
+                "rad/s (or 0: the tuning's)",
+            )?;
         }
         within("corrector.retune_threshold", c.retune_threshold, 0.0, RETUNE_THRESHOLD_MAX, "rad/s")?;
         for i in 0..3 {
