@@ -92,6 +92,9 @@ realisation_of_size!(24);
 
 /// The realisation of a mode: the paper's 18 states, or the wave filter's loop of 24
 /// ([`crate::wave_filter::WaveFilter::linearise`]: the plant and the filter's 18 states).
+// The sizes differ by 2.3 kB on the stack: a box would put the realisation on the heap for a
+// saving that does not matter (a response is built once and evaluated many times).
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone, PartialEq)]
 enum Loop {
     Paper(Realisation<18>),
@@ -136,7 +139,7 @@ impl WaveToThrustResponse {
         omega_o: f64,
     ) -> Option<Self> {
         let realisation = if mode == CorrectorMode::WaveFilter {
-            if !(omega_o > 0.0) {
+            if omega_o.is_nan() || omega_o <= 0.0 {
                 return None;
             }
             let (a, dtau) =
