@@ -108,6 +108,10 @@ fn mode_text(mode: CorrectorMode) -> &'static str {
         CorrectorMode::Fixed => {
             "Fixed notch: tuned once to ω_f, on the sea now. Change ω and the wave part of τ comes back."
         }
+        CorrectorMode::WaveFilter => {
+            "Wave filter (Fossen & Strand 1999): the observer removes a model of the wave from the \
+             estimate and PID acts on what is left; a band around ω is filtered, not one frequency."
+        }
     }
 }
 

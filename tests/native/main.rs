@@ -26,3 +26,4 @@ mod spectrum;
 mod teacher;
 mod tuning;
 mod validation;
+mod wave_filter;

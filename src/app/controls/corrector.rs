@@ -53,7 +53,7 @@ pub(super) fn corrector_ui(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits)
 }
 
 /// The mode selector's choices: the four modes of the core and the paper's switch schedule.
-pub(super) const MODE_CHOICES: [(ModeSetting, &str, &str); 5] = [
+pub(super) const MODE_CHOICES: [(ModeSetting, &str, &str); 6] = [
     (
         ModeSetting::Switch,
         "Paper schedule",
@@ -82,6 +82,13 @@ pub(super) const MODE_CHOICES: [(ModeSetting, &str, &str); 5] = [
         "Fixed notch",
         "The dynamical corrector tuned once to the fixed frequency below (a notch that does not \
          follow the sea): compare with the adaptive one after a change of ω.",
+    ),
+    (
+        ModeSetting::WaveFilter,
+        "Wave filter",
+        "The industrial answer the paper started from (Fossen & Strand 1999): the observer keeps a \
+         model of the wave (six states ξ) and a bias b^, and PID acts on the low-frequency estimate \
+         only. No corrector: the wave is filtered out of the estimate instead of cancelled in τ.",
     ),
 ];
 
