@@ -23,7 +23,7 @@ pub struct Experiment {
 }
 
 /// The experiments, in the order of the panel.
-pub const EXPERIMENTS: [Experiment; 8] = [
+pub const EXPERIMENTS: [Experiment; 9] = [
     Experiment {
         id: "switch",
         title: "The switch at 200 s",
@@ -117,6 +117,19 @@ pub const EXPERIMENTS: [Experiment; 8] = [
                 not ten-thousand-fold: a notch removes one frequency, not a band. Watch ω̂ too: it wanders \
                 around 0.5 rad/s, above the peak, where the delay regression finds the spread sea's centre.",
         question: "Why can one notch not remove a whole band of wave frequencies?",
+    },
+    Experiment {
+        id: "wave-filter",
+        title: "Wave filter or corrector?",
+        link: "preset=jonswap&t=300&speed=10&compare=corrector.mode:wave_filter",
+        first: "Watch the thrust plot: the paper's corrector solid, the wave filter pale and dashed.",
+        plot: "plot_thrust",
+        watch: "Industry filters the wave out of the position estimate (Fossen & Strand 1999); the paper \
+                cancels it in τ with a notch at ω̂. In this irregular sea the filter's band beats one notch: \
+                the Compare table shows its wave-band thrust well below the corrector's in surge and yaw, about \
+                even in sway. Switch the sea to regular and the corrector's notch is exact: now the filter \
+                spends more thrust on the waves.",
+        question: "Under a constant load, which one needs an integrator, and what happens with controller.ki = 0?",
     },
 ];
 

@@ -35,6 +35,7 @@
 pub mod app;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod cli;
+pub mod compare;
 pub mod experiments;
 pub mod export;
 pub mod hints;

@@ -43,6 +43,11 @@ pub const MAX_PARAMS: usize = 200;
 pub const LINK_START_COST_MAX: f64 = bounds::LINK_START_COST_MAX;
 /// The most steps `t=` may ask for (a step costs at least one paper1 step).
 pub const MAX_START_STEPS: u64 = bounds::LINK_START_COST_MAX as u64;
+/// `text` escaped for a link's value (`%XX` for what a fragment cannot hold).
+pub fn encode_value(text: &str) -> String {
+    encode(text)
+}
+
 /// The presentation zooms a link may ask for (`zoom=`): egui's zoom factor of text and widgets.
 pub const ZOOM_RANGE: std::ops::RangeInclusive<f32> = 0.5..=3.0;
 
@@ -64,6 +69,8 @@ pub struct Link {
     pub speed: Option<f64>,
     /// `zoom=`: the presentation zoom of the text and widgets ([`ZOOM_RANGE`]).
     pub zoom: Option<f32>,
+    /// `compare=KEY:VALUE`: a compared run with this one difference ([`crate::compare`]).
+    pub compare: Option<Edit>,
     /// The configuration: the preset with the edits, validated.
     pub config: ScenarioConfig,
 }
@@ -104,6 +111,8 @@ pub struct Opened {
     pub speed: Option<f64>,
     /// The presentation zoom (a good link's `zoom=`).
     pub zoom: Option<f32>,
+    /// The compared run's difference (a good link's `compare=`).
+    pub compare: Option<Edit>,
     /// Empty, or why the link was not used (naming each bad key).
     pub notice: String,
 }
@@ -144,7 +153,8 @@ pub fn parse(text: &str) -> Result<Link, LinkError> {
         Ok(c) if p.problems.is_empty() => c,
         _ => return Err(LinkError { preset, problems: p.problems, without_start: None }),
     };
-    let link = Link { preset, edits: p.edits, t_s: p.t_s, speed: p.speed, zoom: p.zoom, config };
+    let link =
+        Link { preset, edits: p.edits, t_s: p.t_s, speed: p.speed, zoom: p.zoom, compare: p.compare, config };
     match link.t_s.map(|t| (t, start_cost(&link.config, t))) {
         Some((t, cost)) if cost > LINK_START_COST_MAX => Err(too_costly(link, t, cost)),
         _ => Ok(link),
@@ -205,6 +215,7 @@ struct Params {
     t_s: Option<f64>,
     speed: Option<f64>,
     zoom: Option<f32>,
+    compare: Option<Edit>,
     edits: Vec<Edit>,
     seen: Vec<String>,
     problems: Vec<String>,
@@ -250,6 +261,15 @@ impl Params {
                     got()
                 )),
             },
+            "compare" => match value.split_once(':').map(|(k, v)| Edit::parse(k.trim(), v)) {
+                Some(Ok(e)) => self.compare = Some(e),
+                Some(Err(e)) => self.problems.push(format!("compare: {}", short_message(&e))),
+                None => self.problems.push(format!(
+                    "compare: must be KEY:VALUE, the compared run's one difference, e.g. \
+                     compare=corrector.mode:wave_filter (got {})",
+                    got()
+                )),
+            },
             "zoom" => match value.trim().parse::<f32>() {
                 Ok(z) if ZOOM_RANGE.contains(&z) => self.zoom = Some(z),
                 _ => self.problems.push(format!(
@@ -277,16 +297,24 @@ pub fn open(text: &str) -> Opened {
             t_s: link.t_s,
             speed: link.speed,
             zoom: link.zoom,
+            compare: link.compare,
             notice: String::new(),
         },
         Err(LinkError { without_start: Some(link), problems, .. }) => {
             let notice = format!("The link opened at t = 0 s, without its start-up: {}", problems.join("; "));
-            Opened { config: link.config, t_s: None, speed: link.speed, zoom: link.zoom, notice }
+            Opened {
+                config: link.config,
+                t_s: None,
+                speed: link.speed,
+                zoom: link.zoom,
+                compare: link.compare,
+                notice,
+            }
         }
         Err(e) => {
             let config = ScenarioConfig::preset(&e.preset).unwrap_or_else(|_| ScenarioConfig::paper1());
             let notice = format!("The link was not used; {} opened as it is. {e}", config.name);
-            Opened { config, t_s: None, speed: None, zoom: None, notice }
+            Opened { config, t_s: None, speed: None, zoom: None, compare: None, notice }
         }
     }
 }

@@ -28,6 +28,7 @@
 //! The session is shared ([`SharedSession`]) with the browser API `window.dpLab` on the web; the
 //! app borrows it only inside a frame.
 
+pub mod compare_view;
 pub mod contrast;
 pub mod controls;
 pub mod decimate;
@@ -163,6 +164,7 @@ impl DpLabApp {
             side_views: vec![
                 Box::new(vessel_view::VesselView::default()),
                 Box::new(vessel_view::ReadoutsView),
+                Box::new(compare_view::CompareView),
                 Box::new(thrusters_view::ThrustersView::default()),
                 Box::new(experiments::TryThisView),
             ],

@@ -5,6 +5,7 @@
 //! window: the wave-band thrust, the position error's mean and RMS about it, the thrusters' wear,
 //! power and energy, and the largest position error since the last event of the run.
 
+use crate::compare::ErrorStats;
 use std::io::{BufWriter, Write};
 use std::path::PathBuf;
 use std::sync::Mutex;
@@ -77,33 +78,6 @@ struct CompareSummary {
     scenario: String,
     window_s: [f64; 2],
     arms: Vec<ArmSummary>,
-}
-
-/// The mean and the spread of η − η* over a window, by running sums about the first sample (so
-/// that the positions' offsets of kilometres do not cost the spread its digits).
-#[derive(Debug, Clone, Default)]
-struct ErrorStats {
-    n: f64,
-    first: Option<Vector3<f64>>,
-    sum: Vector3<f64>,
-    sum_sq: Vector3<f64>,
-}
-
-impl ErrorStats {
-    fn add(&mut self, e: &Vector3<f64>) {
-        let first = *self.first.get_or_insert(*e);
-        let d = e - first;
-        self.n += 1.0;
-        self.sum += d;
-        self.sum_sq += d.component_mul(&d);
-    }
-
-    fn mean_and_rms(&self) -> Option<([f64; 3], [f64; 3])> {
-        let first = self.first?;
-        let m = self.sum / self.n;
-        let var = (self.sum_sq / self.n - m.component_mul(&m)).map(|v| v.max(0.0).sqrt());
-        Some(((first + m).into(), var.into()))
-    }
 }
 
 /// What one arm measures while it runs.

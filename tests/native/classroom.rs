@@ -231,3 +231,27 @@ fn a_sea_type_switch_says_why_the_thrust_jumps() {
     steps(&mut h, 2);
     assert!(h.query_by_label_contains("The sea type changed").is_some(), "the note after the switch");
 }
+
+#[test]
+fn compare_runs_the_same_sea_with_another_corrector_beside_this_one() {
+    let mut h = harness_on(Session::preset("paper1").expect("preset"));
+    steps(&mut h, 4);
+    h.get_by_label("compare with Wave filter").click();
+    steps(&mut h, 3);
+    {
+        let s = h.state().session().borrow();
+        let c = s.compare().expect("the compared run");
+        assert_eq!(c.label(), "corrector.mode = wave_filter");
+        assert_eq!(c.sim().time(), s.sim().time(), "both advance together");
+        assert!(s.link(false).contains("compare=corrector.mode:wave_filter"), "{}", s.link(false));
+        assert!(s.state().compare.is_some(), "dpLab.state() reports it");
+    }
+    assert!(h.query_by_label_contains("pale dashed: the compared run").is_some(), "the legend names it");
+    assert!(
+        h.query_by_label_contains("compared (dashed): corrector.mode = wave_filter").is_some(),
+        "the table"
+    );
+    h.get_by_label("stop compare").click();
+    steps(&mut h, 2);
+    assert!(h.state().session().borrow().compare().is_none());
+}

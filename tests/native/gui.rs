@@ -538,7 +538,8 @@ fn the_thruster_panel_shows_bars_and_counters_and_toggles_the_model() {
 
     // The panel may be below the fold of the side column: scroll to it as a user would.
     h.get_by_label("thrusters limited").scroll_to_me();
-    h.step();
+    // The scroll animates over a few frames.
+    steps(&mut h, 10);
     h.get_by_label("thrusters limited").click();
     steps(&mut h, 4);
     {

@@ -53,7 +53,7 @@ fn max_offset_m(c: &ScenarioConfig, from_s: f64, to_s: f64) -> f64 {
 
 #[test]
 fn every_experiment_is_a_good_link_with_words_to_watch() {
-    assert!((5..=8).contains(&EXPERIMENTS.len()));
+    assert!((5..=10).contains(&EXPERIMENTS.len()));
     for e in &EXPERIMENTS {
         let link = dp_lab::link::parse(e.link).unwrap_or_else(|err| panic!("{}: {err}", e.id));
         assert!(link.config.validate().is_ok());
@@ -454,4 +454,67 @@ fn dp_lab_stops_on_a_bad_set_naming_the_key() {
         let err = String::from_utf8_lossy(&o.stderr);
         assert!(err.contains(needle), "{args:?}: {err}");
     }
+}
+
+/// The wave-band thrust std over [from, to) of `c` in `mode`.
+fn band_std(c: &ScenarioConfig, mode: ModeSetting, from_s: f64, to_s: f64) -> [f64; 3] {
+    let mut c = c.clone();
+    c.corrector.mode = mode;
+    let mut sim = Simulation::with_history(c, 1).expect("valid");
+    let mut w = FitWindow::new(from_s, to_s);
+    while sim.time() < to_s {
+        w.add(&sim.step().expect("step"));
+    }
+    w.band().std().expect("std").into()
+}
+
+#[test]
+fn the_wave_filter_experiment_compares_the_two_answers_as_it_says() {
+    let s = opened("wave-filter");
+    assert_eq!(s.sim().config(), &ScenarioConfig::jonswap());
+    let c = s.compare().expect("the compared run is on");
+    assert_eq!(c.label(), "corrector.mode = wave_filter");
+    assert_eq!(c.sim().time(), s.sim().time(), "run up to the link's time");
+    // "In this irregular sea … well below the corrector's in surge and yaw, about even in sway."
+    let jonswap = ScenarioConfig::jonswap();
+    // Settled, and before the set-point's move at 500 s (whose transient is not the wave's).
+    let notch = band_std(&jonswap, ModeSetting::Dynamical, 300.0, 500.0);
+    let filter = band_std(&jonswap, ModeSetting::WaveFilter, 300.0, 500.0);
+    assert!(notch[0] > 2.0 * filter[0] && notch[2] > 2.0 * filter[2], "{notch:?} vs {filter:?}");
+    assert!((0.5..2.0).contains(&(notch[1] / filter[1])), "sway about even: {notch:?} vs {filter:?}");
+    // "Switch the sea to regular and the corrector's notch is exact."
+    let regular = ScenarioConfig::paper1();
+    let notch = band_std(&regular, ModeSetting::Dynamical, 300.0, 500.0);
+    let filter = band_std(&regular, ModeSetting::WaveFilter, 300.0, 500.0);
+    for i in 0..3 {
+        assert!(filter[i] > 2.0 * notch[i], "channel {i}: {notch:?} vs {filter:?}");
+    }
+    assert!(filter[0] > 10.0 * notch[0] && filter[2] > 10.0 * notch[2], "{notch:?} vs {filter:?}");
+}
+
+#[test]
+fn under_a_constant_load_the_wave_filter_needs_its_integrator() {
+    let mean_offset = |ki: Option<&str>, mode: &str| {
+        let mut c = ScenarioConfig::paper1().with_set("load.d0", "[1e5,0,0]").expect("load");
+        c = c.with_set("corrector.mode", mode).expect("mode");
+        if let Some(ki) = ki {
+            c = c.with_set("controller.ki", ki).expect("ki");
+        }
+        let mut sim = Simulation::with_history(c, 1).expect("valid");
+        let (mut sum, mut n) = (0.0, 0.0);
+        while sim.time() < 1000.0 {
+            let s = sim.step().expect("step");
+            if s.t >= 800.0 {
+                sum += s.eta.x - s.eta_star.x;
+                n += 1.0;
+            }
+        }
+        sum / n
+    };
+    let leaky = mean_offset(Some("[0,0,0]"), "wave_filter");
+    let integral = mean_offset(None, "wave_filter");
+    let corrector = mean_offset(None, "dynamical");
+    // 2.56e-4 m/N × 100 kN with Ki = 0; held with the integrator; the corrector is astatic.
+    assert!(leaky.abs() > 10.0, "Ki = 0 leaves {leaky} m");
+    assert!(integral.abs() < 1.0 && corrector.abs() < 0.5, "{integral} m, {corrector} m");
 }

@@ -13,6 +13,7 @@
 //! every accepted change, so that fixing the *other* side of a rule (lowering ω̄ after a too long
 //! delay h, say) lets it through.
 
+mod compare;
 mod corrector;
 mod estimator;
 mod load;
@@ -160,6 +161,8 @@ pub fn controls_ui(ui: &mut Ui, session: &mut Session, edits: &mut Edits) {
     egui::CollapsingHeader::new("Corrector")
         .default_open(true)
         .show(ui, |ui| corrector::corrector_ui(ui, sim, edits));
+    egui::CollapsingHeader::new("Compare").default_open(true).show(ui, |ui| compare::compare_ui(ui, session));
+    let sim = session.sim_mut();
     egui::CollapsingHeader::new("Set-point")
         .default_open(true)
         .show(ui, |ui| setpoint::setpoint_ui(ui, sim, edits));

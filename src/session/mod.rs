@@ -4,16 +4,16 @@
 //!
 //! [`Session::state`] is the report shared by the GUI's readouts and `window.dpLab.state()`.
 
-use serde::Serialize;
+mod report;
 
 use std::cell::RefCell;
-use std::collections::BTreeMap;
 use std::rc::Rc;
 
-use crate::export::ExportKind;
+pub use report::{CompareReport, StateReport};
 
-use crate::sim::signals::SIGNALS;
-use crate::sim::{ConfigError, CorrectorMode, ScenarioConfig, SimError, Simulation, WaveThrust};
+use crate::compare::Compare;
+use crate::export::ExportKind;
+use crate::sim::{ConfigError, CorrectorMode, Edit, ScenarioConfig, Simulation};
 
 /// Speeds offered to the user: simulated seconds per wall-clock second, from slow motion (0.25×,
 /// for a classroom) up; `f64::INFINITY` means as fast as the per-frame step budget allows.
@@ -39,56 +39,6 @@ pub type SharedSession = Rc<RefCell<Session>>;
 /// Wave periods over which the wave-frequency thrust amplitude is fitted for the live readout.
 pub const FIT_PERIODS: f64 = 4.0;
 
-/// The state report of spec'd browser API (`dpLab.state()`), also used by the GUI readouts.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct StateReport {
-    /// Simulated time \[s\].
-    pub t: f64,
-    /// Advancing (speed > 0 and no error).
-    pub running: bool,
-    /// The divergence message, if the run stopped.
-    pub error: Option<String>,
-    /// Active corrector mode: `astatic` | `dynamical` | `off` | `fixed` | `wave_filter`.
-    pub mode: &'static str,
-    /// True wave frequency \[rad/s\].
-    pub omega: f64,
-    /// Estimated frequency ω̂ \[rad/s\].
-    pub omega_hat: f64,
-    /// Frequency the corrector is tuned to \[rad/s\].
-    pub w_tuned: f64,
-    /// η = \[x m, y m, ψ rad\].
-    pub eta: [f64; 3],
-    /// η* = \[x m, y m, ψ rad\].
-    pub eta_star: [f64; 3],
-    /// τ = \[X N, Y N, N N·m\].
-    pub tau: [f64; 3],
-    /// Fitted wave-frequency thrust amplitude over the last few wave periods \[N, N, N·m\];
-    /// `null` while settling after an event (see `wave_thrust_ready_at`).
-    pub wave_thrust_amp: Option<[f64; 3]>,
-    /// While the fit waits for a whole window after the newest event: when it will be ready \[s\].
-    pub wave_thrust_ready_at: Option<f64>,
-    /// Wave-band thrust over the same window: the standard deviation of τ about its mean and
-    /// trend \[N, N, N·m\] (the measure of an irregular sea); `null` while settling.
-    pub wave_band_std: Option<[f64; 3]>,
-    /// `regular` (the paper's sinusoid) or `jonswap` (irregular sea around ω).
-    pub spectrum: &'static str,
-    /// Simulation speed (simulated s per wall s; `null` = as fast as possible).
-    pub speed: Option<f64>,
-    /// Name of the scenario.
-    pub scenario: String,
-    /// Tunings done.
-    pub retunes: u64,
-    /// The last tuning error, if the last tuning failed.
-    pub tuning_error: Option<String>,
-    /// Failed tunings so far.
-    pub tuning_failures: u64,
-    /// The last logged sample, every signal of the CSV by its column name (empty before a step).
-    pub sample: BTreeMap<&'static str, f64>,
-    /// Empty, or a message for the user about how the session was opened (a share link that was
-    /// refused: it names the bad key and why).
-    pub notice: String,
-}
-
 /// A simulation with a speed and a step accumulator.
 #[derive(Debug, Clone)]
 pub struct Session {
@@ -104,6 +54,8 @@ pub struct Session {
     exports: Vec<ExportKind>,
     /// The presentation zoom of the app's text and widgets (1 = normal), as links carry it.
     zoom: f32,
+    /// The compared run, if Compare is on ([`crate::compare`]).
+    compare: Option<Compare>,
 }
 
 impl Session {
@@ -117,6 +69,7 @@ impl Session {
             notice: String::new(),
             exports: Vec::new(),
             zoom: 1.0,
+            compare: None,
         })
     }
 
@@ -214,13 +167,36 @@ impl Session {
 
     /// Takes `n` steps now (also when paused); stops early at a divergence.
     pub fn steps(&mut self, n: usize) -> usize {
+        let mut taken = n;
         for i in 0..n {
             if self.sim.step().is_err() {
                 self.speed = 0.0;
-                return i;
+                taken = i;
+                break;
             }
         }
-        n
+        if let Some(c) = self.compare.as_mut() {
+            c.follow(&self.sim);
+        }
+        taken
+    }
+
+    /// The compared run, if Compare is on.
+    pub fn compare(&self) -> Option<&Compare> {
+        self.compare.as_ref()
+    }
+
+    /// Starts Compare: a second run of this scenario and sea with `difference`, from t = 0 up to
+    /// now ([`Compare::start`]). Refused (and Compare left as it was) if the difference does not
+    /// validate.
+    pub fn start_compare(&mut self, difference: Edit) -> Result<(), ConfigError> {
+        self.compare = Some(Compare::start(&self.sim, difference)?);
+        Ok(())
+    }
+
+    /// Stops Compare.
+    pub fn stop_compare(&mut self) {
+        self.compare = None;
     }
 
     /// Sets one dotted configuration key from text (the CLI vocabulary).
@@ -233,6 +209,7 @@ impl Session {
         let cap = self.sim.history().capacity();
         self.sim = Simulation::with_history(ScenarioConfig::preset(name)?, cap)?;
         self.carry_steps = 0.0;
+        self.compare = None;
         Ok(())
     }
 
@@ -240,49 +217,9 @@ impl Session {
     pub fn reset(&mut self) {
         self.sim.reset();
         self.carry_steps = 0.0;
-    }
-
-    /// The state report.
-    pub fn state(&self) -> StateReport {
-        let sim = &self.sim;
-        let last = sim.last_sample();
-        let eta = sim.state().fixed_rows::<3>(3);
-        let fit = sim.wave_thrust(FIT_PERIODS);
-        StateReport {
-            t: sim.time(),
-            running: self.running(),
-            error: sim.error().map(SimError::to_string),
-            mode: last.map_or(sim.mode(), |s| s.mode).name(),
-            omega: last.map_or_else(|| sim.config().omega_at(sim.time()), |s| s.w_true),
-            omega_hat: sim.omega_hat(),
-            w_tuned: sim.coeffs().omega_rad_s,
-            eta: [eta[0], eta[1], eta[2]],
-            eta_star: last.map_or([0.0; 3], |s| s.eta_star.into()),
-            tau: last.map_or([0.0; 3], |s| s.tau.into()),
-            wave_thrust_amp: match fit {
-                Some(WaveThrust::Fitted(a)) => Some(a.into()),
-                _ => None,
-            },
-            wave_thrust_ready_at: match fit {
-                Some(WaveThrust::Settling { ready_at_s }) => Some(ready_at_s),
-                _ => None,
-            },
-            wave_band_std: sim.wave_band(FIT_PERIODS).map(Into::into),
-            spectrum: sim.config().wave.spectrum.name(),
-            speed: self.speed.is_finite().then_some(self.speed),
-            scenario: sim.config().name.clone(),
-            retunes: sim.stats().retunes,
-            tuning_error: sim.stats().last_tuning_error.as_ref().map(ToString::to_string),
-            tuning_failures: sim.stats().tuning_failures,
-            sample: last
-                .map_or_else(BTreeMap::new, |s| SIGNALS.iter().map(|g| (g.name, (g.read)(s))).collect()),
-            notice: self.notice.clone(),
+        if let Some(c) = self.compare.as_mut() {
+            c.restart(&self.sim);
         }
-    }
-
-    /// The state report as JSON text.
-    pub fn state_json(&self) -> String {
-        serde_json::to_string(&self.state()).unwrap_or_else(|e| format!("{{\"error\":\"{e}\"}}"))
     }
 
     /// The active mode.
@@ -319,6 +256,12 @@ impl Session {
         if let Some(z) = opened.zoom {
             self.zoom = z;
         }
+        self.compare = None;
+        if let Some(d) = opened.compare
+            && let Err(e) = self.start_compare(d)
+        {
+            self.notice = format!("The link's compare= was not used: {e}");
+        }
         match opened.speed {
             Some(s) => self.speed_to(s),
             None if opened.t_s.is_some() => self.speed = 0.0,
@@ -335,6 +278,14 @@ impl Session {
             crate::link::fragment(self.sim.config(), with_time.then(|| self.sim.time()), speed);
         if self.zoom != 1.0 {
             fragment.push_str(&format!("&zoom={}", self.zoom));
+        }
+        if let Some(c) = &self.compare {
+            let d = c.difference();
+            fragment.push_str(&format!(
+                "&compare={}:{}",
+                d.key().name(),
+                crate::link::encode_value(&c.value_text())
+            ));
         }
         fragment
     }

@@ -9,6 +9,8 @@
 use egui::{Color32, Id, RichText, Ui};
 use egui_plot::{HoverPosition, Line, LineStyle, Plot, VLine};
 
+mod legend;
+
 use super::decimate::{BLOCK, Blocks, Decimator};
 use super::plot_axis::{Y_LABEL_SPACING, si_tick, ticks_125, y_axis};
 use super::state::TimeWindow;
@@ -202,6 +204,8 @@ pub fn markers<'a>(events: impl Iterator<Item = &'a Event>, lo: f64, hi: f64) ->
 pub struct PlotsView {
     /// The plotted signals of the history in blocks, for windows with many samples per pixel.
     blocks: Blocks<N_SIGNALS>,
+    /// The same for the compared run ([`crate::compare`]).
+    compare_blocks: Blocks<N_SIGNALS>,
 }
 
 impl View for PlotsView {
@@ -216,7 +220,10 @@ impl View for PlotsView {
         let t_first = history.get(0).map_or(0.0, |s| s.t);
         let t_now = history.latest().map_or(sim.time(), |s| s.t);
         let (lo, hi) = lab.ui.window.x_range(t_first, t_now);
-        let data = self.decimated(ui, sim, lo, hi);
+        let data = decimated(&mut self.blocks, ui, sim, lo, hi);
+        let compare = lab.session.compare();
+        let compared = compare.map(|c| decimated(&mut self.compare_blocks, ui, c.sim(), lo, hi));
+        let compared_label = compare.map(crate::compare::Compare::label);
         let markers = if lab.ui.panels.markers { markers(sim.events(), lo, hi) } else { Vec::new() };
         if history.is_empty() {
             ui.label(RichText::new("No samples yet: press Run (space) or Step (s).").weak());
@@ -225,7 +232,7 @@ impl View for PlotsView {
         let shown: Vec<&PlotSpec> =
             PLOTS.iter().filter(|p| lab.ui.panels.frequency_plot || p.id != "plot_frequency").collect();
         let irregular = sim.config().wave.spectrum != crate::sim::scenario::SeaSpectrum::Regular;
-        legend_row_ui(ui, &shown, &markers, irregular);
+        legend::legend_row_ui(ui, &shown, &markers, irregular, compared_label.as_deref());
         let spacing = ui.spacing().item_spacing.y;
         let fit = (ui.available_height() - spacing * (shown.len() as f32 - 1.0)) / shown.len() as f32;
         // Too little room (a phone): plots of a readable height that scroll, rather than squeezed.
@@ -234,7 +241,8 @@ impl View for PlotsView {
         let watched = lab.ui.experiment.and_then(crate::experiments::experiment).map(|e| e.plot);
         let stack = |ui: &mut Ui| {
             for (i, spec) in shown.iter().enumerate() {
-                let rect = plot_ui(ui, spec, &data, &markers, &axis, i + 1 == shown.len());
+                let rect =
+                    plot_ui(ui, spec, (&data, compared.as_ref()), &markers, &axis, i + 1 == shown.len());
                 if watched == Some(spec.id) {
                     // The open experiment's plot: framed, so that a class finds it at a glance.
                     ui.painter().rect_stroke(
@@ -254,16 +262,19 @@ impl View for PlotsView {
     }
 }
 
-impl PlotsView {
-    /// The plotted signals in `[lo, hi]`, decimated to the plot's pixel width: from the blocks of
-    /// extremes when a column holds many samples, else from the samples.
-    fn decimated(
-        &mut self,
-        ui: &Ui,
-        sim: &crate::sim::Simulation,
-        lo: f64,
-        hi: f64,
-    ) -> [Vec<[f64; 2]>; N_SIGNALS] {
+/// The plotted signals decimated: per signal, points `[t, value]`.
+type Decimated = [Vec<[f64; 2]>; N_SIGNALS];
+
+/// The plotted signals of `sim` in `[lo, hi]`, decimated to the plot's pixel width: from `blocks`
+/// of extremes when a column holds many samples, else from the samples.
+fn decimated(
+    blocks: &mut Blocks<N_SIGNALS>,
+    ui: &Ui,
+    sim: &crate::sim::Simulation,
+    lo: f64,
+    hi: f64,
+) -> Decimated {
+    {
         let history = sim.history();
         let ppp = ui.ctx().pixels_per_point();
         // Bounded both ways: a degenerate layout must neither draw nothing nor allocate without end.
@@ -271,8 +282,8 @@ impl PlotsView {
         let mut decimator = Decimator::<N_SIGNALS>::new(lo, hi, columns);
         let samples_per_column = (hi - lo) / sim.config().dt / columns as f64;
         if samples_per_column >= (4 * BLOCK) as f64 {
-            self.blocks.update(history, signals);
-            self.blocks.feed(lo, &mut decimator);
+            blocks.update(history, signals);
+            blocks.feed(lo, &mut decimator);
         } else {
             for s in history.since(lo) {
                 decimator.push(s.t, signals(s));
@@ -327,7 +338,7 @@ pub fn fixed_view(plot: Plot<'_>) -> Plot<'_> {
 fn plot_ui(
     ui: &mut Ui,
     spec: &PlotSpec,
-    data: &[Vec<[f64; 2]>; N_SIGNALS],
+    (data, compared): (&Decimated, Option<&Decimated>),
     markers: &[Marker],
     axis: &Axis,
     last: bool,
@@ -337,7 +348,9 @@ fn plot_ui(
     let (data_lo, data_hi) = spec
         .series
         .iter()
-        .flat_map(|s| data[s.signal].iter().map(|p| p[1]))
+        .flat_map(|s| {
+            data[s.signal].iter().chain(compared.into_iter().flat_map(|c| &c[s.signal])).map(|p| p[1])
+        })
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), y| (a.min(y), b.max(y)));
     let y = y_axis(data_lo, data_hi, spec.min_span, axis.height);
     let y_axis = egui_plot::AxisHints::new_y()
@@ -377,6 +390,14 @@ fn plot_ui(
             let l = Line::new(s.name, data[s.signal].clone()).color(s.color);
             p.line(if s.dashed { l.style(LineStyle::dashed_dense()).width(1.2) } else { l.width(1.6) });
         }
+        // The compared run: the same colours, pale and dashed; its set-points are this run's.
+        for s in spec.series.iter().filter(|s| !s.dashed) {
+            if let Some(c) = compared {
+                let name = format!("{} (compared)", s.name);
+                let l = Line::new(name, c[s.signal].clone()).color(s.color.gamma_multiply(0.55));
+                p.line(l.style(LineStyle::dashed_loose()).width(1.4));
+            }
+        }
         for m in markers {
             p.vline(
                 VLine::new(m.group, m.t)
@@ -387,53 +408,6 @@ fn plot_ui(
         }
     });
     shown.response.rect
-}
-
-/// The one legend of the stack, in a row above it, outside the data: each line's colour and dash
-/// with its name, then the marker kinds shown. The true ω is named after the sea.
-fn legend_row_ui(ui: &mut Ui, shown: &[&PlotSpec], markers: &[Marker], irregular_sea: bool) {
-    ui.horizontal_wrapped(|ui| {
-        ui.spacing_mut().item_spacing.x = 6.0;
-        for spec in shown {
-            for s in spec.series {
-                legend_item_ui(ui, &legend_name(s, irregular_sea), s.color, s.dashed);
-            }
-        }
-        let mut groups: Vec<(&str, Color32)> = Vec::new();
-        for m in markers {
-            if !groups.iter().any(|(g, _)| *g == m.group) {
-                groups.push((m.group, m.color));
-            }
-        }
-        for (group, color) in groups {
-            legend_item_ui(ui, group, color, true);
-        }
-    });
-}
-
-/// A series' name in the legend: the true ω says which ω it is.
-fn legend_name(s: &Series, irregular_sea: bool) -> String {
-    match (s.signal, irregular_sea) {
-        (OMEGA, true) => "ω_p true (peak of the irregular sea)".into(),
-        (OMEGA, false) => "ω true (the regular sea)".into(),
-        _ => s.name.into(),
-    }
-}
-
-/// One legend entry: a short line in the series' colour (dashed if the series is) and its name.
-fn legend_item_ui(ui: &mut Ui, name: &str, color: Color32, dashed: bool) {
-    let (rect, _) = ui.allocate_exact_size(egui::vec2(18.0, 10.0), egui::Sense::hover());
-    let y = rect.center().y;
-    let stroke = egui::Stroke::new(2.0, color);
-    if dashed {
-        for k in 0..3 {
-            let x = rect.left() + 7.0 * k as f32;
-            ui.painter().line_segment([egui::pos2(x, y), egui::pos2((x + 4.0).min(rect.right()), y)], stroke);
-        }
-    } else {
-        ui.painter().line_segment([egui::pos2(rect.left(), y), egui::pos2(rect.right(), y)], stroke);
-    }
-    ui.label(RichText::new(name).small());
 }
 
 #[cfg(test)]

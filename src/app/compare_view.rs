@@ -1,0 +1,96 @@
+//! The comparison table: this run and the compared one side by side, over the last wave periods
+//! ([`crate::compare::measures`]): the wave-band thrust, the low-frequency position error (its
+//! mean and its RMS about the mean), the largest error since the last event, thruster wear and
+//! power.
+
+use egui::{RichText, Ui};
+
+use super::{Lab, View};
+use crate::compare::{RunMeasures, measures};
+use crate::session::FIT_PERIODS;
+
+/// The comparison table of the right-hand column.
+#[derive(Debug, Default)]
+pub struct CompareView;
+
+impl View for CompareView {
+    fn title(&self) -> &'static str {
+        "Compare: two answers to one sea"
+    }
+
+    fn ui(&mut self, ui: &mut Ui, lab: &mut Lab<'_>) {
+        let session = &*lab.session;
+        let Some(compare) = session.compare() else {
+            ui.label(
+                RichText::new(
+                    "Off. Control panel → Compare runs the same sea with another corrector beside this one, \
+                     e.g. the paper's dynamical corrector against the wave filter.",
+                )
+                .weak()
+                .small(),
+            );
+            return;
+        };
+        let sim = session.sim();
+        let period_s = std::f64::consts::TAU / sim.config().omega_at(sim.time());
+        let from = sim.time() - FIT_PERIODS * period_s;
+        let this = measures(sim, from);
+        let other = measures(compare.sim(), from);
+        ui.label(
+            RichText::new(format!(
+                "this run: {} · compared (dashed): {} · over the last {FIT_PERIODS} wave periods ({:.0} s)",
+                sim.mode().name(),
+                compare.label(),
+                FIT_PERIODS * period_s
+            ))
+            .small(),
+        );
+        egui::Grid::new("compare_table").num_columns(3).striped(true).spacing([10.0, 3.0]).show(ui, |ui| {
+            ui.label("");
+            ui.label(RichText::new("this run").strong());
+            ui.label(RichText::new("compared").strong());
+            ui.end_row();
+            for (name, tip, cell) in ROWS {
+                ui.label(name).on_hover_text(tip);
+                ui.label(this.as_ref().map_or("—".into(), cell));
+                ui.label(other.as_ref().map_or("—".into(), cell));
+                ui.end_row();
+            }
+        });
+    }
+}
+
+type Cell = fn(&RunMeasures) -> String;
+
+/// The table's rows: name, hover text, and the cell of one run.
+const ROWS: [(&str, &str, Cell); 6] = [
+    (
+        "wave-band τ X/Y/N",
+        "Std of the thrust about its mean and trend [kN, kN, kN·m]: the thrust spent on the waves.",
+        |m| {
+            m.wave_band_std.map_or("—".into(), |s| {
+                format!("{:.0} / {:.0} / {:.0}", s[0] / 1e3, s[1] / 1e3, s[2] / 1e3)
+            })
+        },
+    ),
+    (
+        "position error RMS",
+        "The low-frequency position error: RMS of η − η* about its mean, x / y [m], ψ [deg].",
+        |m| format!("{:.2} / {:.2} m, {:.2}°", m.error_rms[0], m.error_rms[1], m.error_rms[2].to_degrees()),
+    ),
+    ("mean error", "The mean of η − η* (a steady offset), x / y [m], ψ [deg].", |m| {
+        format!("{:+.2} / {:+.2} m, {:+.2}°", m.error_mean[0], m.error_mean[1], m.error_mean[2].to_degrees())
+    }),
+    (
+        "largest since last event",
+        "The largest |η − η*| since the last mode switch, change of sea or set-point, x / y [m], ψ [deg].",
+        |m| {
+            let e = m.largest_after_last_event;
+            format!("{:.2} / {:.2} m, {:.2}°", e[0], e[1], e[2].to_degrees())
+        },
+    ),
+    ("thruster wear", "Σ |Δu_i| per second over the six thrusters [kN/s].", |m| {
+        format!("{:.1} kN/s", m.wear_n_per_s / 1e3)
+    }),
+    ("thruster power", "The six thrusters' mean power [kW].", |m| format!("{:.0} kW", m.power_kw)),
+];

@@ -1,0 +1,241 @@
+//! Two answers to the same sea, side by side: a second run of the session's scenario with one
+//! setting changed (by default the corrector mode: the paper's dynamical corrector against the
+//! wave-filtering observer it started from, Fossen & Strand 1999).
+//!
+//! The compared run starts from t = 0 with the session's settings and the one difference, the
+//! same seed and so the same sea, and is run up to the session's time when Compare is switched
+//! on; from then on it follows every step and every change of the settings (a new set-point, a
+//! new sea, an edit), the difference excepted. Edits made before Compare was switched on are
+//! therefore in it from t = 0, as in a share link. Plain data: the GUI draws it, the browser API
+//! reports it, the CLI's `compare` measures its arms with the same [`RunMeasures`].
+
+use nalgebra::Vector3;
+
+use crate::sim::events::EventKind;
+use crate::sim::thrusters::window::ThrusterWindow;
+use crate::sim::{ConfigError, Edit, Sample, ScenarioConfig, Simulation};
+
+/// The most steps a compared run is run ahead by at its start (the history ring's length at
+/// dt = 0.05 s is 3 277 s): a cost of at most a few tens of milliseconds.
+pub const MAX_CATCH_UP_STEPS: usize = 1 << 17;
+
+/// The compared run.
+#[derive(Debug, Clone)]
+pub struct Compare {
+    sim: Simulation,
+    difference: Edit,
+    /// The session's configuration the compared run was last brought in line with.
+    synced: ScenarioConfig,
+}
+
+impl Compare {
+    /// A compared run of `main`'s scenario with `difference`, run up to `main`'s time (at most
+    /// [`MAX_CATCH_UP_STEPS`]). Refused if the difference does not validate.
+    pub fn start(main: &Simulation, difference: Edit) -> Result<Self, ConfigError> {
+        let config = with_difference(main.config(), &difference);
+        config.validate()?;
+        let mut sim = Simulation::with_history(config, main.history().capacity())?;
+        let ahead = ((main.time() / main.config().dt).round() as usize).min(MAX_CATCH_UP_STEPS);
+        for _ in 0..ahead {
+            if sim.step().is_err() {
+                break;
+            }
+        }
+        Ok(Self { sim, difference, synced: main.config().clone() })
+    }
+
+    /// Brings the compared run to `main`'s time, after taking over any change of `main`'s
+    /// settings (the difference kept). A change the compared run refuses leaves it as it was.
+    pub fn follow(&mut self, main: &Simulation) {
+        if main.config() != &self.synced {
+            let config = with_difference(main.config(), &self.difference);
+            if let Err(e) = self.sim.apply(config) {
+                log::info!("the compared run keeps its settings: {e}");
+            }
+            self.synced = main.config().clone();
+        }
+        let dt = self.sim.config().dt;
+        let mut budget = MAX_CATCH_UP_STEPS;
+        while self.sim.time() < main.time() - 0.5 * dt && budget > 0 && self.sim.error().is_none() {
+            if self.sim.step().is_err() {
+                break;
+            }
+            budget -= 1;
+        }
+    }
+
+    /// Starts the compared run over (the session restarted).
+    pub fn restart(&mut self, main: &Simulation) {
+        if let Ok(fresh) = Self::start(main, self.difference.clone()) {
+            *self = fresh;
+        }
+    }
+
+    /// The compared run.
+    pub fn sim(&self) -> &Simulation {
+        &self.sim
+    }
+
+    /// The one setting it differs by.
+    pub fn difference(&self) -> &Edit {
+        &self.difference
+    }
+
+    /// The difference in words: `corrector.mode = wave_filter`.
+    pub fn label(&self) -> String {
+        format!("{} = {}", self.difference.key().name(), self.value_text())
+    }
+
+    /// The difference's value as `--set` and links write it (a mode without its TOML quotes).
+    pub fn value_text(&self) -> String {
+        self.difference.value_text().trim_matches('"').to_string()
+    }
+}
+
+/// `c` with `difference` applied.
+fn with_difference(c: &ScenarioConfig, difference: &Edit) -> ScenarioConfig {
+    let mut out = c.clone();
+    difference.apply_to(&mut out);
+    out
+}
+
+/// The mean and the spread of η − η* over a window, by running sums about the first sample (so
+/// that positions of kilometres do not cost the spread its digits).
+#[derive(Debug, Clone, Default)]
+pub struct ErrorStats {
+    n: f64,
+    first: Option<Vector3<f64>>,
+    sum: Vector3<f64>,
+    sum_sq: Vector3<f64>,
+}
+
+impl ErrorStats {
+    /// Takes in one error η − η*.
+    pub fn add(&mut self, e: &Vector3<f64>) {
+        let first = *self.first.get_or_insert(*e);
+        let d = e - first;
+        self.n += 1.0;
+        self.sum += d;
+        self.sum_sq += d.component_mul(&d);
+    }
+
+    /// The mean and the RMS about it (`None` before a sample).
+    pub fn mean_and_rms(&self) -> Option<([f64; 3], [f64; 3])> {
+        let first = self.first?;
+        let m = self.sum / self.n;
+        let var = (self.sum_sq / self.n - m.component_mul(&m)).map(|v| v.max(0.0).sqrt());
+        Some(((first + m).into(), var.into()))
+    }
+}
+
+/// What the comparison table shows of one run, over a window of its history.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct RunMeasures {
+    /// The wave-band thrust: std of τ about its mean and trend \[N, N, N·m\].
+    pub wave_band_std: Option<[f64; 3]>,
+    /// The mean of η − η* \[m, m, rad\].
+    pub error_mean: [f64; 3],
+    /// The RMS of η − η* about its mean: the low-frequency position error \[m, m, rad\].
+    pub error_rms: [f64; 3],
+    /// The largest |η − η*| since the run's last event (set-point, sea, mode) \[m, m, rad\].
+    pub largest_after_last_event: [f64; 3],
+    /// The thrusters' wear Σ|Δu| per second, all six \[N/s\].
+    pub wear_n_per_s: f64,
+    /// The thrusters' mean power, all six \[kW\].
+    pub power_kw: f64,
+}
+
+/// The measures of `sim` over its history since `from_s` (`None` before two samples there).
+pub fn measures(sim: &Simulation, from_s: f64) -> Option<RunMeasures> {
+    let history = sim.history();
+    let latest = history.latest()?;
+    let mut error = ErrorStats::default();
+    let mut thrusters = ThrusterWindow::new(&sim.model().thrusters, from_s, f64::INFINITY, sim.config().dt);
+    let last_event = last_event_s(sim);
+    let mut largest = Vector3::zeros();
+    let mut n = 0usize;
+    for s in history.since(from_s.min(last_event)) {
+        let e = s.eta - s.eta_star;
+        if s.t >= from_s {
+            error.add(&e);
+            thrusters.add(s);
+            n += 1;
+        }
+        if s.t >= last_event {
+            largest = largest.zip_map(&e, |m: f64, v: f64| m.max(v.abs()));
+        }
+    }
+    if n < 2 {
+        return None;
+    }
+    let (error_mean, error_rms) = error.mean_and_rms()?;
+    let t = thrusters.measures();
+    Some(RunMeasures {
+        wave_band_std: sim.wave_band_std_since(from_s).map(Into::into),
+        error_mean,
+        error_rms,
+        largest_after_last_event: largest.into(),
+        wear_n_per_s: t.wear_n_per_s.iter().sum(),
+        power_kw: t.power_kw.iter().sum(),
+    })
+    .filter(|_| latest.t >= from_s)
+}
+
+/// The time of the run's last event that changes what the loop holds: a mode switch, a new sea
+/// frequency or set-point (0 if none).
+fn last_event_s(sim: &Simulation) -> f64 {
+    sim.events()
+        .filter(|e| matches!(e.kind, EventKind::Mode(_) | EventKind::Omega(_) | EventKind::Setpoint(_)))
+        .map(|e| e.t)
+        .fold(0.0, f64::max)
+}
+
+/// A sample's position error η − η*.
+pub fn position_error(s: &Sample) -> Vector3<f64> {
+    s.eta - s.eta_star
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sim::CorrectorMode;
+    use crate::sim::scenario::ModeSetting;
+
+    fn paper1_at(t_s: f64) -> Simulation {
+        let mut sim = Simulation::new(ScenarioConfig::paper1()).expect("paper1");
+        while sim.time() < t_s {
+            sim.step().expect("step");
+        }
+        sim
+    }
+
+    #[test]
+    fn the_compared_run_is_the_same_sea_with_one_difference_and_follows_the_session() {
+        let mut main = paper1_at(300.0);
+        let mut c = Compare::start(&main, Edit::CorrectorMode(ModeSetting::WaveFilter)).expect("valid");
+        assert_eq!(c.sim().time(), main.time(), "run up to the session's time");
+        assert_eq!(c.sim().mode(), CorrectorMode::WaveFilter);
+        assert_eq!(c.label(), "corrector.mode = wave_filter");
+        let (a, b) = (main.last_sample().expect("a sample"), c.sim().last_sample().expect("a sample"));
+        assert_eq!(a.eta_w, b.eta_w, "the same sea");
+        // A new set-point on the session reaches the compared run; the difference stays.
+        main.set_setpoint(15.0, 25.0, 30.0).expect("a set-point");
+        for _ in 0..20 {
+            main.step().expect("step");
+        }
+        c.follow(&main);
+        assert_eq!(c.sim().time(), main.time());
+        assert_eq!(c.sim().config().setpoints, main.config().setpoints);
+        assert_eq!(c.sim().mode(), CorrectorMode::WaveFilter);
+    }
+
+    #[test]
+    fn the_measures_of_a_settled_run_are_finite_and_small() {
+        let sim = paper1_at(480.0);
+        let m = measures(&sim, 400.0).expect("measures");
+        assert!(m.error_rms.iter().all(|v| v.is_finite() && *v < 1.0), "{m:?}");
+        // The dynamical corrector leaves about 1 kN of the 1.5 MN astatic wave thrust (FINDINGS 2).
+        assert!(m.wave_band_std.is_some_and(|s| s[0] < 1e4), "the dynamical corrector: {m:?}");
+        assert!(m.power_kw > 0.0 && m.wear_n_per_s >= 0.0);
+    }
+}
