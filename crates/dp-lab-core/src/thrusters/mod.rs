@@ -40,6 +40,7 @@
 //! of logged samples. Both are re-exported here.
 
 pub mod layout;
+pub mod optimal;
 pub mod window;
 
 pub use layout::*;
