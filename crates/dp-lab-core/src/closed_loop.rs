@@ -16,7 +16,7 @@ use super::frames::Rotation;
 use super::jonswap::IrregularSea;
 use super::observer::ObserverGains;
 use super::scenario::ScenarioConfig;
-use super::thrusters::{ThrusterModel, Thrusters, Thrusts};
+use super::thrusters::{Thrusters, Thrusts};
 use super::tuning::WaveToThrust;
 use super::vessel::Vessel;
 use super::waves::{WaveSegment, wave_motion};
@@ -166,12 +166,14 @@ impl ClosedLoop {
         // each thrust clipped in `limited` (the same τ for both, so it still cancels in spec §2).
         // The command is needed for the logged outputs, and for the τ of `limited` thrusters
         // that follow it within the step; otherwise (RK4 stages 2–4) it is skipped.
-        let follows_command = held.thrust.is_none() && matches!(self.thrusters.model, ThrusterModel::Limited);
+        // With a failed thruster `ideal` too gives T u (the rest may not produce τ).
+        let passes_tau = self.thrusters.passes_tau();
+        let follows_command = held.thrust.is_none() && !passes_tau;
         let demand = if OUTPUTS || follows_command { self.demand(&tau) } else { Thrusts::zeros() };
-        let (u, tau_applied) = match (held.thrust, self.thrusters.model) {
-            (Some(u), _) => (u, self.thrusters.tau_of(&u)),
-            (None, ThrusterModel::Ideal) => (demand, tau),
-            (None, ThrusterModel::Limited) => (demand, self.thrusters.tau_of(&demand)),
+        let (u, tau_applied) = match held.thrust {
+            Some(u) => (u, self.thrusters.tau_of(&u)),
+            None if passes_tau => (demand, tau),
+            None => (demand, self.thrusters.tau_of(&demand)),
         };
 
         let mut dx = State::zeros();

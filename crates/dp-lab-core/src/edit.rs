@@ -15,6 +15,7 @@
 use super::error::{ConfigError, Field, clip};
 use super::scenario::{ModeSetting, PsiA, RetunePolicy, ScenarioConfig, SeaSpectrum, ThrusterModel};
 use super::schedule::Schedule;
+use super::thrusters::{Allocation, FailureRow};
 
 macro_rules! config_keys {
     ($( $(#[$doc:meta])* $variant:ident($ty:ty) = $key:literal, $($field:ident).+, $hint:literal; )*) => {
@@ -217,6 +218,19 @@ config_keys! {
     ThrusterDiameter([f64; 6]) = "thrusters.diameter_m", thrusters.diameter_m, "6 numbers [m], e.g. 2,2,2,2,4,4";
     /// `thrusters.time_constant` \[s\]: first-order thrust lag in `limited` (0: none).
     ThrusterTimeConstant(f64) = "thrusters.time_constant", thrusters.time_constant, "a number [s] (0: no lag), e.g. 2";
+    /// `thrusters.allocation`: `pseudo_inverse` (the default) or `optimal` (an exact QP within the limits).
+    ThrusterAllocation(Allocation) = "thrusters.allocation", thrusters.allocation, "one of pseudo_inverse, optimal";
+    /// `thrusters.failed`: thrusters off from t = 0 (numbers 1…6).
+    ThrusterFailed(Vec<u32>) = "thrusters.failed", thrusters.failed, "thruster numbers 1…6, e.g. 1,5 (empty: [])";
+    /// `thrusters.failures`: rows `[t s, thruster, "off" | "stuck" | "restore"]`.
+    ThrusterFailures(Vec<FailureRow>) = "thrusters.failures", thrusters.failures,
+        "rows [t s, thruster 1…6, \"off\" | \"stuck\" | \"restore\"], e.g. [[100, 5, \"stuck\"]]";
+    /// `capability.footprint_m` \[m\]: how far from the set-point a held position may be.
+    CapabilityFootprintM(f64) = "capability.footprint_m", capability.footprint_m, "a number [m], e.g. 5";
+    /// `capability.footprint_deg` \[deg\]: how far from the set-point heading a held heading may be.
+    CapabilityFootprintDeg(f64) = "capability.footprint_deg", capability.footprint_deg, "a number [deg], e.g. 3";
+    /// `capability.run_s` \[s\]: the length of one run of the dynamic capability.
+    CapabilityRunS(f64) = "capability.run_s", capability.run_s, "a number [s], e.g. 300";
 }
 
 /// Longest text accepted for one value (a schedule of 1000 rows fits).

@@ -12,6 +12,7 @@ use nalgebra::Vector3;
 
 use super::corrector::CorrectorMode;
 use super::edit::Edit;
+use super::thrusters::ThrusterEvent;
 
 /// What happened.
 #[derive(Debug, Clone, PartialEq)]
@@ -28,6 +29,8 @@ pub enum EventKind {
     TuningFailed,
     /// The frequency estimate was reset.
     EstimatorReset,
+    /// A thruster failed or was restored (and which DOFs the rest can no longer produce).
+    Thruster(ThrusterEvent),
 }
 
 /// An [`EventKind`] at a time.

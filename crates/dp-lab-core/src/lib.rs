@@ -33,6 +33,7 @@
 // No clock, no file, no process in the core (the bans are listed in clippy.toml).
 #![deny(clippy::disallowed_methods, clippy::disallowed_types)]
 
+pub mod capability;
 pub mod closed_loop;
 pub mod controller;
 pub mod corrector;

@@ -275,6 +275,34 @@ pub struct ScenarioConfig {
     /// The thrusters; absent in older files, which get the supply vessel's layout.
     #[serde(default)]
     pub thrusters: ThrustersConfig,
+    /// The capability rose's settings; absent in older files, and left out when the defaults.
+    #[serde(default, skip_serializing_if = "CapabilityConfig::is_default")]
+    pub capability: CapabilityConfig,
+}
+
+/// The dynamic capability rose (`crate::capability`): what counts as holding position.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct CapabilityConfig {
+    /// Largest distance from the set-point's position over the judged part of a run \[m\].
+    pub footprint_m: f64,
+    /// Largest heading error over the judged part of a run \[deg\].
+    pub footprint_deg: f64,
+    /// Length of one run \[s\] (the load acts from t = 0; the last third is judged).
+    pub run_s: f64,
+}
+
+impl Default for CapabilityConfig {
+    fn default() -> Self {
+        Self { footprint_m: 5.0, footprint_deg: 3.0, run_s: 300.0 }
+    }
+}
+
+impl CapabilityConfig {
+    /// The defaults, which files leave out.
+    pub fn is_default(&self) -> bool {
+        *self == Self::default()
+    }
 }
 
 impl ScenarioConfig {

@@ -9,8 +9,9 @@ use super::super::observer::{PAPER_K1, PAPER_K2};
 use super::super::schedule::Schedule;
 use super::super::vessel::{NORTHERN_CLIPPER_D, NORTHERN_CLIPPER_M};
 use super::{
-    ControllerConfig, CorrectorConfig, EstimatorConfig, LoadConfig, ModeSetting, ObserverConfig, PsiA,
-    RetunePolicy, ScenarioConfig, SeaSpectrum, ThrustersConfig, VesselConfig, WaveConfig,
+    CapabilityConfig, ControllerConfig, CorrectorConfig, EstimatorConfig, LoadConfig, ModeSetting,
+    ObserverConfig, PsiA, RetunePolicy, ScenarioConfig, SeaSpectrum, ThrustersConfig, VesselConfig,
+    WaveConfig,
 };
 
 /// One preset: its name, a one-line description and its constructor.
@@ -119,6 +120,7 @@ impl ScenarioConfig {
                 washout_rad_s: 0.0,
             },
             thrusters: ThrustersConfig::default(),
+            capability: CapabilityConfig::default(),
         }
     }
 

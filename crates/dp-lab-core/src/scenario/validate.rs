@@ -95,7 +95,8 @@ impl ScenarioConfig {
         self.validate_wave()?;
         self.validate_corrector()?;
         self.validate_estimator()?;
-        self.validate_thrusters()
+        self.validate_thrusters()?;
+        self.validate_capability()
     }
 
     /// Thrusters: finite positions and directions, positive maxima, diameters and
@@ -112,7 +113,47 @@ impl ScenarioConfig {
         all_within("thrusters.diameter_m", &t.diameter_m, THRUSTER_DIAMETER_M.0, THRUSTER_DIAMETER_M.1, "m")?;
         all_within("thrusters.weights", &t.weights, THRUSTER_WEIGHT.0, THRUSTER_WEIGHT.1, "")?;
         within("thrusters.time_constant", t.time_constant, 0.0, THRUSTER_TIME_CONSTANT_MAX_S, "s")?;
+        self.validate_failures()?;
         super::super::thrusters::Thrusters::from_config(t).map(|_| ())
+    }
+
+    /// Failures: thruster numbers 1…6, each failed once; rows of times within the schedule
+    /// bounds and in time order (a row takes effect at the first step at or after its time).
+    fn validate_failures(&self) -> Result<(), ConfigError> {
+        use bounds::*;
+        let t = &self.thrusters;
+        let (lo, hi) = THRUSTER_NUMBER;
+        let number = |i: u32| (lo..=hi).contains(&i);
+        for (k, &i) in t.failed.iter().enumerate() {
+            rule(number(i), "thrusters.failed", &format!("thruster numbers must be in [{lo}, {hi}]"), &i)?;
+            rule(!t.failed[..k].contains(&i), "thrusters.failed", "must name each thruster once", &i)?;
+        }
+        let f = "thrusters.failures";
+        rule(t.failures.len() <= ROWS_MAX, f, &format!("at most {ROWS_MAX} rows"), &t.failures.len())?;
+        for (k, row) in t.failures.iter().enumerate() {
+            within(f, row.0, 0.0, TIME_MAX_S, "s (row time)")?;
+            rule(number(row.1), f, &format!("thruster numbers must be in [{lo}, {hi}]"), &row.1)?;
+            if k > 0 {
+                let prev = t.failures[k - 1].0;
+                rule(row.0 >= prev, f, "rows must be in time order (non-decreasing t)", &row.0)?;
+            }
+        }
+        Ok(())
+    }
+
+    /// The capability rose's footprint and run length.
+    fn validate_capability(&self) -> Result<(), ConfigError> {
+        use bounds::*;
+        let c = &self.capability;
+        within("capability.footprint_m", c.footprint_m, FOOTPRINT_M.0, FOOTPRINT_M.1, "m")?;
+        within("capability.footprint_deg", c.footprint_deg, FOOTPRINT_DEG.0, FOOTPRINT_DEG.1, "deg")?;
+        within("capability.run_s", c.run_s, CAPABILITY_RUN_S.0, CAPABILITY_RUN_S.1, "s")?;
+        rule(
+            c.run_s / self.dt <= STEPS_MAX,
+            "capability.run_s",
+            &format!("capability.run_s/dt must be ≤ {} steps", num(STEPS_MAX)),
+            &(c.run_s / self.dt),
+        )
     }
 
     fn validate_setpoints(&self) -> Result<(), ConfigError> {

@@ -24,6 +24,7 @@ use crate::thrusters::Thrusts;
 use crate::tuning::{WaveToThrust, tune_at};
 use crate::waves::{Noise, Waves};
 
+mod failures;
 mod queries;
 mod step;
 
@@ -79,6 +80,10 @@ pub struct Simulation {
     /// command of the last step (the lag's input).
     thrust_lag: Option<Thrusts>,
     last_demand: Option<Thrusts>,
+    /// Rows of `thrusters.failures` applied so far; `failures_dirty`: the failure configuration
+    /// changed, rebuild the states from it at the next step (see `failures.rs`).
+    failure_rows_done: usize,
+    failures_dirty: bool,
 }
 
 /// Default history length: 65 536 samples (54 min at dt = 0.05 s, about 23 MB).
@@ -133,6 +138,8 @@ impl Simulation {
             error: None,
             thrust_lag: None,
             last_demand: None,
+            failure_rows_done: 0,
+            failures_dirty: true,
             model,
             config,
         })
@@ -162,8 +169,9 @@ impl Simulation {
     /// On error nothing changes.
     pub fn apply(&mut self, config: ScenarioConfig) -> Result<(), ConfigError> {
         config.validate()?;
-        let model = ClosedLoop::from_config(&config)?;
+        let mut model = ClosedLoop::from_config(&config)?;
         let settings = estimator_settings(&config)?;
+        self.carry_failures(&mut model, &config);
         let hold = multiple_of(config.wave.noise_hold, config.dt).unwrap_or(1);
         if config.dt != self.config.dt {
             self.base_t = self.time();

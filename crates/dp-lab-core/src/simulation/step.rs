@@ -39,6 +39,7 @@ impl Simulation {
         let dt = self.config.dt;
         // 1. Inputs held over [t_k, t_k+1).
         let inputs = self.hold_inputs(t);
+        self.hold_failures(t);
         // 2. Tune from ω̂ before this step's estimator update.
         let omega_hat = self.tune_from_estimate(&inputs, t);
         let thrust = self.lagged_thrust(dt);

@@ -6,6 +6,9 @@
 use nalgebra::{SMatrix, SVector, Vector3};
 use serde::{Deserialize, Serialize};
 
+use super::allocation::Allocation;
+use super::failures::{FailureRow, ThrusterState};
+use super::optimal::Problem;
 use crate::error::ConfigError;
 
 /// Number of thrusters of the layout.
@@ -80,6 +83,16 @@ pub struct ThrustersConfig {
     pub diameter_m: [f64; 6],
     /// Time constant T of the first-order thrust lag in `limited` \[s\]; 0 = none.
     pub time_constant: f64,
+    /// `pseudo_inverse` (the default) or `optimal`; left out of written files when the default.
+    #[serde(skip_serializing_if = "Allocation::is_default")]
+    pub allocation: Allocation,
+    /// Thrusters failed off from t = 0, numbers 1…6 (u1…u6).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub failed: Vec<u32>,
+    /// Scheduled failures and restorations, rows `[t s, thruster 1…6, "off" | "stuck" | "restore"]`
+    /// in time order.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub failures: Vec<FailureRow>,
 }
 
 impl Default for ThrustersConfig {
@@ -93,6 +106,9 @@ impl Default for ThrustersConfig {
             max_n: SUPPLY_MAX_N,
             diameter_m: SUPPLY_DIAMETER_M,
             time_constant: 0.0,
+            allocation: Allocation::PseudoInverse,
+            failed: Vec::new(),
+            failures: Vec::new(),
         }
     }
 }
@@ -119,6 +135,23 @@ pub struct Thrusters {
     pub direction_rad: [f64; 6],
     /// Time constant of the thrust lag \[s\] (0: none).
     pub time_constant_s: f64,
+    /// The allocation.
+    pub allocation: Allocation,
+    /// The weights w_i.
+    pub weights: Thrusts,
+    /// What each thruster does now (all working unless [`Thrusters::impair`]ed).
+    pub states: [ThrusterState; N_THRUSTERS],
+    /// The optimal allocation's problem, with the failed thrusters' bounds.
+    pub problem: Problem,
+    /// The weighted pseudo-inverse over the working thrusters (zero rows for the failed ones;
+    /// [`Thrusters::pinv`] while all work).
+    pub remainder: SMatrix<f64, N_THRUSTERS, 3>,
+    /// The failed thrusters' thrusts (0 or the stuck thrust; 0 for the working ones).
+    pub fixed_u: Thrusts,
+    /// T times [`Thrusters::fixed_u`].
+    pub tau_fixed: Vector3<f64>,
+    /// The DOFs the working thrusters can no longer produce.
+    pub lost: [bool; 3],
 }
 
 /// Column i of T for a force along α at (x, y): (cos α, sin α, x sin α − y cos α).
@@ -166,16 +199,27 @@ impl Thrusters {
             ));
         };
         let area = c.diameter_m.map(|d| std::f64::consts::FRAC_PI_4 * d * d);
+        let max_n = Thrusts::from(c.max_n);
+        let lever_m2 = (0..N_THRUSTERS).map(|i| c.x[i] * c.x[i] + c.y[i] * c.y[i]).sum::<f64>() / 6.0;
+        let pinv = wt * inv;
         Ok(Self {
             model: c.model,
             t,
-            pinv: wt * inv,
-            max_n: Thrusts::from(c.max_n),
+            pinv,
+            max_n,
             power_coeff: Thrusts::from(area.map(|a| 1.0 / f64::sqrt(2.0 * RHO_KG_M3 * a))),
             x_m: c.x,
             y_m: c.y,
             direction_rad,
             time_constant_s: c.time_constant,
+            allocation: c.allocation,
+            weights: Thrusts::from(c.weights),
+            states: [ThrusterState::Working; N_THRUSTERS],
+            problem: Problem::new(t, Thrusts::from(c.weights), -max_n, max_n, lever_m2),
+            remainder: pinv,
+            fixed_u: Thrusts::zeros(),
+            tau_fixed: Vector3::zeros(),
+            lost: [false; 3],
         })
     }
 
@@ -183,11 +227,6 @@ impl Thrusters {
     pub fn lag_gain(&self, dt_s: f64) -> Option<f64> {
         (self.model == ThrusterModel::Limited && self.time_constant_s > 0.0)
             .then(|| 1.0 - libm::exp(-dt_s / self.time_constant_s))
-    }
-
-    /// The allocated thrusts of a commanded τ: u = W⁻¹Tᵀ(T W⁻¹Tᵀ)⁻¹ τ (T u = τ exactly).
-    pub fn allocate(&self, tau: &Vector3<f64>) -> Thrusts {
-        self.pinv * tau
     }
 
     /// What the thrusters give for a command: the demand itself (`ideal`) or each clipped at its
@@ -202,16 +241,6 @@ impl Thrusters {
     /// The generalised force of thrusts: τ = T u.
     pub fn tau_of(&self, u: &Thrusts) -> Vector3<f64> {
         self.t * u
-    }
-
-    /// The thrusts of a commanded τ and the τ the vessel receives: the commanded one in `ideal`
-    /// (bit for bit), T u in `limited`.
-    pub fn apply(&self, tau: &Vector3<f64>) -> (Thrusts, Vector3<f64>) {
-        let u = self.achieve(&self.allocate(tau));
-        match self.model {
-            ThrusterModel::Ideal => (u, *tau),
-            ThrusterModel::Limited => (u, self.tau_of(&u)),
-        }
     }
 
     /// Momentum-theory power of each thruster, P_i = |u_i|^{3/2}/√(2ρA_i) \[W\].

@@ -39,9 +39,13 @@
 //! [`layout`] holds the configuration, T and the allocation; [`window`] the measures over a window
 //! of logged samples. Both are re-exported here.
 
+pub mod allocation;
+pub mod failures;
 pub mod layout;
 pub mod optimal;
 pub mod window;
 
+pub use allocation::Allocation;
+pub use failures::{FailureKind, FailureRow, ThrusterEvent, ThrusterState};
 pub use layout::*;
 pub use window::*;

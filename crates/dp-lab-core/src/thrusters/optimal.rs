@@ -102,8 +102,9 @@ impl Problem {
         // (it is, up to rounding, unless the set is degenerate; then the search's u stays).
         let (exact, _) = free_solution(self, &status, &u, tau, 0.0);
         let tol = 1e-9 * scale;
-        let inside = (0..N_THRUSTERS)
-            .all(|i| status[i] != Bound::Free || (exact[i] >= self.lo[i] - tol && exact[i] <= self.hi[i] + tol));
+        let inside = (0..N_THRUSTERS).all(|i| {
+            status[i] != Bound::Free || (exact[i] >= self.lo[i] - tol && exact[i] <= self.hi[i] + tol)
+        });
         if inside { exact.zip_zip_map(&self.lo, &self.hi, |x, l, h| x.clamp(l, h)) } else { u }
     }
 
@@ -223,7 +224,10 @@ pub fn pseudo_inverse_sym(m: &Matrix3<f64>) -> (Matrix3<f64>, Matrix3<f64>) {
 /// The weighted pseudo-inverse over the free thrusts of `status` (6×3: zero rows elsewhere):
 /// `u = P c` is the least Σ w_i u_i² among the u giving the reachable c closest in ‖·‖_Q, and, for
 /// each DOF, whether the free thrusters can no longer produce it (its axis leaves their range).
-pub fn remainder_pinv(p: &Problem, status: &[Bound; N_THRUSTERS]) -> (SMatrix<f64, N_THRUSTERS, 3>, [bool; 3]) {
+pub fn remainder_pinv(
+    p: &Problem,
+    status: &[Bound; N_THRUSTERS],
+) -> (SMatrix<f64, N_THRUSTERS, 3>, [bool; 3]) {
     let cols = Matrix3::identity();
     let mut out = SMatrix::<f64, N_THRUSTERS, 3>::zeros();
     for k in 0..3 {

@@ -18,7 +18,8 @@ fn rand(state: &mut u64) -> f64 {
 }
 
 fn problem(weights: [f64; 6], fixed: &[(usize, f64)]) -> Problem {
-    let th = Thrusters::from_config(&ThrustersConfig { weights, ..ThrustersConfig::default() }).expect("layout");
+    let th =
+        Thrusters::from_config(&ThrustersConfig { weights, ..ThrustersConfig::default() }).expect("layout");
     let mut lo = -th.max_n;
     let mut hi = th.max_n;
     for &(i, v) in fixed {

@@ -84,6 +84,18 @@ pub const THRUSTER_DIAMETER_M: (f64, f64) = (0.01, 100.0);
 pub const THRUSTER_WEIGHT: (f64, f64) = (1e-6, 1e6);
 /// Time constant of the thrust lag \[s\].
 pub const THRUSTER_TIME_CONSTANT_MAX_S: f64 = 1000.0;
+/// Thruster numbers of `thrusters.failed` and `thrusters.failures` (u1…u6).
+pub const THRUSTER_NUMBER: (u32, u32) = (1, 6);
+
+// The capability rose.
+/// The footprint's radius \[m\] a held position stays within.
+pub const FOOTPRINT_M: (f64, f64) = (0.1, 1000.0);
+/// The footprint's heading error \[deg\].
+pub const FOOTPRINT_DEG: (f64, f64) = (0.1, 180.0);
+/// The length of one run of the dynamic rose \[s\].
+pub const CAPABILITY_RUN_S: (f64, f64) = (10.0, 1e5);
+/// Most directions of one capability rose (every degree).
+pub const DIRECTIONS_MAX: usize = 360;
 
 // Work: each value above can be within its bound while their product is not. Work is counted in
 // steps of paper1 (`ScenarioConfig::step_cost`): a step with a JONSWAP sea costs more by its
@@ -190,6 +202,16 @@ fn rows() -> Vec<Row> {
         ("THRUSTER_WEIGHT", range(THRUSTER_WEIGHT), "", "thrust allocation weights"),
         ("THRUSTER_TIME_CONSTANT_MAX_S", upto(THRUSTER_TIME_CONSTANT_MAX_S), "s", "thrust lag time constant"),
         (
+            "THRUSTER_NUMBER",
+            (Some(f64::from(THRUSTER_NUMBER.0)), Some(f64::from(THRUSTER_NUMBER.1))),
+            "",
+            "thruster numbers of thrusters.failed and thrusters.failures",
+        ),
+        ("FOOTPRINT_M", range(FOOTPRINT_M), "m", "capability footprint: distance from the set-point"),
+        ("FOOTPRINT_DEG", range(FOOTPRINT_DEG), "deg", "capability footprint: heading error"),
+        ("CAPABILITY_RUN_S", range(CAPABILITY_RUN_S), "s", "length of one run of the dynamic capability"),
+        ("DIRECTIONS_MAX", max(DIRECTIONS_MAX as f64), "", "directions of one capability rose"),
+        (
             "COMPONENT_STEP_COST",
             max(COMPONENT_STEP_COST),
             "paper1 steps",
@@ -246,4 +268,8 @@ const KEY_BOUNDS: &[(&str, &str)] = &[
     ("thrusters.diameter_m", "THRUSTER_DIAMETER_M"),
     ("thrusters.weights", "THRUSTER_WEIGHT"),
     ("thrusters.time_constant", "THRUSTER_TIME_CONSTANT_MAX_S"),
+    ("thrusters.failed", "THRUSTER_NUMBER"),
+    ("capability.footprint_m", "FOOTPRINT_M"),
+    ("capability.footprint_deg", "FOOTPRINT_DEG"),
+    ("capability.run_s", "CAPABILITY_RUN_S"),
 ];
