@@ -1,5 +1,5 @@
 //! Criterion benchmarks of the core: one tuning (F* and β, μ), one simulation step with re-tuning,
-//! and the whole `paper1` run (20 000 steps, re-tuned every step, no CSV), bare and as the page
+//! the static capability rose, and the whole `paper1` run (20 000 steps, re-tuned every step, no CSV), bare and as the page
 //! runs it (a `Session`, with its history: the native figure that the browser suite's (`web/tests/`)
 //! `wasm_steps_per_s` is compared with).
 #![allow(missing_docs)] // criterion_group! generates an undocumented pub fn
@@ -57,5 +57,19 @@ fn whole_run(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, tuning, step, whole_run);
+/// The static capability rose: 36 directions × 7 configurations (intact and each single failure),
+/// with the linear programme (optimal) and with the pseudo-inverse.
+fn capability(c: &mut Criterion) {
+    use dp_lab::sim::capability::{StaticRose, directions};
+    use dp_lab::sim::thrusters::{Allocation, Thrusters, ThrustersConfig};
+    let th = Thrusters::from_config(&ThrustersConfig::default()).expect("layout");
+    let theta = directions(36);
+    for a in [Allocation::Optimal, Allocation::PseudoInverse] {
+        c.bench_function(&format!("capability: static rose, 36 directions x 7 configurations ({})", a.name()), |b| {
+            b.iter(|| black_box(StaticRose::new(&th, a, black_box(&theta))))
+        });
+    }
+}
+
+criterion_group!(benches, tuning, step, whole_run, capability);
 criterion_main!(benches);

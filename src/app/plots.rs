@@ -186,6 +186,7 @@ pub fn markers<'a>(events: impl Iterator<Item = &'a Event>, lo: f64, hi: f64) ->
                 ("tuning failed", "tuning failed; the last good tuning is kept".to_string(), RED)
             }
             EventKind::EstimatorReset => ("ω^ reset", "estimator reset".to_string(), PURPLE),
+            EventKind::Thruster(t) => ("thruster", t.describe(), RED),
         };
         out.push(Marker { t: e.t, group, text, color });
     }

@@ -14,6 +14,7 @@
 //! 2 bad usage or configuration (nothing written), 128 + the signal's number when interrupted.
 
 mod budget;
+mod capability;
 mod csv_sink;
 mod exit;
 mod files;
@@ -88,6 +89,12 @@ enum Command {
     /// each τ_i fitted over the last third of the run [from, t_end), divided by A_j. The runs are
     /// independent and run in parallel on all cores.
     Sweep(response::SweepArgs),
+    /// The thrust capability rose (teaching only, in the spirit of DNV-ST-0111 level 1): per
+    /// body-frame direction of a force with zero moment, the largest one the thrusters balance
+    /// (intact, after each single failure and the worst one, with thrusters.allocation), and with
+    /// --dynamic the largest constant load the closed loop holds within the footprint
+    /// capability.footprint_m / capability.footprint_deg (runs in parallel on all cores).
+    Capability(capability::CapabilityArgs),
 }
 
 #[derive(Debug, clap::Args)]
@@ -185,6 +192,7 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
         Command::Run(args) => run::run_scenario(&args),
         Command::Response(args) => response::response(&args),
         Command::Sweep(args) => response::sweep(&args),
+        Command::Capability(args) => capability::capability(&args),
     }
 }
 

@@ -220,7 +220,7 @@ fn sweep_run(c: ScenarioConfig, progress: &Mutex<Progress>, done: &AtomicU64) ->
 /// `f` of every job on a pool of worker threads, in order. The pool is built here, never rayon's
 /// global one (whose start panics when threads cannot be started: a process or address-space
 /// limit): if no worker can start, the jobs run on this thread, with a note.
-fn in_parallel<J: Sync, R: Send>(
+pub(super) fn in_parallel<J: Sync, R: Send>(
     jobs: &[J],
     f: impl Fn(&J) -> R + Sync,
     progress: &Mutex<Progress>,

@@ -7,6 +7,7 @@
 
 mod common;
 
+mod capability;
 mod cli;
 #[cfg(feature = "gui")]
 mod fonts;

@@ -89,3 +89,21 @@ fn a_welch_psd_does_not_allocate_once_planned() {
     assert_eq!(during, 0, "{during} heap allocations in one PSD");
     assert_eq!(segments, 7);
 }
+
+#[test]
+fn steps_do_not_allocate_with_the_optimal_allocation_and_failures_coming_and_going() {
+    let c = ScenarioConfig::paper1()
+        .with_set("thrusters.model", "limited")
+        .and_then(|c| c.with_set("thrusters.allocation", "optimal"))
+        .and_then(|c| c.with_set("thrusters.failures", r#"[[10, 5, "stuck"], [20, 1, "off"], [30, 5, "restore"]]"#))
+        .expect("valid");
+    let mut sim = Simulation::with_history(c, 4096).expect("sim");
+    sim.step().expect("first step");
+    let before = allocations();
+    for _ in 1..1000 {
+        sim.step().expect("step");
+    }
+    let during = allocations() - before;
+    assert_eq!(during, 0, "{during} heap allocations in 999 steps with three failure events");
+    assert_eq!(sim.events().count(), 3);
+}

@@ -2,6 +2,7 @@
 //! file. Every run goes through [`guarded`]: no hang (a hang guard, not a timing assertion), no
 //! panic, and files that existed before are checked afterwards.
 
+mod capability;
 mod config_path;
 mod files;
 mod interrupts;

@@ -1,0 +1,127 @@
+//! Thruster failures in a run (events, the achieved τ, live failures and links) and the dynamic
+//! capability rose against the static one.
+
+use dp_lab::link;
+use dp_lab::sim::capability::dynamic::{DirectionSearch, DynamicCapability};
+use dp_lab::sim::capability::{directions, lp_capability, with_off};
+use dp_lab::sim::events::EventKind;
+use dp_lab::sim::thrusters::{FailureKind, ThrusterState, Thrusters};
+use dp_lab::sim::{ScenarioConfig, Simulation};
+
+fn paper1_with(sets: &[(&str, &str)]) -> ScenarioConfig {
+    sets.iter().fold(ScenarioConfig::paper1(), |c, (k, v)| c.with_set(k, v).expect("valid"))
+}
+
+fn thruster_events(sim: &Simulation) -> Vec<(f64, String)> {
+    sim.events()
+        .filter_map(|e| match &e.kind {
+            EventKind::Thruster(t) => Some((e.t, t.describe())),
+            _ => None,
+        })
+        .collect()
+}
+
+#[test]
+fn a_scheduled_stuck_failure_is_an_event_and_the_achieved_tau_differs_from_the_command() {
+    let c = paper1_with(&[
+        ("thrusters.model", "limited"),
+        ("thrusters.failures", r#"[[100, 5, "stuck"], [150, 5, "restore"]]"#),
+    ]);
+    let mut sim = Simulation::with_history(c, 8).expect("sim");
+    let mut differs = 0;
+    for _ in 0..4000 {
+        let s = sim.step().expect("step");
+        let achieved = sim.tau_achieved(&s);
+        if (100.0..150.0).contains(&s.t) {
+            assert_eq!(s.u[4].abs(), 7.99e5, "u5 held at its maximum at {}", s.t);
+            differs += usize::from((achieved - s.tau).norm() > 1e3);
+        }
+    }
+    let events = thruster_events(&sim);
+    assert_eq!(events.len(), 2, "{events:?}");
+    assert!(events[0].0 == 100.0 && events[0].1.starts_with("u5 stuck at"), "{events:?}");
+    assert_eq!(events[1], (150.0, "u5 restored".to_string()));
+    assert!(differs > 100, "the rest could not cancel a stuck main in {differs} samples");
+}
+
+#[test]
+fn both_mains_off_lose_surge_by_name_and_a_live_failure_travels_in_a_link() {
+    let mut sim = Simulation::with_history(paper1_with(&[("thrusters.failed", "5,6")]), 8).expect("sim");
+    sim.step().expect("step");
+    let events = thruster_events(&sim);
+    assert_eq!(events.len(), 2);
+    assert!(events[1].1.ends_with("surge can no longer be produced"), "{events:?}");
+    for _ in 0..99 {
+        sim.step().expect("step");
+    }
+    sim.restore_thruster(6).expect("restore");
+    sim.fail_thruster(2, FailureKind::Off).expect("fail");
+    assert!(sim.fail_thruster(7, FailureKind::Off).is_err(), "thruster 7 does not exist");
+    sim.step().expect("step");
+    let s = sim.thruster_states();
+    assert_eq!((s[1], s[4], s[5]), (ThrusterState::Off, ThrusterState::Off, ThrusterState::Working));
+    assert_eq!(thruster_events(&sim).len(), 4);
+    let opened = link::open(&link::fragment(sim.config(), Some(sim.time()), None));
+    assert!(opened.notice.is_empty(), "{}", opened.notice);
+    assert_eq!(opened.config.thrusters.failures, sim.config().thrusters.failures);
+}
+
+#[test]
+fn the_dynamic_rose_stays_below_the_static_one_and_the_page_job_agrees_with_the_driver() {
+    let c = paper1_with(&[("corrector.mode", "astatic"), ("capability.run_s", "150")]);
+    let theta = directions(8);
+    let mut job = DynamicCapability::new(&c, &theta).expect("job");
+    let mut frames = 0;
+    while job.progress().directions_done < theta.len() {
+        let p = job.advance(2000);
+        assert!((0.0..=1.0).contains(&p.fraction));
+        frames += 1;
+    }
+    assert!(frames > 20, "spread over {frames} budgets");
+    let th = Thrusters::from_config(&c.thrusters).expect("layout");
+    for (k, r) in job.results_n().into_iter().enumerate() {
+        let r = r.expect("done");
+        let bound = lp_capability(&with_off(&th, &[false; 6]), &dp_lab::sim::capability::direction(theta[k]));
+        assert!(r > 0.0 && r <= 1.02 * bound, "θ = {}: {r} vs static {bound}", theta[k]);
+        let mut alone = DirectionSearch::new(&c, theta[k]).expect("search");
+        alone.advance(u64::MAX);
+        assert_eq!(alone.result_n(), Some(r), "the same runs, whatever the budget");
+    }
+}
+
+/// The dynamic rose of paper1's sea, per direction, for one corrector mode (and more sets).
+fn dynamic_rose(sets: &[(&str, &str)], n: usize) -> Vec<f64> {
+    let c = paper1_with(sets);
+    let mut job = DynamicCapability::new(&c, &directions(n)).expect("job");
+    job.advance(u64::MAX);
+    job.results_n().into_iter().map(|r| r.expect("done")).collect()
+}
+
+#[test]
+fn with_the_washout_the_dynamical_rose_is_at_or_above_the_astatic_one_in_nine_directions_of_ten() {
+    // Without the washout the constant load biases ω̂ and the notch with it (FINDINGS): the
+    // comparison is made with the estimator that the load does not bias.
+    let washout = ("estimator.washout_rad_s", "0.05");
+    let astatic = dynamic_rose(&[("corrector.mode", "astatic"), washout], 10);
+    let dynamical = dynamic_rose(&[("corrector.mode", "dynamical"), washout], 10);
+    let at_or_above = dynamical.iter().zip(&astatic).filter(|(d, a)| **d >= 0.98 * **a).count();
+    assert!(at_or_above >= 9, "astatic {astatic:?}, dynamical {dynamical:?}");
+}
+
+#[test]
+fn with_a_thruster_failed_the_optimal_allocation_holds_more_than_the_pseudo_inverse() {
+    let base = [
+        ("corrector.mode", "dynamical"),
+        ("estimator.washout_rad_s", "0.05"),
+        ("thrusters.failed", "1"),
+        ("capability.run_s", "200"),
+    ];
+    let c = paper1_with(&base);
+    let mut pinv = DirectionSearch::new(&c, 60.0).expect("search");
+    let mut optimal =
+        DirectionSearch::new(&c.with_set("thrusters.allocation", "optimal").expect("valid"), 60.0).expect("search");
+    pinv.advance(u64::MAX);
+    optimal.advance(u64::MAX);
+    let (p, o) = (pinv.result_n().expect("done"), optimal.result_n().expect("done"));
+    assert!(o > 1.1 * p, "optimal {o} N against pseudo-inverse {p} N at 60° with u1 off");
+}
