@@ -65,9 +65,10 @@ fn capability(c: &mut Criterion) {
     let th = Thrusters::from_config(&ThrustersConfig::default()).expect("layout");
     let theta = directions(36);
     for a in [Allocation::Optimal, Allocation::PseudoInverse] {
-        c.bench_function(&format!("capability: static rose, 36 directions x 7 configurations ({})", a.name()), |b| {
-            b.iter(|| black_box(StaticRose::new(&th, a, black_box(&theta))))
-        });
+        c.bench_function(
+            &format!("capability: static rose, 36 directions x 7 configurations ({})", a.name()),
+            |b| b.iter(|| black_box(StaticRose::new(&th, a, black_box(&theta)))),
+        );
     }
 }
 

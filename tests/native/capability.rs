@@ -119,7 +119,8 @@ fn with_a_thruster_failed_the_optimal_allocation_holds_more_than_the_pseudo_inve
     let c = paper1_with(&base);
     let mut pinv = DirectionSearch::new(&c, 60.0).expect("search");
     let mut optimal =
-        DirectionSearch::new(&c.with_set("thrusters.allocation", "optimal").expect("valid"), 60.0).expect("search");
+        DirectionSearch::new(&c.with_set("thrusters.allocation", "optimal").expect("valid"), 60.0)
+            .expect("search");
     pinv.advance(u64::MAX);
     optimal.advance(u64::MAX);
     let (p, o) = (pinv.result_n().expect("done"), optimal.result_n().expect("done"));

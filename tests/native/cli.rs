@@ -381,20 +381,22 @@ fn paper2_runs_to_a_sane_summary() {
 fn capability_writes_the_static_rose_of_the_reference_table_and_its_summary() {
     let dir = tempfile::tempdir().expect("tmp");
     let (csv, json) = (path(dir.path(), "rose.csv"), path(dir.path(), "rose.json"));
-    let o = dp_sim(&["capability", "--scenario", "paper1", "--directions", "12", "--csv", &csv, "--json", &json]);
+    let o =
+        dp_sim(&["capability", "--scenario", "paper1", "--directions", "12", "--csv", &csv, "--json", &json]);
     assert!(o.status.success(), "{}", stderr(&o));
     let text = std::fs::read_to_string(&csv).expect("csv");
     let mut lines = text.lines();
     assert!(lines.next().is_some_and(|h| h.starts_with("theta_deg,static_N,static_worst_failure_N,")));
     let row = |theta: &str| {
-        text.lines().find(|l| l.split(',').next() == Some(theta)).map(|l| {
-            l.split(',').map(|v| v.parse::<f64>().unwrap_or(f64::NAN)).collect::<Vec<_>>()
-        })
+        text.lines()
+            .find(|l| l.split(',').next() == Some(theta))
+            .map(|l| l.split(',').map(|v| v.parse::<f64>().unwrap_or(f64::NAN)).collect::<Vec<_>>())
     };
     let r90 = row("90").expect("90°");
     assert_eq!((r90[1] / 1e3).round(), 800.0);
     assert_eq!((r90[5] / 1e3).round(), 383.0, "u1 off, pseudo-inverse (the default allocation)");
-    let j: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).expect("json")).expect("json");
+    let j: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).expect("json")).expect("json");
     assert_eq!(j["summary"]["all_round_intact_n"].as_f64().map(f64::round), Some(8e5));
     assert!(j["what"].as_str().is_some_and(|w| w.contains("teaching only")));
     let o = dp_sim(&["capability", "--directions", "4", "--set", "thrusters.allocation=optimal"]);

@@ -95,7 +95,9 @@ fn steps_do_not_allocate_with_the_optimal_allocation_and_failures_coming_and_goi
     let c = ScenarioConfig::paper1()
         .with_set("thrusters.model", "limited")
         .and_then(|c| c.with_set("thrusters.allocation", "optimal"))
-        .and_then(|c| c.with_set("thrusters.failures", r#"[[10, 5, "stuck"], [20, 1, "off"], [30, 5, "restore"]]"#))
+        .and_then(|c| {
+            c.with_set("thrusters.failures", r#"[[10, 5, "stuck"], [20, 1, "off"], [30, 5, "restore"]]"#)
+        })
         .expect("valid");
     let mut sim = Simulation::with_history(c, 4096).expect("sim");
     sim.step().expect("first step");

@@ -302,6 +302,11 @@ impl Edit {
             ));
         }
         let v = lenient_value(value.trim()).ok_or_else(|| bad(format!("expected {}", key.hint())))?;
+        // One thruster number is a list of one (`--set thrusters.failed=5`).
+        let v = match (key, v) {
+            (Key::ThrusterFailed, v @ toml::Value::Integer(_)) => toml::Value::Array(vec![v]),
+            (_, v) => v,
+        };
         Edit::from_value(key, v).map_err(|e| bad(format!("expected {} ({})", key.hint(), clip(&e, 80))))
     }
 

@@ -56,5 +56,9 @@ fn bad_capability_keys_name_the_key_and_the_bound() {
     refused(&["capability", "--set", "thrusters.failed=0"], 2, &["thrusters.failed", "[1, 6]"]);
     refused(&["capability", "--set", "thrusters.failed=2,2"], 2, &["thrusters.failed", "once"]);
     refused(&["capability", "--set", r#"thrusters.failures=[[5, 1, "melted"]]"#], 2, &["thrusters.failures"]);
-    refused(&["capability", "--set", r#"thrusters.failures=[[5, 1, "off"], [1, 2, "off"]]"#], 2, &["time order"]);
+    refused(
+        &["capability", "--set", r#"thrusters.failures=[[5, 1, "off"], [1, 2, "off"]]"#],
+        2,
+        &["time order"],
+    );
 }

@@ -36,8 +36,14 @@
 //! at most dt = 0.05 s against a T of seconds). The thrusters start idle, u_0 = 0.
 
 //!
-//! [`layout`] holds the configuration, T and the allocation; [`window`] the measures over a window
-//! of logged samples. Both are re-exported here.
+//! **`optimal`** (`thrusters.allocation`): in `limited`, instead of the pseudo-inverse and the clip,
+//! the least Σ w_i u_i² within the limits ([`optimal`]), which uses the unsaturated thrusters'
+//! margin where the clip throws it away; **failures** ([`failures`]): a thruster off or stuck, the
+//! allocation recomputed once over the rest ([`allocation`]).
+//!
+//! [`layout`] holds the configuration, T and the pseudo-inverse; [`allocation`] the allocation of a
+//! τ and what failures change in it; [`optimal`] the QP; [`failures`] the failure rows and states;
+//! [`window`] the measures over a window of logged samples.
 
 pub mod allocation;
 pub mod failures;
