@@ -81,8 +81,8 @@ impl Thrusters {
         self.states = *states;
         self.fixed_u = Thrusts::from_fn(|i, _| states[i].fixed_n().unwrap_or(0.0));
         self.tau_fixed = self.tau_of(&self.fixed_u);
-        for i in 0..N_THRUSTERS {
-            let (lo, hi) = states[i].fixed_n().map_or((-self.max_n[i], self.max_n[i]), |u| (u, u));
+        for (i, state) in states.iter().enumerate() {
+            let (lo, hi) = state.fixed_n().map_or((-self.max_n[i], self.max_n[i]), |u| (u, u));
             self.problem.lo[i] = lo;
             self.problem.hi[i] = hi;
         }

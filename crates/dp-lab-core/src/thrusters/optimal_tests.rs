@@ -63,7 +63,7 @@ fn brute_force(p: &Problem, tau: &Vector3<f64>) -> Thrusts {
             }
             c -= p.t.column(i) * u[i];
         }
-        if k != 0 || (0..6).any(|i| p.lo[i] == p.hi[i] && (code / 3usize.pow(i as u32)) % 3 != 0) {
+        if k != 0 || (0..6).any(|i| p.lo[i] == p.hi[i] && !(code / 3usize.pow(i as u32)).is_multiple_of(3)) {
             continue;
         }
         if !free.is_empty() {
