@@ -95,6 +95,30 @@ pub(super) struct Summary {
     pub(super) final_omega_hat: f64,
     pub(super) final_w_true: f64,
     pub(super) windows: Vec<WindowSummary>,
+    /// Thruster failures and restorations (absent when none): when, and what.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub(super) thruster_events: Vec<ThrusterEventSummary>,
+}
+
+/// One thruster event of the run.
+#[derive(Debug, Serialize)]
+pub(super) struct ThrusterEventSummary {
+    pub(super) t_s: f64,
+    pub(super) thruster: u8,
+    /// `u5 stuck at +799 kN; surge can no longer be produced`.
+    pub(super) what: String,
+}
+
+/// The thruster events of a run, oldest first.
+pub(super) fn thruster_events(sim: &crate::sim::Simulation) -> Vec<ThrusterEventSummary> {
+    sim.events()
+        .filter_map(|e| match &e.kind {
+            crate::sim::events::EventKind::Thruster(t) => {
+                Some(ThrusterEventSummary { t_s: e.t, thruster: t.thruster, what: t.describe() })
+            }
+            _ => None,
+        })
+        .collect()
 }
 
 /// A `--window FROM:TO`, half-open [FROM, TO).

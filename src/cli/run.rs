@@ -251,6 +251,7 @@ fn summary_of(plan: &Plan, out: &Outcome) -> Summary {
             .zip(&plan.thruster_windows)
             .map(|(f, t)| WindowSummary::new(f, t))
             .collect(),
+        thruster_events: super::report::thruster_events(sim),
     }
 }
 
@@ -260,6 +261,9 @@ fn report(plan: &Plan, out: Outcome) -> Result<(), Failure> {
     if failures > 0 {
         let last = out.last_tuning_error.map_or("unknown".to_string(), |e| e.to_string());
         say(&format!("warning: {failures} tuning failures; last: {last}"));
+    }
+    for e in super::report::thruster_events(&plan.sim) {
+        say(&format!("note: at t = {} s {}", num(e.t_s), e.what));
     }
     let Some(e) = out.diverged else { return Ok(()) };
     let given = |o: &OutputPath| shown(&o.given);

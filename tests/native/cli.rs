@@ -423,3 +423,31 @@ fn capability_dynamic_stays_below_the_static_rose() {
         assert!(v[4] > 0.0 && v[4] <= 1.02 * v[1], "{l}");
     }
 }
+
+#[test]
+fn a_run_with_a_failure_lists_it_in_the_summary_and_on_stderr() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let summary = path(dir.path(), "s.json");
+    let o = dp_sim(&[
+        "run",
+        "--set",
+        "t_end=60",
+        "--set",
+        "thrusters.model=limited",
+        "--set",
+        r#"thrusters.failures=[[20, 5, "off"], [20, 6, "off"], [40, 6, "restore"]]"#,
+        "--summary",
+        &summary,
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("note: at t = 20 s u6 failed off; surge can no longer be produced"),
+        "{}",
+        stderr(&o)
+    );
+    let j: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&summary).expect("summary")).expect("json");
+    let events = j["thruster_events"].as_array().expect("events");
+    assert_eq!(events.len(), 3);
+    assert_eq!(events[2]["what"].as_str(), Some("u6 restored"));
+}
