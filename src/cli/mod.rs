@@ -14,6 +14,7 @@
 //! 2 bad usage or configuration (nothing written), 128 + the signal's number when interrupted.
 
 mod budget;
+mod capability;
 mod compare;
 mod csv_sink;
 mod exit;
@@ -95,6 +96,12 @@ enum Command {
     /// mean and RMS over a window, the thrusters' wear, power and energy, and the largest position
     /// error since the last event.
     Compare(compare::CompareArgs),
+    /// The thrust capability rose (teaching only, in the spirit of DNV-ST-0111 level 1): per
+    /// body-frame direction of a force with zero moment, the largest one the thrusters balance
+    /// (intact, after each single failure and the worst one, with thrusters.allocation), and with
+    /// --dynamic the largest constant load the closed loop holds within the footprint
+    /// capability.footprint_m / capability.footprint_deg (runs in parallel on all cores).
+    Capability(capability::CapabilityArgs),
 }
 
 #[derive(Debug, clap::Args)]
@@ -193,6 +200,7 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
         Command::Response(args) => response::response(&args),
         Command::Sweep(args) => response::sweep(&args),
         Command::Compare(args) => compare::compare(&args),
+        Command::Capability(args) => capability::capability(&args),
     }
 }
 

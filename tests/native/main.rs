@@ -7,6 +7,7 @@
 
 mod common;
 
+mod capability;
 #[cfg(feature = "gui")]
 mod classroom;
 mod cli;

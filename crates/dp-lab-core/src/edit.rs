@@ -15,6 +15,7 @@
 use super::error::{ConfigError, Field, clip};
 use super::scenario::{ModeSetting, PsiA, RetunePolicy, ScenarioConfig, SeaSpectrum, ThrusterModel};
 use super::schedule::Schedule;
+use super::thrusters::{Allocation, FailureRow};
 
 macro_rules! config_keys {
     ($( $(#[$doc:meta])* $variant:ident($ty:ty) = $key:literal, $($field:ident).+, $hint:literal; )*) => {
@@ -228,6 +229,19 @@ config_keys! {
     ThrusterDiameter([f64; 6]) = "thrusters.diameter_m", thrusters.diameter_m, "6 numbers [m], e.g. 2,2,2,2,4,4";
     /// `thrusters.time_constant` \[s\]: first-order thrust lag in `limited` (0: none).
     ThrusterTimeConstant(f64) = "thrusters.time_constant", thrusters.time_constant, "a number [s] (0: no lag), e.g. 2";
+    /// `thrusters.allocation`: `pseudo_inverse` (the default) or `optimal` (an exact QP within the limits).
+    ThrusterAllocation(Allocation) = "thrusters.allocation", thrusters.allocation, "one of pseudo_inverse, optimal";
+    /// `thrusters.failed`: thrusters off from t = 0 (numbers 1…6).
+    ThrusterFailed(Vec<u32>) = "thrusters.failed", thrusters.failed, "thruster numbers 1…6, e.g. 1,5 (empty: [])";
+    /// `thrusters.failures`: rows `[t s, thruster, "off" | "stuck" | "restore"]`.
+    ThrusterFailures(Vec<FailureRow>) = "thrusters.failures", thrusters.failures,
+        "rows [t s, thruster 1…6, \"off\" | \"stuck\" | \"restore\"], e.g. [[100, 5, \"stuck\"]]";
+    /// `capability.footprint_m` \[m\]: how far from the set-point a held position may be.
+    CapabilityFootprintM(f64) = "capability.footprint_m", capability.footprint_m, "a number [m], e.g. 5";
+    /// `capability.footprint_deg` \[deg\]: how far from the set-point heading a held heading may be.
+    CapabilityFootprintDeg(f64) = "capability.footprint_deg", capability.footprint_deg, "a number [deg], e.g. 3";
+    /// `capability.run_s` \[s\]: the length of one run of the dynamic capability.
+    CapabilityRunS(f64) = "capability.run_s", capability.run_s, "a number [s], e.g. 300";
 }
 
 /// Longest text accepted for one value (a schedule of 1000 rows fits).
@@ -299,6 +313,11 @@ impl Edit {
             ));
         }
         let v = lenient_value(value.trim()).ok_or_else(|| bad(format!("expected {}", key.hint())))?;
+        // One thruster number is a list of one (`--set thrusters.failed=5`).
+        let v = match (key, v) {
+            (Key::ThrusterFailed, v @ toml::Value::Integer(_)) => toml::Value::Array(vec![v]),
+            (_, v) => v,
+        };
         Edit::from_value(key, v).map_err(|e| bad(format!("expected {} ({})", key.hint(), clip(&e, 80))))
     }
 
@@ -456,35 +475,4 @@ pub fn value_of(c: &ScenarioConfig, key: Key) -> Option<toml::Value> {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn every_key_reads_back_what_it_wrote() {
-        let c = ScenarioConfig::paper2();
-        for &k in Key::ALL {
-            let text = get(&c, k);
-            let e = Edit::parse(k.name(), &text).unwrap_or_else(|e| panic!("{}={text}: {e}", k.name()));
-            assert_eq!(e.key(), k);
-            let mut d = c.clone();
-            e.apply_to(&mut d);
-            if !matches!(k, Key::WaveOmega | Key::Setpoint) {
-                assert_eq!(d, c, "{} round trip", k.name());
-            }
-        }
-    }
-
-    #[test]
-    fn text_is_read_leniently_and_refusals_name_the_key_and_shape() {
-        assert_eq!(Edit::parse("wave.amplitude", "1,2,3").ok(), Some(Edit::WaveAmplitude([1.0, 2.0, 3.0])));
-        assert_eq!(Edit::parse("corrector.mode", "off").ok(), Some(Edit::CorrectorMode(ModeSetting::Off)));
-        assert_eq!(Edit::parse("dt", ".05").ok(), Some(Edit::Dt(0.05)));
-        assert_eq!(Edit::parse("t_end", "500").ok(), Some(Edit::TEnd(500.0)));
-        let e = Edit::parse("wave.schedule", "[[0, 1, 2]]").expect_err("row of 3");
-        let msg = e.to_string();
-        assert!(msg.starts_with("wave.schedule:") && msg.contains("[t s, ω rad/s]"), "{msg}");
-        let long = "9".repeat(100_000);
-        let msg = Edit::parse("dt", &long).expect_err("too long").to_string();
-        assert!(msg.len() < 300, "clipped: {msg}");
-    }
-}
+mod tests;

@@ -10,8 +10,9 @@ use super::super::schedule::Schedule;
 use super::super::vessel::{NORTHERN_CLIPPER_D, NORTHERN_CLIPPER_M};
 use super::super::wave_filter;
 use super::{
-    ControllerConfig, CorrectorConfig, EstimatorConfig, LoadConfig, ModeSetting, ObserverConfig, PsiA,
-    RetunePolicy, ScenarioConfig, SeaSpectrum, ThrustersConfig, VesselConfig, WaveConfig,
+    CapabilityConfig, ControllerConfig, CorrectorConfig, EstimatorConfig, LoadConfig, ModeSetting,
+    ObserverConfig, PsiA, RetunePolicy, ScenarioConfig, SeaSpectrum, ThrustersConfig, VesselConfig,
+    WaveConfig,
 };
 
 /// One preset: its name, a one-line description and its constructor.
@@ -132,6 +133,7 @@ impl ScenarioConfig {
                 washout_rad_s: 0.0,
             },
             thrusters: ThrustersConfig::default(),
+            capability: CapabilityConfig::default(),
         }
     }
 
