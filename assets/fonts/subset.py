@@ -34,19 +34,16 @@ ROOT = os.path.dirname(os.path.dirname(HERE))
 BLOCKS = [
     (0x0020, 0x007E),  # Basic Latin
     (0x00A0, 0x00FF),  # Latin-1 Supplement
-    (0x0100, 0x017F),  # Latin Extended-A
     (0x0370, 0x03FF),  # Greek and Coptic
-    (0x1E00, 0x1EFF),  # Latin Extended Additional (ỹ)
     (0x2000, 0x206F),  # General Punctuation
     (0x2070, 0x209F),  # Superscripts and Subscripts
-    (0x20A0, 0x20CF),  # Currency Symbols
-    (0x2100, 0x214F),  # Letterlike Symbols
-    (0x2190, 0x21FF),  # Arrows
-    (0x2200, 0x22FF),  # Mathematical Operators
-    (0x2300, 0x23FF),  # Miscellaneous Technical (egui: ⌃ ⌘ ⌥ ⏴ ⏵ ⏶ ⏷)
-    (0x25A0, 0x25FF),  # Geometric Shapes (■ ▶ ● ◠ ◯)
     (0xFFFD, 0xFFFD),  # Replacement character
 ]
+# Not kept whole (only what a literal of the app or egui draws, below): Latin Extended-A and
+# Additional,
+# currency, letterlike symbols, arrows, mathematical operators, miscellaneous technical, geometric
+# shapes. They were 25 KB of the subset and 14 KB of the page's gzip size, and a symbol of them
+# that only a user types draws as the .notdef box.
 # What egui 0.37's widgets and texts draw themselves: elided text, the degree sign and τ of angle
 # drag values, the minus of negative numbers, the thin space, the resize cursor's ↕ and the Shift
 # key's ⇧. (Its other key symbols, ⌃⌘⌥ ⏴⏵⏶⏷, come from egui's emoji-icon font, which the app does

@@ -1,11 +1,10 @@
 //! The app's fonts, the same natively and on the web: egui 0.37's bundled Ubuntu-Light
 //! (proportional) and Hack (monospace), subset to the characters DP Lab can show
-//! (`assets/fonts/subset.py`: in Ubuntu Light, Latin, Greek, punctuation, super/subscripts,
-//! arrows, mathematical, technical and geometric symbols, and every non-ASCII character of the
-//! source's literals; in Hack, ASCII and what of the source's and egui's characters Ubuntu Light
+//! (`assets/fonts/subset.py`: in Ubuntu Light, Latin-1, Greek, punctuation, super/subscripts and
+//! every non-ASCII character of the source's literals; in Hack, ASCII and what of the source's and egui's characters Ubuntu Light
 //! lacks), without their TrueType hinting programs: egui grid-fits the glyphs with skrifa's
 //! autohinter instead. egui's `default_fonts` feature is off, so the full fonts (671 KB) are not
-//! in the binary; the subsets are 79 KB.
+//! in the binary; the subsets are 68 KB.
 //! Each family falls back to the other, as egui's defaults do for monospace: Hack has symbols
 //! that Ubuntu lacks (ỹ, arrows, ▶, ■, ‖).
 

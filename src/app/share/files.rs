@@ -26,6 +26,12 @@ pub fn png_bytes(
     crop: Option<egui::Rect>,
     caption: &str,
 ) -> Result<Vec<u8>, String> {
+    let (pw, ph, data) = cropped_rgba(image, crop)?;
+    encode_png(pw, ph, &data, caption)
+}
+
+/// The RGBA bytes of `image` cut to `crop` (pixels), with their width and height.
+fn cropped_rgba(image: &egui::ColorImage, crop: Option<egui::Rect>) -> Result<(u32, u32, Vec<u8>), String> {
     let [w, h] = image.size;
     let (x0, y0, x1, y1) = match crop {
         Some(r) => {
@@ -43,20 +49,33 @@ pub fn png_bytes(
             data.extend_from_slice(&px.to_srgba_unmultiplied());
         }
     }
-    let mut out = Vec::new();
     let (pw, ph) = (
         u32::try_from(x1 - x0).map_err(|e| e.to_string())?,
         u32::try_from(y1 - y0).map_err(|e| e.to_string())?,
     );
+    Ok((pw, ph, data))
+}
+
+/// Natively: the png crate's compressed PNG.
+#[cfg(not(target_arch = "wasm32"))]
+fn encode_png(pw: u32, ph: u32, data: &[u8], caption: &str) -> Result<Vec<u8>, String> {
+    let mut out = Vec::new();
     let mut enc = png::Encoder::new(&mut out, pw, ph);
     enc.set_color(png::ColorType::Rgba);
     enc.set_depth(png::BitDepth::Eight);
     enc.add_itxt_chunk("Description".into(), caption.into()).map_err(|e| e.to_string())?;
     enc.add_itxt_chunk("Software".into(), "DP Lab".into()).map_err(|e| e.to_string())?;
     let mut writer = enc.write_header().map_err(|e| e.to_string())?;
-    writer.write_image_data(&data).map_err(|e| e.to_string())?;
+    writer.write_image_data(data).map_err(|e| e.to_string())?;
     writer.finish().map_err(|e| e.to_string())?;
     Ok(out)
+}
+
+/// On the web: [`super::stored_png::encode`], a PNG without compression (the page's size budget
+/// has no room for a deflate encoder; the browser's own is asynchronous).
+#[cfg(target_arch = "wasm32")]
+fn encode_png(pw: u32, ph: u32, data: &[u8], caption: &str) -> Result<Vec<u8>, String> {
+    super::stored_png::encode(pw, ph, data, caption)
 }
 
 /// Writes `bytes` to `folder/name` (natively; a new name if that file exists) and says where.

@@ -16,6 +16,8 @@
 
 pub mod files;
 mod menu;
+#[cfg(any(target_arch = "wasm32", test))]
+mod stored_png;
 #[cfg(target_arch = "wasm32")]
 mod web;
 
