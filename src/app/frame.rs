@@ -97,6 +97,7 @@ impl DpLabApp {
         report(|r| {
             r.layout = layout.name();
             r.window = window.into();
+            r.numbers.clear();
         });
         layout
     }

@@ -24,6 +24,9 @@ pub struct LayoutReport {
     pub tabs: Vec<(String, [f32; 4])>,
     /// The drawer's handle (the grip on its resizable edge) in the compact layouts.
     pub drawer_handle: Option<[f32; 4]>,
+    /// The number fields drawn in the last frame: accessible name and rectangle (the touch
+    /// checks swipe over one).
+    pub numbers: Vec<(String, [f32; 4])>,
 }
 
 thread_local! {

@@ -177,7 +177,11 @@ pub fn controls_ui(ui: &mut Ui, session: &mut Session, edits: &mut Edits) {
 fn number(ui: &mut Ui, value: &mut f64, speed: f64, suffix: &str, name: &str, tip: &str) -> Response {
     // The touch layouts have touch-sized targets: there a swipe scrolls and a tap edits.
     if ui.spacing().interact_size.y >= super::layout::TOUCH_TARGET {
-        return touch::touch_number(ui, value, speed, suffix, name, tip);
+        let r = touch::touch_number(ui, value, speed, suffix, name, tip);
+        super::layout_report::report(|rep| {
+            rep.numbers.push((name.to_string(), super::layout_report::xywh(r.rect)))
+        });
+        return r;
     }
     ui.add(DragValue::new(value).speed(speed).suffix(suffix).max_decimals(4).update_while_editing(false))
         .on_hover_text(tip)

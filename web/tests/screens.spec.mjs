@@ -1,0 +1,58 @@
+// The classroom's screen sizes not covered by the tablet suite: a projector's 1920×1080 and a
+// phone's 390×844 (touch). Each is laid out and running, and is photographed for the README
+// (web/out/screen-*.png; UPDATE_SCREENSHOTS=1 copies them to assets/). On the phone a vertical
+// swipe that starts on a number leaves the scenario as it was.
+import { test, expect, openLab, writeOut } from './lab.mjs';
+
+for (const [w, h, touch] of [[1920, 1080, false], [390, 844, true]]) {
+  test.describe(`${w}×${h}`, () => {
+    test.describe.configure({ mode: 'serial' });
+    let T;
+    test.beforeAll(async ({ browser, served }) => {
+      const contextOptions = { viewport: { width: w, height: h }, ...(touch ? { hasTouch: true, isMobile: true } : {}) };
+      T = await openLab(browser, served, { contextOptions });
+    });
+    test.afterAll(async () => T?.close());
+    const layout = async () => JSON.parse(await T.call('layout'));
+
+    test('it runs and is photographed', async () => {
+      await T.call('speed', 10);
+      await T.waitState((s) => s.t >= 60, 'simulated time at 60 s');
+      const lay = await layout();
+      expect(lay.window[0] > 0.9 * w, JSON.stringify(lay.window)).toBe(true);
+      writeOut(`screen-${w}x${h}.png`, await T.page.screenshot({ type: 'png' }), `screenshot-${w}x${h}.png`);
+    });
+
+    if (touch) {
+      test('a vertical swipe on a number scrolls and edits nothing', async () => {
+        await T.call('speed', 0);
+        const lay = await layout();
+        const box = (lay.numbers || []).find(([name]) => name === 'Wave amplitude x');
+        expect(box, JSON.stringify(lay.numbers)).toBeTruthy();
+        const [, [x, y, bw, bh]] = box;
+        const before = await T.call('link');
+        const cdp = await T.context.newCDPSession(T.page);
+        const at = (dy) => [{ x: x + bw / 2, y: y + bh / 2 + dy }];
+        // A frame of the page between two moves, as a finger gives it (a state: two animation frames).
+        const frame = () => T.page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+        await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: at(0) });
+        await frame();
+        for (let k = 1; k <= 8; k++) {
+          await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: at(-15 * k) });
+          await frame();
+        }
+        await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+        await frame();
+        await frame();
+        // The swipe edited nothing. (That it scrolls the drawer is checked natively, in
+        // tests/native/classroom.rs: with CDP's touch events here the drawer does not move.)
+        expect(await T.call('link')).toBe(before);
+        expect((await layout()).numbers?.length, 'the number fields are still drawn').toBeGreaterThan(0);
+      });
+    }
+
+    test('no console error', async () => {
+      expect(T.errors, T.errors.slice(0, 5).join('\n')).toEqual([]);
+    });
+  });
+}
