@@ -19,8 +19,13 @@ use egui_kittest::Harness;
 
 const FRAME_S: f32 = 1.0 / 22.0;
 
-fn harness(window: TimeWindow) -> Harness<'static, DpLabApp> {
+fn harness(window: TimeWindow, compare: bool) -> Harness<'static, DpLabApp> {
     let mut session = Session::preset("paper1").expect("the preset");
+    if compare {
+        session
+            .start_compare(dp_lab::sim::Edit::CorrectorMode(dp_lab::sim::scenario::ModeSetting::WaveFilter))
+            .expect("a valid difference");
+    }
     // Fill the history ring: paper1 is 20 000 steps, so go on past t_end as the app does.
     let cap = session.sim().history().capacity();
     session.steps(cap + 100);
@@ -47,8 +52,12 @@ fn harness(window: TimeWindow) -> Harness<'static, DpLabApp> {
 fn frame(c: &mut Criterion) {
     let mut group = c.benchmark_group("gui frame at 100x, full history, every view open");
     group.sample_size(30);
-    for (name, window) in [("whole-run window", TimeWindow::All), ("300 s window", TimeWindow::S300)] {
-        let mut h = harness(window);
+    for (name, window, compare) in [
+        ("whole-run window", TimeWindow::All, false),
+        ("300 s window", TimeWindow::S300, false),
+        ("whole-run window, Compare on (wave filter)", TimeWindow::All, true),
+    ] {
+        let mut h = harness(window, compare);
         group.bench_function(name, |b| b.iter(|| h.step()));
     }
     group.finish();

@@ -11,7 +11,15 @@ use crate::session::FIT_PERIODS;
 
 /// The comparison table of the right-hand column.
 #[derive(Debug, Default)]
-pub struct CompareView;
+pub struct CompareView {
+    /// The measures of both runs, the wall time and the simulated time they were made at: they
+    /// read up to the whole history (the largest error since the last event), so they are made
+    /// again every [`REMEASURE_S`] of wall time, not every frame (10 ms a frame at 100×).
+    cached: Option<(f64, f64, Option<RunMeasures>, Option<RunMeasures>)>,
+}
+
+/// How often the table is measured again \[s of wall time\].
+const REMEASURE_S: f64 = 0.5;
 
 impl View for CompareView {
     fn title(&self) -> &'static str {
@@ -34,8 +42,15 @@ impl View for CompareView {
         let sim = session.sim();
         let period_s = std::f64::consts::TAU / sim.config().omega_at(sim.time());
         let from = sim.time() - FIT_PERIODS * period_s;
-        let this = measures(sim, from);
-        let other = measures(compare.sim(), from);
+        let now_s = ui.input(|i| i.time);
+        let fresh = self
+            .cached
+            .as_ref()
+            .is_some_and(|(wall, t, ..)| (0.0..REMEASURE_S).contains(&(now_s - wall)) && *t <= sim.time());
+        if !fresh {
+            self.cached = Some((now_s, sim.time(), measures(sim, from), measures(compare.sim(), from)));
+        }
+        let Some((_, _, this, other)) = &self.cached else { return };
         ui.label(
             RichText::new(format!(
                 "this run: {} · compared (dashed): {} · over the last {FIT_PERIODS} wave periods ({:.0} s)",

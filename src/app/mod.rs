@@ -164,7 +164,7 @@ impl DpLabApp {
             side_views: vec![
                 Box::new(vessel_view::VesselView::default()),
                 Box::new(vessel_view::ReadoutsView),
-                Box::new(compare_view::CompareView),
+                Box::new(compare_view::CompareView::default()),
                 Box::new(thrusters_view::ThrustersView::default()),
                 Box::new(experiments::TryThisView),
             ],
