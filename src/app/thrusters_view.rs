@@ -1,6 +1,7 @@
 //! The thruster panel: bars of |u_i| / max for the six thrusters, running counters of
 //! wear and energy since the last reset or mode change, "this mode vs the last mode" per simulated
-//! minute, and the ideal/limited toggle. The measures are the core's
+//! minute, and the ideal/limited toggle. A click on a thruster's name fails it (off) or restores
+//! it, live: crossed out and red while failed, with the τ the others achieve against the command. The measures are the core's
 //! ([`crate::sim::thrusters::ThrusterWindow`], the same code as the CLI summary); this file only
 //! keeps the segments and draws them.
 
@@ -9,6 +10,7 @@ use egui::{Color32, RichText, Ui};
 use super::controls::{keyed_number, row};
 use super::{Lab, View};
 use crate::sim::scenario::validate::bounds::THRUSTER_TIME_CONSTANT_MAX_S;
+use crate::sim::thrusters::{FailureKind, ThrusterState};
 use crate::sim::thrusters::{N_THRUSTERS, ThrusterModel, ThrusterWindow, Thrusters};
 use crate::sim::{CorrectorMode, Edit, Key, Simulation};
 
@@ -205,29 +207,49 @@ fn lag_row(ui: &mut Ui, lab: &mut Lab<'_>) {
     });
 }
 
-fn bars_ui(ui: &mut Ui, sim: &Simulation) {
+/// The bars, one row a thruster; a click on a thruster's name fails it (off) or restores it:
+/// the index clicked, if any.
+fn bars_ui(ui: &mut Ui, sim: &Simulation) -> Option<usize> {
     let th = &sim.model().thrusters;
     let Some(last) = sim.last_sample() else {
         ui.label(RichText::new("No step yet.").weak());
-        return;
+        return None;
     };
+    let states = sim.thruster_states();
+    let mut clicked = None;
     egui::Grid::new("thruster_bars").num_columns(3).spacing([8.0, 3.0]).show(ui, |ui| {
         for (i, name) in NAMES.iter().enumerate() {
             let u = last.u[i];
             let max = th.max_n[i];
             let fraction = u.abs() / max;
             let saturated = th.saturated(&last.u, i);
-            ui.label(RichText::new(*name).small()).on_hover_text(format!(
-                "Thruster {} at x = {:.1} m, y = {:.1} m, pushing along {:.0}° in the body frame; \
-                 maximum {:.0} kN.",
-                i + 1,
-                th.x_m[i],
-                th.y_m[i],
-                th.direction_rad[i].to_degrees(),
-                max / 1e3
-            ));
+            let state = states[i];
+            let working = state == ThrusterState::Working;
+            let label = RichText::new(*name).small();
+            let label = if working { label } else { label.strikethrough().color(SATURATED) };
+            let r = ui
+                .add(egui::Button::new(label).small().frame(false))
+                .on_hover_text(format!(
+                    "Thruster {} at x = {:.1} m, y = {:.1} m, pushing along {:.0}° in the body frame; \
+                     maximum {:.0} kN. Click to {} it.",
+                    i + 1,
+                    th.x_m[i],
+                    th.y_m[i],
+                    th.direction_rad[i].to_degrees(),
+                    max / 1e3,
+                    if working { "fail (off)" } else { "restore" }
+                ))
+                .accessible_name(format!("{name} fail or restore"));
+            if r.clicked() {
+                clicked = Some(i);
+            }
+            let failure = match state {
+                ThrusterState::Working => "",
+                ThrusterState::Off => "  FAILED off",
+                ThrusterState::Stuck(_) => "  STUCK",
+            };
             let text = format!(
-                "{:+.0} kN  {:.0} %{}",
+                "{:+.0} kN  {:.0} %{}{failure}",
                 u / 1e3,
                 100.0 * fraction,
                 if saturated { "  SAT" } else { "" }
@@ -238,11 +260,36 @@ fn bars_ui(ui: &mut Ui, sim: &Simulation) {
                  its maximum.",
                 )
                 .accessible_name(format!("{name} load"));
-            let colour = if saturated { SATURATED } else { ui.visuals().text_color() };
+            let colour = if saturated || !working { SATURATED } else { ui.visuals().text_color() };
             ui.label(RichText::new(text).small().monospace().color(colour));
             ui.end_row();
         }
     });
+    achieved_ui(ui, sim, last);
+    clicked
+}
+
+/// The τ the thrusters give against the commanded τ, when they differ by more than 1 % (a failure,
+/// a saturation).
+fn achieved_ui(ui: &mut Ui, sim: &Simulation, last: &crate::sim::Sample) {
+    let achieved = sim.tau_achieved(last);
+    let off = (achieved - last.tau).norm() > 0.01 * last.tau.norm().max(1.0);
+    if off {
+        ui.label(
+            RichText::new(format!(
+                "achieved τ {:.0} kN, {:.0} kN, {:.0} kN·m against the commanded {:.0} kN, {:.0} kN, {:.0} kN·m",
+                achieved.x / 1e3,
+                achieved.y / 1e3,
+                achieved.z / 1e3,
+                last.tau.x / 1e3,
+                last.tau.y / 1e3,
+                last.tau.z / 1e3
+            ))
+            .small()
+            .color(SATURATED),
+        )
+        .on_hover_text("T u, what the working thrusters give, is not the τ the controller asked for.");
+    }
 }
 
 /// Width of a thruster's load bar \[points\].
@@ -337,7 +384,19 @@ impl View for ThrustersView {
         // Count this frame's steps (taken before any view ran) before a toggle can change the model.
         self.counters.update(lab.session.sim());
         model_ui(ui, lab);
-        bars_ui(ui, lab.session.sim());
+        if let Some(i) = bars_ui(ui, lab.session.sim()) {
+            let sim = lab.session.sim_mut();
+            let number = i as u32 + 1;
+            let working = sim.thruster_states()[i] == ThrusterState::Working;
+            let done = if working {
+                sim.fail_thruster(number, FailureKind::Off)
+            } else {
+                sim.restore_thruster(number)
+            };
+            if let Err(e) = done {
+                log::warn!("cannot change thruster u{number}: {e}");
+            }
+        }
         counters_ui(ui, &self.counters);
         if ui
             .button("Reset counters")

@@ -255,3 +255,22 @@ fn compare_runs_the_same_sea_with_another_corrector_beside_this_one() {
     steps(&mut h, 2);
     assert!(h.state().session().borrow().compare().is_none());
 }
+
+#[test]
+fn a_click_on_a_thruster_fails_it_and_a_second_restores_it() {
+    use dp_lab::sim::thrusters::ThrusterState;
+    let mut s = Session::preset("paper1").expect("preset");
+    s.set("thrusters.model", "limited").expect("limited");
+    let mut h = harness_on(s);
+    steps(&mut h, 4);
+    h.get_by_label("u5 main stbd fail or restore").scroll_to_me();
+    steps(&mut h, 10);
+    h.get_by_label("u5 main stbd fail or restore").click();
+    steps(&mut h, 3);
+    assert_eq!(h.state().session().borrow().sim().thruster_states()[4], ThrusterState::Off);
+    assert!(h.query_by_label_contains("FAILED off").is_some(), "the panel says so");
+    assert!(h.query_by_label_contains("achieved τ").is_some(), "and shows the τ the others give");
+    h.get_by_label("u5 main stbd fail or restore").click();
+    steps(&mut h, 3);
+    assert_eq!(h.state().session().borrow().sim().thruster_states()[4], ThrusterState::Working);
+}
