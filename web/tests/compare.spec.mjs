@@ -1,0 +1,30 @@
+// Compare in the page: a link with compare= starts a second run of the same sea with one
+// difference, which dpLab.state() reports and which advances with the session; the link of the
+// page carries it, and a bad compare= is refused naming the key.
+import { test, expect, openLab } from './lab.mjs';
+
+test.describe.configure({ mode: 'serial' });
+let T;
+test.beforeAll(async ({ browser, served }) => {
+  T = await openLab(browser, served);
+});
+test.afterAll(async () => T?.close());
+
+test('a link with compare= runs the wave filter beside the corrector', async () => {
+  expect(await T.call('open', '#preset=jonswap&t=100&speed=10&compare=corrector.mode:wave_filter')).toBe('');
+  const s = await T.waitState((x) => x.compare && x.compare.mode === 'wave_filter' && x.t > 110, 'both runs past 110 s');
+  expect(s.compare.difference).toBe('corrector.mode = wave_filter');
+  expect(Math.abs(s.compare.t - s.t), `the compared run at ${s.compare.t} s, the session at ${s.t} s`).toBeLessThan(0.06);
+  expect(s.compare.tau.every(Number.isFinite)).toBe(true);
+  expect(await T.call('link')).toContain('compare=corrector.mode:wave_filter');
+});
+
+test('a bad compare= is refused naming the key', async () => {
+  const notice = await T.call('open', '#preset=paper1&compare=corrector.mode:banana');
+  expect(notice).toContain('compare');
+  expect((await T.state()).compare ?? null).toBe(null);
+});
+
+test('no console error', async () => {
+  expect(T.errors, T.errors.slice(0, 5).join('\n')).toEqual([]);
+});
