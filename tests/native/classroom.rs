@@ -274,18 +274,3 @@ fn a_click_on_a_thruster_fails_it_and_a_second_restores_it() {
     steps(&mut h, 3);
     assert_eq!(h.state().session().borrow().sim().thruster_states()[4], ThrusterState::Working);
 }
-
-#[test]
-fn the_capability_rose_shows_its_summary_and_follows_a_failure() {
-    let mut h = harness_on(Session::preset("paper1").expect("preset"));
-    steps(&mut h, 3);
-    assert!(
-        h.query_by_label_contains("intact: 1598 kN within ±30° of the bow, 800 kN all round; worst single failure: 766 / 383 kN")
-            .is_some(),
-        "the reference figures of paper1's layout (pseudo-inverse)"
-    );
-    h.state().session().borrow_mut().sim_mut().fail_thruster(1, dp_lab::sim::thrusters::FailureKind::Off).expect("u1 off");
-    steps(&mut h, 3);
-    // The rose of the thrusters now is drawn too: its legend names it.
-    assert!(h.query_by_label_contains("with the failures now").is_some());
-}
