@@ -13,7 +13,7 @@ use nalgebra::Vector3;
 
 use crate::sim::events::EventKind;
 use crate::sim::thrusters::window::ThrusterWindow;
-use crate::sim::{ConfigError, Edit, Sample, ScenarioConfig, Simulation};
+use crate::sim::{ConfigError, Edit, ScenarioConfig, Simulation};
 
 /// The most steps a compared run is run ahead by at its start (the history ring's length at
 /// dt = 0.05 s is 3 277 s): a cost of at most a few tens of milliseconds.
@@ -188,11 +188,6 @@ fn last_event_s(sim: &Simulation) -> f64 {
         .filter(|e| matches!(e.kind, EventKind::Mode(_) | EventKind::Omega(_) | EventKind::Setpoint(_)))
         .map(|e| e.t)
         .fold(0.0, f64::max)
-}
-
-/// A sample's position error η − η*.
-pub fn position_error(s: &Sample) -> Vector3<f64> {
-    s.eta - s.eta_star
 }
 
 #[cfg(test)]

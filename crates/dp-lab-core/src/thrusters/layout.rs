@@ -263,16 +263,6 @@ mod tests {
         Thrusters::from_config(&ThrustersConfig::default()).expect("default layout")
     }
 
-    /// A deterministic pseudo-random number in [−1, 1) (SplitMix64).
-    fn rand(state: &mut u64) -> f64 {
-        *state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = *state;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^= z >> 31;
-        (z >> 11) as f64 / (1u64 << 52) as f64 - 1.0
-    }
-
     #[test]
     fn the_default_columns_are_the_tunnel_and_main_columns() {
         let th = supply();
@@ -285,13 +275,17 @@ mod tests {
 
     #[test]
     fn allocation_reproduces_random_tau_to_1e_9_for_several_weightings() {
-        let mut seed = 7;
+        let mut seed = crate::rng::SplitMix64::new(7);
         let mut unsaturated = 0;
         for weights in [[1.0; 6], [1.0, 2.0, 3.0, 0.5, 4.0, 0.25]] {
             let th = Thrusters::from_config(&ThrustersConfig { weights, ..ThrustersConfig::default() })
                 .expect("layout");
             for _ in 0..1000 {
-                let tau = Vector3::new(3e5 * rand(&mut seed), 3e5 * rand(&mut seed), 6e6 * rand(&mut seed));
+                let tau = Vector3::new(
+                    3e5 * seed.next_symmetric(),
+                    3e5 * seed.next_symmetric(),
+                    6e6 * seed.next_symmetric(),
+                );
                 let u = th.allocate(&tau);
                 let back = th.tau_of(&u);
                 for r in 0..3 {
@@ -324,9 +318,13 @@ mod tests {
     fn limited_thrust_never_exceeds_a_maximum_and_ideal_passes_tau_through() {
         let th = supply();
         let limited = Thrusters { model: ThrusterModel::Limited, ..th.clone() };
-        let mut seed = 11;
+        let mut seed = crate::rng::SplitMix64::new(11);
         for _ in 0..1000 {
-            let tau = Vector3::new(5e6 * rand(&mut seed), 5e6 * rand(&mut seed), 1e9 * rand(&mut seed));
+            let tau = Vector3::new(
+                5e6 * seed.next_symmetric(),
+                5e6 * seed.next_symmetric(),
+                1e9 * seed.next_symmetric(),
+            );
             let (u, achieved) = limited.apply(&tau);
             assert!(u.iter().zip(th.max_n.iter()).all(|(u, m)| u.abs() <= *m), "{u}");
             assert_eq!(achieved, th.t * u);

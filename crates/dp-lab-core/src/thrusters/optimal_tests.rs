@@ -7,16 +7,6 @@ use nalgebra::{DMatrix, DVector, Vector3};
 use super::*;
 use crate::thrusters::{Thrusters, ThrustersConfig};
 
-/// A deterministic pseudo-random number in [−1, 1) (SplitMix64).
-fn rand(state: &mut u64) -> f64 {
-    *state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
-    let mut z = *state;
-    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-    z ^= z >> 31;
-    (z >> 11) as f64 / (1u64 << 52) as f64 - 1.0
-}
-
 fn problem(weights: [f64; 6], fixed: &[(usize, f64)]) -> Problem {
     let th =
         Thrusters::from_config(&ThrustersConfig { weights, ..ThrustersConfig::default() }).expect("layout");
@@ -92,10 +82,14 @@ fn brute_force(p: &Problem, tau: &Vector3<f64>) -> Thrusts {
     best.expect("u = bounds is always a candidate").2
 }
 
-fn check(p: &Problem, seed: &mut u64, n: usize, scale: f64) -> usize {
+fn check(p: &Problem, seed: &mut crate::rng::SplitMix64, n: usize, scale: f64) -> usize {
     let mut unreachable = 0;
     for _ in 0..n {
-        let tau = Vector3::new(rand(seed) * scale, rand(seed) * scale, rand(seed) * scale * 40.0);
+        let tau = Vector3::new(
+            seed.next_symmetric() * scale,
+            seed.next_symmetric() * scale,
+            seed.next_symmetric() * scale * 40.0,
+        );
         let u = p.solve(&tau);
         let b = brute_force(p, &tau);
         let max = p.hi.abs().max();
@@ -110,7 +104,7 @@ fn check(p: &Problem, seed: &mut u64, n: usize, scale: f64) -> usize {
 
 #[test]
 fn the_active_set_agrees_with_the_enumeration_intact_and_after_every_single_failure() {
-    let mut seed = 3;
+    let mut seed = crate::rng::SplitMix64::new(3);
     let mut unreachable = 0;
     for weights in [[1.0; 6], [1.0, 2.0, 3.0, 0.5, 4.0, 0.25]] {
         unreachable += check(&problem(weights, &[]), &mut seed, 150, 1.2e6);
