@@ -84,6 +84,8 @@ macro_rules! config_keys {
 
             /// The edit of `key` from a TOML value (a file's leaf, or parsed text).
             fn from_value(key: Key, v: toml::Value) -> Result<Edit, String> {
+                // Not inlined: one copy per value type instead of one per key (the page's size).
+                #[inline(never)]
                 fn conv<T: serde::de::DeserializeOwned>(v: toml::Value) -> Result<T, String> {
                     v.try_into::<T>().map_err(|e| e.message().to_string())
                 }

@@ -5,7 +5,7 @@
 
 use std::collections::BTreeMap;
 
-use super::super::edit::{Edit, Key, apply_all, check_distinct};
+use super::super::edit::{Edit, Key, apply_all, check_distinct, value_of};
 use super::super::error::{ConfigError, clip};
 use super::ScenarioConfig;
 
@@ -148,10 +148,29 @@ impl ScenarioConfig {
         apply_all(&base, &edits).map_err(|e| with_file_line(e, &file))
     }
 
-    /// The full TOML of this scenario, for a user to copy and edit.
+    /// The full TOML of this scenario, for a user to copy and edit: every key of the schema, in
+    /// its order, the top-level ones first, then one `[section]` each.
+    ///
+    /// Written key by key from [`Key::ALL`] (each value through [`value_of`]) rather than by
+    /// serde's derived serialiser: the two give the same document (a test compares them), and the
+    /// derived one was 22 KB of the page's code. A value TOML cannot hold (a seed above 2⁶³) is
+    /// left out, so a file read back falls back to the preset's.
     pub fn to_toml(&self) -> String {
-        // Every field is a plain number, bool, string or array: serialisation cannot fail.
-        toml::to_string(self).unwrap_or_else(|e| format!("# cannot serialise: {e}\n"))
+        use std::fmt::Write as _;
+        let mut out = String::new();
+        let mut section = "";
+        let keys = Key::ALL.iter().filter(|k| !matches!(k, Key::WaveOmega | Key::Setpoint));
+        let (top, inner): (Vec<&Key>, Vec<&Key>) = keys.partition(|k| !k.name().contains('.'));
+        for key in top.into_iter().chain(inner) {
+            let Some(value) = value_of(self, *key) else { continue };
+            let (table, name) = key.name().split_once('.').unwrap_or(("", key.name()));
+            if table != section {
+                let _ = write!(out, "\n[{table}]\n");
+                section = table;
+            }
+            let _ = writeln!(out, "{name} = {value}");
+        }
+        out
     }
 }
 
@@ -193,6 +212,35 @@ mod tests {
         let msg =
             ScenarioConfig::paper1().overlay_toml("[estimator]\n\nh = 4.01\n").expect_err("rule").to_string();
         assert!(msg.contains("line 3") && msg.contains("estimator.h"), "{msg}");
+    }
+
+    #[test]
+    fn to_toml_is_the_document_serde_writes() {
+        let loaded = ScenarioConfig::paper1()
+            .overlay_toml(
+                "[thrusters]\nfailed = [2]\nfailures = [[120, 5, \"stuck\"]]\n\
+                 [estimator]\nwashout_rad_s = 0.05\n[corrector]\nfixed_omega = 0.3\n",
+            )
+            .expect("a valid overlay");
+        let mut configs = vec![loaded];
+        configs.extend(crate::scenario::PRESETS.iter().map(|p| (p.build)()));
+        for c in configs {
+            let text = c.to_toml();
+            let leaves = |text: &str| {
+                let table: toml::Table = toml::from_str(text).expect("TOML");
+                let mut out = Vec::new();
+                collect_leaves(&table, "", &mut out);
+                out.into_iter().collect::<BTreeMap<_, _>>()
+            };
+            let (ours, serde) = (leaves(&text), leaves(&toml::to_string(&c).expect("serde")));
+            // serde's document leaves out what is at its default (`skip_serializing_if`); ours
+            // writes every key, and every key serde writes has the same value in both.
+            for (key, value) in &serde {
+                assert_eq!(ours.get(key), Some(value), "{}: {key}\n{text}", c.name);
+            }
+            assert_eq!(ours.len(), Key::ALL.len() - 2, "every key but the two conveniences");
+            assert_eq!(ScenarioConfig::from_toml(&text).expect("reads back"), c);
+        }
     }
 
     #[test]
