@@ -23,7 +23,7 @@ pub struct Experiment {
 }
 
 /// The experiments, in the order of the panel.
-pub const EXPERIMENTS: [Experiment; 9] = [
+pub const EXPERIMENTS: [Experiment; 10] = [
     Experiment {
         id: "switch",
         title: "The switch at 200 s",
@@ -130,6 +130,20 @@ pub const EXPERIMENTS: [Experiment; 9] = [
                 even in sway. Switch the sea to regular and the corrector's notch is exact: now the filter \
                 spends more thrust on the waves.",
         question: "Under a constant load, which one needs an integrator, and what happens with controller.ki = 0?",
+    },
+    Experiment {
+        id: "fail-thruster",
+        title: "Fail a thruster",
+        link: "preset=paper1&thrusters.model=limited&load.d0=0,500000,0&estimator.washout_rad_s=0.05\
+               &thrusters.failures=%5B%5B330,1,%22off%22%5D%5D&t=300&speed=10",
+        first: "Watch the position plot at t = 330 s, when the bow tunnel thruster u1 fails.",
+        plot: "plot_position",
+        watch: "A steady 500 kN sway load pushes the ship; the six thrusters hold it easily. At 330 s u1 fails \
+                and the allocation is recomputed over the other five: the capability rose (Capability panel) \
+                shrinks to the gold curve, 383 kN abeam with the pseudo-inverse, below the load, and the ship \
+                is pushed off and turned. Set Allocation to optimal and run it again: the same five thrusters \
+                balance 600 kN abeam and she holds.",
+        question: "Why can the same five thrusters hold the load with one allocation and not with the other?",
     },
 ];
 

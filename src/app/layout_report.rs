@@ -20,6 +20,9 @@ pub struct LayoutReport {
     pub omega_slider: [f32; 4],
     /// The vessel map when it was last drawn (the touch-tap check).
     pub map: [f32; 4],
+    /// The six thrusters' centres on the vessel map when it was last drawn \[points\] (a click
+    /// there fails or restores one).
+    pub map_thrusters: Vec<[f32; 2]>,
     /// The drawer's tabs in the compact layouts: accessible name and rectangle.
     pub tabs: Vec<(String, [f32; 4])>,
     /// The drawer's handle (the grip on its resizable edge) in the compact layouts.

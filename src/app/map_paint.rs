@@ -189,9 +189,23 @@ pub fn hull(painter: &Painter, tf: &Transform, eta: &Vector3<f64>) {
 
 /// The thrusters at their positions: an arrow for each one's force along its direction (full
 /// length at its maximum), coloured by the percent of its maximum, red when saturated.
-pub fn thrusters(painter: &Painter, tf: &Transform, eta: &Vector3<f64>, th: &Thrusters, last: &Sample) {
+/// A failed thruster is a red cross.
+pub fn thrusters(
+    painter: &Painter,
+    tf: &Transform,
+    eta: &Vector3<f64>,
+    th: &Thrusters,
+    last: &Sample,
+    failed: &[bool; N_THRUSTERS],
+) {
     for i in 0..N_THRUSTERS {
         let at = body_to_screen(tf, eta, th.x_m[i], th.y_m[i]);
+        if failed[i] {
+            let stroke = Stroke::new(2.5, super::thrusters_view::SATURATED);
+            painter.line_segment([at - vec2(5.0, 5.0), at + vec2(5.0, 5.0)], stroke);
+            painter.line_segment([at - vec2(5.0, -5.0), at + vec2(5.0, -5.0)], stroke);
+            continue;
+        }
         let fraction = last.u[i] / th.max_n[i];
         let colour = load_colour(fraction.abs(), th.saturated(&last.u, i));
         let force =
@@ -200,6 +214,23 @@ pub fn thrusters(painter: &Painter, tf: &Transform, eta: &Vector3<f64>, th: &Thr
         painter.arrow(at, force, Stroke::new(2.0, colour));
     }
 }
+
+/// Where a click on the map lands on a thruster: the nearest one within [`THRUSTER_HIT_PX`].
+pub fn thruster_at(tf: &Transform, eta: &Vector3<f64>, th: &Thrusters, p: Pos2) -> Option<usize> {
+    (0..N_THRUSTERS)
+        .map(|i| (i, thruster_centre(tf, eta, th, i).distance(p)))
+        .filter(|(_, d)| *d <= THRUSTER_HIT_PX)
+        .min_by(|a, b| a.1.total_cmp(&b.1))
+        .map(|(i, _)| i)
+}
+
+/// Thruster `i` on the screen, for the ship at η.
+pub fn thruster_centre(tf: &Transform, eta: &Vector3<f64>, th: &Thrusters, i: usize) -> Pos2 {
+    body_to_screen(tf, eta, th.x_m[i], th.y_m[i])
+}
+
+/// How near a thruster a click on the map fails or restores it \[px\] (a finger's width).
+pub const THRUSTER_HIT_PX: f32 = 12.0;
 
 /// The thrust: τ_X along the hull and τ_Y across it (body frame), 30 % of the map's width `side`
 /// for `THRUST_REF_N`; the yaw moment τ_N as an arc around the hull, clockwise (as ψ) when

@@ -28,6 +28,7 @@
 //! The session is shared ([`SharedSession`]) with the browser API `window.dpLab` on the web; the
 //! app borrows it only inside a frame.
 
+pub mod capability_view;
 pub mod compare_view;
 pub mod contrast;
 pub mod controls;
@@ -166,6 +167,7 @@ impl DpLabApp {
                 Box::new(vessel_view::ReadoutsView),
                 Box::new(compare_view::CompareView::default()),
                 Box::new(thrusters_view::ThrustersView::default()),
+                Box::new(capability_view::CapabilityView::default()),
                 Box::new(experiments::TryThisView),
             ],
             #[cfg(not(target_arch = "wasm32"))]

@@ -10,7 +10,7 @@ use egui::{Color32, RichText, Ui};
 use super::controls::{keyed_number, row};
 use super::{Lab, View};
 use crate::sim::scenario::validate::bounds::THRUSTER_TIME_CONSTANT_MAX_S;
-use crate::sim::thrusters::{FailureKind, ThrusterState};
+use crate::sim::thrusters::{Allocation, FailureKind, ThrusterState};
 use crate::sim::thrusters::{N_THRUSTERS, ThrusterModel, ThrusterWindow, Thrusters};
 use crate::sim::{CorrectorMode, Edit, Key, Simulation};
 
@@ -181,6 +181,51 @@ fn model_ui(ui: &mut Ui, lab: &mut Lab<'_>) {
         }
     };
     ui.label(RichText::new(explain).small().weak());
+}
+
+/// Fails thruster `i` (0-based; off) if it works, restores it if not: a click on its name in
+/// the panel or on it on the map. An event of the run either way.
+pub fn toggle(sim: &mut Simulation, i: usize) {
+    let number = i as u32 + 1;
+    let working = sim.thruster_states().get(i) == Some(&ThrusterState::Working);
+    let done =
+        if working { sim.fail_thruster(number, FailureKind::Off) } else { sim.restore_thruster(number) };
+    if let Err(e) = done {
+        log::warn!("cannot change thruster u{number}: {e}");
+    }
+}
+
+/// `thrusters.allocation`: how τ is shared among the thrusters that work.
+fn allocation_ui(ui: &mut Ui, lab: &mut Lab<'_>) {
+    let current = lab.session.sim().config().thrusters.allocation;
+    let mut chosen = current;
+    ui.horizontal(|ui| {
+        ui.label("Allocation:");
+        for (allocation, label, tip) in [
+            (
+                Allocation::PseudoInverse,
+                "pseudo-inverse",
+                "u = T⁺ τ (weighted), then each thrust clipped at its maximum: simple, and what is \
+                 clipped is lost. After a failure it can hold much less than the thrusters could.",
+            ),
+            (
+                Allocation::Optimal,
+                "optimal",
+                "The least Σ w u² with T u = τ and every |u| within its maximum (an exact QP); when τ \
+                 is out of reach, the reachable τ closest to it. Uses the thrusters' whole capability.",
+            ),
+        ] {
+            ui.radio_value(&mut chosen, allocation, label)
+                .on_hover_text(tip)
+                .accessible_name(format!("allocation {label}"));
+        }
+    });
+    if chosen != current {
+        lab.edits.apply(lab.session.sim_mut(), vec![], Edit::ThrusterAllocation(chosen), false);
+    }
+    if let Some(e) = lab.edits.error(Key::ThrusterAllocation) {
+        ui.label(RichText::new(e).color(super::controls::ERROR_RED).small());
+    }
 }
 
 /// The time constant of the thrust lag, a control row like the control panel's, up to the core's
@@ -384,18 +429,9 @@ impl View for ThrustersView {
         // Count this frame's steps (taken before any view ran) before a toggle can change the model.
         self.counters.update(lab.session.sim());
         model_ui(ui, lab);
+        allocation_ui(ui, lab);
         if let Some(i) = bars_ui(ui, lab.session.sim()) {
-            let sim = lab.session.sim_mut();
-            let number = i as u32 + 1;
-            let working = sim.thruster_states()[i] == ThrusterState::Working;
-            let done = if working {
-                sim.fail_thruster(number, FailureKind::Off)
-            } else {
-                sim.restore_thruster(number)
-            };
-            if let Err(e) = done {
-                log::warn!("cannot change thruster u{number}: {e}");
-            }
+            toggle(lab.session.sim_mut(), i);
         }
         counters_ui(ui, &self.counters);
         if ui

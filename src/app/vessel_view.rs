@@ -2,7 +2,8 @@
 //! right, heading ψ clockwise from north. The hull is drawn to scale (Northern Clipper, L = 76.2 m,
 //! beam ≈ 18 m) at η = (x, y, ψ), with the set-point η*, the recent track, arrows for the surge and
 //! sway thrust τ_X, τ_Y (body frame, turned onto the map by R(ψ)) and an arc for the yaw moment τ_N.
-//! A click on the map moves the set-point's x, y there and keeps ψ*. The six thrusters sit at
+//! A click on the map moves the set-point's x, y there and keeps ψ*; a click on a thruster fails
+//! it (off) or restores it, as its name in the Thrusters panel does. The six thrusters sit at
 //! their positions with an arrow for each force, coloured by the percent of its maximum. The
 //! painting is [`super::map_paint`], one function per layer.
 
@@ -13,6 +14,7 @@ pub use super::readouts_view::ReadoutsView;
 use super::thrusters_view::load_colour;
 use super::{Lab, View};
 use crate::sim::simulation::setpoint_at;
+use crate::sim::thrusters::ThrusterState;
 
 /// The map view.
 #[derive(Debug, Default)]
@@ -39,7 +41,7 @@ impl View for VesselView {
         let side = ui.available_width().min(ui.available_height() - 8.0).max(120.0);
         let (response, painter) = ui.allocate_painter(vec2(ui.available_width(), side), Sense::click());
         let response = response
-            .on_hover_text("Click to move the set-point x*, y* here (ψ* is kept).")
+            .on_hover_text("Click to move the set-point x*, y* here (ψ* is kept); click a thruster to fail or restore it.")
             .accessible_name("Vessel map");
         let rect = Rect::from_center_size(response.rect.center(), Vec2::splat(side));
         let tf = Transform::new(rect, frame);
@@ -50,16 +52,30 @@ impl View for VesselView {
         map_paint::setpoint(&painter, &tf, &sp);
         map_paint::hull(&painter, &tf, &eta);
         if let Some(last) = sim.last_sample() {
-            map_paint::thrusters(&painter, &tf, &eta, &sim.model().thrusters, last);
+            let failed = sim.thruster_states().map(|s| s != ThrusterState::Working);
+            map_paint::thrusters(&painter, &tf, &eta, &sim.model().thrusters, last, &failed);
             map_paint::thrust(&painter, &tf, &eta, &last.tau, side);
         }
         map_paint::scale(&painter, &tf, visuals, side);
 
-        super::layout_report::report(|r| r.map = super::layout_report::xywh(rect));
+        let th = &sim.model().thrusters;
+        let centres: Vec<[f32; 2]> = (0..th.x_m.len())
+            .map(|i| map_paint::thruster_centre(&tf, &eta, th, i))
+            .map(|p| [p.x, p.y])
+            .collect();
+        super::layout_report::report(|r| {
+            r.map = super::layout_report::xywh(rect);
+            r.map_thrusters = centres;
+        });
         if response.clicked()
             && let Some(p) = response.interact_pointer_pos()
             && rect.contains(p)
         {
+            if let Some(i) = map_paint::thruster_at(&tf, &eta, &lab.session.sim().model().thrusters, p) {
+                super::thrusters_view::toggle(lab.session.sim_mut(), i);
+                legend_ui(ui);
+                return;
+            }
             let [x, y] = tf.ned(p);
             let (x, y) = ((x * 10.0).round() / 10.0, (y * 10.0).round() / 10.0);
             let [_, _, psi_deg] = super::controls::active_setpoint(lab.session.sim());

@@ -126,3 +126,42 @@ fn with_a_thruster_failed_the_optimal_allocation_holds_more_than_the_pseudo_inve
     let (p, o) = (pinv.result_n().expect("done"), optimal.result_n().expect("done"));
     assert!(o > 1.1 * p, "optimal {o} N against pseudo-inverse {p} N at 60° with u1 off");
 }
+
+/// Largest distance from the set-point over [from, to) \[m\].
+fn max_offset_m(sim: &mut Simulation, from_s: f64, to_s: f64) -> f64 {
+    let mut worst: f64 = 0.0;
+    while sim.time() < to_s {
+        let s = sim.step().expect("no divergence");
+        if s.t >= from_s {
+            worst = worst.max((s.eta.x - s.eta_star.x).hypot(s.eta.y - s.eta_star.y));
+        }
+    }
+    worst
+}
+
+#[test]
+fn the_fail_a_thruster_experiment_loses_position_with_the_pseudo_inverse_and_holds_with_optimal() {
+    let e = dp_lab::experiments::experiment("fail-thruster").expect("the experiment");
+    let mut s = dp_lab::session::Session::preset("paper1").expect("preset");
+    assert_eq!(s.open_link(e.link), "");
+    let c = s.sim().config().clone();
+    assert_eq!((c.load.d0, s.sim().time()), ([0.0, 5e5, 0.0], 300.0), "500 kN abeam, opened before 330 s");
+    // "the rose shrinks ... 383 kN abeam with the pseudo-inverse, below the load"; optimal's 600 kN.
+    let th = &s.sim().model().thrusters;
+    let off = [true, false, false, false, false, false];
+    let abeam = dp_lab::sim::capability::direction(90.0);
+    let pinv = dp_lab::sim::capability::pinv_capability(&with_off(th, &off), &abeam);
+    let lp = lp_capability(&with_off(th, &off), &abeam);
+    assert!((pinv / 383e3 - 1.0).abs() < 2e-3 && (lp / 600e3 - 1.0).abs() < 2e-3, "{pinv} {lp}");
+    // The run as opened: held before the failure, pushed off after it.
+    let mut sim = s.sim().clone();
+    let before = max_offset_m(&mut sim, 300.0, 330.0);
+    let after = max_offset_m(&mut sim, 330.0, 500.0);
+    assert_eq!(sim.thruster_states()[0], ThrusterState::Off);
+    assert!(before < 1.0 && after > 10.0, "before {before} m, after {after} m");
+    // "Set Allocation to optimal and run it again ... she holds": the edit while it runs, at 300 s.
+    let mut optimal = s.sim().clone();
+    optimal.set("thrusters.allocation", "optimal").expect("a live edit");
+    let held = max_offset_m(&mut optimal, 330.0, 500.0);
+    assert!(held < 1.0, "optimal: {held} m");
+}

@@ -274,3 +274,89 @@ fn a_click_on_a_thruster_fails_it_and_a_second_restores_it() {
     steps(&mut h, 3);
     assert_eq!(h.state().session().borrow().sim().thruster_states()[4], ThrusterState::Working);
 }
+
+#[test]
+fn the_capability_rose_shows_its_summary_and_follows_a_failure() {
+    let mut h = harness_on(Session::preset("paper1").expect("preset"));
+    steps(&mut h, 3);
+    assert!(
+        h.query_by_label_contains(
+            "intact: 1598 kN within ±30° of the bow, 800 kN all round; worst single failure: 766 / 383 kN"
+        )
+        .is_some(),
+        "the reference figures of paper1's layout (pseudo-inverse)"
+    );
+    h.state()
+        .session()
+        .borrow_mut()
+        .sim_mut()
+        .fail_thruster(1, dp_lab::sim::thrusters::FailureKind::Off)
+        .expect("u1 off");
+    steps(&mut h, 3);
+    // The rose of the thrusters now is drawn too: its legend names it.
+    assert!(h.query_by_label_contains("with the failures now").is_some());
+    // Optimal allocation, chosen in the Thrusters panel: after the worst single failure it holds
+    // 600 kN all round (u1 off, abeam) instead of 383, and 799 kN ahead (a main off).
+    h.get_by_label("allocation optimal").scroll_to_me();
+    steps(&mut h, 10);
+    h.get_by_label("allocation optimal").click();
+    steps(&mut h, 3);
+    assert!(h.query_by_label_contains("worst single failure: 799 / 600 kN").is_some(), "the LP's figures");
+}
+
+#[test]
+fn the_dynamic_rose_runs_over_frames_and_a_change_cancels_it() {
+    let mut h = harness_on(Session::preset("paper1").expect("preset"));
+    h.get_by_label("Pause").click();
+    steps(&mut h, 2);
+    h.get_by_label("Compute dynamic rose").scroll_to_me();
+    steps(&mut h, 10);
+    h.get_by_label("Compute dynamic rose").click();
+    steps(&mut h, 3);
+    assert!(h.query_by_label("Cancel").is_some(), "it runs, with its progress and a Cancel");
+    // It finishes over frames (a state, not a frame count: at most 3 000 frames of 1 200 steps).
+    let mut frames = 0;
+    while h.query_by_label("Recompute dynamic rose").is_none() && frames < 3000 {
+        steps(&mut h, 20);
+        frames += 20;
+    }
+    assert!(
+        h.query_by_label_contains("dynamic (closed loop in this sea)").is_some(),
+        "drawn after {frames} frames"
+    );
+    h.get_by_label("Recompute dynamic rose").click();
+    steps(&mut h, 3);
+    // Any change of the scenario cancels it: the button is back.
+    h.state().session().borrow_mut().set("load.d0", "1e5,0,0").expect("a valid edit");
+    steps(&mut h, 3);
+    assert!(h.query_by_label("Compute dynamic rose").is_some(), "cancelled by the edit");
+}
+
+#[test]
+fn a_click_on_a_thruster_on_the_map_fails_it_and_a_second_restores_it() {
+    use dp_lab::sim::thrusters::ThrusterState;
+    let mut h = harness_on(Session::preset("paper1").expect("preset"));
+    h.get_by_label("Pause").click();
+    steps(&mut h, 3);
+    let setpoint = h.state().session().borrow().sim().config().setpoints.clone();
+    let click = |h: &mut Harness<'_, DpLabApp>| {
+        let [x, y] = dp_lab::app::layout_report::last_report().map_thrusters[4];
+        h.event(egui::Event::PointerMoved(egui::pos2(x, y)));
+        steps(h, 1);
+        for pressed in [true, false] {
+            h.event(egui::Event::PointerButton {
+                pos: egui::pos2(x, y),
+                button: egui::PointerButton::Primary,
+                pressed,
+                modifiers: egui::Modifiers::NONE,
+            });
+            steps(h, 1);
+        }
+        steps(h, 2);
+    };
+    click(&mut h);
+    assert_eq!(h.state().session().borrow().sim().thruster_states()[4], ThrusterState::Off, "u5 failed");
+    click(&mut h);
+    assert_eq!(h.state().session().borrow().sim().thruster_states()[4], ThrusterState::Working, "restored");
+    assert_eq!(h.state().session().borrow().sim().config().setpoints, setpoint, "the set-point stays");
+}

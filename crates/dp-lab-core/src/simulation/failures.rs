@@ -64,14 +64,17 @@ impl Simulation {
     }
 
     /// Fails thruster `number` (1…6, u1…u6) now: `off` or `stuck` (or `restore`). It is a row of
-    /// `thrusters.failures` at the present time (so links carry it); it takes effect, and is
-    /// recorded as an event, at the next step.
+    /// `thrusters.failures` at the present time (so links carry it). It takes effect, and is
+    /// recorded as an event, at once, so that a paused run shows it: exactly what the next step
+    /// would do first (its step 1 applies the rows due at the same t), so the run is the same.
     pub fn fail_thruster(&mut self, number: u32, kind: FailureKind) -> Result<(), ConfigError> {
         let mut c = self.config.clone();
         let row = FailureRow(self.time(), number, kind);
         let at = c.thrusters.failures.partition_point(|r| r.0 <= row.0);
         c.thrusters.failures.insert(at, row);
-        self.apply(c)
+        self.apply(c)?;
+        self.hold_failures(self.time());
+        Ok(())
     }
 
     /// Restores thruster `number` (1…6) now ([`Simulation::fail_thruster`] with `restore`).

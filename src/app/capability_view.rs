@@ -1,0 +1,276 @@
+//! The capability rose (teaching only, after DNV-ST-0111): per body-frame direction θ of a force
+//! with zero moment, the largest one DP holds ([`crate::sim::capability`]).
+//!
+//! - **Static** (level 1 in spirit): the force the thrusters balance, intact, after the worst
+//!   single failure, and with the thrusters failed now. Computed again only when the thrusters
+//!   change (36 directions × 8 layouts, some 30 µs).
+//! - **Dynamic**: the largest constant load the closed loop of this scenario (its sea, corrector
+//!   and estimator, `limited` thrusters, the scenario's failures) holds within the footprint, found
+//!   by bisection. Hundreds of thousands of steps: computed on request, a few hundred steps a
+//!   frame (the page has one thread), with progress, and cancelled when the scenario changes.
+//!
+//! The load `d0` acts in the body frame (spec (1)), so its arrow is drawn on the same axes.
+
+use egui::{RichText, Ui};
+use egui_plot::{Line, LineStyle, Plot, PlotPoints, Points, Polygon};
+
+use super::plots::{BLUE, GOLD, GREEN, GREY, ORANGE};
+use super::{Lab, View};
+use crate::sim::ScenarioConfig;
+use crate::sim::capability::dynamic::DynamicCapability;
+use crate::sim::capability::{StaticRose, Summary, directions, rose, with_off};
+use crate::sim::thrusters::{ThrusterState, ThrustersConfig};
+
+/// Directions of the static rose: every 10°.
+const DIRECTIONS: usize = 36;
+/// Directions of the app's dynamic rose: every 30° (`dp-sim capability --dynamic` does every 10°
+/// on all cores; in the page one direction is about 40 000 steps).
+pub const DYNAMIC_DIRECTIONS: usize = 12;
+/// Steps of the dynamic search per frame: about 2.5 ms natively, 3 ms in the page (the core's
+/// speed there is a third of native), so that a frame's `ui()` stays within 4 ms.
+#[cfg(not(target_arch = "wasm32"))]
+const STEPS_PER_FRAME: u64 = 1200;
+#[cfg(target_arch = "wasm32")]
+const STEPS_PER_FRAME: u64 = 400;
+
+/// The static roses of one set of thrusters.
+#[derive(Debug)]
+struct Roses {
+    /// The thrusters' configuration and states they are of.
+    of: (ThrustersConfig, [ThrusterState; 6]),
+    /// Intact, after the worst single failure, with the failures now \[N\].
+    intact: Vec<f64>,
+    worst: Vec<f64>,
+    now: Vec<f64>,
+    summary: Summary,
+}
+
+/// A dynamic rose being computed, or computed, for one scenario.
+#[derive(Debug)]
+struct DynamicJob {
+    /// The scenario it is of: any change cancels it.
+    of: ScenarioConfig,
+    job: DynamicCapability,
+}
+
+/// The capability view of the right-hand column.
+#[derive(Debug, Default)]
+pub struct CapabilityView {
+    cached: Option<Roses>,
+    dynamic: Option<DynamicJob>,
+    /// Why the last dynamic rose could not start (shown until the next try).
+    refused: Option<String>,
+}
+
+impl CapabilityView {
+    /// The static roses for the thrusters now, computed again only if they changed.
+    fn roses(&mut self, lab: &Lab<'_>) -> &Roses {
+        let sim = lab.session.sim();
+        let states = sim.thruster_states();
+        let config = &sim.config().thrusters;
+        let cached = self.cached.take().filter(|r| &r.of.0 == config && r.of.1 == states);
+        self.cached.insert(cached.unwrap_or_else(|| {
+            let th = &sim.model().thrusters;
+            let theta = directions(DIRECTIONS);
+            let roses = StaticRose::new(th, th.allocation, &theta);
+            let off: [bool; 6] = std::array::from_fn(|i| states[i] != ThrusterState::Working);
+            let now = rose(&with_off(th, &off), th.allocation, &theta);
+            let summary = roses.summary();
+            Roses { of: (config.clone(), states), intact: roses.intact_n, worst: roses.worst_n, now, summary }
+        }))
+    }
+
+    /// Advances the dynamic rose by a frame's budget; drops it when the scenario changed.
+    fn advance_dynamic(&mut self, ui: &Ui, config: &ScenarioConfig) {
+        if self.dynamic.as_ref().is_some_and(|d| &d.of != config) {
+            self.dynamic = None;
+        }
+        if let Some(d) = self.dynamic.as_mut()
+            && d.job.progress().fraction < 1.0
+        {
+            d.job.advance(STEPS_PER_FRAME);
+            ui.ctx().request_repaint();
+        }
+    }
+
+    /// The dynamic rose's button, progress and legend line.
+    fn dynamic_ui(&mut self, ui: &mut Ui, config: &ScenarioConfig) {
+        ui.horizontal_wrapped(|ui| {
+            let tip = "The largest constant load the closed loop holds within the footprint \
+                       (capability.footprint_m, footprint_deg) at the end of a run of capability.run_s, with \
+                       this sea, corrector and estimator, limited thrusters and the scenario's failures: \
+                       a bisection of whole runs per direction, every 30° here (dp-sim capability --dynamic: \
+                       every 10°).";
+            match self.dynamic.as_ref().map(|d| d.job.progress()) {
+                Some(p) if p.fraction < 1.0 => {
+                    ui.add(
+                        egui::ProgressBar::new(p.fraction as f32)
+                            .desired_width(120.0)
+                            .text(format!("{}/{} directions", p.directions_done, p.directions)),
+                    )
+                    .on_hover_text(tip);
+                    if ui.button("Cancel").on_hover_text("Stop computing the dynamic rose.").clicked() {
+                        self.dynamic = None;
+                    }
+                }
+                done => {
+                    let label =
+                        if done.is_some() { "Recompute dynamic rose" } else { "Compute dynamic rose" };
+                    if ui.button(label).on_hover_text(tip).clicked() {
+                        self.start_dynamic(config);
+                    }
+                }
+            }
+        });
+        if let Some(why) = &self.refused {
+            ui.label(RichText::new(why).color(super::controls::ERROR_RED).small());
+        }
+    }
+
+    fn start_dynamic(&mut self, config: &ScenarioConfig) {
+        match DynamicCapability::new(config, &directions(DYNAMIC_DIRECTIONS)) {
+            Ok(job) => {
+                self.dynamic = Some(DynamicJob { of: config.clone(), job });
+                self.refused = None;
+            }
+            Err(e) => self.refused = Some(format!("The dynamic rose cannot run: {e}")),
+        }
+    }
+
+    /// The dynamic rose's progress (tests, the browser API): directions done and in all.
+    pub fn dynamic_progress(&self) -> Option<(usize, usize)> {
+        self.dynamic.as_ref().map(|d| {
+            let p = d.job.progress();
+            (p.directions_done, p.directions)
+        })
+    }
+}
+
+impl View for CapabilityView {
+    fn title(&self) -> &'static str {
+        "Capability rose"
+    }
+
+    fn ui(&mut self, ui: &mut Ui, lab: &mut Lab<'_>) {
+        let config = lab.session.sim().config().clone();
+        self.advance_dynamic(ui, &config);
+        let d0 = config.load.d0;
+        let any_failed = lab.session.sim().thruster_states().iter().any(|s| *s != ThrusterState::Working);
+        let roses = self.roses(lab);
+        let s = roses.summary;
+        ui.label(
+            RichText::new(
+                "Thrust capability, teaching only (no wind, current or drift model): per body-frame direction of \
+                 a force with zero moment, the largest DP holds [kN]. Bow up, starboard right.",
+            )
+            .small()
+            .weak(),
+        );
+        ui.label(
+            RichText::new(format!(
+                "intact: {:.0} kN within ±30° of the bow, {:.0} kN all round; worst single failure: {:.0} / {:.0} kN",
+                s.bow_intact_n / 1e3,
+                s.all_round_intact_n / 1e3,
+                s.bow_worst_failure_n / 1e3,
+                s.all_round_worst_failure_n / 1e3
+            ))
+            .small(),
+        );
+        let (intact, worst, now) = (polar(&roses.intact), polar(&roses.worst), polar(&roses.now));
+        let radius_kn = roses.intact.iter().fold(0.0_f64, |m, v| m.max(*v)) / 1e3;
+        let dynamic = self.dynamic.as_ref().map(|d| d.job.results_n());
+        rose_plot(ui, Curves { intact, worst, now: any_failed.then_some(now), dynamic, d0, radius_kn });
+        self.dynamic_ui(ui, &config);
+    }
+}
+
+/// What the rose plot draws.
+struct Curves {
+    intact: Vec<[f64; 2]>,
+    worst: Vec<[f64; 2]>,
+    now: Option<Vec<[f64; 2]>>,
+    /// The dynamic rose's directions so far \[N\].
+    dynamic: Option<Vec<Option<f64>>>,
+    d0: [f64; 3],
+    radius_kn: f64,
+}
+
+fn rose_plot(ui: &mut Ui, c: Curves) {
+    super::plots::fixed_view(Plot::new("capability_rose"))
+        .height(240.0)
+        .data_aspect(1.0)
+        .show_axes([true, true])
+        .legend(egui_plot::Legend::default().position(egui_plot::Corner::LeftBottom))
+        .show(ui, |p| {
+            let hull = outline(c.radius_kn * 0.12);
+            p.polygon(
+                Polygon::new("vessel", PlotPoints::from(hull))
+                    .fill_color(GREY.gamma_multiply(0.3))
+                    .stroke((1.0, GREY)),
+            );
+            p.line(Line::new("intact", PlotPoints::from(c.intact)).color(BLUE).width(1.8));
+            p.line(
+                Line::new("worst single failure", PlotPoints::from(c.worst))
+                    .color(ORANGE)
+                    .style(LineStyle::dashed_loose()),
+            );
+            if let Some(now) = c.now {
+                p.line(Line::new("with the failures now", PlotPoints::from(now)).color(GOLD).width(2.2));
+            }
+            if let Some(dynamic) = c.dynamic {
+                let theta = directions(dynamic.len());
+                let held: Vec<[f64; 2]> =
+                    theta.iter().zip(&dynamic).filter_map(|(t, v)| v.map(|v| at(*t, v))).collect();
+                let complete = dynamic.iter().all(Option::is_some);
+                let mut closed = held.clone();
+                if complete && let Some(first) = held.first() {
+                    closed.push(*first);
+                }
+                p.line(
+                    Line::new("dynamic (closed loop in this sea)", PlotPoints::from(closed))
+                        .color(GREEN)
+                        .width(2.0),
+                );
+                p.points(Points::new("", PlotPoints::from(held)).color(GREEN).radius(3.0));
+            }
+            let load = c.d0[0].hypot(c.d0[1]);
+            if load > 0.0 {
+                let tip = at(c.d0[1].atan2(c.d0[0]).to_degrees(), load);
+                p.line(
+                    Line::new(
+                        format!("load d0 now ({:.0} kN)", load / 1e3),
+                        PlotPoints::from(vec![[0.0, 0.0], tip]),
+                    )
+                    .color(super::controls::ERROR_RED)
+                    .width(2.5),
+                );
+            }
+        });
+}
+
+/// The point of a force `value_n` \[N\] in direction θ \[deg\] on the rose's axes \[kN\]: bow (x,
+/// ahead) up, starboard (y) to the right.
+fn at(theta_deg: f64, value_n: f64) -> [f64; 2] {
+    let (s, c) = theta_deg.to_radians().sin_cos();
+    [value_n / 1e3 * s, value_n / 1e3 * c]
+}
+
+/// A rose of [`DIRECTIONS`] values as a closed curve.
+fn polar(values_n: &[f64]) -> Vec<[f64; 2]> {
+    let theta = directions(values_n.len());
+    theta
+        .iter()
+        .chain(theta.first())
+        .zip(values_n.iter().chain(values_n.first()))
+        .map(|(t, v)| at(*t, *v))
+        .collect()
+}
+
+/// A hull outline of half-length `half_kn` on the rose's axes: bow up.
+fn outline(half_kn: f64) -> Vec<[f64; 2]> {
+    let beam = 0.22 * half_kn;
+    [(1.0, 0.0), (0.55, 1.0), (-1.0, 1.0), (-1.0, -1.0), (0.55, -1.0)]
+        .iter()
+        .map(|(x, y)| [y * beam, x * half_kn])
+        .collect()
+}
