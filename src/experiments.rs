@@ -52,7 +52,7 @@ pub const EXPERIMENTS: [Experiment; 10] = [
         id: "load-bias",
         title: "A constant load pulls ω̂ down",
         link: "preset=paper1&load.d0=100000,50000,0&t=380&speed=10",
-        first: "Watch the ω plot: ω^ (purple) stays far below the true ω (grey).",
+        first: "Watch the ω plot: ω̂ (purple) stays far below the true ω (grey).",
         plot: "plot_frequency",
         watch: "The same load under the paper's dynamical corrector: watch the frequency plot and the thrust. \
                 The load leaves a constant part in ỹ, the delay regression reads it as a slow wave, ω̂ settles \
@@ -77,18 +77,18 @@ pub const EXPERIMENTS: [Experiment; 10] = [
         id: "sea-change",
         title: "The sea changes: the estimator follows",
         link: "preset=paper2&wave.noise=0&t=280&speed=10",
-        first: "Watch the ω plot at t = 300 s: the true ω steps down and ω^ follows it.",
+        first: "Watch the ω plot at t = 300 s: the true ω steps down and ω̂ follows it.",
         plot: "plot_frequency",
         watch: "At 300 s the wave frequency drops from 0.455 to 0.3 rad/s. Watch the frequency plot: the estimate \
                 ω̂ (37)–(51) moves to the new ω within a few periods and the corrector is re-tuned with it \
                 (ω_tuned), so the burst of wave-frequency thrust after the change dies out again.",
-        question: "How many wave periods does ω^ need to find the new sea?",
+        question: "How many wave periods does ω̂ need to find the new sea?",
     },
     Experiment {
         id: "noise-bias",
         title: "Noise biases the frequency estimate",
         link: "preset=paper2&wave.noise=0.5&speed=100",
-        first: "Watch the ω plot: ω^ settles above the true ω of 0.3 rad/s.",
+        first: "Watch the ω plot: ω̂ settles above the true ω of 0.3 rad/s.",
         plot: "plot_frequency",
         watch: "With 50 % measurement noise the gradient estimator settles above the true frequency (about \
                 0.37 instead of 0.3 rad/s after 300 s): the noise adds power at high frequencies to the residual \
@@ -99,7 +99,7 @@ pub const EXPERIMENTS: [Experiment; 10] = [
         id: "band-pass",
         title: "The band-pass cure",
         link: "preset=paper2&wave.noise=0.5&estimator.prefilter=true&speed=100",
-        first: "Watch the ω plot: with the filter ω^ settles on the true ω.",
+        first: "Watch the ω plot: with the filter ω̂ settles on the true ω.",
         plot: "plot_frequency",
         watch: "The same noisy sea, with the band-pass pre-filter on ỹ turned on: it keeps the wave band and \
                 drops most of the noise. Now ω̂ settles within 1 % of 0.3 rad/s, and the wave-frequency thrust is \

@@ -74,12 +74,12 @@ impl Hint {
         match self {
             Hint::ConstantPartInResidual { ratio } => format!(
                 "ỹ has a constant part ({ratio:.1}× its oscillation): a constant load seen through the \
-                 observer. The delay regression reads it as a slow wave and pulls ω^ down, so the notch \
+                 observer. The delay regression reads it as a slow wave and pulls ω̂ down, so the notch \
                  misses the sea. Turn on the washout in the frequency estimator to remove it."
             ),
             Hint::NotchMisplaced { omega_hat_rad_s, omega_rad_s } => format!(
-                "ω^ = {omega_hat_rad_s:.3} rad/s is far from the sea's ω = {omega_rad_s:.3} rad/s: the notch \
-                 is misplaced and the wave part of τ gets through. Watch ω^ in the frequency plot."
+                "ω̂ = {omega_hat_rad_s:.3} rad/s is far from the sea's ω = {omega_rad_s:.3} rad/s: the notch \
+                 is misplaced and the wave part of τ gets through. Watch ω̂ in the frequency plot."
             ),
             Hint::FixedNotchOff { notch_rad_s, omega_rad_s } => format!(
                 "The fixed notch is at {notch_rad_s:.3} rad/s but the sea is at {omega_rad_s:.3} rad/s: \
@@ -98,7 +98,7 @@ fn mode_text(mode: CorrectorMode) -> &'static str {
              oscillates at ω and the wave part of τ is large."
         }
         CorrectorMode::Dynamical => {
-            "Dynamical corrector: tuned to ω^ ≈ ω by (27)–(33), its notch sits on the wave. What is left \
+            "Dynamical corrector: tuned to ω̂ ≈ ω by (27)–(33), its notch sits on the wave. What is left \
              of the wave part of τ is in the table above."
         }
         CorrectorMode::Off => {

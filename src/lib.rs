@@ -39,6 +39,7 @@ pub mod compare;
 pub mod experiments;
 pub mod export;
 pub mod hints;
+pub mod json_value;
 pub mod link;
 pub mod session;
 /// The simulation core, the crate `dp-lab-core` (crates/dp-lab-core): no GUI, IO or clock.

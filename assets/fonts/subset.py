@@ -75,6 +75,41 @@ def derivative(font):
             rec.string = rec.toUnicode() + "-derivative-DPLab"
 
 
+def add_combining_circumflex(font):
+    """Gives Ubuntu Light the combining circumflex U+0302 (ω̂, the estimate's hat), which neither
+    original font has: the outline of its spacing circumflex ˆ (U+02C6) as a glyph of zero advance,
+    moved left to sit centred over a lowercase letter as wide as ω. The font has GPOS (kerning) but
+    no mark positioning, so the shaper places a mark by its own outline and advance only; the
+    glyph is also classed a mark in GDEF, where the font has glyph classes."""
+    from fontTools.pens.recordingPen import DecomposingRecordingPen
+    from fontTools.pens.transformPen import TransformPen
+    from fontTools.pens.ttGlyphPen import TTGlyphPen
+    cmap = font.getBestCmap()
+    glyphs = font.getGlyphSet()
+    spacing, omega = cmap[0x02C6], cmap[0x03C9]
+    glyf = font["glyf"]
+    bounds = glyf[spacing]
+    bounds.recalcBounds(glyf)
+    omega_advance = font["hmtx"][omega][0]
+    dx = -omega_advance / 2 - (bounds.xMin + bounds.xMax) / 2
+    recording = DecomposingRecordingPen(glyphs)
+    glyphs[spacing].draw(recording)
+    pen = TTGlyphPen(None)
+    recording.replay(TransformPen(pen, (1, 0, 0, 1, round(dx), 0)))
+    name = "uni0302"
+    glyph = pen.glyph()
+    glyf[name] = glyph
+    glyph.recalcBounds(glyf)
+    font["hmtx"][name] = (0, glyph.xMin)
+    font.setGlyphOrder(font.getGlyphOrder() + [name])
+    for table in font["cmap"].tables:
+        if table.isUnicode():
+            table.cmap[0x0302] = name
+    gdef = font["GDEF"].table if "GDEF" in font else None
+    if gdef is not None and gdef.GlyphClassDef is not None:
+        gdef.GlyphClassDef.classDefs[name] = 3
+
+
 def main():
     crates = sys.argv[1:] or glob.glob(
         os.path.expanduser("~/.cargo/registry/src/*/epaint_default_fonts-0.37.0/fonts"))
@@ -97,6 +132,8 @@ def main():
         # font's own programs (egui hints by default, HintingOptions' Engine::AutoFallback).
         options.hinting = False
         font = subset.load_font(os.path.join(crates[0], name + ".ttf"), options)
+        if name == "Ubuntu-Light":
+            add_combining_circumflex(font)
         sub = subset.Subsetter(options)
         if name == "Ubuntu-Light":
             sub.populate(unicodes=blocks)

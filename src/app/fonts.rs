@@ -35,9 +35,9 @@ pub fn install(ctx: &egui::Context) {
 }
 
 /// Characters of the core's and the experiments' text (shared with the CLI, whose terminal draws
-/// them) that no font of the app has, and what the screen shows instead: the combining circumflex
-/// of ω̂ (spec notation; the GUI writes ω^) and the superscript T of Tᵀ.
-pub const REPLACED: [(char, &str); 2] = [('\u{0302}', "^"), ('\u{1D40}', "^T")];
+/// them) that no font of the app has, and what the screen shows instead: the superscript T of Tᵀ.
+/// (The combining circumflex of ω̂ is drawn: `assets/fonts/subset.py` gives Ubuntu Light one.)
+pub const REPLACED: [(char, &str); 1] = [('\u{1D40}', "^T")];
 
 /// `text` as the app draws it: the characters of [`REPLACED`] replaced (no box for them).
 pub fn on_screen(text: &str) -> Cow<'_, str> {
@@ -60,8 +60,7 @@ mod tests {
 
     #[test]
     fn on_screen_spells_the_missing_marks_out() {
-        assert_eq!(on_screen("ω\u{0302} follows ω"), "ω^ follows ω");
+        assert!(matches!(on_screen("ω\u{0302} follows ω"), Cow::Borrowed(_)), "ω̂ is drawn as it is");
         assert_eq!(on_screen("cond(T W⁻¹ T\u{1D40})"), "cond(T W⁻¹ T^T)");
-        assert!(matches!(on_screen("ω^ = 0.3"), Cow::Borrowed(_)));
     }
 }

@@ -187,7 +187,7 @@ impl DpLabApp {
 fn central_tabs_ui(ui: &mut Ui, response: &mut bool) {
     ui.horizontal(|ui| {
         ui.selectable_value(response, false, RichText::new("Time plots").strong())
-            .on_hover_text("τ, position, heading and ω^ against time.")
+            .on_hover_text("τ, position, heading and ω̂ against time.")
             .accessible_name("time plots tab");
         ui.selectable_value(response, true, RichText::new("Frequency response G(jω) and spectra").strong())
             .on_hover_text(

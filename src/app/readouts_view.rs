@@ -63,8 +63,8 @@ impl View for ReadoutsView {
             ui.label("corrector").on_hover_text("The corrector mode of the last step.");
             ui.label(last.mode.name());
             ui.end_row();
-            ui.label("wave ω / ω^ / tuned").on_hover_text(
-                "The true wave frequency, the estimate ω^ and the frequency the corrector is tuned to \
+            ui.label("wave ω / ω̂ / tuned").on_hover_text(
+                "The true wave frequency, the estimate ω̂ and the frequency the corrector is tuned to \
                  [rad/s].",
             );
             ui.label(format!(
@@ -95,7 +95,7 @@ fn wave_rows(ui: &mut Ui, sim: &crate::sim::Simulation, fit_window_s: f64) {
     ui.label("wave part of τ").on_hover_text(format!(
         "Amplitude of the thrust at the wave frequency, fitted over the last {FIT_PERIODS} wave \
          periods ({fit_window_s:.0} s) with no event inside them. The astatic corrector passes \
-         the wave to the thrusters; the dynamical one, tuned to ω^ ≈ ω, removes it (the \
+         the wave to the thrusters; the dynamical one, tuned to ω̂ ≈ ω, removes it (the \
          paper's claim)."
     ));
     match wave {
@@ -124,7 +124,7 @@ fn wave_rows(ui: &mut Ui, sim: &crate::sim::Simulation, fit_window_s: f64) {
         "Standard deviation of the thrust about its mean and trend over the same \
          {fit_window_s:.0} s: all the thrust variation, whatever its frequency. In the \
          paper's regular sea it is the wave amplitude above over √2; in an irregular \
-         (JONSWAP) sea it is the honest measure, because a notch at ω^ removes one \
+         (JONSWAP) sea it is the honest measure, because a notch at ω̂ removes one \
          frequency, not the whole band."
     ));
     match sim.wave_band(FIT_PERIODS) {

@@ -191,8 +191,7 @@ pub fn scenario_from_saved(text: &str) -> Result<ScenarioConfig, ConfigError> {
     if !text.trim_start().starts_with('{') {
         return ScenarioConfig::from_toml(text);
     }
-    let value: serde_json::Value =
-        serde_json::from_str(text).map_err(|e| ConfigError::Parse(format!("saved as JSON: {e}")))?;
+    let value = crate::json_value::parse(text).map_err(|e| ConfigError::Parse(format!("saved as JSON: {e}")))?;
     let toml = toml::to_string(&value).map_err(|e| ConfigError::Parse(format!("saved as JSON: {e}")))?;
     ScenarioConfig::from_toml(&toml)
 }
@@ -200,12 +199,13 @@ pub fn scenario_from_saved(text: &str) -> Result<ScenarioConfig, ConfigError> {
 /// Reads a value saved by [`store`]: JSON text in the app's storage (the browser's local storage,
 /// natively eframe's file). `None` if there is none or it does not parse (then the defaults hold).
 ///
-/// JSON rather than eframe's RON (`eframe::get_value`): serde_json is in the page anyway (the
-/// state report of `window.dpLab`), and eframe's `persistence` feature, which brings RON and the
+/// JSON rather than eframe's RON (`eframe::get_value`): serde_json's writer is in the page anyway
+/// (the state report of `window.dpLab`), the page reads JSON with the browser's parser
+/// ([`crate::json_value`]), and eframe's `persistence` feature, which brings RON and the
 /// serialisation of egui's own memory, is off on the web (about 0.4 MB of code).
 pub fn load<T: serde::de::DeserializeOwned>(storage: &dyn eframe::Storage, key: &str) -> Option<T> {
     let text = storage.get_string(key)?;
-    match serde_json::from_str(&text) {
+    match crate::json_value::from_str(&text) {
         Ok(value) => Some(value),
         Err(e) => {
             log::warn!("the saved {key} does not parse ({e}); using the defaults");

@@ -90,7 +90,7 @@ fn the_frequency_control_changes_omega_in_the_core() {
 fn the_estimator_panel_says_when_the_sea_is_beyond_what_it_can_follow() {
     let mut h = paper1();
     steps(&mut h, 2);
-    assert!(h.query_by_label_contains("below π/h = 0.785 rad/s: ω^ can follow it").is_some());
+    assert!(h.query_by_label_contains("below π/h = 0.785 rad/s: ω̂ can follow it").is_some());
     // 0.9 rad/s is above π/h (h = 4 s): the estimator sees 2π/h − 0.9 = 0.671 rad/s.
     h.get_by_label("Wave frequency ω").set_value_accesskit(0.9);
     steps(&mut h, 2);
@@ -98,12 +98,12 @@ fn the_estimator_panel_says_when_the_sea_is_beyond_what_it_can_follow() {
     assert!(h.query_by_label_contains("it looks like 0.671 rad/s (aliasing)").is_some());
     h.get_by_label("Wave frequency ω").set_value_accesskit(0.75);
     steps(&mut h, 2);
-    assert!(h.query_by_label_contains("is above ω_hi: ω^ stops at 0.700 rad/s").is_some());
+    assert!(h.query_by_label_contains("is above ω_hi: ω̂ stops at 0.700 rad/s").is_some());
     // A shorter delay lifts π/h above the sea: followed again, and the estimate gets there.
     h.get_by_label("Estimator upper bound").set_value_accesskit(0.9);
     h.get_by_label("Estimator delay h").set_value_accesskit(2.0);
     steps(&mut h, 2);
-    assert!(h.query_by_label_contains("below π/h = 1.571 rad/s: ω^ can follow it").is_some());
+    assert!(h.query_by_label_contains("below π/h = 1.571 rad/s: ω̂ can follow it").is_some());
     // In a JONSWAP sea the line speaks of the peak, which ω^ does not converge to.
     h.get_by_label("Wave frequency ω").set_value_accesskit(0.455);
     h.get_by_label("JONSWAP sea").click();

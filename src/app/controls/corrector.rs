@@ -36,7 +36,7 @@ pub(super) fn corrector_ui(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits)
             });
         });
         let tip = "Frequency of the fixed notch: the dynamical corrector is tuned once, by (27)–(33), \
-                   to this ω instead of following ω^. Used in the 'Fixed notch' mode.";
+                   to this ω instead of following ω̂. Used in the 'Fixed notch' mode.";
         row(ui, edits, Key::FixedOmega, "Notch ω_f", tip, |ui, edits| {
             ui.add_enabled_ui(current == ModeSetting::Fixed, |ui| {
                 let fixed = sim.config().corrector.fixed_omega;
@@ -68,8 +68,8 @@ pub(super) const MODE_CHOICES: [(ModeSetting, &str, &str); 6] = [
     (
         ModeSetting::Dynamical,
         "Dynamical",
-        "Dynamical corrector (7)–(8), re-tuned from the online estimate ω^ (37)–(51) by (27)–(33): \
-         rejects the constant load and cancels the wave-frequency thrust at ω^.",
+        "Dynamical corrector (7)–(8), re-tuned from the online estimate ω̂ (37)–(51) by (27)–(33): \
+         rejects the constant load and cancels the wave-frequency thrust at ω̂.",
     ),
     (
         ModeSetting::Off,

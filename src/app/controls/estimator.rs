@@ -9,7 +9,7 @@ use crate::sim::{Edit, Key, Simulation};
 
 pub(super) fn estimator_ui(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits) {
     ui.label(
-        RichText::new("Online ω^ from the delayed residual ỹ(t), ỹ(t−h), ỹ(t−2h) (37)–(51).").weak().small(),
+        RichText::new("Online ω̂ from the delayed residual ỹ(t), ỹ(t−h), ỹ(t−2h) (37)–(51).").weak().small(),
     );
     let e = sim.config().estimator.clone();
     egui::Grid::new("estimator_grid").num_columns(2).spacing([8.0, 6.0]).show(ui, |ui| {
@@ -17,10 +17,10 @@ pub(super) fn estimator_ui(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits)
         switch_rows(ui, sim, edits, &e);
     });
     ui.horizontal(|ui| {
-        ui.label(format!("ω^ = {:.4} rad/s", sim.omega_hat()));
+        ui.label(format!("ω̂ = {:.4} rad/s", sim.omega_hat()));
         if ui
-            .button("Reset ω^")
-            .on_hover_text("Restart the estimator at its initial value ω^(0), to watch it converge again.")
+            .button("Reset ω̂")
+            .on_hover_text("Restart the estimator at its initial value ω̂(0), to watch it converge again.")
             .accessible_name("Reset estimate")
             .clicked()
         {
@@ -30,7 +30,7 @@ pub(super) fn estimator_ui(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits)
     sight_ui(ui, sim);
 }
 
-/// The gain, the delay and the bounds of ω^.
+/// The gain, the delay and the bounds of ω̂.
 fn number_rows(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits, e: &EstimatorConfig) {
     // (label, key, edit, value, drag speed, unit, accessible name, tooltip)
     let rows = [
@@ -63,7 +63,7 @@ fn number_rows(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits, e: &Estimat
             0.005,
             " rad/s",
             "Estimator lower bound",
-            "Lower bound ω_lo of the projection of ω^ [rad/s] (51).",
+            "Lower bound ω_lo of the projection of ω̂ [rad/s] (51).",
         ),
         (
             "Upper bound ω_hi",
@@ -73,7 +73,7 @@ fn number_rows(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits, e: &Estimat
             0.005,
             " rad/s",
             "Estimator upper bound",
-            "Upper bound ω_hi of the projection of ω^ [rad/s] (51); ω_hi·h must stay below π.",
+            "Upper bound ω_hi of the projection of ω̂ [rad/s] (51); ω_hi·h must stay below π.",
         ),
     ];
     for (label, key, make, value, speed, unit, name, tip) in rows {
@@ -99,7 +99,7 @@ fn switch_rows(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits, e: &Estimat
         );
     });
 
-    let tip = "Band-pass the residual ỹ around ω^ before estimating: rejects the measurement noise \
+    let tip = "Band-pass the residual ỹ around ω̂ before estimating: rejects the measurement noise \
                and the slow position error, at the price of a little lag.";
     row(ui, edits, Key::EstimatorPrefilter, "Prefilter", tip, |ui, edits| {
         keyed_bool(
@@ -122,11 +122,11 @@ fn switch_rows(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits, e: &Estimat
 /// aliased (a sea above π/h looks slower to a regression that samples ỹ every h).
 fn sight_ui(ui: &mut Ui, sim: &Simulation) {
     let omega = sim.config().omega_at(sim.time());
-    // In a JONSWAP sea ω is the spectrum's peak, and ω^ settles near the energy's centre instead.
+    // In a JONSWAP sea ω is the spectrum's peak, and ω̂ settles near the energy's centre instead.
     let (sea, followed) = if sim.config().irregular_sea().is_some() {
-        ("The peak ω_p", "ω^ settles near the centre of the sea's energy, a little above ω_p")
+        ("The peak ω_p", "ω̂ settles near the centre of the sea's energy, a little above ω_p")
     } else {
-        ("ω", "ω^ can follow it")
+        ("ω", "ω̂ can follow it")
     };
     let text = match sim.estimator().settings().sees(omega) {
         Sight::Followed { nyquist_rad_s } => {
@@ -141,16 +141,16 @@ fn sight_ui(ui: &mut Ui, sim: &Simulation) {
             return;
         }
         Sight::BelowBound { bound_rad_s } => format!(
-            "{sea} = {omega:.3} rad/s is below ω_lo: ω^ stops at {bound_rad_s:.3} rad/s (51), where the \
+            "{sea} = {omega:.3} rad/s is below ω_lo: ω̂ stops at {bound_rad_s:.3} rad/s (51), where the \
              dynamical corrector is then tuned."
         ),
         Sight::AboveBound { bound_rad_s } => format!(
-            "{sea} = {omega:.3} rad/s is above ω_hi: ω^ stops at {bound_rad_s:.3} rad/s (51), where the \
+            "{sea} = {omega:.3} rad/s is above ω_hi: ω̂ stops at {bound_rad_s:.3} rad/s (51), where the \
              dynamical corrector is then tuned."
         ),
         Sight::Aliased { nyquist_rad_s, apparent_rad_s, settles_rad_s } => format!(
             "{sea} = {omega:.3} rad/s is above π/h = {nyquist_rad_s:.3} rad/s: sampled every h it looks like \
-             {apparent_rad_s:.3} rad/s (aliasing); ω^ goes to {settles_rad_s:.3} rad/s, where the dynamical \
+             {apparent_rad_s:.3} rad/s (aliasing); ω̂ goes to {settles_rad_s:.3} rad/s, where the dynamical \
              corrector is then tuned. A shorter delay h raises π/h."
         ),
     };
@@ -159,5 +159,5 @@ fn sight_ui(ui: &mut Ui, sim: &Simulation) {
 
 const SIGHT_TIP: &str = "The regression (37)–(48) sees the wave only through ỹ at t, t−h and t−2h, that is through \
                          cos(ωh): every ω above π/h has the cos(ωh) of a frequency below it, and the projection \
-                         (51) keeps ω^ inside [ω_lo, ω_hi]. A corrector tuned to a wrong ω^ lets the wave \
+                         (51) keeps ω̂ inside [ω_lo, ω_hi]. A corrector tuned to a wrong ω̂ lets the wave \
                          through to the thrusters.";

@@ -61,7 +61,7 @@ const SWITCH_NOTE_PERIODS: f64 = 6.0;
 fn spectrum_row(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits, irregular: bool) {
     let tip = "Regular: the paper's single sinusoid (57). JONSWAP: a real, irregular sea whose \
                energy spreads around the peak ω (the spectrum of the North Sea measurements), \
-               made of many sinusoids with random phases. A notch at ω^ removes one frequency, \
+               made of many sinusoids with random phases. A notch at ω̂ removes one frequency, \
                not a band: watch how much wave thrust is left.";
     row(ui, edits, Key::WaveSpectrum, "Sea", tip, |ui, edits| {
         keyed_bool(
@@ -124,7 +124,7 @@ fn jonswap_rows(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits) {
 fn omega_row(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits, irregular: bool) {
     let tip = "Wave frequency ω of the sinusoidal sea disturbance (57); in a JONSWAP sea, its \
                peak frequency ω_p. The dynamical corrector must be tuned to it; the estimator \
-               (37)–(51) tracks it online as ω^. Editing replaces the frequency schedule: from \
+               (37)–(51) tracks it online as ω̂. Editing replaces the frequency schedule: from \
                now on the sea has this single ω.";
     let label = if irregular { "Peak ω_p" } else { "Frequency ω" };
     row(ui, edits, Key::WaveOmega, label, tip, |ui, edits| {
@@ -179,7 +179,7 @@ fn amplitude_and_noise_rows(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits
     });
 
     let tip = "Measurement noise (59): uniform in ±noise·A_i on each axis, held for 0.1 s. The \
-               paper's second experiment uses 20 %. Noise makes ω^ jitter; the band-pass \
+               paper's second experiment uses 20 %. Noise makes ω̂ jitter; the band-pass \
                prefilter of the estimator helps.";
     row(ui, edits, Key::WaveNoise, "Noise", tip, |ui, edits| {
         let noise = sim.config().wave.noise * 100.0;

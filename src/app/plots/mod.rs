@@ -134,11 +134,11 @@ const PLOTS: [PlotSpec; 5] = [
         unit: "rad/s",
         min_span: 0.2,
         series: &[
-            // Tuned first and dashed: with re-tuning at every step it lies under ω^. The true ω's
+            // Tuned first and dashed: with re-tuning at every step it lies under ω̂. The true ω's
             // name follows the sea (`legend_name`).
             target("ω tuned", OMEGA_TUNED, GOLD),
             target("ω true", OMEGA, GREY),
-            line("ω^ estimate", OMEGA_HAT, PURPLE),
+            line("ω̂ estimate", OMEGA_HAT, PURPLE),
         ],
     },
 ];
@@ -192,7 +192,7 @@ pub fn markers<'a>(events: impl Iterator<Item = &'a Event>, lo: f64, hi: f64) ->
             EventKind::TuningFailed => {
                 ("tuning failed", "tuning failed; the last good tuning is kept".to_string(), RED)
             }
-            EventKind::EstimatorReset => ("ω^ reset", "estimator reset".to_string(), PURPLE),
+            EventKind::EstimatorReset => ("ω̂ reset", "estimator reset".to_string(), PURPLE),
             EventKind::Thruster(t) => ("thruster", t.describe(), RED),
         };
         out.push(Marker { t: e.t, group, text, color });
@@ -310,7 +310,7 @@ fn window_row_ui(ui: &mut Ui, lab: &mut Lab<'_>) {
         ui.separator();
         ui.checkbox(&mut lab.ui.panels.markers, "event markers")
             .on_hover_text("Vertical lines at mode switches, changes of ω, set-points and edits.");
-        ui.checkbox(&mut lab.ui.panels.frequency_plot, "ω^ plot")
+        ui.checkbox(&mut lab.ui.panels.frequency_plot, "ω̂ plot")
             .on_hover_text("Show the frequency estimate plot.")
             .accessible_name("frequency plot");
     });

@@ -67,11 +67,11 @@ impl MarkerLines {
             MarkerLine {
                 rad_s: m.hat_rad_s,
                 text: format!(
-                    "ω^ = {:.4} rad/s: the online estimate (37)–(51) the tuning follows",
+                    "ω̂ = {:.4} rad/s: the online estimate (37)–(51) the tuning follows",
                     m.hat_rad_s
                 ),
                 color: PURPLE,
-                name: "ω^ estimate",
+                name: "ω̂ estimate",
             },
             MarkerLine {
                 rad_s: m.tuned_rad_s,
@@ -248,7 +248,7 @@ pub(super) fn bode_ui(
                 Text::new(
                     "notch",
                     at,
-                    RichText::new(format!(" notch at {tuned:.3} rad/s (follows ω^)")).small(),
+                    RichText::new(format!(" notch at {tuned:.3} rad/s (follows ω̂)")).small(),
                 )
                 .anchor(egui::Align2::LEFT_CENTER)
                 .color(GOLD),
