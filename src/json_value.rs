@@ -56,7 +56,11 @@ fn from_js(v: &wasm_bindgen::JsValue, depth: usize) -> Result<toml::Value, Strin
         return Ok(toml::Value::String(s));
     }
     if let Some(items) = v.dyn_ref::<js_sys::Array>() {
-        return items.iter().map(|i| from_js(&i, depth + 1)).collect::<Result<_, _>>().map(toml::Value::Array);
+        return items
+            .iter()
+            .map(|i| from_js(&i, depth + 1))
+            .collect::<Result<_, _>>()
+            .map(toml::Value::Array);
     }
     if v.is_null() || !v.is_object() {
         return Err("null or a value JSON does not have".into());
@@ -112,7 +116,8 @@ mod tests {
 
     #[test]
     fn numbers_nulls_and_nesting_read_by_the_rules() {
-        let v = parse(r#"{"a": 3, "b": 2.5, "c": null, "d": [true, "x", 1e300], "e": {"f": -0}}"#).expect("JSON");
+        let v =
+            parse(r#"{"a": 3, "b": 2.5, "c": null, "d": [true, "x", 1e300], "e": {"f": -0}}"#).expect("JSON");
         let t = v.as_table().expect("a table");
         assert_eq!(t.get("a"), Some(&toml::Value::Integer(3)));
         assert_eq!(t.get("b"), Some(&toml::Value::Float(2.5)));

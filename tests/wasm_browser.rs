@@ -259,15 +259,19 @@ fn keys_memory_and_restart() {
 /// (`src/json_value.rs`).
 #[wasm_bindgen_test]
 fn saved_json_reads_through_the_browsers_parser_by_the_native_rules() {
-    let v = dp_lab::json_value::parse(r#"{"a": 3, "b": 2.5, "c": null, "d": [true, "x", 1e300], "e": {"f": 0.1}}"#)
-        .expect("JSON");
+    let v = dp_lab::json_value::parse(
+        r#"{"a": 3, "b": 2.5, "c": null, "d": [true, "x", 1e300], "e": {"f": 0.1}}"#,
+    )
+    .expect("JSON");
     let t = v.as_table().expect("a table");
     assert_eq!(t.get("a"), Some(&toml::Value::Integer(3)));
     assert_eq!(t.get("b"), Some(&toml::Value::Float(2.5)));
     assert!(t.get("c").is_none(), "a null member is left out");
     assert_eq!(t["d"][2], toml::Value::Float(1e300));
     assert_eq!(t["e"]["f"], toml::Value::Float(0.1), "read exactly");
-    for bad in ["[null]", "{", "null", "[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]"] {
+    for bad in
+        ["[null]", "{", "null", "[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]"]
+    {
         assert!(dp_lab::json_value::parse(bad).is_err(), "{bad}");
     }
 }

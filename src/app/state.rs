@@ -191,7 +191,8 @@ pub fn scenario_from_saved(text: &str) -> Result<ScenarioConfig, ConfigError> {
     if !text.trim_start().starts_with('{') {
         return ScenarioConfig::from_toml(text);
     }
-    let value = crate::json_value::parse(text).map_err(|e| ConfigError::Parse(format!("saved as JSON: {e}")))?;
+    let value =
+        crate::json_value::parse(text).map_err(|e| ConfigError::Parse(format!("saved as JSON: {e}")))?;
     let toml = toml::to_string(&value).map_err(|e| ConfigError::Parse(format!("saved as JSON: {e}")))?;
     ScenarioConfig::from_toml(&toml)
 }

@@ -149,3 +149,28 @@ fn the_replaced_characters_are_really_missing_and_the_rest_are_kept() {
         assert!(fonts.has_glyph(&prop, c), "{c:?} is missing");
     }
 }
+
+#[test]
+fn the_hat_of_omega_is_a_mark_drawn_over_it() {
+    let mut fonts = Fonts::new(TextOptions::default(), fonts::definitions());
+    let prop = FontId::proportional(14.0);
+    assert!(fonts.has_glyph(&prop, '\u{0302}'), "Ubuntu Light has the combining circumflex");
+    let mut view = fonts.with_pixels_per_point(1.0);
+    let mut galley = |text: &str| view.layout_no_wrap(text.to_owned(), prop.clone(), egui::Color32::WHITE);
+    let (plain, hatted) = (galley("ω = 1"), galley("ω\u{0302} = 1"));
+    // No advance of its own: the text is as wide as without it, and the hat lies over the ω.
+    assert!((hatted.size().x - plain.size().x).abs() < 0.5, "{} vs {}", hatted.size().x, plain.size().x);
+    let glyphs = &hatted.rows[0].glyphs;
+    // One glyph more than without the hat (egui names a mark glyph by its cluster's first
+    // character, the ω).
+    assert_eq!(glyphs.len(), plain.rows[0].glyphs.len() + 1);
+    // Where each glyph's picture is drawn: its position plus its bitmap's offset and size.
+    let ink = |g: &egui::epaint::text::Glyph| {
+        let left = g.pos.x + g.uv_rect.offset.x;
+        (left, left + g.uv_rect.size.x)
+    };
+    let ((o0, o1), (h0, h1)) = (ink(&glyphs[0]), ink(&glyphs[1]));
+    let (omega_mid, hat_mid) = ((o0 + o1) / 2.0, (h0 + h1) / 2.0);
+    assert!(h1 > h0, "the hat has ink");
+    assert!((hat_mid - omega_mid).abs() < 0.2 * (o1 - o0), "centred over the ω: {h0}..{h1} over {o0}..{o1}");
+}
