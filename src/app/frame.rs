@@ -31,10 +31,24 @@ impl DpLabApp {
         #[cfg(target_arch = "wasm32")]
         let _frame = crate::web_api::frame_begin();
 
-        self.follow_zoom(ui.ctx(), session);
+        match self.share.png_zoom(session.zoom()) {
+            // A PNG export draws the plots alone, larger (super::share::PNG_ZOOM); the session's
+            // zoom is left as it is and comes back after it.
+            Some(zoom) => {
+                if ui.ctx().zoom_factor() != zoom {
+                    ui.ctx().set_zoom_factor(zoom);
+                }
+                self.applied_zoom = zoom;
+            }
+            None => self.follow_zoom(ui.ctx(), session),
+        }
         let (steps, advance_s) = self.logic(ui, session);
         let layout = self.layout_of(ui.ctx());
-        self.panels_ui(ui, session, layout);
+        if self.share.png_pending().is_some() {
+            self.png_ui(ui, session);
+        } else {
+            self.panels_ui(ui, session, layout);
+        }
 
         if session.running() {
             ui.ctx().request_repaint();
@@ -102,6 +116,25 @@ impl DpLabApp {
         layout
     }
 
+    /// What a PNG export pictures, alone in the window: its caption, then the plots (or the
+    /// frequency response, if that is the tab shown).
+    fn png_ui(&mut self, ui: &mut Ui, session: &mut Session) {
+        let mut lab = Lab { session, ui: &mut self.ui_state, edits: &mut self.edits };
+        let (share, plots, response) = (&mut self.share, &mut self.plots, &mut self.response);
+        egui::CentralPanel::default().show(ui, |ui| {
+            share.plots_rect = Some(ui.max_rect());
+            report(|r| r.plots = xywh(ui.max_rect()));
+            if let Some(caption) = share.png_pending() {
+                ui.label(RichText::new(caption).small().strong());
+            }
+            if lab.ui.panels.response {
+                response.ui(ui, &mut lab);
+            } else {
+                plots.ui(ui, &mut lab);
+            }
+        });
+    }
+
     /// The panels: toolbar and status on top, help at the bottom, the controls and the views at
     /// the sides (or in the drawer), the frequency response below the plots, the plots between.
     fn panels_ui(&mut self, ui: &mut Ui, session: &mut Session, layout: Layout) {
@@ -137,7 +170,6 @@ impl DpLabApp {
         } else if wide && show_side {
             side_ui(ui, views, &mut lab);
         }
-        let share = &mut self.share;
         let plots = &mut self.plots;
         let response = &mut self.response;
         egui::CentralPanel::default().show(ui, |ui| {
@@ -147,12 +179,7 @@ impl DpLabApp {
                 central_tabs_ui(ui, &mut lab.ui.panels.response);
             }
             super::guide::guide_ui(ui, lab.session, lab.edits, lab.ui);
-            // The PNG export is cut to this rectangle, captioned while it waits.
-            share.plots_rect = Some(ui.max_rect());
             report(|r| r.plots = xywh(ui.max_rect()));
-            if let Some(caption) = share.png_pending() {
-                ui.label(RichText::new(caption).small().strong());
-            }
             if wide && lab.ui.panels.response {
                 response.ui(ui, &mut lab);
             } else {

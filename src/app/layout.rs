@@ -106,7 +106,7 @@ pub fn drawer_ui(
             }
         });
         ui.separator();
-        egui::ScrollArea::vertical().auto_shrink([false, false]).show(ui, |ui| match tab.checked_sub(1) {
+        finger_scrolled(ui, "drawer_scroll", |ui| match tab.checked_sub(1) {
             None => controls::controls_ui(ui, lab.session, lab.edits),
             Some(i) if i == views.len() => {
                 ui.heading(last.title());
@@ -171,4 +171,34 @@ pub const HANDLE_LEN: f32 = 48.0;
 /// A tab's label: the view's title up to a colon or bracket ("Vessel (top-down, north up)" → "Vessel").
 fn short_title(title: &str) -> &str {
     title.split([':', '(']).next().map_or(title, str::trim)
+}
+
+/// The drawer's scroll area, scrolled by a vertical drag that starts anywhere in it.
+///
+/// egui scrolls an area by a drag only where the drag starts on its background: a swipe that
+/// starts on a button or a tap-to-edit number moves nothing, and on a phone those cover most of
+/// the drawer. Here a drag that starts in the area, once it is decidedly a drag (so no click is
+/// sent) and while no widget of its own takes it (a slider), scrolls the area by its vertical
+/// motion, the way a phone's lists follow a finger; egui's own drag scrolling is off so that a
+/// drag on the background does not count twice. The wheel and the scroll bar work as before.
+fn finger_scrolled(ui: &mut Ui, id_salt: &str, add_contents: impl FnOnce(&mut Ui)) {
+    let area = ui.available_rect_before_wrap();
+    let dy = ui.input(|i| {
+        let inside = i.pointer.press_origin().is_some_and(|p| area.contains(p));
+        if inside && i.pointer.is_decidedly_dragging() { i.pointer.delta().y } else { 0.0 }
+    });
+    let key = egui::Id::new(("finger_scroll_offset", id_salt));
+    let offset: Option<f32> = ui.data(|d| d.get_temp(key));
+    let source =
+        egui::scroll_area::ScrollSource { drag: egui::scroll_area::DragScroll::Never, ..Default::default() };
+    let mut scroll =
+        egui::ScrollArea::vertical().id_salt(id_salt).auto_shrink([false, false]).scroll_source(source);
+    if let Some(offset) = offset
+        && dy != 0.0
+        && ui.ctx().dragged_id().is_none()
+    {
+        scroll = scroll.vertical_scroll_offset((offset - dy).max(0.0));
+    }
+    let out = scroll.show(ui, add_contents);
+    ui.data_mut(|d| d.insert_temp(key, out.state.clamped_offset().y));
 }

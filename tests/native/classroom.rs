@@ -130,6 +130,10 @@ fn on_a_tablet_a_vertical_swipe_on_a_number_scrolls_and_a_tap_edits_it() {
         before,
         "a swipe edited the value"
     );
+    // ... and it scrolled the drawer with the finger (all of the swipe but egui's few points
+    // before a press is decidedly a drag).
+    let moved = at.y - h.get_by_label("Wave amplitude x").rect().center().y;
+    assert!((120.0..=150.0).contains(&moved), "the drawer scrolled {moved} pt for a 150 pt swipe");
 
     // A tap opens the editor; its + stepper applies one step (a hundredth, on the 1-2-5 ladder).
     h.get_by_label("Wave amplitude x").scroll_to_me();
@@ -359,4 +363,22 @@ fn a_click_on_a_thruster_on_the_map_fails_it_and_a_second_restores_it() {
     click(&mut h);
     assert_eq!(h.state().session().borrow().sim().thruster_states()[4], ThrusterState::Working, "restored");
     assert_eq!(h.state().session().borrow().sim().config().setpoints, setpoint, "the set-point stays");
+}
+
+#[test]
+fn a_png_export_draws_the_plots_alone_at_twice_the_zoom_then_comes_back() {
+    use dp_lab::export::ExportKind;
+    let mut h = harness_on(Session::preset("paper1").expect("preset"));
+    steps(&mut h, 2);
+    h.state().session().borrow_mut().request_export(ExportKind::Png).expect("a PNG export");
+    steps(&mut h, 3);
+    assert_eq!(h.ctx.zoom_factor(), 2.0, "the plots drawn twice as large");
+    assert!(h.query_by_label("Pause").is_none(), "no toolbar in the picture");
+    assert!(h.query_by_label_contains("DP Lab").is_some(), "its caption");
+    // This harness has no renderer, so no screenshot comes: the export gives up, and the layout
+    // and the zoom come back.
+    steps(&mut h, 130);
+    assert_eq!(h.ctx.zoom_factor(), 1.0);
+    assert!(h.query_by_label("Pause").is_some(), "the toolbar is back");
+    assert!(h.query_by_label_contains("no screenshot came back").is_some(), "and the failure is told");
 }

@@ -146,13 +146,17 @@ test('the TOML export downloads a config for dp-sim', async () => {
   expect(tomlText.includes('dp-sim run --config') && tomlText.includes('[wave]'), cut(tomlText, 300)).toBe(true);
 });
 
-test('the PNG export downloads a captioned picture of the plots', async () => {
+test('the PNG export downloads a captioned picture of the plots alone, at twice the resolution', async () => {
+  const plotsBefore = JSON.parse(await A.call('layout')).plots;
   const png = await download(A, 'png');
   writeOut('export-plots.png', png.bytes);
   const st = imageStats(png.bytes);
-  measure('export_png', { size: `${st.width}x${st.height}`, colours: st.colours });
+  measure('export_png', { size: `${st.width}x${st.height}`, colours: st.colours, plots_on_screen: plotsBefore.slice(2) });
   expect(png.name).toMatch(/\.png$/);
-  expect(st.width > 200 && st.height > 200 && st.colours >= 16, JSON.stringify(st)).toBe(true);
+  // The plots alone fill the window at zoom 2: the picture is the whole canvas (1280×800 px) and
+  // more than twice as wide as the plots were on screen.
+  expect(st.width > 2 * plotsBefore[2] && st.height > 700 && st.colours >= 16, JSON.stringify(st)).toBe(true);
+  await A.waitFor((w) => JSON.parse(window.dpLab.layout()).plots[2] === w, plotsBefore[2], 'the layout back after the export');
   expect(png.bytes.includes(Buffer.from('Description')), 'a Description text chunk').toBe(true);
 });
 

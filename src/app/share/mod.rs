@@ -34,13 +34,24 @@ pub use files::{png_bytes, share_url};
 type Shot = Arc<Mutex<Option<Arc<egui::ColorImage>>>>;
 
 /// A PNG export on its way: the screenshot, its caption and file name.
+///
+/// The picture is of the plots alone at twice the resolution: while it is pending the app lays
+/// out only the caption and the plots, at [`PNG_ZOOM`] times the presentation zoom, and the
+/// screenshot is asked for in the first frame drawn so (a zoom takes effect in the frame after
+/// it is set). Then the layout and the zoom come back.
 struct PendingPng {
     shot: Shot,
     caption: String,
     name: String,
+    /// The screenshot has been asked for (in a frame laid out for it).
+    requested: bool,
     /// Frames waited so far (a backend that never answers is given up on).
     frames: u32,
 }
+
+/// How much larger than on screen the exported plots are drawn: text and lines as on a screen of
+/// twice the pixel density, so that a slide or a report can show them sharp.
+pub const PNG_ZOOM: f32 = 2.0;
 
 /// Scenario files read in the background (the web's file picker and dropped files): file name
 /// and text, or why it could not be read.
@@ -111,6 +122,31 @@ impl Share {
         self.png.as_ref().map(|p| p.caption.as_str())
     }
 
+    /// The zoom a pending PNG export draws at, `base` (the presentation zoom) times [`PNG_ZOOM`].
+    pub fn png_zoom(&self, base: f32) -> Option<f32> {
+        self.png.as_ref().map(|_| base * PNG_ZOOM)
+    }
+
+    /// Asks for the PNG's screenshot once a frame is drawn at its zoom `zoom` (this frame's
+    /// points are then `zoom` times the native pixels).
+    fn request_png(&mut self, ctx: &egui::Context, zoom: f32) {
+        let Some(p) = self.png.as_mut().filter(|p| !p.requested) else { return };
+        let native = ctx.native_pixels_per_point().unwrap_or(1.0);
+        if (ctx.pixels_per_point() - native * zoom).abs() > 1e-3 * zoom {
+            ctx.request_repaint();
+            return;
+        }
+        let filled = Arc::clone(&p.shot);
+        let repaint = ctx.clone();
+        ctx.request_screenshot(move |image| {
+            if let Ok(mut slot) = filled.lock() {
+                *slot = Some(image);
+            }
+            repaint.request_repaint();
+        });
+        p.requested = true;
+    }
+
     /// Work of one frame: files dropped on the window, files read in the background, a finished
     /// screenshot, the browser API's export requests, and (web) the address bar.
     pub fn frame(&mut self, ctx: &egui::Context, cx: &mut ShareCtx<'_>, window_from: Option<f64>) {
@@ -132,6 +168,7 @@ impl Share {
         for kind in cx.session.take_export_requests() {
             self.export(ctx, cx.session, cx.notices, kind, window_from);
         }
+        self.request_png(ctx, cx.session.zoom() * PNG_ZOOM);
         self.finish_png(ctx, cx.notices);
     }
 
@@ -208,18 +245,11 @@ impl Share {
                 report(notices, outcome, "run it with dp-sim run --config FILE");
             }
             ExportKind::Png => {
-                let shot: Shot = Arc::default();
-                let filled = Arc::clone(&shot);
-                let repaint = ctx.clone();
-                ctx.request_screenshot(move |image| {
-                    if let Ok(mut slot) = filled.lock() {
-                        *slot = Some(image);
-                    }
-                    repaint.request_repaint();
-                });
                 let caption = export::caption(c, t, &share_url(&session.link(true)));
                 let name = export::file_name(c, t, "plots", "png");
-                self.png = Some(PendingPng { shot, caption, name, frames: 0 });
+                self.png =
+                    Some(PendingPng { shot: Shot::default(), caption, name, requested: false, frames: 0 });
+                ctx.request_repaint();
             }
         }
     }
