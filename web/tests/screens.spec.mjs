@@ -1,7 +1,7 @@
 // The classroom's screen sizes not covered by the tablet suite: a projector's 1920×1080 and a
 // phone's 390×844 (touch). Each is laid out and running, and is photographed for the README
 // (web/out/screen-*.png; UPDATE_SCREENSHOTS=1 copies them to assets/). On the phone a vertical
-// swipe that starts on a number leaves the scenario as it was.
+// swipe that starts on a number scrolls the drawer and leaves the scenario as it was.
 import { test, expect, openLab, writeOut } from './lab.mjs';
 
 for (const [w, h, touch] of [[1920, 1080, false], [390, 844, true]]) {
@@ -44,10 +44,13 @@ for (const [w, h, touch] of [[1920, 1080, false], [390, 844, true]]) {
         await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
         await frame();
         await frame();
-        // The swipe edited nothing. (That it scrolls the drawer is checked natively, in
-        // tests/native/classroom.rs: with CDP's touch events here the drawer does not move.)
+        // The swipe edited nothing, and the drawer followed the finger: the number moved up with
+        // it by most of the 120 px (less egui's few points before a press is decidedly a drag).
         expect(await T.call('link')).toBe(before);
-        expect((await layout()).numbers?.length, 'the number fields are still drawn').toBeGreaterThan(0);
+        const after = (await layout()).numbers?.find(([name]) => name === 'Wave amplitude x');
+        expect(after, 'the number is still on screen').toBeTruthy();
+        const moved = y - after[1][1];
+        expect(moved >= 90 && moved <= 125, `the drawer scrolled ${moved} px for a 120 px swipe`).toBe(true);
       });
     }
 

@@ -4,10 +4,15 @@
 //! (`capability.footprint_m` of the set-point's position, `capability.footprint_deg` of its
 //! heading) over the last third of a run of `capability.run_s`.
 //!
-//! **The run.** The load acts from t = 0 and the run is `capability.run_s` (300 s by default)
-//! instead of the scenario's t_end: the loop settles to a constant load within about 100 s (the
-//! astatic corrector's integral action), so the last third [200, 300) s judges the held state, not
-//! the approach. A run is stopped as soon as the judged part leaves the footprint (or diverges).
+//! **The run.** The load acts from t = 0, the set-point of t = 0 is held, and the run is
+//! `capability.run_s` (900 s by default) instead of the scenario's t_end; its last third
+//! [600, 900) s is judged. The length matters: under a constant load the paper's observer (its K1
+//! is small) and the wave filter's integral action take several hundred seconds to settle, so a
+//! 300 s run judged over [200, 300) measured how fast the load is taken up rather than whether it
+//! is held: the dynamical corrector's rose ahead was 474 kN there and is 1 566 kN (98 % of the
+//! thrusters' static 1 598 kN) over [600, 900) (docs/FINDINGS.md §13). A set-point change in the
+//! run would be judged as drift, hence the one set-point. A run is stopped as soon as the judged
+//! part leaves the footprint (or diverges).
 //!
 //! **The search.** Bisection on F in [0, 1.1 × the static capability of the same thrusters] (the
 //! linear programme of [`super::lp_capability`], with the scenario's failed thrusters off): the
@@ -25,6 +30,7 @@
 use crate::error::ConfigError;
 use crate::scenario::ScenarioConfig;
 use crate::scenario::validate::bounds::LOAD_FORCE_N;
+use crate::schedule::Schedule;
 use crate::simulation::Simulation;
 use crate::thrusters::{N_THRUSTERS, ThrusterModel, Thrusters};
 
@@ -37,10 +43,12 @@ pub const TOLERANCE: f64 = 0.02;
 /// Runs of one bisection: ⌈log₂(1/TOLERANCE)⌉ + 1 for a result near the top (fewer below).
 pub const RUNS_PER_DIRECTION: u64 = 7;
 
-/// The scenario of one run: `limited` thrusters, the load F d(θ) from t = 0, `t_end = run_s`.
+/// The scenario of one run: `limited` thrusters, the load F d(θ) from t = 0, the set-point of
+/// t = 0 held, `t_end = run_s`.
 pub fn trial_config(base: &ScenarioConfig, theta_deg: f64, load_n: f64) -> ScenarioConfig {
     let mut c = base.clone();
     c.thrusters.model = ThrusterModel::Limited;
+    c.setpoints = Schedule::constant(base.setpoint_at(0.0));
     let d = direction(theta_deg) * load_n.clamp(0.0, LOAD_FORCE_N);
     c.load.d0 = [d.x, d.y, 0.0];
     c.t_end = c.capability.run_s;

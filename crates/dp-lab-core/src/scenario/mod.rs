@@ -323,13 +323,15 @@ pub struct CapabilityConfig {
     pub footprint_m: f64,
     /// Largest heading error over the judged part of a run \[deg\].
     pub footprint_deg: f64,
-    /// Length of one run \[s\] (the load acts from t = 0; the last third is judged).
+    /// Length of one run \[s\] (the load acts from t = 0; the last third is judged; long enough
+    /// for the slowest loop, the paper's observer under a load, to settle: see
+    /// `capability::dynamic`).
     pub run_s: f64,
 }
 
 impl Default for CapabilityConfig {
     fn default() -> Self {
-        Self { footprint_m: 5.0, footprint_deg: 3.0, run_s: 300.0 }
+        Self { footprint_m: 5.0, footprint_deg: 3.0, run_s: 900.0 }
     }
 }
 
