@@ -187,7 +187,7 @@ fn finger_scrolled(ui: &mut Ui, id_salt: &str, add_contents: impl FnOnce(&mut Ui
         let inside = i.pointer.press_origin().is_some_and(|p| area.contains(p));
         if inside && i.pointer.is_decidedly_dragging() { i.pointer.delta().y } else { 0.0 }
     });
-    let key = egui::Id::new(("finger_scroll_offset", id_salt));
+    let key = ui.make_persistent_id(("finger_scroll_offset", id_salt));
     let offset: Option<f32> = ui.data(|d| d.get_temp(key));
     let source =
         egui::scroll_area::ScrollSource { drag: egui::scroll_area::DragScroll::Never, ..Default::default() };

@@ -198,9 +198,9 @@ pub fn thrusters(
     last: &Sample,
     failed: &[bool; N_THRUSTERS],
 ) {
-    for i in 0..N_THRUSTERS {
+    for (i, &off) in failed.iter().enumerate() {
         let at = body_to_screen(tf, eta, th.x_m[i], th.y_m[i]);
-        if failed[i] {
+        if off {
             let stroke = Stroke::new(2.5, super::thrusters_view::SATURATED);
             painter.line_segment([at - vec2(5.0, 5.0), at + vec2(5.0, 5.0)], stroke);
             painter.line_segment([at - vec2(5.0, -5.0), at + vec2(5.0, -5.0)], stroke);
