@@ -39,14 +39,22 @@ impl DpLabApp {
                     ui.ctx().set_zoom_factor(zoom);
                 }
                 self.applied_zoom = zoom;
+                self.picture_zoom = true;
             }
             None => self.follow_zoom(ui.ctx(), session),
         }
         let (steps, advance_s) = self.logic(ui, session);
-        let layout = self.layout_of(ui.ctx());
-        if self.share.png_pending().is_some() {
+        // Until the frames are drawn at the session's zoom again (a zoom takes effect a frame after
+        // it is set), the export's picture stays: panels laid out at its zoom would keep the
+        // widths they got there.
+        let native = ui.ctx().native_pixels_per_point().unwrap_or(1.0);
+        let at_zoom = (ui.ctx().pixels_per_point() - native * session.zoom()).abs() < 1e-3;
+        self.picture_zoom &= self.share.png_pending().is_some() || !at_zoom;
+        if self.picture_zoom {
+            // Not a layout of its own: the window's layout and touch style stay as they were.
             self.png_ui(ui, session);
         } else {
+            let layout = self.layout_of(ui.ctx());
             self.panels_ui(ui, session, layout);
         }
 
@@ -125,12 +133,12 @@ impl DpLabApp {
             share.plots_rect = Some(ui.max_rect());
             report(|r| r.plots = xywh(ui.max_rect()));
             if let Some(caption) = share.png_pending() {
-                ui.label(RichText::new(caption).small().strong());
+                ui.label(RichText::new(caption).strong());
             }
             if lab.ui.panels.response {
                 response.ui(ui, &mut lab);
             } else {
-                plots.ui(ui, &mut lab);
+                plots.picture_ui(ui, &mut lab);
             }
         });
     }

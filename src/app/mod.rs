@@ -116,6 +116,8 @@ pub struct DpLabApp {
     undo_reset: Option<toolbar::UndoReset>,
     /// The zoom factor last set on egui's context (the session's presentation zoom).
     applied_zoom: f32,
+    /// The frames are drawn at a PNG export's zoom (its picture is drawn, not the panels).
+    picture_zoom: bool,
 }
 
 impl DpLabApp {
@@ -177,6 +179,7 @@ impl DpLabApp {
             drawer_tab: 0,
             undo_reset: None,
             applied_zoom: 1.0,
+            picture_zoom: false,
         }
     }
 

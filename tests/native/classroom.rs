@@ -381,4 +381,11 @@ fn a_png_export_draws_the_plots_alone_at_twice_the_zoom_then_comes_back() {
     assert_eq!(h.ctx.zoom_factor(), 1.0);
     assert!(h.query_by_label("Pause").is_some(), "the toolbar is back");
     assert!(h.query_by_label_contains("no screenshot came back").is_some(), "and the failure is told");
+    let after = dp_lab::app::layout_report::last_report();
+    // The same layout as the same frames without the export (the side panels' widths follow their
+    // content as the run goes on, so "before" is not the reference).
+    let mut without = harness_on(Session::preset("paper1").expect("preset"));
+    steps(&mut without, 135);
+    let reference = dp_lab::app::layout_report::last_report();
+    assert_eq!((after.layout, after.plots), (reference.layout, reference.plots), "the same layout");
 }
