@@ -31,8 +31,8 @@ impl DpLabApp {
         #[cfg(target_arch = "wasm32")]
         let _frame = crate::web_api::frame_begin();
 
-        match self.share.png_zoom(session.zoom()) {
-            // A PNG export draws the plots alone, larger (super::share::PNG_ZOOM); the session's
+        match self.share.png_zoom() {
+            // A PNG export draws the plots alone, larger (super::share::picture_zoom); the session's
             // zoom is left as it is and comes back after it.
             Some(zoom) => {
                 if ui.ctx().zoom_factor() != zoom {

@@ -366,13 +366,16 @@ fn a_click_on_a_thruster_on_the_map_fails_it_and_a_second_restores_it() {
 }
 
 #[test]
-fn a_png_export_draws_the_plots_alone_at_twice_the_zoom_then_comes_back() {
+fn a_png_export_draws_the_plots_alone_larger_then_comes_back() {
     use dp_lab::export::ExportKind;
     let mut h = harness_on(Session::preset("paper1").expect("preset"));
     steps(&mut h, 2);
     h.state().session().borrow_mut().request_export(ExportKind::Png).expect("a PNG export");
     steps(&mut h, 3);
-    assert_eq!(h.ctx.zoom_factor(), 2.0, "the plots drawn twice as large");
+    // As large as the five plots of the screen's readable height allow in 800 points (1.29).
+    let zoom = dp_lab::app::share::picture_zoom(800.0);
+    assert!((zoom - 800.0 / 620.0).abs() < 1e-6 && dp_lab::app::share::picture_zoom(2000.0) == 2.0);
+    assert_eq!(h.ctx.zoom_factor(), zoom, "the plots drawn larger");
     assert!(h.query_by_label("Pause").is_none(), "no toolbar in the picture");
     assert!(h.query_by_label_contains("DP Lab").is_some(), "its caption");
     // This harness has no renderer, so no screenshot comes: the export gives up, and the layout

@@ -146,15 +146,15 @@ test('the TOML export downloads a config for dp-sim', async () => {
   expect(tomlText.includes('dp-sim run --config') && tomlText.includes('[wave]'), cut(tomlText, 300)).toBe(true);
 });
 
-test('the PNG export downloads a captioned picture of the plots alone, at twice the resolution', async () => {
+test('the PNG export downloads a captioned picture of the plots alone, larger than on screen', async () => {
   const plotsBefore = JSON.parse(await A.call('layout')).plots;
   const png = await download(A, 'png');
   writeOut('export-plots.png', png.bytes);
   const st = imageStats(png.bytes);
   measure('export_png', { size: `${st.width}x${st.height}`, colours: st.colours, plots_on_screen: plotsBefore.slice(2) });
   expect(png.name).toMatch(/\.png$/);
-  // The plots alone fill the window at zoom 2: the picture is the whole canvas (1280×800 px) and
-  // more than twice as wide as the plots were on screen.
+  // The plots alone fill the window, drawn 1.29 times as large (the five plots at their readable
+  // height in 800 px): the picture is about the whole canvas, twice as wide as the plots on screen.
   expect(st.width > 2 * plotsBefore[2] && st.height > 700 && st.colours >= 16, JSON.stringify(st)).toBe(true);
   await A.waitFor((w) => JSON.parse(window.dpLab.layout()).plots[2] === w, plotsBefore[2], 'the layout back after the export');
   expect(png.bytes.includes(Buffer.from('Description')), 'a Description text chunk').toBe(true);

@@ -216,22 +216,18 @@ impl View for PlotsView {
 
     fn ui(&mut self, ui: &mut Ui, lab: &mut Lab<'_>) {
         window_row_ui(ui, lab);
-        self.stack_ui(ui, lab, MIN_PLOT_H);
+        self.stack_ui(ui, lab);
     }
 }
 
-/// The smallest plot of a PNG export \[points\]: the picture is one window at twice the zoom, so
-/// the stack shares its height rather than scrolling (three ticks still fit, `plot_axis`).
-pub const PICTURE_MIN_PLOT_H: f32 = 60.0;
-
 impl PlotsView {
-    /// The plots as a PNG export pictures them: no window chooser, the stack in the height there is.
+    /// The plots as a PNG export pictures them: the stack without the window chooser.
     pub fn picture_ui(&mut self, ui: &mut Ui, lab: &mut Lab<'_>) {
-        self.stack_ui(ui, lab, PICTURE_MIN_PLOT_H);
+        self.stack_ui(ui, lab);
     }
 
-    /// The legend row and the stack, each plot at least `min_height` (scrolled below that).
-    fn stack_ui(&mut self, ui: &mut Ui, lab: &mut Lab<'_>, min_height: f32) {
+    /// The legend row and the stack, each plot at least [`MIN_PLOT_H`] (scrolled below that).
+    fn stack_ui(&mut self, ui: &mut Ui, lab: &mut Lab<'_>) {
         let sim = lab.session.sim();
         let history = sim.history();
         let t_first = history.get(0).map_or(0.0, |s| s.t);
@@ -253,7 +249,7 @@ impl PlotsView {
         let spacing = ui.spacing().item_spacing.y;
         let fit = (ui.available_height() - spacing * (shown.len() as f32 - 1.0)) / shown.len() as f32;
         // Too little room (a phone): plots of a readable height that scroll, rather than squeezed.
-        let height = fit.max(min_height);
+        let height = fit.max(MIN_PLOT_H);
         let axis = Axis { lo, hi, height, group: Id::unique("dp_lab_time_axis") };
         let watched = lab.ui.experiment.and_then(crate::experiments::experiment).map(|e| e.plot);
         let stack = |ui: &mut Ui| {
@@ -271,7 +267,7 @@ impl PlotsView {
                 }
             }
         };
-        if fit < min_height {
+        if fit < MIN_PLOT_H {
             egui::ScrollArea::vertical().id_salt("plots_scroll").show(ui, stack);
         } else {
             stack(ui);

@@ -35,23 +35,37 @@ type Shot = Arc<Mutex<Option<Arc<egui::ColorImage>>>>;
 
 /// A PNG export on its way: the screenshot, its caption and file name.
 ///
-/// The picture is of the plots alone at twice the resolution: while it is pending the app lays
-/// out only the caption and the plots, at [`PNG_ZOOM`] times the presentation zoom, and the
+/// The picture is of the plots alone at up to twice the resolution: while it is pending the app
+/// lays out only the caption and the plots, at [`picture_zoom`], and the
 /// screenshot is asked for in the first frame drawn so (a zoom takes effect in the frame after
 /// it is set). Then the layout and the zoom come back.
 struct PendingPng {
     shot: Shot,
     caption: String,
     name: String,
+    /// The zoom the picture is drawn at ([`picture_zoom`]).
+    zoom: f32,
     /// The screenshot has been asked for (in a frame laid out for it).
     requested: bool,
     /// Frames waited so far (a backend that never answers is given up on).
     frames: u32,
 }
 
-/// How much larger than on screen the exported plots are drawn: text and lines as on a screen of
-/// twice the pixel density, so that a slide or a report can show them sharp.
+/// How much larger than on screen the exported plots are drawn at most: text and lines as on a
+/// screen of twice the pixel density, so that a slide or a report can show them sharp.
 pub const PNG_ZOOM: f32 = 2.0;
+
+/// The height the picture needs \[points\]: the caption, the legend and five plots of the
+/// screen's readable height (`plots::MIN_PLOT_H`) with their time axis.
+pub const PICTURE_HEIGHT_PT: f32 = 620.0;
+
+/// The zoom of a PNG export's picture in a window `window_height` points high at zoom 1: as large
+/// as [`PNG_ZOOM`] while the whole stack of plots still fits ([`PICTURE_HEIGHT_PT`]), never below
+/// 1 (on a small screen the stack then scrolls, as on the screen): 1.29 in a 1280×800 window,
+/// 1.74 at 1920×1080, 2 from 1 240 points up.
+pub fn picture_zoom(window_height: f32) -> f32 {
+    (window_height / PICTURE_HEIGHT_PT).clamp(1.0, PNG_ZOOM)
+}
 
 /// Scenario files read in the background (the web's file picker and dropped files): file name
 /// and text, or why it could not be read.
@@ -122,15 +136,16 @@ impl Share {
         self.png.as_ref().map(|p| p.caption.as_str())
     }
 
-    /// The zoom a pending PNG export draws at, `base` (the presentation zoom) times [`PNG_ZOOM`].
-    pub fn png_zoom(&self, base: f32) -> Option<f32> {
-        self.png.as_ref().map(|_| base * PNG_ZOOM)
+    /// The zoom a pending PNG export draws at ([`picture_zoom`]).
+    pub fn png_zoom(&self) -> Option<f32> {
+        self.png.as_ref().map(|p| p.zoom)
     }
 
     /// Asks for the PNG's screenshot once a frame is drawn at its zoom `zoom` (this frame's
     /// points are then `zoom` times the native pixels).
-    fn request_png(&mut self, ctx: &egui::Context, zoom: f32) {
+    fn request_png(&mut self, ctx: &egui::Context) {
         let Some(p) = self.png.as_mut().filter(|p| !p.requested) else { return };
+        let zoom = p.zoom;
         let native = ctx.native_pixels_per_point().unwrap_or(1.0);
         if (ctx.pixels_per_point() - native * zoom).abs() > 1e-3 * zoom {
             ctx.request_repaint();
@@ -168,7 +183,7 @@ impl Share {
         for kind in cx.session.take_export_requests() {
             self.export(ctx, cx.session, cx.notices, kind, window_from);
         }
-        self.request_png(ctx, cx.session.zoom() * PNG_ZOOM);
+        self.request_png(ctx);
         self.finish_png(ctx, cx.notices);
     }
 
@@ -247,8 +262,15 @@ impl Share {
             ExportKind::Png => {
                 let caption = export::caption(c, t, &share_url(&session.link(true)));
                 let name = export::file_name(c, t, "plots", "png");
-                self.png =
-                    Some(PendingPng { shot: Shot::default(), caption, name, requested: false, frames: 0 });
+                let zoom = picture_zoom(ctx.content_rect().height() * ctx.zoom_factor());
+                self.png = Some(PendingPng {
+                    shot: Shot::default(),
+                    caption,
+                    name,
+                    zoom,
+                    requested: false,
+                    frames: 0,
+                });
                 ctx.request_repaint();
             }
         }
