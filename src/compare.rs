@@ -147,24 +147,60 @@ pub struct RunMeasures {
 
 /// The measures of `sim` over its history since `from_s` (`None` before two samples there).
 pub fn measures(sim: &Simulation, from_s: f64) -> Option<RunMeasures> {
+    measures_with(sim, from_s, &mut LargestSince::default())
+}
+
+/// The largest |η − η*| since a run's last event, carried from one measurement to the next so
+/// that each reads only the samples that came since (the whole history is 65 536 samples: read
+/// again twice a second it was most of a frame's cost with Compare on).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct LargestSince {
+    /// The last event it is since \[s\], and the newest sample read (its t and η: a run replaced
+    /// by another, a restart or a link, no longer has that sample); `None`: nothing read yet.
+    read: Option<(f64, f64, Vector3<f64>)>,
+    largest: Vector3<f64>,
+}
+
+impl LargestSince {
+    /// Reads the samples of `sim` not read yet (all since `event_s` if the event changed or the
+    /// history no longer holds what was read, as after a restart).
+    fn update(&mut self, sim: &Simulation, event_s: f64) -> Vector3<f64> {
+        let history = sim.history();
+        let same_run = |upto: f64, eta: &Vector3<f64>| {
+            history.since(upto).next().is_some_and(|s| s.t == upto && s.eta == *eta)
+        };
+        let from = match self.read {
+            Some((event, upto, eta)) if event == event_s && same_run(upto, &eta) => {
+                // Samples at t > upto are new; the one at upto was read (max is idempotent anyway).
+                upto
+            }
+            _ => {
+                self.largest = Vector3::zeros();
+                event_s
+            }
+        };
+        for s in history.since(from) {
+            let e = s.eta - s.eta_star;
+            self.largest = self.largest.zip_map(&e, |m: f64, v: f64| m.max(v.abs()));
+        }
+        self.read = history.latest().map(|s| (event_s, s.t, s.eta));
+        self.largest
+    }
+}
+
+/// [`measures`], carrying the largest error since the last event in `largest`.
+pub fn measures_with(sim: &Simulation, from_s: f64, largest: &mut LargestSince) -> Option<RunMeasures> {
     let history = sim.history();
     let latest = history.latest()?;
     let mut error = ErrorStats::default();
     let mut thrusters = ThrusterWindow::new(&sim.model().thrusters, from_s, f64::INFINITY, sim.config().dt);
-    let last_event = last_event_s(sim);
-    let mut largest = Vector3::zeros();
     let mut n = 0usize;
-    for s in history.since(from_s.min(last_event)) {
-        let e = s.eta - s.eta_star;
-        if s.t >= from_s {
-            error.add(&e);
-            thrusters.add(s);
-            n += 1;
-        }
-        if s.t >= last_event {
-            largest = largest.zip_map(&e, |m: f64, v: f64| m.max(v.abs()));
-        }
+    for s in history.since(from_s) {
+        error.add(&(s.eta - s.eta_star));
+        thrusters.add(s);
+        n += 1;
     }
+    let largest = largest.update(sim, last_event_s(sim));
     if n < 2 {
         return None;
     }
@@ -228,6 +264,19 @@ mod tests {
     fn the_measures_of_a_settled_run_are_finite_and_small() {
         let sim = paper1_at(480.0);
         let m = measures(&sim, 400.0).expect("measures");
+        // Carried from one measurement to the next, the largest error is the one read at once.
+        let mut fresh = Simulation::new(sim.config().clone()).expect("valid");
+        let mut carried = LargestSince::default();
+        let mut carried_m = None;
+        while fresh.time() < sim.time() {
+            for _ in 0..397 {
+                if fresh.time() < sim.time() {
+                    fresh.step().expect("no divergence");
+                }
+            }
+            carried_m = measures_with(&fresh, 400.0, &mut carried);
+        }
+        assert_eq!(carried_m.as_ref().map(|c| c.largest_after_last_event), Some(m.largest_after_last_event));
         assert!(m.error_rms.iter().all(|v| v.is_finite() && *v < 1.0), "{m:?}");
         // The dynamical corrector leaves about 1 kN of the 1.5 MN astatic wave thrust (FINDINGS 2).
         assert!(m.wave_band_std.is_some_and(|s| s[0] < 1e4), "the dynamical corrector: {m:?}");

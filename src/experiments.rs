@@ -122,7 +122,7 @@ pub const EXPERIMENTS: [Experiment; 10] = [
         id: "wave-filter",
         title: "Wave filter or corrector?",
         link: "preset=jonswap&t=300&speed=10&compare=corrector.mode:wave_filter",
-        first: "Watch the thrust plot: the paper's corrector solid, the wave filter pale and dashed.",
+        first: "Watch the thrust plot: the paper's corrector bold, the wave filter thin and pale.",
         plot: "plot_thrust",
         watch: "Industry filters the wave out of the position estimate (Fossen & Strand 1999); the paper \
                 cancels it in τ with a notch at ω̂. In this irregular sea the filter's band beats one notch: \

@@ -6,7 +6,7 @@
 use egui::{RichText, Ui};
 
 use super::{Lab, View};
-use crate::compare::{RunMeasures, measures};
+use crate::compare::{LargestSince, RunMeasures, measures_with};
 use crate::session::FIT_PERIODS;
 
 /// The comparison table of the right-hand column.
@@ -14,8 +14,11 @@ use crate::session::FIT_PERIODS;
 pub struct CompareView {
     /// The measures of both runs, the wall time and the simulated time they were made at: they
     /// read up to the whole history (the largest error since the last event), so they are made
-    /// again every [`REMEASURE_S`] of wall time, not every frame (10 ms a frame at 100×).
+    /// again every [`REMEASURE_S`] of wall time, not every frame, and the largest error since the
+    /// last event is carried from one measurement to the next ([`LargestSince`]).
     cached: Option<(f64, f64, Option<RunMeasures>, Option<RunMeasures>)>,
+    /// The largest errors since the last event of both runs, read incrementally.
+    largest: [LargestSince; 2],
 }
 
 /// How often the table is measured again \[s of wall time\].
@@ -48,12 +51,14 @@ impl View for CompareView {
             .as_ref()
             .is_some_and(|(wall, t, ..)| (0.0..REMEASURE_S).contains(&(now_s - wall)) && *t <= sim.time());
         if !fresh {
-            self.cached = Some((now_s, sim.time(), measures(sim, from), measures(compare.sim(), from)));
+            let [this, other] = &mut self.largest;
+            let measured = (measures_with(sim, from, this), measures_with(compare.sim(), from, other));
+            self.cached = Some((now_s, sim.time(), measured.0, measured.1));
         }
         let Some((_, _, this, other)) = &self.cached else { return };
         ui.label(
             RichText::new(format!(
-                "this run: {} · compared (dashed): {} · over the last {FIT_PERIODS} wave periods ({:.0} s)",
+                "this run: {} · compared (thin, pale): {} · over the last {FIT_PERIODS} wave periods ({:.0} s)",
                 sim.mode().name(),
                 compare.label(),
                 FIT_PERIODS * period_s

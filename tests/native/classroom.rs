@@ -250,7 +250,7 @@ fn compare_runs_the_same_sea_with_another_corrector_beside_this_one() {
         assert!(s.link(false).contains("compare=corrector.mode:wave_filter"), "{}", s.link(false));
         assert!(s.state().compare.is_some(), "dpLab.state() reports it");
     }
-    assert!(h.query_by_label_contains("pale dashed: the compared run").is_some(), "the legend names it");
+    assert!(h.query_by_label_contains("thin and pale: the compared run").is_some(), "the legend names it");
     assert!(
         h.query_by_label_contains("compared (dashed): corrector.mode = wave_filter").is_some(),
         "the table"

@@ -30,7 +30,7 @@ pub(super) fn legend_row_ui(
             legend_item_ui(ui, group, color, true);
         }
         if let Some(label) = compared {
-            legend_item_ui(ui, &format!("pale dashed: the compared run, {label}"), GREY, true);
+            legend_item_ui(ui, &format!("thin and pale: the compared run, {label}"), GREY, false);
         }
     });
 }

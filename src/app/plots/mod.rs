@@ -233,9 +233,11 @@ impl PlotsView {
         let t_first = history.get(0).map_or(0.0, |s| s.t);
         let t_now = history.latest().map_or(sim.time(), |s| s.t);
         let (lo, hi) = lab.ui.window.x_range(t_first, t_now);
-        let data = decimated(&mut self.blocks, ui, sim, lo, hi);
+        let data = decimated(&mut self.blocks, ui, sim, (lo, hi), 1.0);
         let compare = lab.session.compare();
-        let compared = compare.map(|c| decimated(&mut self.compare_blocks, ui, c.sim(), lo, hi));
+        // The compared run, pale behind this one, at one column every two pixels: half the
+        // vertices to draw, and its envelope still shows every wave.
+        let compared = compare.map(|c| decimated(&mut self.compare_blocks, ui, c.sim(), (lo, hi), 2.0));
         let compared_label = compare.map(crate::compare::Compare::label);
         let markers = if lab.ui.panels.markers { markers(sim.events(), lo, hi) } else { Vec::new() };
         if history.is_empty() {
@@ -284,12 +286,12 @@ fn decimated(
     blocks: &mut Blocks<N_SIGNALS>,
     ui: &Ui,
     sim: &crate::sim::Simulation,
-    lo: f64,
-    hi: f64,
+    (lo, hi): (f64, f64),
+    px_per_column: f32,
 ) -> Decimated {
     {
         let history = sim.history();
-        let ppp = ui.ctx().pixels_per_point();
+        let ppp = ui.ctx().pixels_per_point() / px_per_column;
         // Bounded both ways: a degenerate layout must neither draw nothing nor allocate without end.
         let columns = ((ui.available_width() - Y_AXIS_WIDTH) * ppp).clamp(16.0, 8192.0) as usize;
         let mut decimator = Decimator::<N_SIGNALS>::new(lo, hi, columns);
@@ -403,12 +405,12 @@ fn plot_ui(
             let l = Line::new(s.name, data[s.signal].clone()).color(s.color);
             p.line(if s.dashed { l.style(LineStyle::dashed_dense()).width(1.2) } else { l.width(1.6) });
         }
-        // The compared run: the same colours, pale and dashed; its set-points are this run's.
+        // The compared run: the same colours, thin and pale (solid: a dash pattern cost 0.5 ms a frame); its set-points are this run's.
         for s in spec.series.iter().filter(|s| !s.dashed) {
             if let Some(c) = compared {
                 let name = format!("{} (compared)", s.name);
                 let l = Line::new(name, c[s.signal].clone()).color(s.color.gamma_multiply(0.55));
-                p.line(l.style(LineStyle::dashed_loose()).width(1.4));
+                p.line(l.width(1.0));
             }
         }
         for m in markers {
