@@ -14,10 +14,9 @@ optimise it as trunk does (docs/PERFORMANCE.md, "Where the page's bytes go"):
         /tmp/wb/dp-lab_bg.wasm -o /tmp/wb/named.wasm
 
 Each function body is given to the crate its (demangled) name starts with; a generic function is
-counted where it is instantiated under its own crate's name. "gzip" is the marginal cost: the
-gzip -9 size of the whole code section less that of the section without the crate's functions,
-so it is what leaving the crate out would save (the figures do not add up to the total: what a
-crate shares with the others compresses against them).
+counted where it is instantiated under its own crate's name. "gzip" is the crate's code
+compressed alone with gzip -9: near what leaving it out would save for a large crate (the
+figures add up to more than the section's gzip size: code compresses better among more code).
 """
 import argparse
 import collections
@@ -139,12 +138,9 @@ def main():
     rows = []
     for crate, parts in groups.items():
         raw = sum(length for _, length in parts)
-        if len(rows) > 4 * args.top and raw < 4096:
-            continue
-        mine = set(start for start, _ in parts)
-        rest = b"".join(code[s:s + n] for s, n in bodies if s not in mine)
-        rows.append((whole - len(zlib.compress(rest, 9)), raw, crate))
-    print(f"{'gzip':>8} {'raw':>9}  crate")
+        alone = len(zlib.compress(b"".join(code[s:s + n] for s, n in parts), 9))
+        rows.append((alone, raw, crate))
+    print(f"{'gzip':>8} {'raw':>9}  crate (gzip: its code compressed alone)")
     for gz, raw, crate in sorted(rows, reverse=True)[:args.top]:
         print(f"{gz:8d} {raw:9d}  {crate}")
     if args.functions:

@@ -152,8 +152,8 @@ impl View for CapabilityView {
     }
 
     fn ui(&mut self, ui: &mut Ui, lab: &mut Lab<'_>) {
-        let config = lab.session.sim().config().clone();
-        self.advance_dynamic(ui, &config);
+        let config = lab.session.sim().config();
+        self.advance_dynamic(ui, config);
         let d0 = config.load.d0;
         let any_failed = lab.session.sim().thruster_states().iter().any(|s| *s != ThrusterState::Working);
         let roses = self.roses(lab);
@@ -180,7 +180,7 @@ impl View for CapabilityView {
         let radius_kn = roses.intact.iter().fold(0.0_f64, |m, v| m.max(*v)) / 1e3;
         let dynamic = self.dynamic.as_ref().map(|d| d.job.results_n());
         rose_plot(ui, Curves { intact, worst, now: any_failed.then_some(now), dynamic, d0, radius_kn });
-        self.dynamic_ui(ui, &config);
+        self.dynamic_ui(ui, config);
     }
 }
 
