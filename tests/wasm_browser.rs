@@ -275,3 +275,28 @@ fn saved_json_reads_through_the_browsers_parser_by_the_native_rules() {
         assert!(dp_lab::json_value::parse(bad).is_err(), "{bad}");
     }
 }
+
+/// The static capability rose of the page's thrusters, as the Capability panel draws it: the
+/// reference figures of paper1's layout, and the rose of the thrusters now after a failure.
+#[wasm_bindgen_test]
+fn the_capability_rose_has_the_reference_figures_and_follows_a_failure() {
+    let api = DpLab::new();
+    let rose: serde_json::Value = serde_json::from_str(&api.capability()).expect("JSON");
+    let s = &rose["summary"];
+    let kn = |v: &serde_json::Value| (v.as_f64().unwrap_or(f64::NAN) / 1e3).round();
+    assert_eq!(
+        [
+            kn(&s["bow_intact_n"]),
+            kn(&s["all_round_intact_n"]),
+            kn(&s["bow_worst_failure_n"]),
+            kn(&s["all_round_worst_failure_n"])
+        ],
+        [1598.0, 800.0, 766.0, 383.0]
+    );
+    assert_eq!(rose["now_n"], rose["intact_n"], "every thruster works");
+    assert_eq!(api.set(js("thrusters.failed"), js("1")), "");
+    steps(&api, 1.0);
+    let rose: serde_json::Value = serde_json::from_str(&api.capability()).expect("JSON");
+    // u1 off, abeam (θ = 90°, the tenth direction): the pseudo-inverse's 383 kN.
+    assert_eq!(kn(&rose["now_n"][9]), 383.0, "{}", rose["now_n"]);
+}

@@ -18,11 +18,11 @@ use super::plots::{BLUE, GOLD, GREEN, GREY, ORANGE};
 use super::{Lab, View};
 use crate::sim::ScenarioConfig;
 use crate::sim::capability::dynamic::DynamicCapability;
-use crate::sim::capability::{StaticRose, Summary, directions, rose, with_off};
+use crate::sim::capability::{StaticRose, Summary, directions, rose_now};
 use crate::sim::thrusters::{ThrusterState, ThrustersConfig};
 
 /// Directions of the static rose: every 10°.
-const DIRECTIONS: usize = 36;
+pub const DIRECTIONS: usize = 36;
 /// Directions of the app's dynamic rose: every 30° (`dp-sim capability --dynamic` does every 10°
 /// on all cores; in the page one direction is about 40 000 steps).
 pub const DYNAMIC_DIRECTIONS: usize = 12;
@@ -73,8 +73,7 @@ impl CapabilityView {
             let th = &sim.model().thrusters;
             let theta = directions(DIRECTIONS);
             let roses = StaticRose::new(th, th.allocation, &theta);
-            let off: [bool; 6] = std::array::from_fn(|i| states[i] != ThrusterState::Working);
-            let now = rose(&with_off(th, &off), th.allocation, &theta);
+            let now = rose_now(th, &states, &theta);
             let summary = roses.summary();
             Roses { of: (config.clone(), states), intact: roses.intact_n, worst: roses.worst_n, now, summary }
         }))

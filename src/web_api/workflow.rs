@@ -62,6 +62,30 @@ impl DpLab {
         crate::app::layout_report::report_json()
     }
 
+    /// The static capability rose of the thrusters now, as the Capability panel draws it, as
+    /// JSON: `{allocation, theta_deg, intact_n, worst_n, now_n, summary: {bow_intact_n,
+    /// all_round_intact_n, bow_worst_failure_n, all_round_worst_failure_n}}` (every 10°, N).
+    pub fn capability(&self) -> String {
+        use crate::sim::capability::{StaticRose, directions, rose_now};
+        let rose = self.with(|s| {
+            let sim = s.sim();
+            let th = &sim.model().thrusters;
+            let theta = directions(36);
+            let roses = StaticRose::new(th, th.allocation, &theta);
+            let now = rose_now(th, &sim.thruster_states(), &theta);
+            serde_json::json!({
+                "allocation": th.allocation.name(),
+                "theta_deg": theta,
+                "intact_n": roses.intact_n,
+                "worst_n": roses.worst_n,
+                "now_n": now,
+                "summary": roses.summary(),
+            })
+            .to_string()
+        });
+        rose.unwrap_or_else(|e| format!("error: capability: {e}"))
+    }
+
     /// Imports a TOML scenario (as exported, or partial over paper1) and restarts on it; returns
     /// "" or the error naming the key and line.
     pub fn import_toml(&self, text: JsValue) -> String {

@@ -252,7 +252,7 @@ fn compare_runs_the_same_sea_with_another_corrector_beside_this_one() {
     }
     assert!(h.query_by_label_contains("thin and pale: the compared run").is_some(), "the legend names it");
     assert!(
-        h.query_by_label_contains("compared (dashed): corrector.mode = wave_filter").is_some(),
+        h.query_by_label_contains("compared (thin, pale): corrector.mode = wave_filter").is_some(),
         "the table"
     );
     h.get_by_label("stop compare").click();

@@ -207,6 +207,13 @@ impl StaticRose {
     }
 }
 
+/// The rose of the thrusters that work now: `th` with every thruster whose state is not
+/// `Working` off (a stuck one gives no holding force either).
+pub fn rose_now(th: &Thrusters, states: &[ThrusterState; N_THRUSTERS], theta_deg: &[f64]) -> Vec<f64> {
+    let off: [bool; N_THRUSTERS] = std::array::from_fn(|i| states[i] != ThrusterState::Working);
+    rose(&with_off(th, &off), th.allocation, theta_deg)
+}
+
 #[cfg(test)]
 #[path = "tests.rs"]
 mod tests;
