@@ -148,6 +148,8 @@ fn the_fail_a_thruster_experiment_loses_position_with_the_pseudo_inverse_and_hol
     assert_eq!((c.load.d0, s.sim().time()), ([0.0, 5e5, 0.0], 300.0), "500 kN abeam, opened before 330 s");
     // "the rose shrinks ... 383 kN abeam with the pseudo-inverse, below the load"; optimal's 600 kN.
     let th = &s.sim().model().thrusters;
+    let abeam_now = dp_lab::sim::capability::rose_now(th, &s.sim().thruster_states(), &[90.0])[0];
+    assert!((abeam_now / 800e3 - 1.0).abs() < 1e-6, "intact before 330 s: {abeam_now} N");
     let off = [true, false, false, false, false, false];
     let abeam = dp_lab::sim::capability::direction(90.0);
     let pinv = dp_lab::sim::capability::pinv_capability(&with_off(th, &off), &abeam);

@@ -15,16 +15,18 @@ const abeamKn = async () => Math.round(JSON.parse(await T.call('capability')).no
 const offsetM = (s) => Math.hypot(s.eta[0] - s.eta_star[0], s.eta[1] - s.eta_star[1]);
 
 test('a failure shrinks the rose of the thrusters now, and the optimal allocation widens it', async () => {
-  const link = '#preset=paper1&thrusters.model=limited&load.d0=0,500000,0&estimator.washout_rad_s=0.05'
-    + '&thrusters.failures=%5B%5B330,1,%22off%22%5D%5D&t=300&speed=100';
+  // The experiment's set-up, with one set-point (paper1 moves it at 500 s, which a state read
+  // late at 100× would see as drift).
+  const link = '#preset=paper1&setpoint=10,20,30&thrusters.model=limited&load.d0=0,500000,0&estimator.washout_rad_s=0.05'
+    + '&thrusters.failures=%5B%5B330,1,%22off%22%5D%5D&t=300&speed=0';
   expect(await T.call('open', link)).toBe('');
   expect(await abeamKn(), 'intact abeam').toBe(800);
-  await T.call('speed', 100); // a link with t= opens paused
+  await T.call('speed', 100); // opened paused (speed=0), so that the rose is read before 330 s
   await T.waitState((s) => s.t > 332, 'past the failure at 330 s');
   expect(await abeamKn(), 'u1 off, pseudo-inverse').toBe(383);
   const lost = await T.waitState((s) => s.t > 480, 'the run at 480 s');
   expect(offsetM(lost), `pushed off: ${offsetM(lost)} m`).toBeGreaterThan(10);
-  expect(await T.call('open', link.replace('speed=100', 'speed=100&thrusters.allocation=optimal'))).toBe('');
+  expect(await T.call('open', `${link}&thrusters.allocation=optimal`)).toBe('');
   await T.call('speed', 100);
   await T.waitState((s) => s.t > 332, 'past the failure at 330 s, optimal');
   expect(await abeamKn(), 'u1 off, optimal').toBe(600);
