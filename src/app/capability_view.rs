@@ -147,7 +147,7 @@ impl CapabilityView {
 
 impl View for CapabilityView {
     fn title(&self) -> &'static str {
-        "Capability rose"
+        "Capability: what DP holds, per direction"
     }
 
     fn ui(&mut self, ui: &mut Ui, lab: &mut Lab<'_>) {

@@ -255,7 +255,8 @@ fn speed_ui(ui: &mut Ui, session: &mut Session, diverged: bool) {
 /// The simulated time, in a field of fixed width (monospace, padded to nine digits: up to
 /// 10⁷ s, four months of simulated time) so that t = 10 s and t = 1000 s move nothing.
 fn time_ui(ui: &mut Ui, session: &Session) {
-    ui.label(RichText::new(time_text(session.sim().time())).monospace())
+    // One piece that never wraps: a wrapped "t =" on one row and its value on the next moved it.
+    ui.add(egui::Label::new(RichText::new(time_text(session.sim().time())).monospace()).extend())
         .on_hover_text("Simulated time.")
         .accessible_name("simulated time");
 }
