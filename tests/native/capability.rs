@@ -1,6 +1,7 @@
 //! Thruster failures in a run (events, the achieved τ, live failures and links) and the dynamic
 //! capability rose against the static one.
 
+use crate::common::max_offset_m;
 use dp_lab::link;
 use dp_lab::sim::capability::dynamic::{DirectionSearch, DynamicCapability};
 use dp_lab::sim::capability::{directions, lp_capability, with_off};
@@ -125,18 +126,6 @@ fn with_a_thruster_failed_the_optimal_allocation_holds_more_than_the_pseudo_inve
     optimal.advance(u64::MAX);
     let (p, o) = (pinv.result_n().expect("done"), optimal.result_n().expect("done"));
     assert!(o > 1.1 * p, "optimal {o} N against pseudo-inverse {p} N at 60° with u1 off");
-}
-
-/// Largest distance from the set-point over [from, to) \[m\].
-fn max_offset_m(sim: &mut Simulation, from_s: f64, to_s: f64) -> f64 {
-    let mut worst: f64 = 0.0;
-    while sim.time() < to_s {
-        let s = sim.step().expect("no divergence");
-        if s.t >= from_s {
-            worst = worst.max((s.eta.x - s.eta_star.x).hypot(s.eta.y - s.eta_star.y));
-        }
-    }
-    worst
 }
 
 #[test]

@@ -38,17 +38,10 @@ fn run_window(c: &ScenarioConfig, t_end_s: f64, from_s: f64, to_s: f64) -> ([f64
     (w.fit().amplitude().expect("fitted").into(), sum / n)
 }
 
-/// Largest distance from the set-point over [from, to) \[m\].
+/// Largest distance from the set-point over [from, to) \[m\] of a run of `c` from t = 0.
 fn max_offset_m(c: &ScenarioConfig, from_s: f64, to_s: f64) -> f64 {
     let mut sim = Simulation::with_history(c.clone(), 1).expect("valid");
-    let mut worst: f64 = 0.0;
-    while sim.time() < to_s {
-        let s = sim.step().expect("no divergence");
-        if s.t >= from_s {
-            worst = worst.max((s.eta.x - s.eta_star.x).hypot(s.eta.y - s.eta_star.y));
-        }
-    }
-    worst
+    crate::common::max_offset_m(&mut sim, from_s, to_s)
 }
 
 #[test]

@@ -30,3 +30,15 @@ pub fn mean(samples: &[Sample], from: f64, to: f64, f: impl Fn(&Sample) -> f64) 
     let w: Vec<f64> = samples.iter().filter(|s| s.t >= from && s.t < to).map(f).collect();
     w.iter().sum::<f64>() / w.len() as f64
 }
+
+/// Runs `sim` on to `to_s`; the largest distance from the set-point over [from, to) \[m\].
+pub fn max_offset_m(sim: &mut Simulation, from_s: f64, to_s: f64) -> f64 {
+    let mut worst: f64 = 0.0;
+    while sim.time() < to_s {
+        let s = sim.step().expect("no divergence");
+        if s.t >= from_s {
+            worst = worst.max((s.eta.x - s.eta_star.x).hypot(s.eta.y - s.eta_star.y));
+        }
+    }
+    worst
+}
