@@ -18,14 +18,12 @@ use super::plots::{BLUE, GOLD, GREEN, GREY, ORANGE};
 use super::{Lab, View};
 use crate::sim::ScenarioConfig;
 use crate::sim::capability::dynamic::DynamicCapability;
-use crate::sim::capability::{StaticRose, Summary, directions, rose_now};
+use crate::sim::capability::{DIRECTIONS, StaticRose, Summary, directions, rose_now};
 use crate::sim::thrusters::{ThrusterState, ThrustersConfig};
 
-/// Directions of the static rose: every 10°.
-pub const DIRECTIONS: usize = 36;
 /// Directions of the app's dynamic rose: every 30° (`dp-sim capability --dynamic` does every 10°
 /// on all cores; in the page one direction is about 40 000 steps).
-pub const DYNAMIC_DIRECTIONS: usize = 12;
+const DYNAMIC_DIRECTIONS: usize = 12;
 /// Steps of the dynamic search per frame: about 2.5 ms natively, 3 ms in the page (the core's
 /// speed there is a third of native), so that a frame's `ui()` stays within 4 ms.
 #[cfg(not(target_arch = "wasm32"))]
@@ -134,14 +132,6 @@ impl CapabilityView {
             }
             Err(e) => self.refused = Some(format!("The dynamic rose cannot run: {e}")),
         }
-    }
-
-    /// The dynamic rose's progress (tests, the browser API): directions done and in all.
-    pub fn dynamic_progress(&self) -> Option<(usize, usize)> {
-        self.dynamic.as_ref().map(|d| {
-            let p = d.job.progress();
-            (p.directions_done, p.directions)
-        })
     }
 }
 

@@ -33,7 +33,7 @@ pub(super) struct CapabilityArgs {
     #[arg(long)]
     dynamic: bool,
     /// Number of directions, evenly spaced from 0° (1 … 360).
-    #[arg(long, default_value_t = 36, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = crate::sim::capability::DIRECTIONS as i64, allow_negative_numbers = true)]
     directions: i64,
     /// CSV output file (a regular file, replaced only at the end); default: stdout unless --json.
     #[arg(long)]

@@ -66,11 +66,11 @@ impl DpLab {
     /// JSON: `{allocation, theta_deg, intact_n, worst_n, now_n, summary: {bow_intact_n,
     /// all_round_intact_n, bow_worst_failure_n, all_round_worst_failure_n}}` (every 10°, N).
     pub fn capability(&self) -> String {
-        use crate::sim::capability::{StaticRose, directions, rose_now};
+        use crate::sim::capability::{DIRECTIONS, StaticRose, directions, rose_now};
         let rose = self.with(|s| {
             let sim = s.sim();
             let th = &sim.model().thrusters;
-            let theta = directions(36);
+            let theta = directions(DIRECTIONS);
             let roses = StaticRose::new(th, th.allocation, &theta);
             let now = rose_now(th, &sim.thruster_states(), &theta);
             serde_json::json!({

@@ -128,6 +128,10 @@ pub fn rose(th: &Thrusters, allocation: Allocation, theta_deg: &[f64]) -> Vec<f6
     }
 }
 
+/// The rose's directions unless asked for others: every 10° (the CLI's default, the app's and
+/// the browser API's static rose).
+pub const DIRECTIONS: usize = 36;
+
 /// θ = 0, 360/n, … \[deg\].
 pub fn directions(n: usize) -> Vec<f64> {
     (0..n).map(|k| 360.0 * k as f64 / n as f64).collect()
