@@ -206,21 +206,38 @@ if [ "$QUICK" != 1 ]; then
     scripts/install-tools.sh --cargo-tools
 fi
 step fmt "rustfmt" cargo fmt --all -- --check
-step clippy "clippy, native, all targets, -D warnings" cargo clippy --all-targets -- -D warnings
-step clippy-wasm "clippy, wasm32 lib and bins, -D warnings" \
-  cargo clippy --lib --bins --target wasm32-unknown-unknown -- -D warnings
-step clippy-wasm-tests "clippy, wasm32 test files (no gui), -D warnings" \
-  cargo clippy --target wasm32-unknown-unknown --no-default-features --tests -- -D warnings
-# With the example, cargo resolves the dev-dependencies' features too (egui_kittest turns on
-# egui's accesskit), as the clippy step did: the doc step reuses clippy's checked dependencies
-# instead of checking 65 crates again (9 s against 83 s after a cold clippy; docs/PERFORMANCE.md).
+# Natively clippy's lints run inside the test build (scripts/with-clippy.sh: clippy-driver
+# compiles this workspace's crates), so the native dependencies are built once, not also checked
+# (the check alone took 11m39s on a fresh machine: docs/PERFORMANCE.md). The lints cover what
+# `cargo clippy --all-targets` covers: the library with and without cfg(test), the binaries, the
+# tests, the examples and the benches.
+step clippy "clippy, native, all targets, -D warnings (in the build of cargo test --all-targets)" \
+  scripts/with-clippy.sh cargo test --all-targets --no-run
+# On wasm32 the lints of the library and the app run in the page's cargo build (web/build.sh,
+# through scripts/with-clippy.sh), done here, before trunk is there, so that the trunk step finds
+# the module compiled. The rest (dp-sim, the test files, without the gui feature) is a check.
+step clippy-wasm "clippy, wasm32 lib and app, -D warnings (in the page's cargo build, wasm-release)" \
+  web/build.sh --cargo-only
+step clippy-wasm-tests "clippy, wasm32 test files and dp-sim (no gui), -D warnings" \
+  cargo clippy --target wasm32-unknown-unknown --no-default-features --tests --bins -- -D warnings
+# The wasm-pack steps' builds, done before wasm-pack is there: the two cargo calls that
+# `wasm-pack test … -- ARGS` makes (wasm-pack 0.15: `cargo build --tests` with ARGS, then
+# `cargo test` with ARGS), so that the wasm-pack steps find them compiled.
+wasm_test_build() {
+  local args=(--target wasm32-unknown-unknown --no-default-features --test 'wasm_*')
+  cargo build --tests "${args[@]}" && cargo test --no-run "${args[@]}"
+}
+step wasm-build "build of the wasm32 test files (no gui) for wasm-pack" wasm_test_build
+# rustdoc reads the dependencies' metadata, which the test build does not make: this step checks
+# them (on a fresh machine 83 s; then no-gui reuses the ones whose features agree).
 # The `dp-lab` binary is left out, as plain `cargo doc` leaves it out: its docs would overwrite
 # the library's (the same name), and each run would document both again (11 s instead of 0.5 s).
 step doc "cargo doc --no-deps (library, dp-sim, example), warnings denied (broken intra-doc links fail)" \
   env RUSTDOCFLAGS="-D warnings" cargo doc --no-deps --lib --bin dp-sim --examples
 step no-gui "cargo check --no-default-features: the core and CLI need no egui" \
   cargo check --no-default-features --all-targets
-step test "cargo test: every native test (core, CLI, GUI with kittest, doc tests)" cargo test
+step test "cargo test: every native test (core, CLI, GUI with kittest, doc tests)" \
+  scripts/with-clippy.sh cargo test
 
 [ "$LIST" = 1 ] && echo "  (--quick stops here)"
 if [ "$QUICK" = 1 ] && [ "$LIST" != 1 ]; then

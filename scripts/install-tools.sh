@@ -127,14 +127,17 @@ install_cargo_tools() {
 # These are build tools, not the product: they are compiled for a short build, not for speed.
 # One shared target directory lets the three installs reuse their common crates (serde, tokio,
 # clap, walrus, …), and the release profile is overridden for them only (cargo's environment
-# config beats each package's own [profile.release]): no LTO, 16 codegen units, opt-level 1 (0
-# for trunk, see below), no debug info. Measured cold on 2 cores: see docs/PERFORMANCE.md. The
-# directory is removed after.
+# config beats each package's own [profile.release]): no LTO, 16 codegen units, opt-level 0, no
+# debug info. At opt-level 0 trunk builds in 250 s instead of 492 s and wasm-bindgen-cli in 139 s
+# instead of about 8 min (each alone, the crates downloaded); what they cost when running is
+# small: wasm-bindgen takes 2.0–2.7 s on the page's module instead of 0.53 s, a page build with
+# nothing to rebuild 4.7 s instead of 3.6 s. Measured cold on 2 cores: see docs/PERFORMANCE.md.
+# The directory is removed after.
 TOOLS_TARGET="${TMPDIR:-/tmp}/dp-lab-tools-target"
 cargo_install() {
   run env CARGO_TARGET_DIR="$TOOLS_TARGET" \
     CARGO_PROFILE_RELEASE_LTO=false CARGO_PROFILE_RELEASE_CODEGEN_UNITS=16 \
-    CARGO_PROFILE_RELEASE_OPT_LEVEL="${TOOL_OPT_LEVEL:-1}" CARGO_PROFILE_RELEASE_DEBUG=false \
+    CARGO_PROFILE_RELEASE_OPT_LEVEL="${TOOL_OPT_LEVEL:-0}" CARGO_PROFILE_RELEASE_DEBUG=false \
     CARGO_PROFILE_RELEASE_INCREMENTAL=false \
     cargo install "$@"
 }
@@ -162,10 +165,7 @@ if has_version trunk "$TRUNK_VERSION"; then
   say "trunk $TRUNK_VERSION present"
 else
   say "installing trunk $TRUNK_VERSION (4–8 min cold)"
-  # At opt-level 0: trunk only runs the tools that do the work (cargo, wasm-bindgen, wasm-opt),
-  # and it builds in half the time (250 s against 492 s alone, the crates downloaded); a page
-  # build with nothing to rebuild took 4.7 s with it against 3.6 s at opt-level 1.
-  TOOL_OPT_LEVEL=0 cargo_install --locked trunk --version "$TRUNK_VERSION" --force
+  cargo_install --locked trunk --version "$TRUNK_VERSION" --force
 fi
 
 if [ -d "$TOOLS_TARGET" ] && [ "$DRY_RUN" != 1 ]; then rm -rf "$TOOLS_TARGET"; fi

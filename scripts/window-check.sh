@@ -47,7 +47,9 @@ SOAK="${WINDOW_CHECK_SOAK_S:-60}"
 # By default the binary that `cargo test` builds for the integration tests (the test profile,
 # opt-level 3, no LTO, in `debug/`), so CI pays no second build of the whole egui stack for the
 # same code: a release build is 6 min cold on 2 cores, and even `cargo build --profile test`
-# rebuilds it, since without the dev-dependencies egui's features resolve differently.
+# rebuilds it, since without the dev-dependencies egui's features resolve differently. Built
+# through scripts/with-clippy.sh, as check.sh's test step builds it, or the two would rebuild
+# each other's crates.
 PROFILE="${WINDOW_CHECK_PROFILE:-test}"
 case "$PROFILE" in
   test) PROFILE_DIR=debug ;;
@@ -66,7 +68,7 @@ if [ -n "${WINDOW_CHECK_BIN:-}" ]; then
   [ -x "$BIN" ] || fail "WINDOW_CHECK_BIN=$BIN is not an executable"
 elif [ "$PROFILE" = test ]; then
   say "cargo test --no-run --test native (builds $BIN)"
-  cargo test --no-run --test native
+  scripts/with-clippy.sh cargo test --no-run --test native
 else
   say "cargo build --profile $PROFILE --bin dp-lab"
   cargo build --profile "$PROFILE" --bin dp-lab

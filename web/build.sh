@@ -4,6 +4,14 @@
 # web/node_modules, cached by scripts/bin/wasm-opt. check.sh, web/serve.sh and web/run-e2e.sh
 # build through it; extra arguments go to trunk.
 #
+#   web/build.sh --cargo-only    only trunk's cargo build (check.sh runs it before trunk exists,
+#                                so that trunk later finds the module compiled)
+#
+# The page's own crates are compiled by clippy-driver (scripts/with-clippy.sh): the page's build
+# is the wasm32 clippy check of the library and the app, and the wasm32 dependencies are
+# compiled once instead of also checked (5m06s on a fresh machine). The driver leaves MIR
+# unoptimised; the module is 2.5 KB (gzip -9) larger for it (docs/PERFORMANCE.md).
+#
 # The module embeds the source path of every panic location; without remapping, its size depends
 # on where the clone and CARGO_HOME are (2,915,749 B in one clone against 2,915,154 B in another),
 # so the sources' prefixes are cut: the registry's (`egui-0.37.0/src/…`) and this checkout's
@@ -17,4 +25,8 @@ for index in "${CARGO_HOME:-$HOME/.cargo}"/registry/src/*/; do
 done
 CARGO_ENCODED_RUSTFLAGS="$(IFS=$'\x1f'; echo "${flags[*]}")"
 export CARGO_ENCODED_RUSTFLAGS
-PATH="$PWD/scripts/bin:$PATH" exec trunk build --release "$@"
+if [ "${1:-}" = --cargo-only ]; then
+  # What trunk runs (trunk 0.21's cargo call for index.html's `rel="rust"` link).
+  exec scripts/with-clippy.sh cargo build --profile wasm-release --target wasm32-unknown-unknown --bin dp-lab
+fi
+PATH="$PWD/scripts/bin:$PATH" exec scripts/with-clippy.sh trunk build --release "$@"

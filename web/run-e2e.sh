@@ -26,13 +26,14 @@ fi
 [ -f dist/index.html ] || { say "dist/index.html is missing: run web/build.sh"; exit 1; }
 
 # The fuzz judges accepted values against the core's own bounds. dp-sim is the binary that
-# check.sh's test step builds for the CLI tests (the test profile); a plain `cargo build` would
-# compile every dependency a second time in the dev profile.
+# check.sh's test step builds for the CLI tests (the test profile, through scripts/with-clippy.sh,
+# as every build of it in the checks); a plain `cargo build` would compile every dependency a
+# second time in the dev profile.
 mkdir -p web/out
 dp_sim="${CARGO_TARGET_DIR:-target}/debug/dp-sim"
 if ! "$dp_sim" bounds --json >web/out/bounds.json 2>web/out/bounds.err; then
   say "$dp_sim bounds --json failed ($(head -c 300 web/out/bounds.err)): building it (cargo test --no-run --test native)"
-  cargo test --no-run --test native
+  scripts/with-clippy.sh cargo test --no-run --test native
   "$dp_sim" bounds --json >web/out/bounds.json || { say "\`dp-sim bounds --json\` failed: the fuzz needs the core's bounds"; exit 1; }
 fi
 say "the core's bounds: web/out/bounds.json ($(wc -c <web/out/bounds.json) bytes)"
