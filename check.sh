@@ -101,8 +101,8 @@ step() {
 }
 
 # step_bg NAME DESCRIPTION COMMAND...   starts a step in the background, its output to
-# target/ci/NAME.log; step_wait waits for every such step, prints each log in turn and fails at the
-# first that failed. For the browser and window checks: they are mostly real time (a soak, the
+# target/ci/NAME.log; `step_wait [NAME...]` waits for the named ones (every one without a name),
+# prints each log in turn and fails at the first that failed. For the browser and window checks: they are mostly real time (a soak, the
 # waits of a page), and two of them run in the time of one on two cores.
 declare -a BG_NAMES=() BG_PIDS=() BG_DESCS=()
 # A failed step ends the run: a background step still running is stopped with all its children.
@@ -132,15 +132,21 @@ step_bg() {
 }
 step_wait() {
   [ "$LIST" = 1 ] && return 0
-  local i status first_failed="" failed_desc="" failed_dt=0
-  local -a statuses=() dts=()
+  local i name status first_failed="" failed_desc="" failed_dt=0
+  local -a waited=() statuses=() dts=() kept_names=() kept_pids=() kept_descs=()
   for i in "${!BG_PIDS[@]}"; do
+    name="${BG_NAMES[$i]}"
+    if [ "$#" -gt 0 ] && [[ " $* " != *" $name "* ]]; then
+      kept_names+=("$name") kept_pids+=("${BG_PIDS[$i]}") kept_descs+=("${BG_DESCS[$i]}")
+      continue
+    fi
     status=0
     wait "${BG_PIDS[$i]}" || status=$?
+    waited+=("$i")
     statuses[i]=$status
-    dts[i]=$(cat "target/ci/${BG_NAMES[$i]}.seconds" 2>/dev/null || echo 0)
+    dts[i]=$(cat "target/ci/$name.seconds" 2>/dev/null || echo 0)
   done
-  for i in "${!BG_PIDS[@]}"; do
+  for i in "${waited[@]}"; do
     echo
     echo "${bold}==> [${BG_NAMES[$i]}] ${BG_DESCS[$i]}: output${reset}"
     cat "target/ci/${BG_NAMES[$i]}.log"
@@ -152,7 +158,7 @@ step_wait() {
       first_failed="${BG_NAMES[$i]}" failed_desc="${BG_DESCS[$i]}" failed_dt="${dts[$i]}"
     fi
   done
-  BG_PIDS=() BG_NAMES=() BG_DESCS=()
+  BG_PIDS=("${kept_pids[@]}") BG_NAMES=("${kept_names[@]}") BG_DESCS=("${kept_descs[@]}")
   if [ -n "$first_failed" ]; then
     summary
     failed_tail "$first_failed"
@@ -247,7 +253,18 @@ if [ "$QUICK" = 1 ] && [ "$LIST" != 1 ]; then
   exit 0
 fi
 
-step_wait
+# The memory soaks are shorter here than when the scripts run alone (60 s in the page, 30 s in
+# the window, instead of 180 s and 60 s): both wait for the history ring to be full (3–4 s of
+# wall time at maximum speed on an idle machine, longer on a busy one) before their samples
+# count, so a minute of steady state still shows any growth, and a warm run stays short.
+# E2E_SOAK_S=180 WINDOW_CHECK_SOAK_S=60 ./check.sh soaks as long as before.
+# The window check needs only the test step's binary: it starts now, beside the wasm steps, and
+# then runs beside the browser suite (step_bg). Neither checks a timing, each waits for states
+# with deadlines, and their outputs are printed whole, one after the other, when both are done.
+step_bg window "native window under Xvfb (scripts/window-check.sh)" \
+  env WINDOW_CHECK_SOAK_S="${WINDOW_CHECK_SOAK_S:-30}" scripts/window-check.sh
+
+step_wait install-cargo
 
 # wasm-pack builds only the wasm test files (tests/wasm_*.rs) without the gui feature: the
 # library's API and core are what they test, and egui would triple the wasm32 build time.
@@ -256,17 +273,8 @@ step wasm-chrome "wasm-pack test --headless --chrome (tests/wasm_browser.rs)" \
 step wasm-node "wasm-pack test --node (tests/wasm_node.rs)" \
   wasm-pack test --node -- --no-default-features --test 'wasm_*'
 step trunk "trunk build --release (dist/); the .wasm at most 1 200 000 bytes gzip -9" trunk_build
-# The memory soaks are shorter here than when the scripts run alone (60 s in the page, 30 s in
-# the window, instead of 180 s and 60 s): both wait for the history ring to be full (3–4 s of
-# wall time at maximum speed on an idle machine, longer on a busy one) before their samples
-# count, so a minute of steady state still shows any growth, and a warm run stays short.
-# E2E_SOAK_S=180 WINDOW_CHECK_SOAK_S=60 ./check.sh soaks as long as before.
-# The two run side by side (step_bg): neither checks a timing, each waits for states with
-# deadlines, and their outputs are printed whole, one after the other, when both are done.
 step_bg e2e "browser suite of the page (web/run-e2e.sh: Playwright Test, web/tests/)" \
   env E2E_SKIP_BUILD=1 E2E_SOAK_S="${E2E_SOAK_S:-60}" web/run-e2e.sh
-step_bg window "native window under Xvfb (scripts/window-check.sh)" \
-  env WINDOW_CHECK_SOAK_S="${WINDOW_CHECK_SOAK_S:-30}" scripts/window-check.sh
 step_wait
 
 [ "$LIST" = 1 ] && exit 0
