@@ -149,7 +149,7 @@ has_version() {
 if has_version wasm-bindgen "$WASM_BINDGEN_VERSION" && has_version wasm-bindgen-test-runner "$WASM_BINDGEN_VERSION"; then
   say "wasm-bindgen-cli $WASM_BINDGEN_VERSION present"
 else
-  say "installing wasm-bindgen-cli $WASM_BINDGEN_VERSION (3–8 min cold on 2 cores)"
+  say "installing wasm-bindgen-cli $WASM_BINDGEN_VERSION (with wasm-pack and trunk: 12 min cold on 2 cores, beside the native build)"
   # Not --locked: a dependency that its lock file pins is missing from the registry mirror.
   cargo_install wasm-bindgen-cli --version "$WASM_BINDGEN_VERSION" --force
 fi
@@ -157,14 +157,14 @@ fi
 if has_version wasm-pack "$WASM_PACK_VERSION"; then
   say "wasm-pack $WASM_PACK_VERSION present"
 else
-  say "installing wasm-pack $WASM_PACK_VERSION (about 2 min cold)"
+  say "installing wasm-pack $WASM_PACK_VERSION"
   cargo_install --locked wasm-pack --version "$WASM_PACK_VERSION" --force
 fi
 
 if has_version trunk "$TRUNK_VERSION"; then
   say "trunk $TRUNK_VERSION present"
 else
-  say "installing trunk $TRUNK_VERSION (4–8 min cold)"
+  say "installing trunk $TRUNK_VERSION"
   cargo_install --locked trunk --version "$TRUNK_VERSION" --force
 fi
 

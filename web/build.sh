@@ -7,10 +7,12 @@
 #   web/build.sh --cargo-only    only trunk's cargo build (check.sh runs it before trunk exists,
 #                                so that trunk later finds the module compiled)
 #
-# The page's own crates are compiled by clippy-driver (scripts/with-clippy.sh): the page's build
-# is the wasm32 clippy check of the library and the app, and the wasm32 dependencies are
-# compiled once instead of also checked (5m06s on a fresh machine). The driver leaves MIR
-# unoptimised; the module is 2.5 KB (gzip -9) larger for it (docs/PERFORMANCE.md).
+# The app's crate is compiled by clippy-driver (scripts/with-clippy.sh): the page's build is the
+# wasm32 clippy check of the library and the app, and the wasm32 dependencies are compiled once
+# instead of also checked (5m06s on a fresh machine). The driver leaves MIR unoptimised, which
+# costs the module a few KB (docs/PERFORMANCE.md); the simulation core (dp_lab_core) is left to
+# rustc, as its speed in the page is the lab's.
+export WITH_CLIPPY_PLAIN=dp_lab_core
 #
 # The module embeds the source path of every panic location; without remapping, its size depends
 # on where the clone and CARGO_HOME are (2,915,749 B in one clone against 2,915,154 B in another),
