@@ -17,10 +17,10 @@
 # since the core compiled by the driver ran 4–7 % slower in the page; it is linted by the wasm32
 # clippy step.
 #
-# This script is also the wrapper that cargo calls (`with-clippy.sh RUSTC ARGS…`, told apart by
-# WITH_CLIPPY_DRIVER, which only the outer call sets).
+# This script is also the wrapper that cargo calls (`with-clippy.sh …/rustc ARGS…`, told apart by
+# its first argument and by WITH_CLIPPY_DRIVER, which only the outer call sets).
 set -euo pipefail
-if [ -n "${WITH_CLIPPY_DRIVER:-}" ]; then
+if [ -n "${WITH_CLIPPY_DRIVER:-}" ] && [ "$(basename -- "${1:-}")" = rustc ]; then
   prev=""
   for arg in "$@"; do
     if [ "$prev" = --crate-name ] && [[ " ${WITH_CLIPPY_PLAIN:-} " == *" $arg "* ]]; then
