@@ -102,8 +102,9 @@ step() {
 
 # step_bg NAME DESCRIPTION COMMAND...   starts a step in the background, its output to
 # target/ci/NAME.log; `step_wait [NAME...]` waits for the named ones (every one without a name),
-# prints each log in turn and fails at the first that failed. For the browser and window checks: they are mostly real time (a soak, the
-# waits of a page), and two of them run in the time of one on two cores.
+# prints each log in turn and fails at the first that failed. For the cargo tools' build and the
+# browser and window checks: the last two are mostly real time (a soak, the waits of a page), and
+# run in the time of one on two cores.
 declare -a BG_NAMES=() BG_PIDS=() BG_DESCS=()
 # A failed step ends the run: a background step still running is stopped with all its children.
 kill_tree() {
