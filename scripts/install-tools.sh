@@ -128,8 +128,9 @@ install_cargo_tools() {
 # One shared target directory lets the three installs reuse their common crates (serde, tokio,
 # clap, walrus, …), and the release profile is overridden for them only (cargo's environment
 # config beats each package's own [profile.release]): no LTO, 16 codegen units, opt-level 0, no
-# debug info. At opt-level 0 trunk builds in 250 s instead of 492 s and wasm-bindgen-cli in 139 s
-# instead of about 8 min (each alone, the crates downloaded); what they cost when running is
+# debug info. At opt-level 0 trunk builds in 250 s instead of 492 s (alone, the crates
+# downloaded) and wasm-bindgen-cli in 139 s with another build beside it (about 8 min for its
+# default profile, shared/TOOLCHAIN.md); what they cost when running is
 # small: wasm-bindgen takes 2.0–2.7 s on the page's module instead of 0.53 s, a page build with
 # nothing to rebuild 4.7 s instead of 3.6 s. Measured cold on 2 cores: see docs/PERFORMANCE.md.
 # The directory is removed after.
