@@ -13,11 +13,9 @@
 #                    /usr/bin/chromium; pngjs for the suite's pictures; binaryen 132, whose
 #                    wasm-opt trunk runs on the page through scripts/bin/wasm-opt)
 #
-# Cold, on 2 cores, the cargo installs took 11 min alone with the crate sources already
-# downloaded (wasm-bindgen-cli 2m39, wasm-pack 1m41, trunk 6m54; trunk alone, one after the other:
-# 8m12 at opt-level 1, 4m10 at 0, which it is now built at), and 16m24s
-# with the downloads, beside ./check.sh's native steps (docs/PERFORMANCE.md). Set
-# INSTALL_TOOLS_DRY_RUN=1 to print what would be done and do nothing.
+# Cold, on 2 cores, the three cargo installs take 12 min with the downloads, beside ./check.sh's
+# native steps (docs/PERFORMANCE.md). Set INSTALL_TOOLS_DRY_RUN=1 to print what would be done
+# and do nothing.
 #
 #   scripts/install-tools.sh                 everything
 #   scripts/install-tools.sh --system        apt, rustup and npm only

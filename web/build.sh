@@ -12,7 +12,6 @@
 # instead of also checked (5m06s on a fresh machine). The driver leaves MIR unoptimised, which
 # costs the module a few KB (docs/PERFORMANCE.md); the simulation core (dp_lab_core) is left to
 # rustc, as its speed in the page is the lab's.
-export WITH_CLIPPY_PLAIN=dp_lab_core
 #
 # The module embeds the source path of every panic location; without remapping, its size depends
 # on where the clone and CARGO_HOME are (2,915,749 B in one clone against 2,915,154 B in another),
@@ -27,6 +26,7 @@ for index in "${CARGO_HOME:-$HOME/.cargo}"/registry/src/*/; do
 done
 CARGO_ENCODED_RUSTFLAGS="$(IFS=$'\x1f'; echo "${flags[*]}")"
 export CARGO_ENCODED_RUSTFLAGS
+export WITH_CLIPPY_PLAIN=dp_lab_core
 if [ "${1:-}" = --cargo-only ]; then
   # What trunk runs (trunk 0.21's cargo call for index.html's `rel="rust"` link).
   exec scripts/with-clippy.sh cargo build --profile wasm-release --target wasm32-unknown-unknown --bin dp-lab
