@@ -3,11 +3,11 @@
 //! `dp-sim run --config` runs, a caption for a figure, and file names. No IO here: the native
 //! app writes these to files, the page hands them to the browser as downloads.
 
+use crate::sim::ScenarioConfig;
 use crate::sim::error::num;
 use crate::sim::history::History;
 use crate::sim::scenario::ModeSetting;
 use crate::sim::signals::{SIGNALS, csv_header, write_csv_row};
-use crate::sim::{Edit, ScenarioConfig};
 
 /// Bytes of one CSV row, about (a `-1.234567890123457e+05,` per column): for the size shown
 /// before an export.
@@ -120,7 +120,7 @@ pub fn caption(c: &ScenarioConfig, t_s: f64, link: &str) -> String {
 fn corrector_words(c: &ScenarioConfig) -> String {
     match c.corrector.mode {
         ModeSetting::Switch => format!("astatic → dynamical at {} s", num(c.corrector.switch_time)),
-        mode => Edit::CorrectorMode(mode).value_text().trim_matches('"').to_string(),
+        mode => mode.name().to_string(),
     }
 }
 

@@ -10,7 +10,8 @@ use super::layout::{self, Layout};
 use super::layout_report::{report, xywh};
 use super::share::ShareCtx;
 use super::toolbar::{self, Bar};
-use super::{DpLabApp, Lab, MAX_WALL_DT_S, View, controls, recovery};
+use super::{DpLabApp, Lab, MAX_WALL_DT_S, View, controls};
+use crate::frame_report::frame_mark;
 use crate::session::{MAX_STEPS_PER_FRAME, Session};
 
 impl DpLabApp {
@@ -24,12 +25,9 @@ impl DpLabApp {
             return;
         };
         let session = &mut *session;
-        if recovery::PANIC_NEXT_FRAME.with(|p| p.replace(false)) {
-            panic!("test panic inside a frame (app::arm_test_panic)");
-        }
-        // The browser API's record of a running frame; `__test_panic('frame')` panics here.
-        #[cfg(target_arch = "wasm32")]
-        let _frame = crate::web_api::frame_begin();
+        // The record of a running frame; a test panic (`app::arm_test_panic`,
+        // `dpLab.__test_panic('frame')`) happens here.
+        let _frame = frame_mark::frame_begin();
 
         let png_zoom = self.share.png_zoom();
         match png_zoom {
@@ -76,7 +74,8 @@ impl DpLabApp {
             let ui_s = clock_s() - t0;
             stats.record(ui_s, advance_s, frame.info().cpu_usage, steps, session);
         }
-        self.remember_valid(session);
+        // The settings a restart after an internal error starts from.
+        frame_mark::remember(session);
     }
 
     /// The frame's logic before any panel: the shortcuts, the steps that the wall time since the
@@ -246,18 +245,6 @@ impl DpLabApp {
             undo: &mut self.undo_reset,
         };
         toolbar::toasts_ui(ui.ctx(), &mut bar, toast_home);
-    }
-
-    /// Keeps the configuration and running speed a frame ended with, for a restart after an
-    /// internal error (natively here, on the web also outside any borrow in `web_api`).
-    fn remember_valid(&mut self, session: &Session) {
-        let config = session.sim().config();
-        if config != &self.last_valid.0 {
-            self.last_valid.0 = config.clone();
-        }
-        self.last_valid.1 = session.run_speed();
-        #[cfg(target_arch = "wasm32")]
-        crate::web_api::remember(session);
     }
 }
 

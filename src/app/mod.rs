@@ -63,7 +63,6 @@ use egui::Ui;
 
 use crate::session::Session;
 pub use crate::session::SharedSession;
-use crate::sim::ScenarioConfig;
 pub use controls::Edits;
 pub use notices::{NoticeKind, Notices};
 pub use recovery::arm_test_panic;
@@ -114,9 +113,6 @@ pub struct DpLabApp {
     /// An internal error (a panic) stopped a frame: what it said. The app then shows only a
     /// banner with a restart.
     fault: Option<String>,
-    /// The configuration and running speed of the last frame that ended well: what a restart
-    /// after an internal error starts from.
-    last_valid: (ScenarioConfig, f64),
     /// Frame times: natively on request, in the page always (`dpLab.frameStats()`).
     stats: Option<frame_stats::FrameStats>,
     /// Share link, exports and imports.
@@ -175,13 +171,12 @@ impl DpLabApp {
     }
 
     fn build(session: SharedSession, ui_state: UiState) -> Self {
-        let last_valid = session
-            .try_borrow()
-            .map(|s| (s.sim().config().clone(), s.run_speed()))
-            .unwrap_or_else(|_| (ScenarioConfig::paper1(), 1.0));
+        // What a restart after an internal error starts from, until a frame has ended.
+        if let Ok(s) = session.try_borrow() {
+            crate::frame_report::frame_mark::remember(&s);
+        }
         Self {
             fault: None,
-            last_valid,
             session,
             ui_state,
             edits: Edits::default(),

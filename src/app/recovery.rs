@@ -9,18 +9,14 @@ use std::rc::Rc;
 use egui::{RichText, Ui};
 
 use super::{DpLabApp, controls, state};
+use crate::frame_report::frame_mark;
 use crate::session::Session;
-
-thread_local! {
-    /// Test hook: make the next frame panic while it holds the session.
-    pub(super) static PANIC_NEXT_FRAME: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
-}
 
 /// Makes the next frame of the app panic on purpose while it holds the session (tests of the
 /// recovery path only).
 #[doc(hidden)]
 pub fn arm_test_panic() {
-    PANIC_NEXT_FRAME.with(|p| p.set(true));
+    frame_mark::arm_frame_panic();
 }
 
 /// The text of a panic payload.
@@ -52,8 +48,12 @@ impl DpLabApp {
     /// After an internal error: a fresh session on the last configuration that a frame ended
     /// with, paused at the chosen speed.
     pub fn restart_after_fault(&mut self) {
-        let (config, run_speed) = self.last_valid.clone();
-        let fresh = Session::new(config).or_else(|_| Session::preset(state::DEFAULT_PRESET));
+        let last = frame_mark::last_valid();
+        let run_speed = last.as_ref().map_or(1.0, |l| l.run_speed);
+        let fresh = match last {
+            Some(l) => Session::new(l.config).or_else(|_| Session::preset(state::DEFAULT_PRESET)),
+            None => Session::preset(state::DEFAULT_PRESET),
+        };
         match fresh {
             Ok(mut fresh) => {
                 // The running speed is one of `SPEEDS`, valid by construction.

@@ -210,7 +210,7 @@ fn json_text(c: &ScenarioConfig, r: &Roses<'_>) -> Result<String, Failure> {
             "ramp_s": c.capability.ramp_s,
             "start": "on station: the vessel and the observers' estimates at the set-point, at rest",
             "judged": "from the end of the load's ramp to the end of the run",
-            "corrector_mode": format!("{:?}", c.corrector.mode).to_lowercase(),
+            "corrector_mode": c.corrector.mode.name(),
             "thrusters": "limited",
             "failed": c.thrusters.failed,
         })),

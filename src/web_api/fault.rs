@@ -3,8 +3,8 @@
 //! wasm32 has no unwinding: a panic (or any other trap) stops the call where it is, and a
 //! `RefCell` borrow of the session that was live then stays set for good. Every panic is recorded
 //! here (message and location) with where it happened; a call or a frame that started and never
-//! finished is detected as a trap without a panic. The last valid configuration is kept here too,
-//! outside any borrow, for the restart.
+//! finished is detected as a trap without a panic (a frame's mark and the last valid settings are
+//! the GUI-free [`crate::frame_report::frame_mark`], which the app writes).
 
 use std::cell::{Cell, RefCell};
 use std::fmt::Write as _;
@@ -14,8 +14,8 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use wasm_bindgen::prelude::*;
 
 use super::args::MAX_MESSAGE_CHARS;
-use crate::session::{Session, SharedSession};
-use crate::sim::ScenarioConfig;
+use crate::frame_report::frame_mark::frame_running;
+use crate::session::SharedSession;
 use crate::sim::error::clip;
 
 /// A panic hook, as `std::panic::take_hook` returns it.
@@ -47,14 +47,8 @@ pub struct Fault {
 
 thread_local! {
     static FAULT: RefCell<Option<Fault>> = const { RefCell::new(None) };
-    /// The last valid configuration and speed of the app's session, outside any borrow.
-    static LAST: RefCell<Option<(ScenarioConfig, f64)>> = const { RefCell::new(None) };
     /// A `dpLab` call is running (still set at the next call: that call trapped).
     pub(super) static IN_API: Cell<bool> = const { Cell::new(false) };
-    /// An app frame is running (still set at the next call: that frame trapped).
-    pub(super) static IN_FRAME: Cell<bool> = const { Cell::new(false) };
-    /// `__test_panic("frame")`: the next app frame panics.
-    pub(super) static PANIC_NEXT_FRAME: Cell<bool> = const { Cell::new(false) };
     pub(super) static RESTARTER: RefCell<Option<Restarter>> = const { RefCell::new(None) };
 }
 
@@ -142,7 +136,7 @@ pub fn fault_text(fault: &Fault) -> String {
 fn current_origin() -> FaultOrigin {
     if IN_API.try_with(Cell::get).unwrap_or(false) {
         FaultOrigin::Api
-    } else if IN_FRAME.try_with(Cell::get).unwrap_or(false) {
+    } else if frame_running() {
         FaultOrigin::Frame
     } else {
         FaultOrigin::Other
@@ -157,7 +151,7 @@ pub(super) fn detect_traps() {
     }
     if IN_API.get() {
         record_fault("an earlier dpLab call stopped with a trap (no panic message)".into(), FaultOrigin::Api);
-    } else if IN_FRAME.get() {
+    } else if frame_running() {
         record_fault("an app frame stopped with a trap (no panic message)".into(), FaultOrigin::Frame);
     }
 }
@@ -182,52 +176,4 @@ pub(super) fn show_overlay(text: Option<&str>) {
             let _ = overlay.set_attribute("hidden", "");
         }
     }
-}
-
-// --- the app's side (a few lines in the app's frame) --------------------------------------------
-
-/// Marks an app frame as running until the returned guard is dropped (a frame that traps never
-/// drops it, which is how a trap without a panic is detected); panics if `__test_panic("frame")`
-/// asked for it. Call it in the frame, with the session borrowed.
-#[must_use = "the frame counts as running until the guard is dropped"]
-pub fn frame_begin() -> FrameGuard {
-    IN_FRAME.set(true);
-    if PANIC_NEXT_FRAME.replace(false) {
-        panic!("dpLab.__test_panic('frame'): a deliberate panic inside an app frame (test only)");
-    }
-    FrameGuard(())
-}
-
-/// See [`frame_begin`].
-#[derive(Debug)]
-pub struct FrameGuard(());
-
-impl Drop for FrameGuard {
-    fn drop(&mut self) {
-        IN_FRAME.set(false);
-    }
-}
-
-/// Keeps a copy of the session's configuration and speed, outside any borrow, for
-/// [`super::DpLab::restart`]. The app calls it at the end of each frame; every `dpLab` call too.
-pub fn remember(session: &Session) {
-    let config = session.sim().config();
-    let _ = LAST.try_with(|l| {
-        if let Ok(mut l) = l.try_borrow_mut() {
-            match l.as_mut() {
-                Some((c, s)) => {
-                    if c != config {
-                        c.clone_from(config);
-                    }
-                    *s = session.speed();
-                }
-                None => *l = Some((config.clone(), session.speed())),
-            }
-        }
-    });
-}
-
-/// The configuration and speed last [`remember`]ed.
-pub(super) fn last_valid() -> Option<(ScenarioConfig, f64)> {
-    LAST.with(|l| l.borrow().clone())
 }

@@ -38,7 +38,7 @@
 //!   `error: internal error: <message>; call dpLab.restart() or press Restart` (never "busy");
 //!   a trap without a panic (an abort) is detected too, by a call or frame that never finished;
 //! - [`DpLab::restart`] builds a fresh session from the last valid configuration (kept outside any
-//!   borrow by [`remember`], after each call and at the end of each app frame) and asks the page's
+//!   borrow by [`frame_mark::remember`], after each call and at the end of each app frame) and asks the page's
 //!   restarter (`src/main.rs`) for a fresh app on it. Nothing of the old, possibly stuck session
 //!   is borrowed again.
 //!
@@ -57,16 +57,17 @@ use std::rc::Rc;
 use wasm_bindgen::JsCast as _;
 use wasm_bindgen::prelude::*;
 
+use crate::frame_report::frame_mark::{self, remember};
 use crate::session::Session;
 pub use crate::session::{MAX_SPEED, SharedSession};
 use crate::sim::ScenarioConfig;
 pub use args::{ECHO_CHARS, MAX_STEPS_PER_CALL, MAX_VALUE_BYTES};
 use args::{answer, describe, done, speed_arg, steps_arg, text_arg, value_arg};
 pub use fault::{
-    Fault, FaultOrigin, FrameGuard, PanicHook, Restarter, fault, fault_text, frame_begin, install_panic_hook,
-    record_fault, remember, set_active_runner, set_restarter,
+    Fault, FaultOrigin, PanicHook, Restarter, fault, fault_text, install_panic_hook, record_fault,
+    set_active_runner, set_restarter,
 };
-use fault::{IN_API, PANIC_NEXT_FRAME, detect_traps};
+use fault::{IN_API, detect_traps};
 
 thread_local! {
     /// The `window.dpLab` object, to put back on the window after a restart.
@@ -190,7 +191,7 @@ impl DpLab {
                 if let Some(f) = fault() {
                     return fault_text(&f);
                 }
-                PANIC_NEXT_FRAME.set(true);
+                frame_mark::arm_frame_panic();
                 String::new()
             }
             _ => format!("error: __test_panic: where must be \"api\" or \"frame\", got {}", describe(&place)),

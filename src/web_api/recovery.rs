@@ -6,10 +6,9 @@ use std::rc::Rc;
 use wasm_bindgen::prelude::*;
 
 use super::args::{text_arg, tidy};
-use super::fault::{
-    IN_API, IN_FRAME, PANIC_NEXT_FRAME, RESTARTER, last_valid, remember, show_overlay, take_fault,
-};
+use super::fault::{IN_API, RESTARTER, show_overlay, take_fault};
 use super::{DpLab, WINDOW_API, paper1};
+use crate::frame_report::frame_mark::{self, remember};
 use crate::session::Session;
 use crate::sim::ScenarioConfig;
 
@@ -39,8 +38,7 @@ impl DpLab {
         *self.session.borrow_mut() = Rc::clone(&shared);
         let origin = take_fault();
         IN_API.set(false);
-        IN_FRAME.set(false);
-        PANIC_NEXT_FRAME.set(false);
+        frame_mark::clear();
         show_overlay(None);
         if !self.app {
             return String::new();
@@ -74,7 +72,7 @@ impl DpLab {
             let session = shared.try_borrow().ok()?;
             Some((session.sim().config().clone(), session.speed()))
         };
-        let last = if self.app { last_valid() } else { current() };
+        let last = if self.app { frame_mark::last_valid().map(|l| (l.config, l.speed)) } else { current() };
         let (last, speed) = last.unwrap_or_else(|| (ScenarioConfig::paper1(), 1.0));
         if name.is_undefined() || name.is_null() {
             return Ok((last, speed));

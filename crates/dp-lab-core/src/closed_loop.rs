@@ -12,6 +12,7 @@
 //! observer (5) on y = η + η_w,  τ = τ_dp(ν̂, η̂, η*) + τ_f,  x_f' = α x_f + β ỹ  (7)–(8)
 //! ```
 
+use crate::key::Key;
 use nalgebra::{Matrix3, SVector, Vector3};
 
 use super::controller::{PdGains, astatic_gain};
@@ -150,7 +151,7 @@ impl ClosedLoop {
         let m = Matrix3::from_fn(|i, j| c.vessel.mass[i][j]);
         let d = Matrix3::from_fn(|i, j| c.vessel.damping[i][j]);
         let vessel = Vessel::new(m, d)
-            .ok_or_else(|| ConfigError::invalid("vessel.mass", "must be invertible", c.vessel.mass))?;
+            .ok_or_else(|| ConfigError::invalid(Key::VesselMass, "must be invertible", c.vessel.mass))?;
         let a = c.wave.amplitude;
         Ok(Self {
             vessel,

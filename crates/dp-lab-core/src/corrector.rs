@@ -20,8 +20,9 @@ pub const PAPER_ALPHA: [[[f64; 2]; 2]; 3] =
 pub const PAPER_GAMMA: [[f64; 2]; 3] = [[0.0, 1.0], [0.0, 1.0], [0.0, 1.0]];
 
 /// What the corrector feeds to the thrusters (spec §13).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, strum::IntoStaticStr)]
 #[serde(rename_all = "snake_case")]
+#[strum(serialize_all = "snake_case")]
 pub enum CorrectorMode {
     /// (58): `τ_f = K_Δ ỹ`, the static gain equal to F(0). Rejects constant loads, passes waves.
     Astatic,
@@ -64,13 +65,7 @@ impl CorrectorMode {
 
     /// The name used in configuration files, `--set` and the browser API.
     pub fn name(self) -> &'static str {
-        match self {
-            CorrectorMode::Astatic => "astatic",
-            CorrectorMode::Dynamical => "dynamical",
-            CorrectorMode::Off => "off",
-            CorrectorMode::Fixed => "fixed",
-            CorrectorMode::WaveFilter => "wave_filter",
-        }
+        self.into()
     }
 
     /// The mode after this one, for a "cycle" shortcut.

@@ -40,9 +40,13 @@ impl From<Key> for Field {
 }
 
 impl From<&'static str> for Field {
-    /// A dotted name: the key of that name, or a part that is no key.
+    /// A part of the configuration that is no key (`zoom`, `corrector`); a key is given as its
+    /// [`Key`], so that a misspelt key cannot compile. A dotted name here is a key spelt as text:
+    /// found in the table (a debug build says so if it is not one).
     fn from(name: &'static str) -> Self {
-        Field { key: Key::ALL.iter().copied().find(|k| k.name() == name), index: None, name }
+        let key = Key::ALL.iter().copied().find(|k| k.name() == name);
+        debug_assert!(key.is_some() || !name.contains('.'), "{name:?} is spelt like a key but is none");
+        Field { key, index: None, name }
     }
 }
 

@@ -27,8 +27,9 @@ pub use presets::{PRESETS, PresetInfo, force_equivalent_amplitude, preset_info, 
 pub use validate::multiple_of;
 
 /// Which corrector drives the thrusters; `Switch` is the paper's astatic-then-dynamical run.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, strum::IntoStaticStr)]
 #[serde(rename_all = "snake_case")]
+#[strum(serialize_all = "snake_case")]
 pub enum ModeSetting {
     /// Astatic (58) before `corrector.switch_time`, dynamical afterwards (paper, §5).
     Switch,
@@ -45,6 +46,11 @@ pub enum ModeSetting {
 }
 
 impl ModeSetting {
+    /// The word of `corrector.mode` in files, `--set` and the browser API.
+    pub fn name(self) -> &'static str {
+        self.into()
+    }
+
     /// The corrector modes over time: the paper's switch is astatic from 0, dynamical from
     /// `switch_time_s`; every other setting is one mode throughout.
     pub fn schedule(self, switch_time_s: f64) -> Schedule<CorrectorMode> {
@@ -154,8 +160,9 @@ pub struct ControllerConfig {
 }
 
 /// The kind of sea: the paper's sinusoid, or an irregular JONSWAP sea around the same ω.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, strum::IntoStaticStr)]
 #[serde(rename_all = "snake_case")]
+#[strum(serialize_all = "snake_case")]
 pub enum SeaSpectrum {
     /// One sinusoid `A sin(ω t)` (57): the paper.
     #[default]
@@ -167,10 +174,7 @@ pub enum SeaSpectrum {
 impl SeaSpectrum {
     /// The name used in files and keys.
     pub fn name(self) -> &'static str {
-        match self {
-            SeaSpectrum::Regular => "regular",
-            SeaSpectrum::Jonswap => "jonswap",
-        }
+        self.into()
     }
 }
 

@@ -9,9 +9,9 @@
 
 use nalgebra::Matrix3;
 
-use super::super::edit::Key;
 use super::super::error::{ConfigError, Field, num};
 use super::ScenarioConfig;
+use crate::key::Key;
 
 pub mod bounds;
 
@@ -76,19 +76,19 @@ impl ScenarioConfig {
         use bounds::*;
         rule(
             self.name.chars().count() <= NAME_MAX && !self.name.chars().any(char::is_control),
-            "name",
+            Key::Name,
             &format!("must be at most {NAME_MAX} characters, without control characters"),
             &super::super::error::clip(&self.name, 40),
         )?;
-        within("dt", self.dt, DT_S.0, DT_S.1, "s")?;
-        within("t_end", self.t_end, self.dt, T_END_MAX_S, "s (and ≥ dt)")?;
+        within(Key::Dt, self.dt, DT_S.0, DT_S.1, "s")?;
+        within(Key::TEnd, self.t_end, self.dt, T_END_MAX_S, "s (and ≥ dt)")?;
         rule(
             self.t_end / self.dt <= STEPS_MAX,
             "t_end",
             &format!("t_end/dt must be ≤ {} steps", num(STEPS_MAX)),
             &(self.t_end / self.dt),
         )?;
-        rule(self.seed <= i64::MAX as u64, "seed", "must be ≤ 9223372036854775807", &self.seed)?;
+        rule(self.seed <= i64::MAX as u64, Key::Seed, "must be ≤ 9223372036854775807", &self.seed)?;
 
         self.validate_setpoints()?;
         self.validate_model()?;
@@ -105,14 +105,14 @@ impl ScenarioConfig {
         use bounds::*;
         let t = &self.thrusters;
         let p = THRUSTER_POSITION_M;
-        all_within("thrusters.x", &t.x, -p, p, "m")?;
-        all_within("thrusters.y", &t.y, -p, p, "m")?;
+        all_within(Key::ThrusterX, &t.x, -p, p, "m")?;
+        all_within(Key::ThrusterY, &t.y, -p, p, "m")?;
         let d = THRUSTER_DIRECTION_DEG;
-        all_within("thrusters.direction", &t.direction, -d, d, "deg")?;
+        all_within(Key::ThrusterDirection, &t.direction, -d, d, "deg")?;
         all_within("thrusters.max_N", &t.max_n, THRUSTER_MAX_N.0, THRUSTER_MAX_N.1, "N")?;
-        all_within("thrusters.diameter_m", &t.diameter_m, THRUSTER_DIAMETER_M.0, THRUSTER_DIAMETER_M.1, "m")?;
-        all_within("thrusters.weights", &t.weights, THRUSTER_WEIGHT.0, THRUSTER_WEIGHT.1, "")?;
-        within("thrusters.time_constant", t.time_constant, 0.0, THRUSTER_TIME_CONSTANT_MAX_S, "s")?;
+        all_within(Key::ThrusterDiameter, &t.diameter_m, THRUSTER_DIAMETER_M.0, THRUSTER_DIAMETER_M.1, "m")?;
+        all_within(Key::ThrusterWeights, &t.weights, THRUSTER_WEIGHT.0, THRUSTER_WEIGHT.1, "")?;
+        within(Key::ThrusterTimeConstant, t.time_constant, 0.0, THRUSTER_TIME_CONSTANT_MAX_S, "s")?;
         self.validate_failures()?;
         super::super::thrusters::Thrusters::from_config(t).map(|_| ())
     }
@@ -125,10 +125,10 @@ impl ScenarioConfig {
         let (lo, hi) = THRUSTER_NUMBER;
         let number = |i: u32| (lo..=hi).contains(&i);
         for (k, &i) in t.failed.iter().enumerate() {
-            rule(number(i), "thrusters.failed", &format!("thruster numbers must be in [{lo}, {hi}]"), &i)?;
-            rule(!t.failed[..k].contains(&i), "thrusters.failed", "must name each thruster once", &i)?;
+            rule(number(i), Key::ThrusterFailed, &format!("thruster numbers must be in [{lo}, {hi}]"), &i)?;
+            rule(!t.failed[..k].contains(&i), Key::ThrusterFailed, "must name each thruster once", &i)?;
         }
-        let f = "thrusters.failures";
+        let f = Key::ThrusterFailures;
         rule(t.failures.len() <= ROWS_MAX, f, &format!("at most {ROWS_MAX} rows"), &t.failures.len())?;
         for (k, row) in t.failures.iter().enumerate() {
             within(f, row.0, 0.0, TIME_MAX_S, "s (row time)")?;
@@ -145,13 +145,13 @@ impl ScenarioConfig {
     fn validate_capability(&self) -> Result<(), ConfigError> {
         use bounds::*;
         let c = &self.capability;
-        within("capability.footprint_m", c.footprint_m, FOOTPRINT_M.0, FOOTPRINT_M.1, "m")?;
-        within("capability.footprint_deg", c.footprint_deg, FOOTPRINT_DEG.0, FOOTPRINT_DEG.1, "deg")?;
-        within("capability.run_s", c.run_s, CAPABILITY_RUN_S.0, CAPABILITY_RUN_S.1, "s")?;
-        within("capability.ramp_s", c.ramp_s, CAPABILITY_RAMP_S.0, CAPABILITY_RAMP_S.1, "s")?;
+        within(Key::CapabilityFootprintM, c.footprint_m, FOOTPRINT_M.0, FOOTPRINT_M.1, "m")?;
+        within(Key::CapabilityFootprintDeg, c.footprint_deg, FOOTPRINT_DEG.0, FOOTPRINT_DEG.1, "deg")?;
+        within(Key::CapabilityRunS, c.run_s, CAPABILITY_RUN_S.0, CAPABILITY_RUN_S.1, "s")?;
+        within(Key::CapabilityRampS, c.ramp_s, CAPABILITY_RAMP_S.0, CAPABILITY_RAMP_S.1, "s")?;
         rule(
             c.run_s - c.ramp_s >= CAPABILITY_JUDGED_MIN_S,
-            "capability.ramp_s",
+            Key::CapabilityRampS,
             &format!(
                 "must end at least {} s before capability.run_s = {} s (the part judged)",
                 num(CAPABILITY_JUDGED_MIN_S),
@@ -161,7 +161,7 @@ impl ScenarioConfig {
         )?;
         rule(
             c.run_s / self.dt <= STEPS_MAX,
-            "capability.run_s",
+            Key::CapabilityRunS,
             &format!("capability.run_s/dt must be ≤ {} steps", num(STEPS_MAX)),
             &(c.run_s / self.dt),
         )
@@ -187,59 +187,59 @@ impl ScenarioConfig {
     fn validate_model(&self) -> Result<(), ConfigError> {
         use bounds::*;
         let m = &self.vessel.mass;
-        all_within("vessel.mass", &flat(m), -MATRIX_ENTRY, MATRIX_ENTRY, "")?;
-        symmetric_positive_definite(m, "vessel.mass", (f64::MIN_POSITIVE, f64::INFINITY))?;
+        all_within(Key::VesselMass, &flat(m), -MATRIX_ENTRY, MATRIX_ENTRY, "")?;
+        symmetric_positive_definite(m, Key::VesselMass, (f64::MIN_POSITIVE, f64::INFINITY))?;
         let mm = Matrix3::from_fn(|i, j| m[i][j]);
         let eig = mm.symmetric_eigenvalues();
         let cond = eig.max() / eig.min();
         rule(
             cond <= MASS_COND,
-            "vessel.mass",
+            Key::VesselMass,
             &format!("condition number must be ≤ {}", num(MASS_COND)),
             &cond,
         )?;
         let d = &self.vessel.damping;
-        all_within("vessel.damping", &flat(d), -MATRIX_ENTRY, MATRIX_ENTRY, "")?;
+        all_within(Key::VesselDamping, &flat(d), -MATRIX_ENTRY, MATRIX_ENTRY, "")?;
         let d_sym: [[f64; 3]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| d[i][j] + d[j][i]));
         if Matrix3::from_fn(|i, j| d_sym[i][j]).cholesky().is_none() {
-            return Err(ConfigError::invalid("vessel.damping", "D + Dᵀ must be positive definite", d));
+            return Err(ConfigError::invalid(Key::VesselDamping, "D + Dᵀ must be positive definite", d));
         }
-        all_within("observer.k1", &self.observer.k1, K1.0, K1.1, "")?;
-        all_within("observer.k2", &self.observer.k2, K2.0, K2.1, "1/s")?;
-        symmetric_positive_definite(&self.controller.kd, "controller.kd", GAIN_EIGEN)?;
-        symmetric_positive_definite(&self.controller.kp, "controller.kp", GAIN_EIGEN)?;
-        within("observer.lambda", self.observer.lambda, WAVE_LAMBDA.0, WAVE_LAMBDA.1, "")?;
-        within("observer.bias_time_s", self.observer.bias_time_s, BIAS_TIME_S.0, BIAS_TIME_S.1, "s")?;
-        all_within("observer.k3", &self.observer.k3, 0.0, K3_MAX, "")?;
-        all_within("controller.ki", &self.controller.ki, 0.0, KI_MAX, "")?;
+        all_within(Key::ObserverK1, &self.observer.k1, K1.0, K1.1, "")?;
+        all_within(Key::ObserverK2, &self.observer.k2, K2.0, K2.1, "1/s")?;
+        symmetric_positive_definite(&self.controller.kd, Key::ControllerKd, GAIN_EIGEN)?;
+        symmetric_positive_definite(&self.controller.kp, Key::ControllerKp, GAIN_EIGEN)?;
+        within(Key::ObserverLambda, self.observer.lambda, WAVE_LAMBDA.0, WAVE_LAMBDA.1, "")?;
+        within(Key::ObserverBiasTime, self.observer.bias_time_s, BIAS_TIME_S.0, BIAS_TIME_S.1, "s")?;
+        all_within(Key::ObserverK3, &self.observer.k3, 0.0, K3_MAX, "")?;
+        all_within(Key::ControllerKi, &self.controller.ki, 0.0, KI_MAX, "")?;
         let l = self.load.d0;
-        all_within("load.d0", &l[..2], -LOAD_FORCE_N, LOAD_FORCE_N, "N (X, Y)")?;
-        within("load.d0", l[2], -LOAD_MOMENT_NM, LOAD_MOMENT_NM, "N·m (N)")
+        all_within(Key::LoadD0, &l[..2], -LOAD_FORCE_N, LOAD_FORCE_N, "N (X, Y)")?;
+        within(Key::LoadD0, l[2], -LOAD_MOMENT_NM, LOAD_MOMENT_NM, "N·m (N)")
     }
 
     fn validate_wave(&self) -> Result<(), ConfigError> {
         use bounds::*;
         let w = &self.wave;
-        all_within("wave.amplitude", &w.amplitude[..2], 0.0, AMPLITUDE_M, "m (x, y)")?;
-        within("wave.amplitude", w.amplitude[2], 0.0, AMPLITUDE_DEG, "deg (ψ)")?;
+        all_within(Key::WaveAmplitude, &w.amplitude[..2], 0.0, AMPLITUDE_M, "m (x, y)")?;
+        within(Key::WaveAmplitude, w.amplitude[2], 0.0, AMPLITUDE_DEG, "deg (ψ)")?;
         let f = Field::from(Key::WaveSchedule);
         rule(w.schedule.len() <= ROWS_MAX, f, &format!("at most {ROWS_MAX} rows"), &w.schedule.len())?;
         schedule_times(f, w.schedule.times())?;
         for (_, omega) in w.schedule.rows() {
             within(f, *omega, OMEGA_RAD_S.0, OMEGA_RAD_S.1, "rad/s (ω)")?;
         }
-        within("wave.noise", w.noise, 0.0, NOISE_MAX, "(a fraction of the amplitude)")?;
-        within("wave.gamma", w.gamma, JONSWAP_GAMMA.0, JONSWAP_GAMMA.1, "")?;
+        within(Key::WaveNoise, w.noise, 0.0, NOISE_MAX, "(a fraction of the amplitude)")?;
+        within(Key::WaveGamma, w.gamma, JONSWAP_GAMMA.0, JONSWAP_GAMMA.1, "")?;
         rule(
             (COMPONENTS.0..=COMPONENTS.1).contains(&w.components),
-            "wave.components",
+            Key::WaveComponents,
             &format!("must be an integer in [{}, {}]", COMPONENTS.0, COMPONENTS.1),
             &w.components,
         )?;
-        all_within("wave.band", &w.band, BAND.0, BAND.1, "(multiples of ω_p)")?;
+        all_within(Key::WaveBand, &w.band, BAND.0, BAND.1, "(multiples of ω_p)")?;
         rule(
             w.band[0] < w.band[1] && w.band[0] <= 1.0 && 1.0 <= w.band[1],
-            "wave.band",
+            Key::WaveBand,
             "must be [lo, hi] with lo < hi and lo ≤ 1 ≤ hi (the band holds the peak ω_p)",
             &w.band,
         )?;
@@ -248,7 +248,7 @@ impl ScenarioConfig {
             let top = w.schedule.rows().iter().map(|(_, omega)| *omega).fold(0.0, f64::max) * w.band[1];
             rule(
                 top < std::f64::consts::PI / self.dt,
-                "wave.band",
+                Key::WaveBand,
                 &format!(
                     "its top {} · max ω = {} rad/s must be below the Nyquist frequency π/dt = {} rad/s",
                     num(w.band[1]),
@@ -258,10 +258,10 @@ impl ScenarioConfig {
                 &w.band,
             )?;
         }
-        within("wave.noise_hold", w.noise_hold, self.dt, NOISE_HOLD_MAX_S, "s")?;
+        within(Key::WaveNoiseHold, w.noise_hold, self.dt, NOISE_HOLD_MAX_S, "s")?;
         rule(
             multiple_of(w.noise_hold, self.dt).is_some(),
-            "wave.noise_hold",
+            Key::WaveNoiseHold,
             "must be a positive multiple of dt",
             &[w.noise_hold, self.dt],
         )
@@ -270,19 +270,13 @@ impl ScenarioConfig {
     fn validate_corrector(&self) -> Result<(), ConfigError> {
         use bounds::*;
         let c = &self.corrector;
-        within("corrector.switch_time", c.switch_time, 0.0, TIME_MAX_S, "s")?;
-        within("corrector.fixed_omega", c.fixed_omega, OMEGA_RAD_S.0, OMEGA_RAD_S.1, "rad/s")?;
+        within(Key::SwitchTime, c.switch_time, 0.0, TIME_MAX_S, "s")?;
+        within(Key::FixedOmega, c.fixed_omega, OMEGA_RAD_S.0, OMEGA_RAD_S.1, "rad/s")?;
         let w = c.wave_filter_omega_rad_s;
         if w != 0.0 {
-            within(
-                "corrector.wave_filter_omega_rad_s",
-                w,
-                OMEGA_RAD_S.0,
-                OMEGA_RAD_S.1,
-                "rad/s (or 0: the tuning's)",
-            )?;
+            within(Key::WaveFilterOmega, w, OMEGA_RAD_S.0, OMEGA_RAD_S.1, "rad/s (or 0: the tuning's)")?;
         }
-        within("corrector.retune_threshold", c.retune_threshold, 0.0, RETUNE_THRESHOLD_MAX, "rad/s")?;
+        within(Key::RetuneThreshold, c.retune_threshold, 0.0, RETUNE_THRESHOLD_MAX, "rad/s")?;
         for i in 0..3 {
             let a = c.alpha[i];
             let field = Field::indexed(Key::Alpha, i);
@@ -309,40 +303,40 @@ impl ScenarioConfig {
     fn validate_estimator(&self) -> Result<(), ConfigError> {
         use bounds::*;
         let e = &self.estimator;
-        within("estimator.w_lo", e.w_lo, OMEGA_RAD_S.0, OMEGA_RAD_S.1, "rad/s")?;
-        within("estimator.w_hi", e.w_hi, OMEGA_RAD_S.0, OMEGA_RAD_S.1, "rad/s")?;
-        rule(e.w_lo < e.w_hi, "estimator.w_lo", "must be < estimator.w_hi", &[e.w_lo, e.w_hi])?;
-        within("estimator.h", e.h, self.dt, H_MAX_S, "s (and ≥ dt)")?;
+        within(Key::EstimatorWLo, e.w_lo, OMEGA_RAD_S.0, OMEGA_RAD_S.1, "rad/s")?;
+        within(Key::EstimatorWHi, e.w_hi, OMEGA_RAD_S.0, OMEGA_RAD_S.1, "rad/s")?;
+        rule(e.w_lo < e.w_hi, Key::EstimatorWLo, "must be < estimator.w_hi", &[e.w_lo, e.w_hi])?;
+        within(Key::EstimatorH, e.h, self.dt, H_MAX_S, "s (and ≥ dt)")?;
         let steps = multiple_of(e.h, self.dt);
-        rule(steps.is_some(), "estimator.h", "must be a multiple of dt", &[e.h, self.dt])?;
+        rule(steps.is_some(), Key::EstimatorH, "must be a multiple of dt", &[e.h, self.dt])?;
         rule(
             steps.is_some_and(|n| n <= H_STEPS_MAX),
-            "estimator.h",
+            Key::EstimatorH,
             &format!("h/dt must be ≤ {H_STEPS_MAX} steps"),
             &(e.h / self.dt),
         )?;
         rule(
             e.w_hi * e.h < std::f64::consts::PI,
-            "estimator.w_hi",
+            Key::EstimatorWHi,
             "w_hi·h must be < π (arccos must stay a bijection)",
             &(e.w_hi * e.h),
         )?;
-        finite("estimator.w_init", &[e.w_init])?;
+        finite(Key::EstimatorWInit, &[e.w_init])?;
         rule(
             e.w_init >= e.w_lo && e.w_init <= e.w_hi,
-            "estimator.w_init",
+            Key::EstimatorWInit,
             "must lie in [w_lo, w_hi]",
             &e.w_init,
         )?;
-        within("estimator.gain", e.gain, GAIN.0, GAIN.1, "")?;
-        within("estimator.tp", e.tp, TP_S.0, TP_S.1, "s")?;
-        within("estimator.eps", e.eps, 0.0, EPS_MAX, "")?;
-        within("estimator.prefilter_zeta", e.prefilter_zeta, ZETA.0, ZETA.1, "")?;
+        within(Key::EstimatorGain, e.gain, GAIN.0, GAIN.1, "")?;
+        within(Key::EstimatorTp, e.tp, TP_S.0, TP_S.1, "s")?;
+        within(Key::EstimatorEps, e.eps, 0.0, EPS_MAX, "")?;
+        within(Key::EstimatorPrefilterZeta, e.prefilter_zeta, ZETA.0, ZETA.1, "")?;
         // The washout passes the wave band only if its corner lies below it (zero: no washout).
-        within("estimator.washout_rad_s", e.washout_rad_s, 0.0, e.w_lo, "rad/s (≤ estimator.w_lo; 0 = off)")?;
+        within(Key::EstimatorWashout, e.washout_rad_s, 0.0, e.w_lo, "rad/s (≤ estimator.w_lo; 0 = off)")?;
         rule(
             e.channels.iter().any(|&c| c),
-            "estimator.channels",
+            Key::EstimatorChannels,
             "at least one channel must be used",
             &e.channels,
         )
@@ -363,11 +357,7 @@ fn schedule_times(field: Field, times: impl Iterator<Item = f64>) -> Result<(), 
 }
 
 /// Symmetric (to 1e-12 relative) and positive definite with eigenvalues in `eig`.
-fn symmetric_positive_definite(
-    m: &[[f64; 3]; 3],
-    field: &'static str,
-    eig: (f64, f64),
-) -> Result<(), ConfigError> {
+fn symmetric_positive_definite(m: &[[f64; 3]; 3], field: Key, eig: (f64, f64)) -> Result<(), ConfigError> {
     finite(field, &flat(m))?;
     for i in 0..3 {
         for j in 0..i {

@@ -33,8 +33,9 @@ pub const SUPPLY_MAX_N: [f64; N_THRUSTERS] = [2e5, 2e5, 2e5, 2e5, 7.99e5, 7.99e5
 pub const SUPPLY_DIAMETER_M: [f64; N_THRUSTERS] = [2.0, 2.0, 2.0, 2.0, 4.0, 4.0];
 
 /// How the thrusters act on the vessel.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, strum::IntoStaticStr)]
 #[serde(rename_all = "snake_case")]
+#[strum(serialize_all = "snake_case")]
 pub enum ThrusterModel {
     /// τ applied exactly (the paper); u is the allocated demand.
     #[default]
@@ -46,10 +47,7 @@ pub enum ThrusterModel {
 impl ThrusterModel {
     /// The configuration word (`ideal`, `limited`).
     pub fn name(self) -> &'static str {
-        match self {
-            ThrusterModel::Ideal => "ideal",
-            ThrusterModel::Limited => "limited",
-        }
+        self.into()
     }
 }
 
@@ -105,8 +103,9 @@ impl Default for ThrustersConfig {
 }
 
 /// How τ is shared among the thrusters (scenario key `thrusters.allocation`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, strum::IntoStaticStr)]
 #[serde(rename_all = "snake_case")]
+#[strum(serialize_all = "snake_case")]
 pub enum Allocation {
     /// The weighted pseudo-inverse, then a clip per thruster (`limited`).
     #[default]
@@ -118,10 +117,7 @@ pub enum Allocation {
 impl Allocation {
     /// The configuration word.
     pub fn name(self) -> &'static str {
-        match self {
-            Allocation::PseudoInverse => "pseudo_inverse",
-            Allocation::Optimal => "optimal",
-        }
+        self.into()
     }
 
     /// The default, which files leave out.
@@ -131,8 +127,9 @@ impl Allocation {
 }
 
 /// What a row of `thrusters.failures` does.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, strum::IntoStaticStr)]
 #[serde(rename_all = "snake_case")]
+#[strum(serialize_all = "snake_case")]
 pub enum FailureKind {
     /// The thruster gives nothing.
     Off,
@@ -145,11 +142,7 @@ pub enum FailureKind {
 impl FailureKind {
     /// The configuration word.
     pub fn name(self) -> &'static str {
-        match self {
-            FailureKind::Off => "off",
-            FailureKind::Stuck => "stuck",
-            FailureKind::Restore => "restore",
-        }
+        self.into()
     }
 }
 
@@ -177,5 +170,39 @@ impl ThrusterState {
             ThrusterState::Off => Some(0.0),
             ThrusterState::Stuck(u) => Some(u),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{Allocation, FailureKind, ThrusterModel};
+    use crate::corrector::CorrectorMode;
+    use crate::scenario::{ModeSetting, SeaSpectrum};
+
+    /// The word serde writes for a unit variant.
+    fn serde_word<T: serde::Serialize>(v: T) -> String {
+        match toml::Value::try_from(v) {
+            Ok(toml::Value::String(s)) => s,
+            other => panic!("a unit variant serialises as a string, got {other:?}"),
+        }
+    }
+
+    #[test]
+    fn every_configuration_word_is_the_one_serde_reads_and_writes() {
+        let mut pairs: Vec<(String, &str)> = Vec::new();
+        pairs.extend(CorrectorMode::ALL.iter().map(|m| (serde_word(m), m.name())));
+        let settings = [ModeSetting::Switch, ModeSetting::Astatic, ModeSetting::WaveFilter];
+        pairs.extend(settings.map(|m| (serde_word(m), m.name())));
+        pairs.extend([SeaSpectrum::Regular, SeaSpectrum::Jonswap].map(|s| (serde_word(s), s.name())));
+        pairs.extend([ThrusterModel::Ideal, ThrusterModel::Limited].map(|m| (serde_word(m), m.name())));
+        pairs.extend([Allocation::PseudoInverse, Allocation::Optimal].map(|a| (serde_word(a), a.name())));
+        pairs.extend(
+            [FailureKind::Off, FailureKind::Stuck, FailureKind::Restore].map(|k| (serde_word(k), k.name())),
+        );
+        for (serde, name) in &pairs {
+            assert_eq!(serde, name);
+        }
+        assert!(pairs.iter().any(|(_, n)| *n == "wave_filter"), "two-word variants are snake_case");
+        assert!(pairs.iter().any(|(_, n)| *n == "pseudo_inverse"));
     }
 }

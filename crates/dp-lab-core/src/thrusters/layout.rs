@@ -3,6 +3,7 @@
 //! loop, so that a [`crate::Sample`] can carry [`Thrusts`] and the window measures
 //! ([`super::window`]) can read samples without a cycle.
 
+use crate::key::Key;
 use nalgebra::{Matrix3, SMatrix, Vector3};
 
 use super::config::{
@@ -112,7 +113,7 @@ impl Thrusters {
         let inv = gram.try_inverse().filter(|_| eig.min() > 0.0 && cond.is_finite() && cond <= MAX_CONDITION);
         let Some(inv) = inv else {
             return Err(ConfigError::invalid_num(
-                "thrusters.direction",
+                Key::ThrusterDirection,
                 format!(
                     "the thrusters' positions and directions cannot produce {}: every τ must be \
                      reachable (T of full row rank 3, cond(T W⁻¹ Tᵀ) ≤ 1e12)",
