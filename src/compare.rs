@@ -83,12 +83,7 @@ impl Compare {
 
     /// The difference in words: `corrector.mode = wave_filter`.
     pub fn label(&self) -> String {
-        format!("{} = {}", self.difference.key().name(), self.value_text())
-    }
-
-    /// The difference's value as `--set` and links write it (a mode without its TOML quotes).
-    pub fn value_text(&self) -> String {
-        self.difference.value_text().trim_matches('"').to_string()
+        format!("{} = {}", self.difference.key().name(), self.difference.value_text())
     }
 }
 

@@ -42,11 +42,7 @@ impl ExportKind {
     }
 }
 
-/// A number as the core reads it back exactly: integers without a fraction (`10`), others in
-/// Rust's shortest round-trip form (`0.05`, `1e308`, `5e-324`).
-pub fn exact_number(x: f64) -> String {
-    if x.fract() == 0.0 && x.abs() < 1e15 { format!("{}", x as i64) } else { format!("{x:?}") }
-}
+pub use crate::sim::edit::text::exact_number;
 
 /// The CSV of spec §15 (header and one row per sample, oldest first) of the samples with
 /// `t ≥ from_s` (all of them for `None`).

@@ -356,7 +356,11 @@ impl Session {
     /// `&compare=KEY:VALUE` of the compared run, or nothing without one.
     pub(crate) fn compare_param(&self) -> String {
         self.compare.as_ref().map_or_else(String::new, |c| {
-            format!("&compare={}:{}", c.difference().key().name(), crate::link::encode_value(&c.value_text()))
+            format!(
+                "&compare={}:{}",
+                c.difference().key().name(),
+                crate::link::encode_value(&c.difference().value_text())
+            )
         })
     }
 

@@ -138,9 +138,10 @@ impl Edit {
         })
     }
 
-    /// The value as text that [`Edit::parse`] reads back.
+    /// The value as the short text that [`Edit::parse`] reads back (`wave_filter`,
+    /// `2.7,1.75,1.5`, `0.455`): what `--set`, links and lesson files write.
     pub fn value_text(&self) -> String {
-        self.value().map_or_else(String::new, |v| v.to_string())
+        self.value().map_or_else(String::new, |v| text::compact(&v, true))
     }
 }
 
@@ -263,6 +264,8 @@ impl ScenarioConfig {
 pub fn value_of(c: &ScenarioConfig, key: Key) -> Option<toml::Value> {
     Edit::read(c, key)
 }
+
+pub mod text;
 
 #[cfg(test)]
 mod tests;

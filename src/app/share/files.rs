@@ -1,5 +1,7 @@
 //! Bytes in and out: a file's bytes as scenario text, the PNG of the plots, and where an export
-//! goes (natively a file in the chosen folder, on the web a download).
+//! goes (natively a file in the chosen folder, on the web a download: `platform`).
+
+pub use super::platform::{now_text, save};
 
 /// A file's bytes as scenario text: bounded, UTF-8.
 pub fn text_of(bytes: &[u8]) -> Result<String, String> {
@@ -13,11 +15,10 @@ pub fn text_of(bytes: &[u8]) -> Result<String, String> {
 /// The whole link to share: the page's address with the fragment (web), or the fragment alone
 /// (native: `dp-lab '#…'` opens it, and it can be put after the page's address).
 pub fn share_url(fragment: &str) -> String {
-    #[cfg(target_arch = "wasm32")]
-    if let Some(base) = super::web::page_address() {
-        return format!("{base}#{fragment}");
+    match super::platform::page_address() {
+        Some(base) => format!("{base}#{fragment}"),
+        None => format!("#{fragment}"),
     }
-    format!("#{fragment}")
 }
 
 /// The PNG of `image` (cut to `crop` in pixels, if given), with the caption as its description.
@@ -27,7 +28,7 @@ pub fn png_bytes(
     caption: &str,
 ) -> Result<Vec<u8>, String> {
     let (pw, ph, data) = cropped_rgba(image, crop)?;
-    encode_png(pw, ph, &data, caption)
+    super::platform::encode_png(pw, ph, &data, caption)
 }
 
 /// The RGBA bytes of `image` cut to `crop` (pixels), with their width and height.
@@ -54,67 +55,6 @@ fn cropped_rgba(image: &egui::ColorImage, crop: Option<egui::Rect>) -> Result<(u
         u32::try_from(y1 - y0).map_err(|e| e.to_string())?,
     );
     Ok((pw, ph, data))
-}
-
-/// Natively: the png crate's compressed PNG.
-#[cfg(not(target_arch = "wasm32"))]
-fn encode_png(pw: u32, ph: u32, data: &[u8], caption: &str) -> Result<Vec<u8>, String> {
-    let mut out = Vec::new();
-    let mut enc = png::Encoder::new(&mut out, pw, ph);
-    enc.set_color(png::ColorType::Rgba);
-    enc.set_depth(png::BitDepth::Eight);
-    enc.add_itxt_chunk("Description".into(), caption.into()).map_err(|e| e.to_string())?;
-    enc.add_itxt_chunk("Software".into(), "DP Lab".into()).map_err(|e| e.to_string())?;
-    let mut writer = enc.write_header().map_err(|e| e.to_string())?;
-    writer.write_image_data(data).map_err(|e| e.to_string())?;
-    writer.finish().map_err(|e| e.to_string())?;
-    Ok(out)
-}
-
-/// On the web: [`super::page_png::encode`], a PNG compressed by a small run-length deflate (the
-/// page's size budget has no room for a full deflate encoder; the browser's own is asynchronous).
-#[cfg(target_arch = "wasm32")]
-fn encode_png(pw: u32, ph: u32, data: &[u8], caption: &str) -> Result<Vec<u8>, String> {
-    super::page_png::encode(pw, ph, data, caption)
-}
-
-/// Writes `bytes` to `folder/name` (natively; a new name if that file exists) and says where.
-#[cfg(not(target_arch = "wasm32"))]
-pub fn save(folder: &str, name: &str, _mime: &str, bytes: &[u8]) -> Result<String, String> {
-    let dir = std::path::Path::new(folder.trim());
-    if !dir.is_dir() {
-        return Err(format!("the export folder {} is not a folder", dir.display()));
-    }
-    let (stem, ext) = name.rsplit_once('.').unwrap_or((name, ""));
-    let mut path = dir.join(name);
-    let mut n = 2;
-    while path.exists() && n < 1000 {
-        path = dir.join(format!("{stem}-{n}.{ext}"));
-        n += 1;
-    }
-    std::fs::write(&path, bytes).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
-    let shown = std::fs::canonicalize(&path).unwrap_or(path);
-    Ok(shown.display().to_string())
-}
-
-/// Hands `bytes` to the browser as a download named `name`.
-#[cfg(target_arch = "wasm32")]
-pub fn save(_folder: &str, name: &str, mime: &str, bytes: &[u8]) -> Result<String, String> {
-    super::web::download(name, mime, bytes).map(|()| format!("{name} (downloaded)"))
-}
-
-/// The wall clock now as an ISO 8601 text in UTC (`2026-12-21T17:50:00Z`): when an answer was
-/// given, for the answers' CSV.
-pub fn now_text() -> String {
-    #[cfg(target_arch = "wasm32")]
-    {
-        String::from(js_sys::Date::new_0().to_iso_string())
-    }
-    #[cfg(not(target_arch = "wasm32"))]
-    {
-        let s = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.as_secs());
-        iso_of_unix(s)
-    }
 }
 
 /// Unix seconds as `YYYY-MM-DDTHH:MM:SSZ` (the proleptic Gregorian calendar's days from the

@@ -80,10 +80,9 @@ impl Share {
             )
             .clicked()
         {
-            self.open_import(ui.ctx(), notices);
+            self.platform.open_import(&mut self.import_window, ui.ctx(), notices);
         }
-        #[cfg(not(target_arch = "wasm32"))]
-        {
+        if super::platform::EXPORTS_TO_A_FOLDER {
             ui.separator();
             ui.horizontal(|ui| {
                 ui.label("Export folder:");
@@ -93,18 +92,6 @@ impl Share {
                     )
                     .accessible_name("Export folder");
             });
-        }
-    }
-
-    #[cfg(not(target_arch = "wasm32"))]
-    fn open_import(&mut self, _ctx: &egui::Context, _notices: &mut Notices) {
-        self.import_window.get_or_insert_with(String::new);
-    }
-
-    #[cfg(target_arch = "wasm32")]
-    fn open_import(&mut self, ctx: &egui::Context, notices: &mut Notices) {
-        if let Err(e) = super::web::pick_file(self.inbox.clone(), ctx.clone()) {
-            say(notices, format!("cannot open the file picker: {e}"), true);
         }
     }
 
@@ -123,7 +110,7 @@ impl Share {
             ui.label(RichText::new("Or drop the file on the window.").weak().small());
         });
         if import {
-            import_path(cx, &path);
+            super::platform::import_path(cx, &path);
             open = cx.notices.get(NoticeKind::Export).is_some_and(|(_, error)| error);
         }
         if open {
@@ -188,28 +175,3 @@ fn copy_link(ctx: &egui::Context, session: &Session, notices: &mut Notices, with
         say(notices, format!("Link copied ({n} characters)."), false);
     }
 }
-
-#[cfg(not(target_arch = "wasm32"))]
-fn import_path(cx: &mut ShareCtx<'_>, path: &str) {
-    let path = path.trim();
-    let max = crate::sim::scenario::file::MAX_FILE_BYTES;
-    let read = std::fs::metadata(path).map_err(|e| e.to_string()).and_then(|m| {
-        if !m.is_file() {
-            Err("not a regular file".to_string())
-        } else if m.len() > max as u64 {
-            Err(format!("larger than {max} bytes"))
-        } else {
-            std::fs::read(path).map_err(|e| e.to_string())
-        }
-    });
-    match read {
-        Ok(bytes) => match super::files::text_of(&bytes) {
-            Ok(text) => Share::import(cx, path, &text),
-            Err(e) => say(cx.notices, format!("{path} was not imported: {e}"), true),
-        },
-        Err(e) => say(cx.notices, format!("cannot read {path}: {e}"), true),
-    }
-}
-
-#[cfg(target_arch = "wasm32")]
-fn import_path(_cx: &mut ShareCtx<'_>, _path: &str) {}

@@ -12,14 +12,20 @@
 //!
 //! - `menu`: the "Copy link" button, the Share menu and the import window;
 //! - [`files`]: bytes as scenario text, the PNG encoder, saving;
-//! - `web` (wasm32): the address bar, downloads, the file picker.
+//! - `platform`: what differs between the window and the page, one module each with the same
+//!   names: `native.rs` (a folder, a path field, the `png` crate) and `web.rs` (wasm32: the
+//!   address bar, downloads, the file picker, background reads, `page_png`).
 
 pub mod files;
 mod menu;
 #[cfg(any(target_arch = "wasm32", test))]
 mod page_png;
+#[cfg(not(target_arch = "wasm32"))]
+#[path = "native.rs"]
+mod platform;
 #[cfg(target_arch = "wasm32")]
-mod web;
+#[path = "web.rs"]
+mod platform;
 
 use std::sync::{Arc, Mutex};
 
@@ -67,11 +73,6 @@ pub fn picture_zoom(window_height: f32) -> f32 {
     (window_height / PICTURE_HEIGHT_PT).clamp(1.0, PNG_ZOOM)
 }
 
-/// Scenario files read in the background (the web's file picker and dropped files): file name
-/// and text, or why it could not be read.
-#[cfg(target_arch = "wasm32")]
-type Inbox = std::rc::Rc<std::cell::RefCell<Vec<(String, Result<String, String>)>>>;
-
 /// The share/export/import state of the app.
 pub struct Share {
     png: Option<PendingPng>,
@@ -81,10 +82,8 @@ pub struct Share {
     pub folder: String,
     /// Natively: the import window is open, with the path typed into it.
     import_window: Option<String>,
-    #[cfg(target_arch = "wasm32")]
-    inbox: Inbox,
-    #[cfg(target_arch = "wasm32")]
-    url: web::UrlSync,
+    /// What sharing needs of the platform: the page's address bar and background reads.
+    platform: platform::Platform,
 }
 
 impl Default for Share {
@@ -94,10 +93,7 @@ impl Default for Share {
             plots_rect: None,
             folder: ".".into(),
             import_window: None,
-            #[cfg(target_arch = "wasm32")]
-            inbox: Inbox::default(),
-            #[cfg(target_arch = "wasm32")]
-            url: web::UrlSync::default(),
+            platform: platform::Platform::default(),
         }
     }
 }
@@ -106,10 +102,7 @@ impl Share {
     /// The next change of the address bar makes a new history entry (web), so that the browser's
     /// Back brings the link before it back: Reset all and its undo. Natively nothing.
     pub fn new_history_entry(&mut self) {
-        #[cfg(target_arch = "wasm32")]
-        {
-            self.url.push_next = true;
-        }
+        self.platform.new_history_entry();
     }
 }
 
@@ -171,19 +164,9 @@ impl Share {
     pub fn frame(&mut self, ctx: &egui::Context, cx: &mut ShareCtx<'_>, window_from: Option<f64>) {
         let dropped = ctx.input(|i| i.raw.dropped_files.clone());
         for file in dropped {
-            self.dropped(file, cx);
+            self.platform.dropped(file, cx);
         }
-        #[cfg(target_arch = "wasm32")]
-        {
-            let read: Vec<_> = self.inbox.borrow_mut().drain(..).collect();
-            for (name, text) in read {
-                match text {
-                    Ok(text) => Self::import(cx, &name, &text),
-                    Err(e) => say(cx.notices, format!("cannot read {name}: {e}"), true),
-                }
-            }
-            self.url.frame(cx.session, cx.edits, cx.lesson_link);
-        }
+        self.platform.frame(cx);
         for kind in cx.session.take_export_requests() {
             self.export(ctx, cx.session, cx.notices, kind, window_from);
         }
@@ -221,33 +204,6 @@ impl Share {
                     false,
                 );
             }
-            Err(e) => say(cx.notices, format!("{name} was not imported: {e}"), true),
-        }
-    }
-
-    #[cfg(not(target_arch = "wasm32"))]
-    fn dropped(&mut self, file: egui::DroppedFileHandle, cx: &mut ShareCtx<'_>) {
-        let name = file.path().display().to_string();
-        match file.bytes() {
-            Ok(bytes) => Self::import_bytes(cx, &name, &bytes),
-            Err(e) => say(cx.notices, format!("cannot read {name}: {e}"), true),
-        }
-    }
-
-    #[cfg(target_arch = "wasm32")]
-    fn dropped(&mut self, file: egui::DroppedFileHandle, _cx: &mut ShareCtx<'_>) {
-        let inbox = self.inbox.clone();
-        wasm_bindgen_futures::spawn_local(async move {
-            let name = file.path().display().to_string();
-            let text = file.bytes_async().await.and_then(|b| files::text_of(&b));
-            inbox.borrow_mut().push((name, text));
-        });
-    }
-
-    #[cfg(not(target_arch = "wasm32"))]
-    fn import_bytes(cx: &mut ShareCtx<'_>, name: &str, bytes: &[u8]) {
-        match files::text_of(bytes) {
-            Ok(text) => Self::import(cx, name, &text),
             Err(e) => say(cx.notices, format!("{name} was not imported: {e}"), true),
         }
     }
@@ -328,24 +284,11 @@ fn report(notices: &mut Notices, outcome: Result<String, String>, what: &str) {
 
 /// The page's start-up lesson link (a fragment `lesson=…`), if it has one (web); natively none.
 pub fn start_lesson_link() -> Option<String> {
-    #[cfg(target_arch = "wasm32")]
-    {
-        let hash = web::hash();
-        if crate::lesson::pack::text_of_link(&hash).is_some() {
-            return Some(hash);
-        }
-    }
-    None
+    platform::start_hash().filter(|h| crate::lesson::pack::text_of_link(h).is_some())
 }
 
 /// The page's start-up link (its fragment), if it has one (web); natively none.
 pub fn start_link() -> Option<String> {
-    #[cfg(target_arch = "wasm32")]
-    {
-        let hash = web::hash();
-        if crate::link::has_link(&hash) && crate::lesson::pack::text_of_link(&hash).is_none() {
-            return Some(hash);
-        }
-    }
-    None
+    platform::start_hash()
+        .filter(|h| crate::link::has_link(h) && crate::lesson::pack::text_of_link(h).is_none())
 }

@@ -1,13 +1,91 @@
-//! The page's side of the share menu (wasm32 only): the address bar, downloads and the file
-//! picker.
+//! The page's side of the share menu (wasm32 only): the address bar, downloads, the file
+//! picker and dropped files read in the background, the PNG by `page_png`. The window's side is
+//! `native.rs`, with the same names.
 
 use wasm_bindgen::JsCast as _;
 use wasm_bindgen::prelude::*;
 
-use super::Inbox;
+use super::{Share, ShareCtx, say};
 use crate::app::Edits;
+use crate::app::notices::Notices;
 use crate::link;
 use crate::session::Session;
+
+/// Scenario files read in the background (the file picker and dropped files): file name and
+/// text, or why it could not be read.
+pub type Inbox = std::rc::Rc<std::cell::RefCell<Vec<(String, Result<String, String>)>>>;
+
+/// Exports are downloads (no folder field).
+pub const EXPORTS_TO_A_FOLDER: bool = false;
+
+/// The page's sharing state: the files read in the background and the address bar.
+#[derive(Default)]
+pub struct Platform {
+    inbox: Inbox,
+    url: UrlSync,
+}
+
+impl Platform {
+    /// The next change of the address bar makes a new history entry, so that the browser's Back
+    /// brings the link before it back (Reset all and its undo).
+    pub fn new_history_entry(&mut self) {
+        self.url.push_next = true;
+    }
+
+    /// A frame's platform work: the files read since the last frame, then the address bar.
+    pub fn frame(&mut self, cx: &mut ShareCtx<'_>) {
+        let read: Vec<_> = self.inbox.borrow_mut().drain(..).collect();
+        for (name, text) in read {
+            match text {
+                Ok(text) => Share::import(cx, &name, &text),
+                Err(e) => say(cx.notices, format!("cannot read {name}: {e}"), true),
+            }
+        }
+        self.url.frame(cx.session, cx.edits, cx.lesson_link);
+    }
+
+    /// A file dropped on the page, read in the background (its text arrives in a later frame).
+    pub fn dropped(&mut self, file: egui::DroppedFileHandle, _cx: &mut ShareCtx<'_>) {
+        let inbox = self.inbox.clone();
+        wasm_bindgen_futures::spawn_local(async move {
+            let name = file.path().display().to_string();
+            let text = file.bytes_async().await.and_then(|b| super::files::text_of(&b));
+            inbox.borrow_mut().push((name, text));
+        });
+    }
+
+    /// "Import…": the browser's file picker (there is no path to type).
+    pub fn open_import(&mut self, _window: &mut Option<String>, ctx: &egui::Context, notices: &mut Notices) {
+        if let Err(e) = pick_file(self.inbox.clone(), ctx.clone()) {
+            say(notices, format!("cannot open the file picker: {e}"), true);
+        }
+    }
+}
+
+/// The fragment the page was opened with (`#` included), if it has one.
+pub fn start_hash() -> Option<String> {
+    Some(hash()).filter(|h| !h.is_empty())
+}
+
+/// The page has no import path field: the file picker and drops bring files.
+pub fn import_path(_cx: &mut ShareCtx<'_>, _path: &str) {}
+
+/// The PNG by [`super::page_png::encode`], compressed by a small run-length deflate (the page's
+/// size budget has no room for a full deflate encoder; the browser's own is asynchronous).
+pub fn encode_png(pw: u32, ph: u32, data: &[u8], caption: &str) -> Result<Vec<u8>, String> {
+    super::page_png::encode(pw, ph, data, caption)
+}
+
+/// Hands `bytes` to the browser as a download named `name`.
+pub fn save(_folder: &str, name: &str, mime: &str, bytes: &[u8]) -> Result<String, String> {
+    download(name, mime, bytes).map(|()| format!("{name} (downloaded)"))
+}
+
+/// The wall clock now as an ISO 8601 text in UTC (`2026-12-21T17:50:00Z`): when an answer was
+/// given, for the answers' CSV.
+pub fn now_text() -> String {
+    String::from(js_sys::Date::new_0().to_iso_string())
+}
 
 fn js(e: JsValue) -> String {
     e.as_string().unwrap_or_else(|| format!("{e:?}"))

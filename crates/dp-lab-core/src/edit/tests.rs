@@ -3,6 +3,23 @@
 use super::*;
 
 #[test]
+fn every_edit_reads_back_from_its_short_text() {
+    let mut c = ScenarioConfig::paper2();
+    c.wave.noise = 1e-12;
+    c.corrector.mode = crate::scenario::ModeSetting::WaveFilter;
+    for &k in Key::ALL {
+        let edit = Edit::parse(k.name(), &get(&c, k)).unwrap_or_else(|e| panic!("{}: {e}", k.name()));
+        let text = edit.value_text();
+        let back = Edit::parse(k.name(), &text).unwrap_or_else(|e| panic!("{}={text}: {e}", k.name()));
+        assert_eq!(back, edit, "{}={text}", k.name());
+    }
+    let noise = Edit::parse("wave.noise", &get(&c, Key::WaveNoise)).map(|e| e.value_text());
+    assert_eq!(noise.ok().as_deref(), Some("1e-12"), "numbers in their shortest form");
+    let mode = Edit::parse("corrector.mode", &get(&c, Key::CorrectorMode)).map(|e| e.value_text());
+    assert_eq!(mode.ok().as_deref(), Some("wave_filter"), "a word without its TOML quotes");
+}
+
+#[test]
 fn every_key_reads_back_what_it_wrote() {
     let c = ScenarioConfig::paper2();
     for &k in Key::ALL {
