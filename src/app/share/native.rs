@@ -10,7 +10,7 @@ pub const EXPORTS_TO_A_FOLDER: bool = true;
 
 /// The window keeps no state for sharing: no address bar, no background reads.
 #[derive(Default)]
-pub struct Platform;
+pub struct Platform {}
 
 impl Platform {
     /// A new history entry for the next address: the window has no address bar.
