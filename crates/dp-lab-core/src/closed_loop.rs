@@ -148,6 +148,7 @@ pub struct ClosedLoop {
 impl ClosedLoop {
     /// From a validated configuration.
     pub fn from_config(c: &ScenarioConfig) -> Result<Self, ConfigError> {
+        // Every field read here is compared in `same_parameters`.
         let m = Matrix3::from_fn(|i, j| c.vessel.mass[i][j]);
         let d = Matrix3::from_fn(|i, j| c.vessel.damping[i][j]);
         let vessel = Vessel::new(m, d)
@@ -173,6 +174,27 @@ impl ClosedLoop {
                     .then_some(c.corrector.wave_filter_omega_rad_s),
             },
         })
+    }
+
+    /// Whether `a` and `b` give the same closed loop: the parameters [`ClosedLoop::from_config`]
+    /// reads are equal (then a change of the other keys keeps the loop, and its thrusters' state).
+    pub fn same_parameters(a: &ScenarioConfig, b: &ScenarioConfig) -> bool {
+        a.vessel.mass == b.vessel.mass
+            && a.vessel.damping == b.vessel.damping
+            && a.observer.k1 == b.observer.k1
+            && a.observer.k2 == b.observer.k2
+            && a.observer.lambda == b.observer.lambda
+            && a.observer.bias_time_s == b.observer.bias_time_s
+            && a.observer.k3 == b.observer.k3
+            && a.controller.kd == b.controller.kd
+            && a.controller.kp == b.controller.kp
+            && a.controller.ki == b.controller.ki
+            && a.corrector.alpha == b.corrector.alpha
+            && a.corrector.gamma == b.corrector.gamma
+            && a.corrector.wave_filter_omega_rad_s == b.corrector.wave_filter_omega_rad_s
+            && a.load.d0 == b.load.d0
+            && a.wave.amplitude == b.wave.amplitude
+            && a.thrusters == b.thrusters
     }
 
     /// The nonlinear right-hand side of spec §8 and its outputs at time t, in the paper's modes
@@ -353,4 +375,44 @@ fn rk4<const N: usize>(
     let k3 = f(&wave_mid, &(x + k2 * h2));
     let k4 = f(&model.wave_at(held, t_s + dt_s), &(x + k3 * dt_s));
     x + (k1 + (k2 + k3) * 2.0 + k4) * (dt_s / 6.0)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::ClosedLoop;
+    use crate::scenario::ScenarioConfig;
+
+    /// One edit of every key `from_config` reads, and of keys it does not: `same_parameters` says
+    /// "same" exactly when the rebuilt loop is equal, so a kept loop is never a stale one.
+    #[test]
+    fn the_loop_is_kept_exactly_when_its_parameters_are_the_same() {
+        let base = ScenarioConfig::paper1();
+        let edits = [
+            ("vessel.mass", "[[5.4e6, 0, 0], [0, 7.5e6, 0], [0, 0, 3.5e9]]"),
+            ("vessel.damping", "[[6e4, 0, 0], [0, 2.3e5, 0], [0, 0, 3e8]]"),
+            ("observer.k1", "0.2,0.2,0.02"),
+            ("observer.k2", "1.2,1.2,1.2"),
+            ("observer.lambda", "0.2"),
+            ("observer.bias_time_s", "500"),
+            ("observer.k3", "0.02,0.02,0.002"),
+            ("controller.ki", "1,1,1"),
+            ("load.d0", "1e5,0,0"),
+            ("wave.amplitude", "2,1,1"),
+            ("thrusters.model", "limited"),
+            ("corrector.wave_filter_omega_rad_s", "0.5"),
+            ("wave.noise", "0.3"),
+            ("wave.omega", "0.3"),
+            ("seed", "9"),
+            ("corrector.mode", "dynamical"),
+            ("t_end", "50"),
+        ];
+        let mut kept = 0;
+        for (key, value) in edits {
+            let next = base.with_set(key, value).unwrap_or_else(|e| panic!("{key}={value}: {e}"));
+            let equal = ClosedLoop::from_config(&base).ok() == ClosedLoop::from_config(&next).ok();
+            assert_eq!(ClosedLoop::same_parameters(&base, &next), equal, "{key}={value}");
+            kept += usize::from(equal);
+        }
+        assert_eq!(kept, 5, "the keys the loop is not made of keep it");
+    }
 }

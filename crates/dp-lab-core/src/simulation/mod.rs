@@ -178,9 +178,19 @@ impl Simulation {
     /// On error nothing changes.
     pub fn apply(&mut self, config: ScenarioConfig) -> Result<(), ConfigError> {
         config.validate()?;
-        let mut model = ClosedLoop::from_config(&config)?;
+        self.apply_valid(config)
+    }
+
+    /// [`Simulation::apply`] of a configuration already validated (by [`edit::apply_all`]): the
+    /// closed loop is rebuilt only when a parameter it is made of changed (a noise or ω edit
+    /// keeps it).
+    fn apply_valid(&mut self, config: ScenarioConfig) -> Result<(), ConfigError> {
+        if !ClosedLoop::same_parameters(&self.config, &config) {
+            let mut model = ClosedLoop::from_config(&config)?;
+            self.carry_failures(&mut model, &config);
+            self.model = model;
+        }
         let settings = estimator_settings(&config);
-        self.carry_failures(&mut model, &config);
         let hold = multiple_of(config.wave.noise_hold, config.dt).unwrap_or(1);
         if config.dt != self.config.dt {
             self.base_t = self.time();
@@ -199,7 +209,6 @@ impl Simulation {
         );
         self.estimator.reconfigure(settings);
         self.modes = config.corrector.mode.schedule(config.corrector.switch_time);
-        self.model = model;
         self.config = config;
         // Gains, structure or set-points may have changed: recompute K_Δ and the tuning next step.
         self.eta_star = None;
@@ -220,7 +229,7 @@ impl Simulation {
 
     fn edit_with(&mut self, edit: Edit, continuing: bool) -> Result<(), ConfigError> {
         let next = edit::apply_all(&self.config, std::slice::from_ref(&edit))?;
-        self.apply(next)?;
+        self.apply_valid(next)?;
         self.events.push_edit(self.time(), edit, continuing);
         Ok(())
     }
