@@ -1,5 +1,5 @@
 // The page's compute pool: `window.dpLabCompute`, dedicated Web Workers (worker.js, one per core
-// that navigator.hardwareConcurrency reports, 1 to 8, or window.dpLabComputeWorkers) on the compute module (the simulation core
+// that navigator.hardwareConcurrency reports but one, 1 to 8, or window.dpLabComputeWorkers) on the compute module (the simulation core
 // at opt-level 3, crates/dp-lab-compute). A classic script of a few KB: the workers, and with them
 // the compute module, start at the first job, so the page's first paint waits for neither.
 //
@@ -55,9 +55,11 @@
     started = true;
     if (typeof Worker !== 'function') return fail('this browser gives the page no Web Workers');
     if (location.protocol === 'file:') return fail('a page opened from the file system cannot start Web Workers');
-    // window.dpLabComputeWorkers, if a page sets it before the first job, overrides the count
-    // (1 leaves a core of a two-core machine to the page's frames: the suite measures both).
-    const asked = Math.floor(window.dpLabComputeWorkers || navigator.hardwareConcurrency) || 1;
+    // One core is left to the page: its main thread and the browser's compositor (software WebGL
+    // where there is no GPU) draw the frames, and a worker on every core took up to two thirds of
+    // their frame rate on two cores. window.dpLabComputeWorkers, if a page sets it before the
+    // first job, overrides the count (the suite measures a worker on every core too).
+    const asked = Math.floor(window.dpLabComputeWorkers || navigator.hardwareConcurrency - 1) || 1;
     const n = Math.max(1, Math.min(MAX_WORKERS, asked));
     for (let i = 0; i < n; i++) {
       let worker;

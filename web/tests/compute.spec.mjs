@@ -57,17 +57,16 @@ async function fps(lab) {
 test.describe('on the workers', () => {
   test.describe.configure({ mode: 'serial' });
   let T;
-  let workers;
+  // The pool's workers (one per core but one), known once its first job started them.
+  let workers = 0;
   test.beforeAll(async ({ browser, served }) => {
     T = await openLab(browser, served);
-    workers = await T.page.evaluate(() => Math.max(1, Math.min(8, Math.floor(navigator.hardwareConcurrency) || 1)));
   });
   test.afterAll(async () => T?.close());
 
   for (const n of [12, 36]) {
     test(`the rose of ${n} directions equals dp-sim capability --dynamic to the last bit`, async () => {
       test.setTimeout(ROSE_MS + 5 * 60_000);
-      const cli = cliRose(n, workers);
       expect(await T.call('preset', 'paper1')).toBe('');
       const before = await fps(T);
       const s0 = await T.state();
@@ -86,6 +85,11 @@ test.describe('on the workers', () => {
         const jobs = window.dpLabCompute.stats().jobs.filter((j) => j.kind === 'rose');
         return window.dpLabCompute.rose(jobs[jobs.length - 1].id).ms / 1000;
       });
+      workers = done.workers;
+      const cores = await T.page.evaluate(() => navigator.hardwareConcurrency);
+      expect(workers, 'one worker per core but one').toBe(Math.max(1, Math.min(8, cores - 1)));
+      // The CLI after the page, so that neither slows the other, with as many threads as workers.
+      const cli = cliRose(n, workers);
       expect(done.values_n, 'the page\'s rose [N] against the CLI\'s').toEqual(cli.values);
       expect(done.values_kn).toEqual(cli.values.map((v) => v / 1e3));
       expect(done.theta_deg).toEqual(Array.from({ length: n }, (_, k) => (360 * k) / n));
@@ -120,16 +124,27 @@ test.describe('on the workers', () => {
       }
       return out;
     });
+    // Natively, the same 20 000 steps (the CLI keeps a history of every sample, the worker one):
+    // dp-sim's own steps/s, the median of 7 runs.
+    fs.mkdirSync(OUT, { recursive: true });
+    const summary = path.join(OUT, 'steps-summary.json');
+    const native = [];
+    for (let i = 0; i < 7; i++) {
+      execFileSync(DP_SIM, ['run', '--scenario', 'paper1', '--summary', summary], { stdio: ['ignore', 'ignore', 'pipe'] });
+      native.push(JSON.parse(fs.readFileSync(summary, 'utf8')).steps_per_second);
+    }
     const median = (xs) => Math.round(xs.slice(2).sort((a, b) => a - b)[2]);
     measure('worker_steps_per_s', median(worker));
     measure('page_module_steps_per_s', median(page));
+    measure('native_steps_per_s', median(native));
+    measure('worker_over_native', Number((median(worker) / median(native)).toFixed(2)));
     expect(await T.call('speed', 1)).toBe('');
   });
 
   test('a new scenario cancels the old rose\'s jobs, and the new rose is of the new scenario', async () => {
     test.setTimeout(ROSE_MS + 5 * 60_000);
     const sets = ['capability.ramp_s=0', 'capability.run_s=10'];
-    const cli = cliRose(12, workers, sets);
+    const cli = cliRose(12, Math.max(1, workers), sets);
     expect(await T.call('preset', 'paper1')).toBe('');
     expect(await T.call('startDynamicRose', 36)).toBe('');
     await T.waitFor(() => window.dpLabCompute.stats().busy > 0, null, 'the workers busy with the rose');
@@ -191,31 +206,32 @@ test.describe('on the workers', () => {
   });
 });
 
-// One worker fewer than cores leaves the page's frames a core (of two, here): the same rose on one
-// worker, for the frame rate and the time against the CLI on one thread. Figures only.
-test('the rose of 12 directions on one worker: its time and the frame rate', async ({ browser, served }) => {
+// The pool's count overridden (window.dpLabComputeWorkers): a worker on every core, for the frame
+// rate and the time against the CLI on as many threads, beside the default's. Figures only.
+test('the rose of 12 directions on a worker per core: its time and the frame rate', async ({ browser, served }) => {
   test.setTimeout(ROSE_MS + 5 * 60_000);
-  const cli = cliRose(12, 1);
   const lab = await openLab(browser, served, { ready: false });
-  await lab.context.addInitScript(() => (window.dpLabComputeWorkers = 1));
+  await lab.context.addInitScript(() => (window.dpLabComputeWorkers = navigator.hardwareConcurrency));
   await lab.goto(served);
   try {
+    const cores = await lab.page.evaluate(() => Math.max(1, Math.min(8, navigator.hardwareConcurrency)));
     const before = await fps(lab);
     expect(await lab.call('startDynamicRose', 12)).toBe('');
     await expect.poll(async () => (await dynamic(lab)).done >= 6, { timeout: ROSE_MS }).toBe(true);
     const during = await fps(lab);
-    const done = await roseDone(lab, 12, 'the rose on one worker');
-    expect(done.workers, 'one worker').toBe(1);
-    expect(done.values_n).toEqual(cli.values);
+    const done = await roseDone(lab, 12, 'the rose on a worker per core');
+    expect(done.workers, 'the count asked for').toBe(cores);
     const pageS = await lab.page.evaluate(() => {
       const jobs = window.dpLabCompute.stats().jobs.filter((j) => j.kind === 'rose');
       return window.dpLabCompute.rose(jobs[jobs.length - 1].id).ms / 1000;
     });
-    measure('rose_12_one_worker_page_s', Number(pageS.toFixed(2)));
-    measure('rose_12_one_thread_cli_s', Number(cli.s.toFixed(2)));
-    measure('fps_without_rose_one_worker', before);
-    measure('fps_with_rose_one_worker', during);
-    measure('fps_ratio_with_rose_one_worker', Number((during / before).toFixed(2)));
+    const cli = cliRose(12, cores);
+    expect(done.values_n).toEqual(cli.values);
+    measure('rose_12_worker_per_core_page_s', Number(pageS.toFixed(2)));
+    measure('rose_12_worker_per_core_cli_s', Number(cli.s.toFixed(2)));
+    measure('fps_without_rose_worker_per_core', before);
+    measure('fps_with_rose_worker_per_core', during);
+    measure('fps_ratio_with_rose_worker_per_core', Number((during / before).toFixed(2)));
   } finally {
     await lab.close();
   }
