@@ -1,8 +1,9 @@
 //! The page's compute pool as the app sees it: `window.dpLabCompute` (web/compute/pool.js), a pool
 //! of dedicated Web Workers on the compute module (crates/dp-lab-compute: the core at opt-level
-//! 3), one per core up to 8. A job is started with its scenario as TOML
-//! ([`ScenarioConfig::to_toml`](crate::sim::ScenarioConfig::to_toml)), its state polled (each
-//! frame, and by `dpLab.capability()`), and it is cancelled when its [`PoolJob`] is dropped.
+//! 3), one per core but one, 1 to 8 (the page's frames keep a core). A job is started with its
+//! scenario as TOML ([`ScenarioConfig::to_toml`](crate::sim::ScenarioConfig::to_toml)), its state
+//! polled (each frame, and by `dpLab.capability()`), and it is cancelled when its [`PoolJob`] is
+//! dropped.
 //!
 //! Natively there is no pool: [`available`] is false and the app computes in its frames, as it
 //! does in a page where workers cannot start (no `Worker`, a page from the file system, a

@@ -4,8 +4,9 @@
 // jobs, and without Web Workers the app says so once and computes in its frames.
 //
 // Reported, never checked (a loaded two-core machine must pass): the rose's wall time against the
-// CLI's with as many threads as the page has workers, the worker core's steps/s against the page
-// module's, the frame rate with and without a rose running, and the simulated time's rate at 1×.
+// CLI's with as many threads as the page has workers, the worker core's steps/s against native
+// and the page module's, the frame rate with and without a rose running (the pool's default of a
+// worker per core but one, and a worker per core), and the simulated time's rate at 1×.
 import { execFileSync } from 'node:child_process';
 import fs from 'node:fs';
 import path from 'node:path';
@@ -45,13 +46,28 @@ async function roseDone(lab, n, what) {
   return last;
 }
 
-/** fps of the app's last 2 s of frames (dpLab.frameStats), once it has a line. */
-async function fps(lab) {
-  let line = '';
-  await expect
-    .poll(async () => /fps=/.test((line = await lab.call('frameStats'))), { message: 'a frame stats line', timeout: 90_000 })
-    .toBe(true);
-  return Number(/fps=([0-9.]+)/.exec(line)[1]);
+/** The frame rate [fps]: the median of up to `windows` of the app's 2 s windows of frames
+ * (dpLab.frameStats), each read once its line is new, after one skipped (it began before the
+ * call). A window counts only if `still()` holds when it ends (the rose still running); at
+ * least one is read. */
+async function fps(lab, windows = 3, still = async () => true) {
+  const read = [];
+  let last = await lab.call('frameStats');
+  for (let i = 0; i <= windows; i++) {
+    let line = '';
+    await expect
+      .poll(async () => /fps=/.test((line = await lab.call('frameStats'))) && line !== last, {
+        message: 'a new frame stats line',
+        timeout: 90_000,
+      })
+      .toBe(true);
+    last = line;
+    if (i === 0) continue;
+    if (read.length > 0 && !(await still())) break;
+    read.push(Number(/fps=([0-9.]+)/.exec(line)[1]));
+  }
+  read.sort((a, b) => a - b);
+  return read[Math.floor(read.length / 2)];
 }
 
 test.describe('on the workers', () => {
@@ -75,9 +91,8 @@ test.describe('on the workers', () => {
       const first = await dynamic(T);
       expect(first.on, 'on the workers').toBe('workers');
       expect(first.total).toBe(n);
-      // The frame rate while it runs (its last 2 s of frames), read half-way.
-      await expect.poll(async () => (await dynamic(T)).done >= n / 2, { timeout: ROSE_MS }).toBe(true);
-      const during = await fps(T);
+      // The frame rate while it runs, from its start.
+      const during = await fps(T, 3, async () => (await dynamic(T)).done < n);
       const s1 = await T.state();
       const wall1 = (Date.now() - t0) / 1000;
       const done = await roseDone(T, n, `the rose of ${n}`);
@@ -104,18 +119,25 @@ test.describe('on the workers', () => {
     });
   }
 
-  test('the worker core\'s steps/s against the page module\'s', async () => {
-    // paper1's 20 000 steps ("" is paper1), warmed: the median of the last 5 of 7 runs.
+  test('the worker core\'s steps/s against native and the page module\'s', async () => {
+    // paper1's 20 000 steps ("" is paper1) on a worker and natively (dp-sim's own steps/s; it keeps
+    // a history of every sample, the worker one), one after the other 9 times, so that both see
+    // the same load: the median of the last 7 ratios (the first runs warm the worker up).
+    fs.mkdirSync(OUT, { recursive: true });
+    const summary = path.join(OUT, 'steps-summary.json');
     const worker = [];
-    for (let i = 0; i < 7; i++) {
+    const native = [];
+    for (let i = 0; i < 9; i++) {
       const r = await T.page.evaluate(() => window.dpLabCompute.benchSteps('', 20000));
       expect(r.steps, 'the steps taken').toBe(20000);
       worker.push((r.steps / r.ms) * 1000);
+      execFileSync(DP_SIM, ['run', '--scenario', 'paper1', '--summary', summary], { stdio: ['ignore', 'ignore', 'pipe'] });
+      native.push(JSON.parse(fs.readFileSync(summary, 'utf8')).steps_per_second);
     }
     const page = await T.page.evaluate(() => {
       window.dpLab.speed(0);
       const out = [];
-      for (let i = 0; i < 7; i++) {
+      for (let i = 0; i < 9; i++) {
         const lab = new window.wasmBindings.DpLab();
         const t0 = performance.now();
         lab.step(20000);
@@ -124,20 +146,12 @@ test.describe('on the workers', () => {
       }
       return out;
     });
-    // Natively, the same 20 000 steps (the CLI keeps a history of every sample, the worker one):
-    // dp-sim's own steps/s, the median of 7 runs.
-    fs.mkdirSync(OUT, { recursive: true });
-    const summary = path.join(OUT, 'steps-summary.json');
-    const native = [];
-    for (let i = 0; i < 7; i++) {
-      execFileSync(DP_SIM, ['run', '--scenario', 'paper1', '--summary', summary], { stdio: ['ignore', 'ignore', 'pipe'] });
-      native.push(JSON.parse(fs.readFileSync(summary, 'utf8')).steps_per_second);
-    }
-    const median = (xs) => Math.round(xs.slice(2).sort((a, b) => a - b)[2]);
-    measure('worker_steps_per_s', median(worker));
-    measure('page_module_steps_per_s', median(page));
-    measure('native_steps_per_s', median(native));
-    measure('worker_over_native', Number((median(worker) / median(native)).toFixed(2)));
+    const median = (xs) => xs.slice(2).sort((a, b) => a - b)[3];
+    measure('worker_steps_per_s', Math.round(median(worker)));
+    measure('native_steps_per_s', Math.round(median(native)));
+    measure('worker_over_native', Number(median(worker.map((w, i) => w / native[i])).toFixed(2)));
+    measure('worker_over_native_spread', [Math.min, Math.max].map((f) => Number(f(...worker.slice(2).map((w, i) => w / native[i + 2])).toFixed(2))));
+    measure('page_module_steps_per_s', Math.round(median(page)));
     expect(await T.call('speed', 1)).toBe('');
   });
 
@@ -217,8 +231,7 @@ test('the rose of 12 directions on a worker per core: its time and the frame rat
     const cores = await lab.page.evaluate(() => Math.max(1, Math.min(8, navigator.hardwareConcurrency)));
     const before = await fps(lab);
     expect(await lab.call('startDynamicRose', 12)).toBe('');
-    await expect.poll(async () => (await dynamic(lab)).done >= 6, { timeout: ROSE_MS }).toBe(true);
-    const during = await fps(lab);
+    const during = await fps(lab, 3, async () => (await dynamic(lab)).done < 12);
     const done = await roseDone(lab, 12, 'the rose on a worker per core');
     expect(done.workers, 'the count asked for').toBe(cores);
     const pageS = await lab.page.evaluate(() => {
