@@ -120,18 +120,21 @@ test.describe('on the workers', () => {
   }
 
   test('the worker core\'s steps/s against native and the page module\'s', async () => {
-    // paper1's 20 000 steps ("" is paper1) on a worker and natively (dp-sim's own steps/s; it keeps
-    // a history of every sample, the worker one), one after the other 9 times, so that both see
-    // the same load: the median of the last 7 ratios (the first runs warm the worker up).
+    // paper1's first 200 000 steps ("" is paper1; 10 000 s, long enough that a loaded machine's
+    // preemptions average out) on a worker and natively (dp-sim's own steps/s; it keeps a history
+    // of every sample, the worker one), one after the other 9 times, so that both see the same
+    // load: the median of the last 7 ratios (the first runs warm the worker up).
     fs.mkdirSync(OUT, { recursive: true });
     const summary = path.join(OUT, 'steps-summary.json');
     const worker = [];
     const native = [];
     for (let i = 0; i < 9; i++) {
-      const r = await T.page.evaluate(() => window.dpLabCompute.benchSteps('', 20000));
-      expect(r.steps, 'the steps taken').toBe(20000);
+      const r = await T.page.evaluate(() => window.dpLabCompute.benchSteps('', 200000));
+      expect(r.steps, 'the steps taken').toBe(200000);
       worker.push((r.steps / r.ms) * 1000);
-      execFileSync(DP_SIM, ['run', '--scenario', 'paper1', '--summary', summary], { stdio: ['ignore', 'ignore', 'pipe'] });
+      execFileSync(DP_SIM, ['run', '--scenario', 'paper1', '--set', 't_end=10000', '--summary', summary], {
+        stdio: ['ignore', 'ignore', 'pipe'],
+      });
       native.push(JSON.parse(fs.readFileSync(summary, 'utf8')).steps_per_second);
     }
     const page = await T.page.evaluate(() => {
