@@ -61,8 +61,8 @@ fn g_matches_the_time_domain_response_of_the_nonlinear_loop() {
                     delta: Vector3::zeros(),
                     eta_star,
                     mode,
-                    k_delta,
-                    coeffs,
+                    k_delta: &k_delta,
+                    coeffs: &coeffs,
                 };
                 let mut x = State::zeros();
                 x.fixed_rows_mut::<3>(3).copy_from(&eta_star);

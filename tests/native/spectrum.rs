@@ -75,8 +75,8 @@ fn analytic_linearisation_matches_the_nonlinear_rhs() {
             delta: Vector3::zeros(),
             eta_star,
             mode,
-            k_delta,
-            coeffs,
+            k_delta: &k_delta,
+            coeffs: &coeffs,
             thrust: None,
         };
         let mut x0 = State::zeros();

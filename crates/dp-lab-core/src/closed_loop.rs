@@ -94,10 +94,10 @@ pub struct Held<'a> {
     pub eta_star: Vector3<f64>,
     /// The corrector mode.
     pub mode: CorrectorMode,
-    /// K_Δ(ψ*).
-    pub k_delta: Matrix3<f64>,
-    /// β, μ.
-    pub coeffs: CorrectorCoeffs,
+    /// K_Δ(ψ*), borrowed: a step's four evaluations read it where it is kept.
+    pub k_delta: &'a Matrix3<f64>,
+    /// β, μ, borrowed as K_Δ.
+    pub coeffs: &'a CorrectorCoeffs,
     /// The lagged thrusts held over the step (`limited` with a time constant), else `None`: the
     /// thrusts follow τ within the step.
     pub thrust: Option<Thrusts>,
@@ -194,6 +194,7 @@ impl ClosedLoop {
     /// The paper's right-hand side for a given η_w. Without `OUTPUTS` (the RK4 stages after the
     /// first, whose outputs are not logged) the `ideal` thrusters' allocation, which does not
     /// change the derivative, is skipped and `u`, `demand` are zero; the derivative is the same bits.
+    #[inline(always)]
     fn evaluate<const OUTPUTS: bool>(
         &self,
         held: &Held<'_>,
@@ -230,6 +231,7 @@ impl ClosedLoop {
 
     /// The measurement, the law's τ (τ_wf in `wave_filter` mode when the filter's states are
     /// given, else `τ_dp + τ_f`) and what the thrusters give the vessel, at one instant.
+    #[inline(always)]
     fn instant<const OUTPUTS: bool>(
         &self,
         held: &Held<'_>,
@@ -245,8 +247,7 @@ impl ClosedLoop {
         let y_tilde = y - eta_hat;
         let r_y = Rotation::new(y.z);
         let tau_dp = self.pd.tau_dp(&nu_hat, &eta_hat, &held.eta_star, &r_y);
-        let tau_f =
-            corrector::output(held.mode, &self.structure, &held.coeffs, &held.k_delta, &x_f, &y_tilde);
+        let tau_f = corrector::output(held.mode, &self.structure, held.coeffs, held.k_delta, &x_f, &y_tilde);
         let tau = match filter {
             Some(f) if held.mode == CorrectorMode::WaveFilter => {
                 self.wave_filter.thrust(&self.pd, &r_y, &held.eta_star, f)
@@ -270,6 +271,7 @@ impl ClosedLoop {
     }
 
     /// The derivative of the paper's 18 states at an instant.
+    #[inline(always)]
     fn paper_derivative(&self, held: &Held<'_>, x: &State, now: &Instant) -> State {
         let nu = x.fixed_rows::<3>(0).into_owned();
         let nu_hat = x.fixed_rows::<3>(6).into_owned();
@@ -284,7 +286,7 @@ impl ClosedLoop {
         dx.fixed_rows_mut::<3>(9).copy_from(&eta_hat_dot);
         dx.fixed_rows_mut::<6>(12).copy_from(&corrector::state_derivative(
             &self.structure,
-            &held.coeffs,
+            held.coeffs,
             &x_f,
             y_tilde,
         ));

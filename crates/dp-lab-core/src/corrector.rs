@@ -141,6 +141,7 @@ pub struct CorrectorCoeffs {
 /// bits whatever the zeros around them (up to the sign of a zero result). The step's evaluations
 /// call this four times, and in the page it was one of the core's slowest parts against native
 /// (measured in Chromium); `block_products_equal_the_dense_ones` below checks it against the dense product.
+#[inline(always)]
 pub fn state_derivative(
     structure: &CorrectorStructure,
     coeffs: &CorrectorCoeffs,
@@ -157,6 +158,7 @@ pub fn state_derivative(
 }
 
 /// `τ_f` of the active mode (spec §3). `γ x_f` block by block, as `α x_f` in [`state_derivative`].
+#[inline(always)]
 pub fn output(
     mode: CorrectorMode,
     structure: &CorrectorStructure,

@@ -293,8 +293,8 @@ mod tests {
                 delta,
                 eta_star,
                 mode,
-                k_delta,
-                coeffs,
+                k_delta: &k_delta,
+                coeffs: &coeffs,
             };
             for j in 0..3 {
                 let h = if j == 2 { 1e-7 } else { 1e-5 };

@@ -60,6 +60,7 @@ impl ObserverGains {
 
     /// `(ν̂', η̂')` of (5) for the measured heading `y₃` (`r_y` = R(y₃)), the applied thrust τ and
     /// innovation ỹ.
+    #[inline(always)]
     pub fn derivatives(
         &self,
         vessel: &Vessel,

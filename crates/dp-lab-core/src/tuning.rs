@@ -54,6 +54,9 @@ struct ClosedFormParts {
     rt_kp_r: Matrix3<f64>,
     rt_k1: Matrix3<f64>,
     rt_kp_k2: Matrix3<f64>,
+    /// Surge is decoupled from sway and yaw: M and D are zero, exactly, off their surge and
+    /// sway–yaw blocks (the Northern Clipper's), so `jωM + D` and its inverse have those zeros.
+    surge_decoupled: bool,
 }
 
 impl WaveToThrust {
@@ -79,6 +82,9 @@ impl WaveToThrust {
             rt_kp_r: rt * pd.kp * r,
             rt_k1: rt * observer.k1(),
             rt_kp_k2: rt * pd.kp * observer.k2(),
+            surge_decoupled: [vessel.m, vessel.d]
+                .iter()
+                .all(|a| OFF_BLOCK.iter().all(|&(i, j)| a[(i, j)] == 0.0)),
         };
         Self { a, b, c: cm, psi_a_rad, closed }
     }
@@ -109,8 +115,14 @@ impl WaveToThrust {
         let jw = Complex::new(0.0, omega_rad_s);
         let z = Matrix3::from_fn(|i, j| Complex::new(k.d[(i, j)], omega_rad_s * k.m[(i, j)]));
         let singular = |cond| TuningError::SingularImpedance { omega: omega_rad_s, cond };
-        let z_inv = z.try_inverse().ok_or(singular(f64::INFINITY))?;
-        if !well_conditioned(&z, &z_inv) {
+        let (z_inv, conditioned) = if k.surge_decoupled {
+            let z_inv = inverse_decoupled(&z).ok_or(singular(f64::INFINITY))?;
+            (z_inv, bound_decoupled(&z) * bound_decoupled(&z_inv) < MAX_CONDITION * (1.0 - 1e-6))
+        } else {
+            let z_inv = z.try_inverse().ok_or(singular(f64::INFINITY))?;
+            (z_inv, well_conditioned(&z, &z_inv))
+        };
+        if !conditioned {
             let cond = norm1(&z) * norm1(&z_inv);
             if !(cond.is_finite() && cond < MAX_CONDITION) {
                 return Err(singular(cond));
@@ -118,7 +130,9 @@ impl WaveToThrust {
         }
         let inv_jw = jw.inv();
         let left = Matrix3::from_fn(|i, j| c(k.kd[(i, j)]) + inv_jw * k.rt_kp_r[(i, j)]);
-        let f = mul_complex_real(&mul_complex(&left, &z_inv), &k.rt_k1) + k.rt_kp_k2.map(|x| inv_jw * x);
+        let left_z_inv =
+            if k.surge_decoupled { mul_complex_decoupled(&left, &z_inv) } else { mul_complex(&left, &z_inv) };
+        let f = mul_complex_real(&left_z_inv, &k.rt_k1) + k.rt_kp_k2.map(|x| inv_jw * x);
         if f.iter().all(|z| z.re.is_finite() && z.im.is_finite()) {
             Ok(f)
         } else {
@@ -228,6 +242,38 @@ fn mul_complex(a: &Matrix3<C64>, b: &Matrix3<C64>) -> Matrix3<C64> {
     Matrix3::from_fn(|i, j| a[(i, 0)] * b[(0, j)] + a[(i, 1)] * b[(1, j)] + a[(i, 2)] * b[(2, j)])
 }
 
+/// The entries that couple surge with sway and yaw.
+const OFF_BLOCK: [(usize, usize); 4] = [(0, 1), (0, 2), (1, 0), (2, 0)];
+
+/// The inverse of a complex 3×3 matrix that is zero at [`OFF_BLOCK`]: nalgebra's cofactor
+/// formulas (`try_inverse`) with the products of those exact zeros left out, which adds or
+/// subtracts nothing but zeros, so the same bits (`the_decoupled_forms_are_the_general_ones`
+/// below) with five complex divisions instead of nine.
+fn inverse_decoupled(z: &Matrix3<C64>) -> Option<Matrix3<C64>> {
+    let (m11, m22, m23, m32, m33) = (z[(0, 0)], z[(1, 1)], z[(1, 2)], z[(2, 1)], z[(2, 2)]);
+    let minor_m12_m23 = m22 * m33 - m32 * m23;
+    let determinant = m11 * minor_m12_m23;
+    if determinant.re == 0.0 && determinant.im == 0.0 {
+        return None;
+    }
+    let o = c(0.0);
+    #[rustfmt::skip]
+    let inv = Matrix3::new(
+        minor_m12_m23 / determinant, o, o,
+        o, (m11 * m33) / determinant, -(m23 * m11) / determinant,
+        o, -(m32 * m11) / determinant, (m11 * m22) / determinant,
+    );
+    Some(inv)
+}
+
+/// [`mul_complex`] with a right factor that is zero at [`OFF_BLOCK`], those terms left out.
+fn mul_complex_decoupled(a: &Matrix3<C64>, b: &Matrix3<C64>) -> Matrix3<C64> {
+    Matrix3::from_fn(|i, j| match j {
+        0 => a[(i, 0)] * b[(0, 0)],
+        _ => a[(i, 1)] * b[(1, j)] + a[(i, 2)] * b[(2, j)],
+    })
+}
+
 /// `A B` of a complex and a real 3×3 matrix: the real and imaginary parts of A each times B
 /// (half the multiplications of lifting B to complex entries).
 fn mul_complex_real(a: &Matrix3<C64>, b: &Matrix3<f64>) -> Matrix3<C64> {
@@ -244,12 +290,24 @@ fn mul_complex_real(a: &Matrix3<C64>, b: &Matrix3<f64>) -> Matrix3<C64> {
 /// that its square cannot overflow. Otherwise the caller computes the condition number itself,
 /// so the decision and the reported number are those of `norm1`.
 fn well_conditioned(a: &Matrix3<C64>, b: &Matrix3<C64>) -> bool {
-    let bound = |m: &Matrix3<C64>| {
-        let small = m.iter().all(|z| z.re.abs() < 1e150 && z.im.abs() < 1e150);
-        let norm = (0..3).map(|j| (0..3).map(|i| m[(i, j)].l1_norm()).sum::<f64>()).fold(0.0, f64::max);
-        if small { norm } else { f64::INFINITY }
-    };
-    bound(a) * bound(b) < MAX_CONDITION * (1.0 - 1e-6)
+    l1_bound(a) * l1_bound(b) < MAX_CONDITION * (1.0 - 1e-6)
+}
+
+/// The bound of [`well_conditioned`] on one matrix: its norm from `|re| + |im|`, or ∞ if an entry
+/// is too large to square.
+fn l1_bound(m: &Matrix3<C64>) -> f64 {
+    let small = m.iter().all(|z| z.re.abs() < 1e150 && z.im.abs() < 1e150);
+    let norm = (0..3).map(|j| (0..3).map(|i| m[(i, j)].l1_norm()).sum::<f64>()).fold(0.0, f64::max);
+    if small { norm } else { f64::INFINITY }
+}
+
+/// [`l1_bound`] of a matrix that is zero at [`OFF_BLOCK`]: the zeros add nothing to the sums.
+fn bound_decoupled(m: &Matrix3<C64>) -> f64 {
+    let entries = [(0, 0), (1, 1), (2, 1), (1, 2), (2, 2)].map(|ij| m[ij]);
+    let small = entries.iter().all(|z| z.re.abs() < 1e150 && z.im.abs() < 1e150);
+    let [m00, m11, m21, m12, m22] = entries.map(|z| z.l1_norm());
+    let norm = [m00, m11 + m21, m12 + m22].into_iter().fold(0.0, f64::max);
+    if small { norm } else { f64::INFINITY }
 }
 
 /// Maximum absolute column sum, with `|z| = √(re² + im²)`.
@@ -285,6 +343,37 @@ mod tests {
         assert!(accepted > 1000, "{accepted}");
         let huge = Matrix3::from_element(Complex::new(1e160, 0.0));
         assert!(!well_conditioned(&huge, &Matrix3::from_element(Complex::new(1e-170, 0.0))));
+    }
+
+    /// Bit for bit: the decoupled inverse, product and bound against nalgebra's inverse, the
+    /// general product and bound, on matrices with the zeros of [`OFF_BLOCK`].
+    #[test]
+    fn the_decoupled_forms_are_the_general_ones() {
+        let same = |a: &Matrix3<C64>, b: &Matrix3<C64>| {
+            a.iter()
+                .zip(b.iter())
+                .all(|(x, y)| x.re.to_bits() == y.re.to_bits() && x.im.to_bits() == y.im.to_bits())
+        };
+        for k in 0..500 {
+            let mut z = sample(k as f64 * 0.61) * Complex::new(10f64.powi(k % 9 - 4), 0.0);
+            for &(i, j) in &OFF_BLOCK {
+                z[(i, j)] = c(0.0);
+            }
+            let general = z.try_inverse().expect("invertible");
+            let decoupled = inverse_decoupled(&z).expect("invertible");
+            assert!(general == decoupled, "k = {k}: {general} vs {decoupled}");
+            assert!(same(&general.map(|x| x + c(0.0)), &decoupled.map(|x| x + c(0.0))), "k = {k}");
+            assert_eq!(l1_bound(&z).to_bits(), bound_decoupled(&z).to_bits(), "k = {k}");
+            assert_eq!(l1_bound(&general).to_bits(), bound_decoupled(&decoupled).to_bits(), "k = {k}");
+            let a = sample(k as f64 * 0.29 + 7.0);
+            assert!(same(&mul_complex(&a, &general), &mul_complex_decoupled(&a, &decoupled)), "k = {k}");
+        }
+        let mut singular = sample(1.0);
+        singular[(0, 0)] = c(0.0);
+        for &(i, j) in &OFF_BLOCK {
+            singular[(i, j)] = c(0.0);
+        }
+        assert!(inverse_decoupled(&singular).is_none() && singular.try_inverse().is_none());
     }
 
     #[test]

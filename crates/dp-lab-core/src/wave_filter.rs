@@ -371,14 +371,16 @@ mod tests {
         m.amplitude = Vector3::zeros();
         let eta_star = Vector3::new(10.0, 20.0, 30f64.to_radians());
         let omega_o = 0.455;
+        let k_delta = m.k_delta(eta_star.z);
+        let coeffs = CorrectorCoeffs { beta: SMatrix::zeros(), mu: Matrix3::zeros(), omega_rad_s: omega_o };
         let held = Held {
             segment: WaveSegment { omega_rad_s: omega_o, phase_rad: 0.0 },
             irregular: None,
             delta: Vector3::zeros(),
             eta_star,
             mode: CorrectorMode::WaveFilter,
-            k_delta: m.k_delta(eta_star.z),
-            coeffs: CorrectorCoeffs { beta: SMatrix::zeros(), mu: Matrix3::zeros(), omega_rad_s: omega_o },
+            k_delta: &k_delta,
+            coeffs: &coeffs,
             thrust: None,
         };
         let mut x0 = FilteredState::zeros();

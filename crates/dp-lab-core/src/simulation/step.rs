@@ -53,8 +53,8 @@ impl Simulation {
             delta: inputs.delta,
             eta_star: inputs.eta_star,
             mode: inputs.mode,
-            k_delta: self.k_delta,
-            coeffs: self.coeffs,
+            k_delta: &self.k_delta,
+            coeffs: &self.coeffs,
             thrust,
         };
         // 3. Outputs at t_k (the first RK4 stage evaluates exactly these), and 5. the classical
