@@ -181,6 +181,21 @@ impl ClosedLoop {
         self.evaluate::<true>(held, &self.wave_at(held, t_s), x)
     }
 
+    /// [`ClosedLoop::rhs`] for a given η_w (the noise included), which the step may already have.
+    pub(crate) fn rhs_with_wave(&self, held: &Held<'_>, eta_w: &Vector3<f64>, x: &State) -> (State, Outputs) {
+        self.evaluate::<true>(held, eta_w, x)
+    }
+
+    /// [`ClosedLoop::rhs_filtered`] for a given η_w.
+    pub(crate) fn rhs_filtered_with_wave(
+        &self,
+        held: &Held<'_>,
+        eta_w: &Vector3<f64>,
+        x: &FilteredState,
+    ) -> (FilteredState, Outputs) {
+        self.evaluate_filtered::<true>(held, eta_w, x)
+    }
+
     /// The right-hand side of the 36 states of `wave_filter` mode and its outputs at time t.
     pub fn rhs_filtered(&self, held: &Held<'_>, t_s: f64, x: &FilteredState) -> (FilteredState, Outputs) {
         self.evaluate_filtered::<true>(held, &self.wave_at(held, t_s), x)
@@ -194,7 +209,10 @@ impl ClosedLoop {
     /// The paper's right-hand side for a given η_w. Without `OUTPUTS` (the RK4 stages after the
     /// first, whose outputs are not logged) the `ideal` thrusters' allocation, which does not
     /// change the derivative, is skipped and `u`, `demand` are zero; the derivative is the same bits.
-    #[inline(always)]
+    ///
+    /// This and the small functions of a stage are inlined natively (their calls and copies were
+    /// a tenth of a step's instructions), not in wasm32, where the page's size is budgeted.
+    #[cfg_attr(not(target_arch = "wasm32"), inline(always))]
     fn evaluate<const OUTPUTS: bool>(
         &self,
         held: &Held<'_>,
@@ -231,7 +249,7 @@ impl ClosedLoop {
 
     /// The measurement, the law's τ (τ_wf in `wave_filter` mode when the filter's states are
     /// given, else `τ_dp + τ_f`) and what the thrusters give the vessel, at one instant.
-    #[inline(always)]
+    #[cfg_attr(not(target_arch = "wasm32"), inline(always))]
     fn instant<const OUTPUTS: bool>(
         &self,
         held: &Held<'_>,
@@ -271,7 +289,7 @@ impl ClosedLoop {
     }
 
     /// The derivative of the paper's 18 states at an instant.
-    #[inline(always)]
+    #[cfg_attr(not(target_arch = "wasm32"), inline(always))]
     fn paper_derivative(&self, held: &Held<'_>, x: &State, now: &Instant) -> State {
         let nu = x.fixed_rows::<3>(0).into_owned();
         let nu_hat = x.fixed_rows::<3>(6).into_owned();
@@ -321,10 +339,22 @@ struct Instant {
 /// inputs; `k1` is the first stage, already evaluated for the step's logged outputs (spec §14
 /// step 3).
 pub fn rk4_step(model: &ClosedLoop, held: &Held<'_>, t_s: f64, dt_s: f64, x: &State, k1: &State) -> State {
+    rk4_step_ahead(model, held, t_s, dt_s, x, k1).0
+}
+
+/// [`rk4_step`], with the wave motion (without noise) at `t + dt` that its last stage used.
+pub(crate) fn rk4_step_ahead(
+    model: &ClosedLoop,
+    held: &Held<'_>,
+    t_s: f64,
+    dt_s: f64,
+    x: &State,
+    k1: &State,
+) -> (State, Vector3<f64>) {
     rk4(model, held, t_s, dt_s, x, k1, |eta_w, x| model.evaluate::<false>(held, eta_w, x).0)
 }
 
-/// As [`rk4_step`] for the 36 states of `wave_filter` mode.
+/// As [`rk4_step_ahead`] for the 36 states of `wave_filter` mode.
 pub fn rk4_step_filtered(
     model: &ClosedLoop,
     held: &Held<'_>,
@@ -332,11 +362,11 @@ pub fn rk4_step_filtered(
     dt_s: f64,
     x: &FilteredState,
     k1: &FilteredState,
-) -> FilteredState {
+) -> (FilteredState, Vector3<f64>) {
     rk4(model, held, t_s, dt_s, x, k1, |eta_w, x| model.evaluate_filtered::<false>(held, eta_w, x).0)
 }
 
-/// Classical RK4 of `N` states with the derivative `f(η_w, x)`.
+/// Classical RK4 of `N` states with the derivative `f(η_w, x)`; also the wave motion at `t + dt`.
 fn rk4<const N: usize>(
     model: &ClosedLoop,
     held: &Held<'_>,
@@ -345,13 +375,14 @@ fn rk4<const N: usize>(
     x: &SVector<f64, N>,
     k1: &SVector<f64, N>,
     f: impl Fn(&Vector3<f64>, &SVector<f64, N>) -> SVector<f64, N>,
-) -> SVector<f64, N> {
+) -> (SVector<f64, N>, Vector3<f64>) {
     let h2 = 0.5 * dt_s;
     // Stages 2 and 3 are at the same time: one η_w for both (an irregular sea's sum of sines is
     // most of its step).
     let wave_mid = model.wave_at(held, t_s + h2);
     let k2 = f(&wave_mid, &(x + k1 * h2));
     let k3 = f(&wave_mid, &(x + k2 * h2));
-    let k4 = f(&model.wave_at(held, t_s + dt_s), &(x + k3 * dt_s));
-    x + (k1 + (k2 + k3) * 2.0 + k4) * (dt_s / 6.0)
+    let motion_end = wave_motion(&model.amplitude, &held.segment, held.irregular, t_s + dt_s);
+    let k4 = f(&(motion_end + held.delta), &(x + k3 * dt_s));
+    (x + (k1 + (k2 + k3) * 2.0 + k4) * (dt_s / 6.0), motion_end)
 }

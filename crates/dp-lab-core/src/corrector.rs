@@ -141,7 +141,7 @@ pub struct CorrectorCoeffs {
 /// bits whatever the zeros around them (up to the sign of a zero result). The step's evaluations
 /// call this four times, and in the page it was one of the core's slowest parts against native
 /// (measured in Chromium); `block_products_equal_the_dense_ones` below checks it against the dense product.
-#[inline(always)]
+#[cfg_attr(not(target_arch = "wasm32"), inline(always))]
 pub fn state_derivative(
     structure: &CorrectorStructure,
     coeffs: &CorrectorCoeffs,
@@ -158,7 +158,7 @@ pub fn state_derivative(
 }
 
 /// `τ_f` of the active mode (spec §3). `γ x_f` block by block, as `α x_f` in [`state_derivative`].
-#[inline(always)]
+#[cfg_attr(not(target_arch = "wasm32"), inline(always))]
 pub fn output(
     mode: CorrectorMode,
     structure: &CorrectorStructure,

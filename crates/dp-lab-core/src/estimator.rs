@@ -315,7 +315,7 @@ impl FrequencyEstimator {
 
     /// One step of spec §14 step 4 with the innovation `ỹ_k`.
     pub fn update(&mut self, y_tilde: &Vector3<f64>) {
-        let s = self.settings;
+        let s = &self.settings;
         let n = s.delay_steps;
         let len = self.buffer.len();
         let mut y = [0.0; 3];
@@ -334,7 +334,7 @@ impl FrequencyEstimator {
         let y1 = self.buffer[back(n)];
         let y2 = self.buffer[back(2 * n)];
         let first = k == 2 * n;
-        let d = self.derived;
+        let d = &self.derived;
         let mut zeta = 0.0;
         for j in 0..3 {
             if !s.channels[j] {

@@ -153,19 +153,39 @@ pub fn csv_header() -> String {
 /// Reals are written as the shortest text that reads back as the same `f64` (zmij, the formatter
 /// of serde_json): lossless, as spec §15's "at least 10 significant digits" asks. `{:.15e}` was
 /// about 85 of the CLI's 115 ms with `--csv`; with zmij the whole process takes 64 ms (median).
+/// The columns are written out with constant indices (as in [`first_out_of_bounds`]), so that
+/// each `read` and each format is known where it is used (through the table's function pointers
+/// a row took 4 % more instructions).
 pub fn write_csv_row(s: &Sample, out: &mut String) {
-    let mut real = zmij::Buffer::new();
-    let mut code = itoa::Buffer::new();
-    for (i, sig) in SIGNALS.iter().enumerate() {
-        if i > 0 {
-            out.push(',');
-        }
-        let v = (sig.read)(s);
-        match sig.format {
-            Format::Real => out.push_str(real.format(v)),
-            Format::Code => out.push_str(code.format(v as i64)),
-        }
+    macro_rules! columns {
+        ($first:literal $($i:literal)*) => {{
+            const _: () = {
+                let indices = [$first, $($i),*];
+                assert!(indices.len() == SIGNALS.len());
+                let mut k = 0;
+                while k < indices.len() {
+                    assert!(indices[k] == k);
+                    k += 1;
+                }
+            };
+            let mut real = zmij::Buffer::new();
+            let mut code = itoa::Buffer::new();
+            macro_rules! column {
+                ($k:literal) => {
+                    match SIGNALS[$k].format {
+                        Format::Real => out.push_str(real.format((SIGNALS[$k].read)(s))),
+                        Format::Code => out.push_str(code.format((SIGNALS[$k].read)(s) as i64)),
+                    }
+                };
+            }
+            column!($first);
+            $(
+                out.push(',');
+                column!($i);
+            )*
+        }};
     }
+    columns!(0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40);
     out.push('\n');
 }
 

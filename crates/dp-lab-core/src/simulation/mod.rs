@@ -91,6 +91,8 @@ pub struct Simulation {
     /// changed, rebuild the states from it at the next step (see `failures.rs`).
     failure_rows_done: usize,
     failures_dirty: bool,
+    /// The sinusoid's motion at the end of the last step (its last RK4 stage), for the next step.
+    wave_ahead: Option<step::WaveAhead>,
 }
 
 /// Default history length: 65 536 samples (54 min at dt = 0.05 s, about 23 MB).
@@ -149,6 +151,7 @@ impl Simulation {
             last_demand: None,
             failure_rows_done: 0,
             failures_dirty: true,
+            wave_ahead: None,
             model,
             config,
         })

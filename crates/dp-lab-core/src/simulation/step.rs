@@ -7,7 +7,7 @@
 use nalgebra::Vector3;
 
 use crate::closed_loop::{
-    FilteredState, Held, Outputs, PAPER_STATES, STATE_NAMES, State, rk4_step, rk4_step_filtered,
+    FilteredState, Held, Outputs, PAPER_STATES, STATE_NAMES, State, rk4_step_ahead, rk4_step_filtered,
 };
 use crate::corrector::CorrectorMode;
 use crate::error::SimError;
@@ -21,6 +21,19 @@ use crate::wave_filter::{FilterState, Handover, STATES as FILTER_STATES, WaveFil
 use crate::waves::{WaveSegment, wave_motion};
 
 use super::{Simulation, setpoint_at};
+
+/// The sinusoid's wave motion (without noise) that the last RK4 stage of a step evaluated at
+/// `t + dt`. It is the next step's at t_k when t_k has the same bits (`base_t + k·dt` is not
+/// always `t_{k−1} + dt`: two thirds of paper1's steps) and the segment and amplitudes are the
+/// same: one sine of three a step. An irregular sea is not kept (its realisation may be rebuilt
+/// for the same peak).
+#[derive(Debug, Clone, Copy)]
+pub(super) struct WaveAhead {
+    t_s: f64,
+    segment: WaveSegment,
+    amplitude: Vector3<f64>,
+    motion: Vector3<f64>,
+}
 
 /// The inputs held over [t_k, t_k+1) (spec §14 step 1).
 #[derive(Debug, Clone, Copy)]
@@ -61,21 +74,29 @@ impl Simulation {
         // RK4 of the states with the held inputs. RK4 reads neither the estimator nor the log, so
         // it runs here, beside the first stage it continues, and its result is dropped if the
         // outputs are out of bounds: the states, the estimator and the log are then as they were.
-        let (out, next) = match &self.filter {
+        let eta_w = self.wave_motion_at(t, &inputs.segment) + inputs.delta;
+        let (out, next, motion_end) = match &self.filter {
             None => {
-                let (k1, out) = self.model.rhs(&held, t, &self.x);
-                (out, (rk4_step(&self.model, &held, t, dt, &self.x, &k1), None))
+                let (k1, out) = self.model.rhs_with_wave(&held, &eta_w, &self.x);
+                let (next, motion_end) = rk4_step_ahead(&self.model, &held, t, dt, &self.x, &k1);
+                (out, (next, None), motion_end)
             }
             Some(f) => {
                 let mut x = FilteredState::zeros();
                 x.fixed_rows_mut::<PAPER_STATES>(0).copy_from(&self.x);
                 x.fixed_rows_mut::<FILTER_STATES>(PAPER_STATES).copy_from(f);
-                let (k1, out) = self.model.rhs_filtered(&held, t, &x);
-                let next = rk4_step_filtered(&self.model, &held, t, dt, &x, &k1);
+                let (k1, out) = self.model.rhs_filtered_with_wave(&held, &eta_w, &x);
+                let (next, motion_end) = rk4_step_filtered(&self.model, &held, t, dt, &x, &k1);
                 let filter: FilterState = next.fixed_rows::<FILTER_STATES>(PAPER_STATES).into_owned();
-                (out, (next.fixed_rows::<PAPER_STATES>(0).into_owned(), Some(filter)))
+                (out, (next.fixed_rows::<PAPER_STATES>(0).into_owned(), Some(filter)), motion_end)
             }
         };
+        self.wave_ahead = self.waves.irregular().is_none().then_some(WaveAhead {
+            t_s: t + dt,
+            segment: inputs.segment,
+            amplitude: self.model.amplitude,
+            motion: motion_end,
+        });
         let sample = self.sample_at(t, &inputs, omega_hat, &out);
         if let Some(e) = self.out_of_bounds(&sample) {
             return Err(self.fail(e));
@@ -83,6 +104,25 @@ impl Simulation {
         // 4. Estimator update with ỹ_k.
         self.estimator.update(&out.y_tilde);
         self.advance(t, next, thrust, &out, sample)
+    }
+
+    /// The wave motion without noise at t_k for the held segment: the last step's end when it is
+    /// the same bits ([`WaveAhead`]), else evaluated.
+    fn wave_motion_at(&self, t: f64, segment: &WaveSegment) -> Vector3<f64> {
+        let irregular = self.waves.irregular();
+        let same = |a: f64, b: f64| a.to_bits() == b.to_bits();
+        match &self.wave_ahead {
+            Some(a)
+                if irregular.is_none()
+                    && same(a.t_s, t)
+                    && same(a.segment.omega_rad_s, segment.omega_rad_s)
+                    && same(a.segment.phase_rad, segment.phase_rad)
+                    && a.amplitude.iter().zip(self.model.amplitude.iter()).all(|(x, y)| same(*x, *y)) =>
+            {
+                a.motion
+            }
+            _ => wave_motion(&self.model.amplitude, segment, irregular, t),
+        }
     }
 
     /// Step 1: the wave segment and noise of this step, η* (with K_Δ(ψ*) and P(s) when it
@@ -201,7 +241,15 @@ impl Simulation {
         out: &Outputs,
         sample: Sample,
     ) -> Result<Sample, SimError> {
-        let bad = next.iter().chain(filter.iter().flatten()).position(|v| !v.is_finite());
+        // x · 0 is ±0 for a finite x and NaN otherwise: one branch-free sum says whether every
+        // state is finite; only when one is not is the first one looked for.
+        let finite = |v: &[f64]| v.iter().fold(0.0, |acc, x| acc + x * 0.0) == 0.0;
+        let all_finite = finite(next.as_slice()) && filter.as_ref().is_none_or(|f| finite(f.as_slice()));
+        let bad = if all_finite {
+            None
+        } else {
+            next.iter().chain(filter.iter().flatten()).position(|v| !v.is_finite())
+        };
         if let Some(i) = bad {
             let e = SimError::NonFinite { t: t + self.config.dt, step: self.step, quantity: STATE_NAMES[i] };
             return Err(self.fail(e));
