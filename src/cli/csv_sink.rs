@@ -2,8 +2,9 @@
 //!
 //! The run is sequential (step k+1 needs step k), but what happens to a finished sample is not:
 //! the main thread steps the simulation and hands samples over in chunks; a formatter thread
-//! turns them into text ([`write_csv_row`], shortest round-trip reals); a writer thread writes
-//! the text and forces it to the disk every [`SYNC_EVERY_BYTES`], so that the final `fdatasync`
+//! turns them into text ([`CsvRows`], the rows of
+//! [`write_csv_row`](crate::sim::signals::write_csv_row): shortest round-trip reals); a writer
+//! thread writes the text and forces it to the disk every [`SYNC_EVERY_BYTES`], so that the final `fdatasync`
 //! before the rename (nothing half-written replaces a good file) has little left to wait for.
 //! On two cores the three stages overlap: the whole process costs about the longest stage, not
 //! their sum (docs/PERFORMANCE.md). The bytes are exactly those of the sequential
@@ -18,7 +19,7 @@ use std::thread::{self, JoinHandle};
 use tempfile::NamedTempFile;
 
 use crate::sim::Sample;
-use crate::sim::signals::{csv_header, write_csv_row};
+use crate::sim::signals::{CsvRows, csv_header};
 
 /// Samples per chunk handed to the formatter (about 170 KB of samples).
 const CHUNK_SAMPLES: usize = 512;
@@ -50,9 +51,10 @@ impl CsvSink {
             let mut text = String::with_capacity(TEXT_BYTES + (1 << 16));
             text.push_str(&csv_header());
             text.push('\n');
+            let mut rows = CsvRows::default();
             for mut chunk in chunks {
                 for s in &chunk {
-                    write_csv_row(s, &mut text);
+                    rows.write(s, &mut text);
                 }
                 chunk.clear();
                 // The main thread may be gone (an error): the chunk is then simply dropped.
@@ -136,6 +138,7 @@ pub(super) struct Stopped;
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::sim::signals::write_csv_row;
     use crate::sim::{ScenarioConfig, Simulation};
 
     /// The pipeline writes exactly the bytes of the sequential formatter, chunk boundaries and

@@ -157,6 +157,47 @@ pub fn csv_header() -> String {
 /// each `read` and each format is known where it is used (through the table's function pointers
 /// a row took 4 % more instructions).
 pub fn write_csv_row(s: &Sample, out: &mut String) {
+    write_row(s, out, None);
+}
+
+/// The columns that keep one value for long stretches (the set-point and the true ω follow
+/// schedules): [`CsvRows`] keeps their text instead of formatting the same number again.
+const HELD: [usize; 4] = [
+    signal_index("eta_star_x_m"),
+    signal_index("eta_star_y_m"),
+    signal_index("eta_star_psi_rad"),
+    signal_index("w_true"),
+];
+
+/// The place of column `k` in [`HELD`].
+const fn held_slot(k: usize) -> Option<usize> {
+    let mut i = 0;
+    while i < HELD.len() {
+        if HELD[i] == k {
+            return Some(i);
+        }
+        i += 1;
+    }
+    None
+}
+
+/// A writer of consecutive CSV rows, the bytes of [`write_csv_row`]: the columns of [`HELD`]
+/// are formatted only when their value changes (their bits), which is a tenth of a row's numbers
+/// in a headless run's CSV.
+#[derive(Debug, Clone, Default)]
+pub struct CsvRows {
+    held: [(Option<u64>, String); HELD.len()],
+}
+
+impl CsvRows {
+    /// Appends the row of `s` (newline-terminated).
+    pub fn write(&mut self, s: &Sample, out: &mut String) {
+        write_row(s, out, Some(&mut self.held));
+    }
+}
+
+/// [`write_csv_row`], with the texts of the [`HELD`] columns kept in `held` if given.
+fn write_row(s: &Sample, out: &mut String, mut held: Option<&mut [(Option<u64>, String); HELD.len()]>) {
     macro_rules! columns {
         ($first:literal $($i:literal)*) => {{
             const _: () = {
@@ -172,9 +213,19 @@ pub fn write_csv_row(s: &Sample, out: &mut String) {
             let mut code = itoa::Buffer::new();
             macro_rules! column {
                 ($k:literal) => {
-                    match SIGNALS[$k].format {
-                        Format::Real => out.push_str(real.format((SIGNALS[$k].read)(s))),
-                        Format::Code => out.push_str(code.format((SIGNALS[$k].read)(s) as i64)),
+                    match (SIGNALS[$k].format, const { held_slot($k) }, held.as_deref_mut()) {
+                        (Format::Real, Some(i), Some(held)) => {
+                            let v = (SIGNALS[$k].read)(s);
+                            let (bits, text) = &mut held[i];
+                            if *bits != Some(v.to_bits()) {
+                                text.clear();
+                                text.push_str(real.format(v));
+                                *bits = Some(v.to_bits());
+                            }
+                            out.push_str(text);
+                        }
+                        (Format::Real, _, _) => out.push_str(real.format((SIGNALS[$k].read)(s))),
+                        (Format::Code, _, _) => out.push_str(code.format((SIGNALS[$k].read)(s) as i64)),
                     }
                 };
             }
@@ -256,6 +307,29 @@ mod tests {
         s.tau.y = 0.0;
         s.nu.z = -2e3;
         assert_eq!(first_out_of_bounds(&s).map(|(g, v)| (g.name, v)), Some(("nu_r_radps", -2e3)));
+    }
+
+    #[test]
+    fn consecutive_rows_are_the_bytes_of_single_rows() {
+        let mut rows = CsvRows::default();
+        let (mut kept, mut single) = (String::new(), String::new());
+        for config in [crate::ScenarioConfig::paper1(), crate::ScenarioConfig::paper2()] {
+            let mut sim = crate::Simulation::with_history(config, 1).expect("sim");
+            for k in 0..3000 {
+                let mut s = sim.step().expect("step");
+                // Held columns that change, and back (−0 and 0 are different texts).
+                match k % 7 {
+                    0 => s.eta_star.x = -0.0,
+                    1 => s.eta_star.x = 0.0,
+                    2 => s.w_true = 1.0 / (k as f64),
+                    _ => {}
+                }
+                rows.write(&s, &mut kept);
+                write_csv_row(&s, &mut single);
+            }
+        }
+        assert_eq!(kept, single);
+        assert!(single.contains(",-0.0,") && single.lines().count() == 6000);
     }
 
     #[test]
