@@ -354,7 +354,8 @@ pub(crate) fn rk4_step_ahead(
     rk4(model, held, t_s, dt_s, x, k1, |eta_w, x| model.evaluate::<false>(held, eta_w, x).0)
 }
 
-/// As [`rk4_step_ahead`] for the 36 states of `wave_filter` mode.
+/// As [`rk4_step`] for the 36 states of `wave_filter` mode, with the wave motion (without noise)
+/// at `t + dt` that its last stage used.
 pub fn rk4_step_filtered(
     model: &ClosedLoop,
     held: &Held<'_>,

@@ -181,9 +181,9 @@ const fn held_slot(k: usize) -> Option<usize> {
     None
 }
 
-/// A writer of consecutive CSV rows, the bytes of [`write_csv_row`]: the columns of [`HELD`]
-/// are formatted only when their value changes (their bits), which is a tenth of a row's numbers
-/// in a headless run's CSV.
+/// A writer of consecutive CSV rows, the bytes of [`write_csv_row`]: the set-point's columns and
+/// the true ω, which follow schedules, are formatted only when their value changes (their bits);
+/// they are a tenth of a row's numbers.
 #[derive(Debug, Clone, Default)]
 pub struct CsvRows {
     held: [(Option<u64>, String); HELD.len()],
