@@ -233,9 +233,10 @@ impl ClosedLoop {
     /// first, whose outputs are not logged) the `ideal` thrusters' allocation, which does not
     /// change the derivative, is skipped and `u`, `demand` are zero; the derivative is the same bits.
     ///
-    /// This and the small functions of a stage are inlined natively (their calls and copies were
-    /// a tenth of a step's instructions), not in wasm32, where the page's size is budgeted.
-    #[cfg_attr(not(target_arch = "wasm32"), inline(always))]
+    /// This and the small functions of a stage are inlined natively and in the compute module
+    /// (feature `inline-stages`; their calls and copies were a tenth of a step's instructions),
+    /// not in the page's module, whose size is budgeted.
+    #[cfg_attr(any(not(target_arch = "wasm32"), feature = "inline-stages"), inline(always))]
     fn evaluate<const OUTPUTS: bool>(
         &self,
         held: &Held<'_>,
@@ -272,7 +273,7 @@ impl ClosedLoop {
 
     /// The measurement, the law's τ (τ_wf in `wave_filter` mode when the filter's states are
     /// given, else `τ_dp + τ_f`) and what the thrusters give the vessel, at one instant.
-    #[cfg_attr(not(target_arch = "wasm32"), inline(always))]
+    #[cfg_attr(any(not(target_arch = "wasm32"), feature = "inline-stages"), inline(always))]
     fn instant<const OUTPUTS: bool>(
         &self,
         held: &Held<'_>,
@@ -312,7 +313,7 @@ impl ClosedLoop {
     }
 
     /// The derivative of the paper's 18 states at an instant.
-    #[cfg_attr(not(target_arch = "wasm32"), inline(always))]
+    #[cfg_attr(any(not(target_arch = "wasm32"), feature = "inline-stages"), inline(always))]
     fn paper_derivative(&self, held: &Held<'_>, x: &State, now: &Instant) -> State {
         let nu = x.fixed_rows::<3>(0).into_owned();
         let nu_hat = x.fixed_rows::<3>(6).into_owned();

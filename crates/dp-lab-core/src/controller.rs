@@ -28,7 +28,7 @@ pub struct PdGains {
 
 impl PdGains {
     /// `τ_dp` of (7). The heading used in the rotation is the measured one, `y₃`: `r_y` = R(y₃).
-    #[cfg_attr(not(target_arch = "wasm32"), inline(always))]
+    #[cfg_attr(any(not(target_arch = "wasm32"), feature = "inline-stages"), inline(always))]
     pub fn tau_dp(
         &self,
         nu_hat: &Vector3<f64>,

@@ -136,7 +136,7 @@ pub struct CorrectorCoeffs {
 /// bits whatever the zeros around them (up to the sign of a zero result). The step's evaluations
 /// call this four times, and in the page it was one of the core's slowest parts against native
 /// (measured in Chromium); `block_products_equal_the_dense_ones` below checks it against the dense product.
-#[cfg_attr(not(target_arch = "wasm32"), inline(always))]
+#[cfg_attr(any(not(target_arch = "wasm32"), feature = "inline-stages"), inline(always))]
 pub fn state_derivative(
     structure: &CorrectorStructure,
     coeffs: &CorrectorCoeffs,
@@ -153,7 +153,7 @@ pub fn state_derivative(
 }
 
 /// `τ_f` of the active mode (spec §3). `γ x_f` block by block, as `α x_f` in [`state_derivative`].
-#[cfg_attr(not(target_arch = "wasm32"), inline(always))]
+#[cfg_attr(any(not(target_arch = "wasm32"), feature = "inline-stages"), inline(always))]
 pub fn output(
     mode: CorrectorMode,
     structure: &CorrectorStructure,

@@ -26,21 +26,21 @@ impl Rotation {
     ///
     /// `libm::sincos` shares the argument reduction of `sin` and `cos` and their kernels, and gives
     /// their bits (`sincos_is_sin_and_cos` below): one call instead of two, four times a step.
-    #[cfg_attr(not(target_arch = "wasm32"), inline(always))]
+    #[cfg_attr(any(not(target_arch = "wasm32"), feature = "inline-stages"), inline(always))]
     pub fn new(psi_rad: f64) -> Self {
         let (sin, cos) = libm::sincos(psi_rad);
         Self { sin, cos }
     }
 
     /// `R(ψ)ᵀ v` without forming the transpose.
-    #[cfg_attr(not(target_arch = "wasm32"), inline(always))]
+    #[cfg_attr(any(not(target_arch = "wasm32"), feature = "inline-stages"), inline(always))]
     pub fn body_from_ned(&self, v: &Vector3<f64>) -> Vector3<f64> {
         let (s, c) = (self.sin, self.cos);
         Vector3::new(c * v.x + s * v.y, -s * v.x + c * v.y, v.z)
     }
 
     /// `R(ψ) v` without forming the matrix.
-    #[cfg_attr(not(target_arch = "wasm32"), inline(always))]
+    #[cfg_attr(any(not(target_arch = "wasm32"), feature = "inline-stages"), inline(always))]
     pub fn ned_from_body(&self, v: &Vector3<f64>) -> Vector3<f64> {
         let (s, c) = (self.sin, self.cos);
         Vector3::new(c * v.x - s * v.y, s * v.x + c * v.y, v.z)
@@ -53,7 +53,7 @@ pub fn body_from_ned(psi_rad: f64, v: &Vector3<f64>) -> Vector3<f64> {
 }
 
 /// `R(ψ) v` without forming the matrix.
-#[cfg_attr(not(target_arch = "wasm32"), inline(always))]
+#[cfg_attr(any(not(target_arch = "wasm32"), feature = "inline-stages"), inline(always))]
 pub fn ned_from_body_vec(psi_rad: f64, v: &Vector3<f64>) -> Vector3<f64> {
     Rotation::new(psi_rad).ned_from_body(v)
 }

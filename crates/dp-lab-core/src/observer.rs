@@ -60,7 +60,7 @@ impl ObserverGains {
 
     /// `(ν̂', η̂')` of (5) for the measured heading `y₃` (`r_y` = R(y₃)), the applied thrust τ and
     /// innovation ỹ.
-    #[cfg_attr(not(target_arch = "wasm32"), inline(always))]
+    #[cfg_attr(any(not(target_arch = "wasm32"), feature = "inline-stages"), inline(always))]
     pub fn derivatives(
         &self,
         vessel: &Vessel,

@@ -107,7 +107,7 @@ impl WaveToThrust {
     /// spec §6: `F* = (Kd + RᵀKpR/(jω)) (jωM + D)⁻¹ RᵀK1 + RᵀKpK2/(jω)`. This is what the
     /// corrector is tuned with: one complex 3×3 inverse instead of the 6×6 complex LU with six
     /// right-hand sides of [`WaveToThrust::f_star_from_loop`] (which the tests hold it to, to 1e-12).
-    #[cfg_attr(not(target_arch = "wasm32"), inline)]
+    #[cfg_attr(any(not(target_arch = "wasm32"), feature = "inline-stages"), inline)]
     pub fn f_star(&self, omega_rad_s: f64) -> Result<Matrix3<C64>, TuningError> {
         if !(omega_rad_s.is_finite() && omega_rad_s > 0.0) {
             return Err(TuningError::BadFrequency(omega_rad_s));
@@ -178,7 +178,7 @@ pub fn f_star_closed_form(
 }
 
 /// Solves (27)–(33) for β and μ so that `F(0) = K_Δ` and `F(jω0) = F*` in every output channel.
-#[cfg_attr(not(target_arch = "wasm32"), inline)]
+#[cfg_attr(any(not(target_arch = "wasm32"), feature = "inline-stages"), inline)]
 pub fn tune(
     structure: &CorrectorStructure,
     k_delta: &Matrix3<f64>,
@@ -227,7 +227,7 @@ pub fn tune(
 }
 
 /// Tuning of the whole corrector at ω0: F*(ω0) from the loop, then (31)–(32).
-#[cfg_attr(not(target_arch = "wasm32"), inline)]
+#[cfg_attr(any(not(target_arch = "wasm32"), feature = "inline-stages"), inline)]
 pub fn tune_at(
     loop_: &WaveToThrust,
     structure: &CorrectorStructure,

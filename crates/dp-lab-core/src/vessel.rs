@@ -42,13 +42,13 @@ impl Vessel {
     }
 
     /// `ν' = M⁻¹(−Dν + τ + d)`, (1).
-    #[cfg_attr(not(target_arch = "wasm32"), inline(always))]
+    #[cfg_attr(any(not(target_arch = "wasm32"), feature = "inline-stages"), inline(always))]
     pub fn acceleration(&self, nu: &Vector3<f64>, tau: &Vector3<f64>, load: &Vector3<f64>) -> Vector3<f64> {
         self.m_inv * (tau + load - self.d * nu)
     }
 
     /// `η' = R(ψ)ν`, (2).
-    #[cfg_attr(not(target_arch = "wasm32"), inline(always))]
+    #[cfg_attr(any(not(target_arch = "wasm32"), feature = "inline-stages"), inline(always))]
     pub fn kinematics(psi_rad: f64, nu: &Vector3<f64>) -> Vector3<f64> {
         ned_from_body_vec(psi_rad, nu)
     }
