@@ -152,7 +152,7 @@ pub fn csv_header() -> String {
 ///
 /// Reals are written as the shortest text that reads back as the same `f64` (zmij, the formatter
 /// of serde_json): lossless, as spec §15's "at least 10 significant digits" asks. `{:.15e}` was
-/// about 85 of the CLI's 115 ms with `--csv`; with zmij the whole process takes 64 ms (median).
+/// most of the CLI's time with `--csv`; the figure with zmij is in docs/PERFORMANCE.md.
 /// The columns are written out with constant indices (as in [`first_out_of_bounds`]), so that
 /// each `read` and each format is known where it is used (through the table's function pointers
 /// a row took 4 % more instructions).
