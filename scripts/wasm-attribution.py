@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Where the page's bytes go: the code of a .wasm module per crate, raw and gzip.
 
-    scripts/wasm-attribution.py MODULE.wasm [--top N] [--functions N]
+    scripts/wasm-attribution.py MODULE.wasm [--top N] [--functions N] [--grep REGEX] [--modules CRATE]
 
 MODULE must keep its `name` section. The page's build strips it, so build a copy with names and
 optimise it as trunk does (docs/PERFORMANCE.md, "Where the page's bytes go"):
@@ -17,6 +17,10 @@ Each function body is given to the crate its (demangled) name starts with; a gen
 counted where it is instantiated under its own crate's name. "gzip" is the crate's code
 compressed alone with gzip -9: near what leaving it out would save for a large crate (the
 figures add up to more than the section's gzip size: code compresses better among more code).
+
+`--grep REGEX` sums, and with `--functions` lists, the functions whose name matches (wherever
+their crate: `lesson` takes in serde's and toml's code instantiated for the lesson's types);
+`--modules CRATE` splits that crate's share by module (`dp_lab::lesson::check`).
 """
 import argparse
 import collections
@@ -109,6 +113,8 @@ def main():
     ap.add_argument("module")
     ap.add_argument("--top", type=int, default=30, help="crates listed")
     ap.add_argument("--functions", type=int, default=0, help="largest functions listed")
+    ap.add_argument("--grep", help="only the functions whose name matches this regular expression")
+    ap.add_argument("--modules", help="this crate's share by module (three path levels)")
     args = ap.parse_args()
     data = open(args.module, "rb").read()
     imports, names, bodies, code, data_section = 0, None, [], b"", b""
@@ -130,8 +136,19 @@ def main():
     if not names:
         raise SystemExit(f"{args.module} has no name section: build it with names (see --help)")
     groups = collections.defaultdict(list)
+    pattern = re.compile(args.grep) if args.grep else None
     for k, body in enumerate(bodies):
-        groups[crate_of(names.get(imports + k, "?"))].append(body)
+        name = names.get(imports + k, "?")
+        if pattern and not pattern.search(name):
+            continue
+        group = crate_of(name)
+        if args.modules and group == args.modules:
+            group = "::".join(re.sub(r"^<?&?(?:mut )?", "", name).split("::")[:3])
+        groups[group].append(body)
+    if pattern:
+        picked = [b for parts in groups.values() for b in parts]
+        alone = len(zlib.compress(b"".join(code[s:s + n] for s, n in picked), 9))
+        print(f"/{args.grep}/: {len(picked)} functions, {sum(n for _, n in picked)} B raw, {alone} B gzip -9 alone")
     whole = len(zlib.compress(code, 9))
     print(f"code section {len(code)} B raw, {whole} B gzip -9; data section {len(data_section)} B raw, "
           f"{len(zlib.compress(data_section, 9))} B gzip -9 (the fonts are in it)")
@@ -145,6 +162,8 @@ def main():
         print(f"{gz:8d} {raw:9d}  {crate}")
     if args.functions:
         ranked = sorted(((n, names.get(imports + k, "?")) for k, (_, n) in enumerate(bodies)), reverse=True)
+        if pattern:
+            ranked = [(n, name) for n, name in ranked if pattern.search(name)]
         for n, name in ranked[:args.functions]:
             print(f"{n:9d}  {name[:150]}")
 

@@ -8,6 +8,7 @@ use egui::{RichText, Ui};
 use super::{Lab, View};
 use crate::compare::{LargestSince, RunMeasures, last_event_s, measures_pair};
 use crate::session::FIT_PERIODS;
+use crate::sim::Key;
 
 /// The comparison table of the right-hand column.
 #[derive(Debug, Default)]
@@ -33,7 +34,7 @@ impl View for CompareView {
         // The compact layouts show one tab at a time: the Compare tab carries its own controls
         // (the wide layout has them in the control panel beside it, once).
         if super::layout::Layout::of(ui.ctx().content_rect().size()) != super::layout::Layout::Wide {
-            super::controls::compare::compare_ui(ui, lab.session);
+            super::controls::compare::compare_ui(ui, lab.session, lab.edits.lock(Key::CorrectorMode));
             ui.separator();
         }
         let session = &*lab.session;

@@ -7,7 +7,7 @@
 
 use egui::{RichText, Ui};
 
-use super::controls::{keyed_number, row};
+use super::controls::{Lock, keyed_number, lockable, row};
 use super::thrust_colours::{SATURATED, load_colour};
 use super::{Lab, View};
 use crate::sim::scenario::validate::bounds::THRUSTER_TIME_CONSTANT_MAX_S;
@@ -117,28 +117,31 @@ impl ThrustersView {
 fn model_ui(ui: &mut Ui, lab: &mut Lab<'_>) {
     let current = lab.session.sim().config().thrusters.model;
     let mut chosen = current;
-    ui.horizontal(|ui| {
-        ui.label("Thrusters:");
-        super::controls::keyed(Key::ThrusterModel, "Thrusters");
-        for (model, label, tip) in [
-            (
-                ThrusterModel::Ideal,
-                "ideal",
-                "The paper: the vessel receives τ exactly; a thrust above its maximum is only counted \
-                 as saturation (what a real thruster could not give).",
-            ),
-            (
-                ThrusterModel::Limited,
-                "limited",
-                "Each thrust is clipped at its maximum and the vessel and observer receive the \
-                 achieved τ = T u. Clipping per thruster changes the direction of τ: the saturated \
-                 thrusters' share is lost.",
-            ),
-        ] {
-            ui.radio_value(&mut chosen, model, label)
-                .on_hover_text(tip)
-                .accessible_name(format!("thrusters {label}"));
-        }
+    let lock = lab.edits.lock(Key::ThrusterModel);
+    lockable(ui, lock, Key::ThrusterModel, |ui| {
+        ui.horizontal(|ui| {
+            ui.label("Thrusters:");
+            super::controls::keyed(Key::ThrusterModel, "Thrusters");
+            for (model, label, tip) in [
+                (
+                    ThrusterModel::Ideal,
+                    "ideal",
+                    "The paper: the vessel receives τ exactly; a thrust above its maximum is only counted \
+                     as saturation (what a real thruster could not give).",
+                ),
+                (
+                    ThrusterModel::Limited,
+                    "limited",
+                    "Each thrust is clipped at its maximum and the vessel and observer receive the \
+                     achieved τ = T u. Clipping per thruster changes the direction of τ: the saturated \
+                     thrusters' share is lost.",
+                ),
+            ] {
+                ui.radio_value(&mut chosen, model, label)
+                    .on_hover_text(tip)
+                    .accessible_name(format!("thrusters {label}"));
+            }
+        });
     });
     if chosen != current {
         lab.edits.apply(lab.session.sim_mut(), vec![], Edit::ThrusterModel(chosen), false);
@@ -180,27 +183,30 @@ pub fn toggle(sim: &mut Simulation, i: usize) {
 fn allocation_ui(ui: &mut Ui, lab: &mut Lab<'_>) {
     let current = lab.session.sim().config().thrusters.allocation;
     let mut chosen = current;
-    ui.horizontal(|ui| {
-        ui.label("Allocation:");
-        super::controls::keyed(Key::ThrusterAllocation, "Allocation");
-        for (allocation, label, tip) in [
-            (
-                Allocation::PseudoInverse,
-                "pseudo-inverse",
-                "u = T⁺ τ (weighted), then each thrust clipped at its maximum: simple, and what is \
-                 clipped is lost. After a failure it can hold much less than the thrusters could.",
-            ),
-            (
-                Allocation::Optimal,
-                "optimal",
-                "The least Σ w u² with T u = τ and every |u| within its maximum (an exact QP); when τ \
-                 is out of reach, the reachable τ closest to it. Uses the thrusters' whole capability.",
-            ),
-        ] {
-            ui.radio_value(&mut chosen, allocation, label)
-                .on_hover_text(tip)
-                .accessible_name(format!("allocation {label}"));
-        }
+    let lock = lab.edits.lock(Key::ThrusterAllocation);
+    lockable(ui, lock, Key::ThrusterAllocation, |ui| {
+        ui.horizontal(|ui| {
+            ui.label("Allocation:");
+            super::controls::keyed(Key::ThrusterAllocation, "Allocation");
+            for (allocation, label, tip) in [
+                (
+                    Allocation::PseudoInverse,
+                    "pseudo-inverse",
+                    "u = T⁺ τ (weighted), then each thrust clipped at its maximum: simple, and what is \
+                     clipped is lost. After a failure it can hold much less than the thrusters could.",
+                ),
+                (
+                    Allocation::Optimal,
+                    "optimal",
+                    "The least Σ w u² with T u = τ and every |u| within its maximum (an exact QP); when τ \
+                     is out of reach, the reachable τ closest to it. Uses the thrusters' whole capability.",
+                ),
+            ] {
+                ui.radio_value(&mut chosen, allocation, label)
+                    .on_hover_text(tip)
+                    .accessible_name(format!("allocation {label}"));
+            }
+        });
     });
     if chosen != current {
         lab.edits.apply(lab.session.sim_mut(), vec![], Edit::ThrusterAllocation(chosen), false);
@@ -234,9 +240,39 @@ fn lag_row(ui: &mut Ui, lab: &mut Lab<'_>) {
     });
 }
 
+/// Thruster `i`'s name in the bars: a button that fails or restores it, greyed when a lesson's
+/// step locks the failures, a plain label when it hides them.
+fn name_ui(ui: &mut Ui, th: &Thrusters, i: usize, working: bool, (lock, key): (Lock, Key)) -> egui::Response {
+    let name = NAMES[i];
+    let label = RichText::new(name).small();
+    let label = if working { label } else { label.strikethrough().color(SATURATED) };
+    if lock == Lock::Hidden {
+        return ui.label(label);
+    }
+    let tip = format!(
+        "Thruster {} at x = {:.1} m, y = {:.1} m, pushing along {:.0}° in the body frame; \
+         maximum {:.0} kN. Click to {} it.",
+        i + 1,
+        th.x_m[i],
+        th.y_m[i],
+        th.direction_rad[i].to_degrees(),
+        th.max_n[i] / 1e3,
+        if working { "fail (off)" } else { "restore" }
+    );
+    let button = |ui: &mut Ui| {
+        for key in [Key::ThrusterFailures, Key::ThrusterFailed] {
+            super::controls::keyed(key, name);
+        }
+        ui.add(egui::Button::new(label).small().frame(false))
+            .on_hover_text(tip)
+            .accessible_name(format!("{name} fail or restore"))
+    };
+    lockable(ui, lock, key, button).unwrap_or_else(|| ui.label(""))
+}
+
 /// The bars, one row a thruster; a click on a thruster's name fails it (off) or restores it:
 /// the index clicked, if any.
-fn bars_ui(ui: &mut Ui, sim: &Simulation) -> Option<usize> {
+fn bars_ui(ui: &mut Ui, sim: &Simulation, (lock, key): (Lock, Key)) -> Option<usize> {
     let th = &sim.model().thrusters;
     let Some(last) = sim.last_sample() else {
         ui.label(RichText::new("No step yet.").weak());
@@ -253,22 +289,7 @@ fn bars_ui(ui: &mut Ui, sim: &Simulation) -> Option<usize> {
             let saturated = th.saturated(&last.u, i);
             let state = states[i];
             let working = state == ThrusterState::Working;
-            super::controls::keyed(Key::ThrusterFailures, name);
-            let label = RichText::new(*name).small();
-            let label = if working { label } else { label.strikethrough().color(SATURATED) };
-            let r = ui
-                .add(egui::Button::new(label).small().frame(false))
-                .on_hover_text(format!(
-                    "Thruster {} at x = {:.1} m, y = {:.1} m, pushing along {:.0}° in the body frame; \
-                     maximum {:.0} kN. Click to {} it.",
-                    i + 1,
-                    th.x_m[i],
-                    th.y_m[i],
-                    th.direction_rad[i].to_degrees(),
-                    max / 1e3,
-                    if working { "fail (off)" } else { "restore" }
-                ))
-                .accessible_name(format!("{name} fail or restore"));
+            let r = name_ui(ui, th, i, working, (lock, key));
             if r.clicked() {
                 clicked = Some(i);
             }
@@ -414,7 +435,7 @@ impl View for ThrustersView {
         self.counters.update(lab.session.sim());
         model_ui(ui, lab);
         allocation_ui(ui, lab);
-        if let Some(i) = bars_ui(ui, lab.session.sim()) {
+        if let Some(i) = bars_ui(ui, lab.session.sim(), lab.edits.failures_lock()) {
             toggle(lab.session.sim_mut(), i);
         }
         counters_ui(ui, &self.counters);

@@ -72,7 +72,10 @@ impl View for VesselView {
             && rect.contains(p)
         {
             if let Some(i) = map_paint::thruster_at(&tf, &eta, &lab.session.sim().model().thrusters, p) {
-                super::thrusters_view::toggle(lab.session.sim_mut(), i);
+                // A lesson's lock on the failures holds here too; the click moves no set-point.
+                if lab.edits.failures_lock().0 == super::controls::Lock::Free {
+                    super::thrusters_view::toggle(lab.session.sim_mut(), i);
+                }
                 legend_ui(ui);
                 return;
             }

@@ -6,6 +6,18 @@
 use super::{Lesson, LessonError, MAX_STEPS, PLOT_IDS};
 use crate::sim::Key;
 
+/// The kind of a step's question, as the teacher picks it.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub enum QuestionKind {
+    /// Free text, not graded (`model_answer` optional).
+    #[default]
+    Text,
+    /// Multiple choice: `choices`, the right one `right`.
+    Choice,
+    /// A number read off the run: `unit`, `answer` (a value or a measure), `tolerance`.
+    Number,
+}
+
 /// What the teacher writes for one step.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct StepTexts {
@@ -17,10 +29,76 @@ pub struct StepTexts {
     pub why: String,
     /// The plot to watch (one of [`PLOT_IDS`]).
     pub plot: String,
-    /// A question, free text and not graded (may be empty: none).
+    /// The question's text (may be empty: none).
     pub question: String,
+    /// Its kind.
+    pub kind: QuestionKind,
+    /// A choice question's choices.
+    pub choices: Vec<String>,
+    /// The right choice (an index into `choices`).
+    pub right: usize,
+    /// A number question's unit (docs/LESSONS.md, "Units").
+    pub unit: String,
+    /// A number question's answer: a value (`0.3 rad/s`) or a measure of the run
+    /// (`mean(omega_hat) over [440, 460)`).
+    pub answer: String,
+    /// A number question's tolerance (`5 %`, or a value in the answer's unit).
+    pub tolerance: String,
+    /// A free-text question's model answer (may be empty).
+    pub model_answer: String,
+    /// The step's checks, each in the vocabulary of docs/LESSONS.md ("Checks").
+    pub checks: Vec<String>,
+    /// Where the run pauses for the question \[s\] (none: it runs on).
+    pub pause_s: Option<f64>,
     /// The controls the step locks, by dotted key.
     pub locked: Vec<Key>,
+}
+
+/// TOML strings, quoted, as an array.
+fn quoted_list<'a>(items: impl IntoIterator<Item = &'a str>) -> String {
+    let items: Vec<String> = items.into_iter().map(quoted).collect();
+    format!("[{}]", items.join(", "))
+}
+
+impl StepTexts {
+    /// The step's `[steps.question]` table (empty without a question text).
+    fn question_toml(&self) -> String {
+        let text = self.question.trim();
+        if text.is_empty() {
+            return String::new();
+        }
+        let mut q = format!("\n[steps.question]\nkind = \"{}\"\ntext = {}\n", self.kind.name(), quoted(text));
+        match self.kind {
+            QuestionKind::Text if !self.model_answer.trim().is_empty() => {
+                q.push_str(&format!("model_answer = {}\n", quoted(self.model_answer.trim())));
+            }
+            QuestionKind::Text => {}
+            QuestionKind::Choice => {
+                let choices: Vec<&str> =
+                    self.choices.iter().map(|c| c.trim()).filter(|c| !c.is_empty()).collect();
+                let right = choices.get(self.right).copied().unwrap_or("");
+                q.push_str(&format!("choices = {}\nanswer = {}\n", quoted_list(choices), quoted(right)));
+            }
+            QuestionKind::Number => q.push_str(&format!(
+                "unit = {}\nanswer = {}\ntolerance = {}\n",
+                quoted(self.unit.trim()),
+                quoted(self.answer.trim()),
+                quoted(self.tolerance.trim())
+            )),
+        }
+        q
+    }
+}
+
+impl QuestionKind {
+    /// Its `kind` in the file.
+    pub fn name(self) -> &'static str {
+        match self {
+            QuestionKind::Text => "text",
+            QuestionKind::Choice => "choice",
+            QuestionKind::Number => "number",
+        }
+    }
 }
 
 /// A lesson being written: its title and the steps recorded so far (each a `[[steps]]` table).
@@ -83,16 +161,17 @@ impl Draft {
             quoted(&t.why),
             quoted(plot)
         ));
+        if let Some(p) = t.pause_s {
+            s.push_str(&format!("pause_s = {}\n", super::units::number_text(p)));
+        }
         if !t.locked.is_empty() {
-            let keys: Vec<String> = t.locked.iter().map(|k| quoted(k.name())).collect();
-            s.push_str(&format!("locked = [{}]\n", keys.join(", ")));
+            s.push_str(&format!("locked = {}\n", quoted_list(t.locked.iter().map(|k| k.name()))));
         }
-        if !t.question.trim().is_empty() {
-            s.push_str(&format!(
-                "\n[steps.question]\nkind = \"text\"\ntext = {}\n",
-                quoted(t.question.trim())
-            ));
+        let checks: Vec<&str> = t.checks.iter().map(|c| c.trim()).filter(|c| !c.is_empty()).collect();
+        if !checks.is_empty() {
+            s.push_str(&format!("checks = {}\n", quoted_list(checks)));
         }
+        s.push_str(&t.question_toml());
         self.steps.push(s);
         if let Err(e) = self.lesson() {
             self.steps.pop();

@@ -7,7 +7,8 @@
 //! session back as it was before the lesson.
 
 use super::Session;
-use crate::lesson::measure::Meter;
+use crate::lesson::check::Check;
+use crate::lesson::measure::{Meter, Verdict, judge};
 use crate::lesson::units::{Dimension, Value, shown};
 use crate::lesson::{Answer, Controls, Lesson, Question, Setup, Step, StepPlan};
 use crate::sim::Simulation;
@@ -301,6 +302,23 @@ fn shown_in(x: f64) -> String {
     shown(x, Dimension::Plain)
 }
 
+impl Session {
+    /// A check's verdict on this run as it is now, with its measure's dimension (the authoring
+    /// window shows it beside each check as the teacher writes it, as `dp-sim lesson check`
+    /// will print it): every window it measures must be over.
+    pub fn check_now(&self, text: &str) -> Result<(Verdict, Dimension), String> {
+        let check = Check::parse(text)?;
+        let values: Vec<Result<f64, String>> = check.measures().iter().map(|m| measured(self, m)).collect();
+        Ok((judge(&check, &values), check.measure.dimension()))
+    }
+
+    /// A measure of this run now (a number question's answer as a measure), with its dimension.
+    pub fn measure_now(&self, text: &str) -> Result<(f64, Dimension), String> {
+        let m = crate::lesson::check::parse_measure(text)?;
+        Ok((measured(self, &m)?, m.dimension()))
+    }
+}
+
 /// A measure of the session's run over its window, from the history (the window must be over).
 fn measured(session: &Session, m: &crate::lesson::check::Measure) -> Result<f64, String> {
     let sim = match (m.run, session.compare()) {
@@ -315,7 +333,8 @@ fn measured(session: &Session, m: &crate::lesson::check::Measure) -> Result<f64,
     if h.iter().next().is_none_or(|s| s.t > m.window.from_s) {
         return Err("the run's record no longer holds that window: go Back and run the step again".into());
     }
-    h.since(m.window.from_s).for_each(|s| meter.add(s));
+    // Up to the window's end only: the author's window measures every frame while the run goes on.
+    h.since(m.window.from_s).take_while(|s| s.t < m.window.to_s).for_each(|s| meter.add(s));
     meter.value()
 }
 

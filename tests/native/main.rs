@@ -27,6 +27,10 @@ mod imports;
 mod irregular_sea;
 #[cfg(feature = "gui")]
 mod lesson_app;
+#[cfg(feature = "gui")]
+mod lesson_author;
+#[cfg(feature = "gui")]
+mod lesson_controls;
 mod lessons;
 #[cfg(feature = "gui")]
 mod named_controls;

@@ -3,15 +3,20 @@
 
 use egui::{RichText, Ui};
 
-use super::ERROR_RED;
 use super::corrector::MODE_CHOICES;
+use super::{ERROR_RED, Lock, keyed, lockable};
 use crate::session::Session;
-use crate::sim::Edit;
 use crate::sim::scenario::ModeSetting;
+use crate::sim::{Edit, Key};
 
 /// The Compare controls: the mode the second run uses, and Stop (in the control panel, and in
-/// the Compare tab of the compact layouts, which have no control panel beside it).
-pub(crate) fn compare_ui(ui: &mut Ui, session: &mut Session) {
+/// the Compare tab of the compact layouts, which have no control panel beside it). Its edit is
+/// a `corrector.mode` for the second run, so a lesson that locks or hides `corrector.mode` locks
+/// or hides it too: the comparison the step set up stays.
+pub(crate) fn compare_ui(ui: &mut Ui, session: &mut Session, lock: Lock) {
+    if lock == Lock::Hidden {
+        return;
+    }
     ui.label(
         RichText::new(
             "A second run of the same sea (same seed, set-points and edits) with another corrector, from \
@@ -26,34 +31,37 @@ pub(crate) fn compare_ui(ui: &mut Ui, session: &mut Session) {
         _ => None,
     });
     let mut error = None;
-    ui.horizontal_wrapped(|ui| {
-        ui.label("with:");
-        for (setting, label, tip) in MODE_CHOICES {
-            if setting == current || setting == ModeSetting::Switch {
-                continue;
-            }
-            let on = compared == Some(setting);
-            let r = ui
-                .selectable_label(on, label)
-                .on_hover_text(format!("Compare with: {tip}"))
-                .accessible_name(format!("compare with {label}"));
-            if r.clicked() {
-                if on {
-                    session.stop_compare();
-                } else if let Err(e) = session.start_compare(Edit::CorrectorMode(setting)) {
-                    error = Some(e.to_string());
+    lockable(ui, lock, Key::CorrectorMode, |ui| {
+        ui.horizontal_wrapped(|ui| {
+            keyed(Key::CorrectorMode, "Compare");
+            ui.label("with:");
+            for (setting, label, tip) in MODE_CHOICES {
+                if setting == current || setting == ModeSetting::Switch {
+                    continue;
+                }
+                let on = compared == Some(setting);
+                let r = ui
+                    .selectable_label(on, label)
+                    .on_hover_text(format!("Compare with: {tip}"))
+                    .accessible_name(format!("compare with {label}"));
+                if r.clicked() {
+                    if on {
+                        session.stop_compare();
+                    } else if let Err(e) = session.start_compare(Edit::CorrectorMode(setting)) {
+                        error = Some(e.to_string());
+                    }
                 }
             }
-        }
-        if session.compare().is_some()
-            && ui
-                .button("Stop")
-                .on_hover_text("Stop the compared run.")
-                .accessible_name("stop compare")
-                .clicked()
-        {
-            session.stop_compare();
-        }
+            if session.compare().is_some()
+                && ui
+                    .button("Stop")
+                    .on_hover_text("Stop the compared run.")
+                    .accessible_name("stop compare")
+                    .clicked()
+            {
+                session.stop_compare();
+            }
+        })
     });
     if let Some(e) = error {
         ui.label(RichText::new(e).color(ERROR_RED).small());

@@ -95,6 +95,17 @@ impl Edits {
         }
     }
 
+    /// What a lesson's step lets the failure clicks (the thruster bars' names, the map) do: the
+    /// stricter of its `thrusters.failures` and `thrusters.failed`, the two keys a failure
+    /// changes, with the key that decided it.
+    pub fn failures_lock(&self) -> (Lock, Key) {
+        let keys = [Key::ThrusterFailures, Key::ThrusterFailed];
+        [Lock::Hidden, Lock::Locked]
+            .into_iter()
+            .find_map(|lock| keys.into_iter().find(|&k| self.lock(k) == lock).map(|k| (lock, k)))
+            .unwrap_or((Lock::Free, Key::ThrusterFailures))
+    }
+
     /// The core's message for a control's refused edit.
     pub fn error(&self, key: Key) -> Option<&str> {
         self.pending.get(&key).map(|p| p.error.as_str())
@@ -207,7 +218,9 @@ pub fn controls_ui(ui: &mut Ui, session: &mut Session, edits: &mut Edits) {
     egui::CollapsingHeader::new("Wave filter settings")
         .default_open(false)
         .show(ui, |ui| wave_filter::wave_filter_ui(ui, sim, edits));
-    egui::CollapsingHeader::new("Compare").default_open(true).show(ui, |ui| compare::compare_ui(ui, session));
+    egui::CollapsingHeader::new("Compare")
+        .default_open(true)
+        .show(ui, |ui| compare::compare_ui(ui, session, edits.lock(Key::CorrectorMode)));
     let sim = session.sim_mut();
     egui::CollapsingHeader::new("Set-point")
         .default_open(true)
