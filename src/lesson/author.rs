@@ -3,6 +3,7 @@
 //! question and locked controls the teacher writes; the draft is a lesson file, read back by
 //! [`Lesson::parse`] (so it is refused, with its line, exactly as a file would be).
 
+use super::file::{quoted, quoted_list};
 use super::{Lesson, LessonError, MAX_STEPS, PLOT_IDS};
 use crate::sim::Key;
 
@@ -54,12 +55,6 @@ pub struct StepTexts {
     pub locked: Vec<Key>,
 }
 
-/// TOML strings, quoted, as an array.
-fn quoted_list<'a>(items: impl IntoIterator<Item = &'a str>) -> String {
-    let items: Vec<String> = items.into_iter().map(quoted).collect();
-    format!("[{}]", items.join(", "))
-}
-
 impl StepTexts {
     /// The step's `[steps.question]` table (empty without a question text).
     fn question_toml(&self) -> String {
@@ -109,11 +104,6 @@ pub struct Draft {
     /// Who it is for.
     pub audience: String,
     steps: Vec<String>,
-}
-
-/// A TOML string (quoted and escaped).
-fn quoted(s: &str) -> String {
-    toml::Value::String(s.to_string()).to_string()
 }
 
 impl Draft {

@@ -2,7 +2,7 @@
 //! `deny_unknown_fields` refuses a key the format does not have), then into the model, each
 //! set-up through the readers of links and scenario files; and the model written back.
 
-use serde::{Deserialize, Serialize};
+use serde::Deserialize;
 use toml::Spanned;
 
 use super::check::Check;
@@ -18,7 +18,7 @@ mod question;
 
 type S<T> = Spanned<T>;
 
-#[derive(Debug, Deserialize, Serialize)]
+#[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(super) struct RawLesson {
     title: S<String>,
@@ -26,39 +26,39 @@ pub(super) struct RawLesson {
     steps: Vec<S<RawStep>>,
 }
 
-#[derive(Debug, Deserialize, Serialize)]
+#[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawStep {
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(default)]
     title: Option<S<String>>,
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(default)]
     link: Option<S<String>>,
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(default)]
     preset: Option<S<String>>,
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(default)]
     scenario: Option<S<String>>,
-    #[serde(default, rename = "continue", skip_serializing_if = "Option::is_none")]
+    #[serde(default, rename = "continue")]
     continues: Option<S<bool>>,
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(default)]
     set: Option<Vec<S<String>>>,
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(default)]
     start_s: Option<S<f64>>,
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(default)]
     speed: Option<S<f64>>,
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(default)]
     pause_s: Option<S<f64>>,
     first: S<String>,
     why: S<String>,
     plot: S<String>,
-    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    #[serde(default)]
     shown: Vec<S<String>>,
-    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    #[serde(default)]
     locked: Vec<S<String>>,
-    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    #[serde(default)]
     hidden: Vec<S<String>>,
-    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    #[serde(default)]
     checks: Vec<S<String>>,
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(default)]
     question: Option<S<question::RawQuestion>>,
 }
 
@@ -277,52 +277,74 @@ pub(super) fn plan(lesson: &Lesson) -> Result<Vec<StepPlan>, LessonError> {
     super::plan::plan_with(lesson, &[])
 }
 
-fn sp<T>(v: T) -> S<T> {
-    Spanned::new(0..0, v)
+/// A TOML string, quoted and escaped.
+pub(super) fn quoted(s: &str) -> String {
+    toml::Value::String(s.to_string()).to_string()
 }
 
-/// The lesson as TOML.
+/// TOML strings, quoted, as an array.
+pub(super) fn quoted_list<'a>(items: impl IntoIterator<Item = &'a str>) -> String {
+    let items: Vec<String> = items.into_iter().map(quoted).collect();
+    format!("[{}]", items.join(", "))
+}
+
+/// One `key = value` line.
+pub(super) fn line(out: &mut String, key: &str, value: &str) {
+    out.push_str(key);
+    out.push_str(" = ");
+    out.push_str(value);
+    out.push('\n');
+}
+
+/// The lesson as TOML. Written by hand, in the file's own order (the question's table last in
+/// its step): serde's serialiser instantiated for the raw tables and their spans was page code
+/// for what these few lines do.
 pub(super) fn write(lesson: &Lesson) -> String {
-    let keys = |v: &[Key]| -> Vec<S<String>> { v.iter().map(|k| sp(k.name().to_string())).collect() };
-    let steps = lesson
-        .steps
-        .iter()
-        .map(|s| {
-            let mut r = RawStep {
-                title: (!s.title.is_empty()).then(|| sp(s.title.clone())),
-                link: None,
-                preset: None,
-                scenario: None,
-                continues: None,
-                set: None,
-                start_s: s.start_s.map(sp),
-                speed: s.speed.map(sp),
-                pause_s: s.pause_s.map(sp),
-                first: sp(s.first.clone()),
-                why: sp(s.why.clone()),
-                plot: sp(s.plot.clone()),
-                shown: keys(&s.controls.shown),
-                locked: keys(&s.controls.locked),
-                hidden: keys(&s.controls.hidden),
-                checks: s.checks.iter().map(|c| sp(c.to_string())).collect(),
-                question: s.question.as_ref().map(|q| sp(question::write(q))),
-            };
-            match &s.setup {
-                Setup::Link { link, .. } => r.link = Some(sp(link.clone())),
-                Setup::Scenario { preset, toml, .. } => {
-                    r.preset = Some(sp(preset.clone()));
-                    r.scenario = Some(sp(toml.clone()));
-                }
-                Setup::Continue { edits } => {
-                    r.continues = Some(sp(true));
-                    r.set = (!edits.is_empty()).then(|| {
-                        edits.iter().map(|e| sp(format!("{}={}", e.key(), e.value_text()))).collect()
-                    });
+    let mut out = String::new();
+    line(&mut out, "title", &quoted(&lesson.title));
+    line(&mut out, "audience", &quoted(&lesson.audience));
+    for s in &lesson.steps {
+        out.push_str("\n[[steps]]\n");
+        if !s.title.is_empty() {
+            line(&mut out, "title", &quoted(&s.title));
+        }
+        match &s.setup {
+            Setup::Link { link, .. } => line(&mut out, "link", &quoted(link)),
+            Setup::Scenario { preset, toml, .. } => {
+                line(&mut out, "preset", &quoted(preset));
+                line(&mut out, "scenario", &quoted(toml));
+            }
+            Setup::Continue { edits } => {
+                line(&mut out, "continue", "true");
+                let set: Vec<String> =
+                    edits.iter().map(|e| format!("{}={}", e.key(), e.value_text())).collect();
+                if !set.is_empty() {
+                    line(&mut out, "set", &quoted_list(set.iter().map(String::as_str)));
                 }
             }
-            sp(r)
-        })
-        .collect();
-    let raw = RawLesson { title: sp(lesson.title.clone()), audience: sp(lesson.audience.clone()), steps };
-    toml::to_string(&raw).unwrap_or_default()
+        }
+        for (key, v) in [("start_s", s.start_s), ("speed", s.speed), ("pause_s", s.pause_s)] {
+            if let Some(v) = v {
+                // A float as TOML writes it (`300.0`): it reads back as the same f64.
+                line(&mut out, key, &toml::Value::Float(v).to_string());
+            }
+        }
+        line(&mut out, "first", &quoted(&s.first));
+        line(&mut out, "why", &quoted(&s.why));
+        line(&mut out, "plot", &quoted(&s.plot));
+        let c = &s.controls;
+        for (key, keys) in [("shown", &c.shown), ("locked", &c.locked), ("hidden", &c.hidden)] {
+            if !keys.is_empty() {
+                line(&mut out, key, &quoted_list(keys.iter().map(|k| k.name())));
+            }
+        }
+        let checks: Vec<String> = s.checks.iter().map(|c| c.to_string()).collect();
+        if !checks.is_empty() {
+            line(&mut out, "checks", &quoted_list(checks.iter().map(String::as_str)));
+        }
+        if let Some(q) = &s.question {
+            out.push_str(&question::write(q));
+        }
+    }
+    out
 }

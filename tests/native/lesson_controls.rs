@@ -57,8 +57,8 @@ fn greyed(before: &BTreeMap<String, usize>, after: &BTreeMap<String, usize>) -> 
     before.iter().filter(|(k, n)| after.get(*k).copied().unwrap_or(0) < **n).map(|(k, _)| k.clone()).collect()
 }
 
-/// Hovers the widget `name` until its hover text shows (at most 40 frames): whether it is the
-/// lock's.
+/// Rests the pointer on the widget `name` until a hover text shows (at most 40 frames): whether
+/// it is the lock's.
 fn shows_lock_tip(h: &mut Harness<'_, DpLabApp>, name: &str) -> bool {
     let by = || By::new().label(name).predicate(|n| egui::accessibility::is_input(n.role()));
     let Some(node) = h.query_all(by()).next() else {
@@ -70,8 +70,9 @@ fn shows_lock_tip(h: &mut Harness<'_, DpLabApp>, name: &str) -> bool {
     let Some(at) = h.query_all(by()).next().map(|n| n.rect().center()) else {
         return false;
     };
+    // Once: a tooltip waits for the pointer to rest, and every move restarts that wait.
+    h.hover_at(at);
     for _ in 0..40 {
-        h.hover_at(at);
         h.step();
         if h.query_by_label_contains("The lesson locks this control").is_some() {
             return true;

@@ -245,6 +245,8 @@ pub fn keyed(key: Key, label: &str) {
 /// A number field that does not clamp (the core judges the value) and applies on Enter or when the
 /// field loses focus, so that half-typed numbers are not sent.
 fn number(ui: &mut Ui, value: &mut f64, speed: f64, suffix: &str, name: &str, tip: &str) -> Response {
+    // A tip may write a mark no font of the app has (Rᵀ): drawn, it would have no glyph.
+    let tip = &*super::fonts::on_screen(tip);
     if touch_layout(ui) {
         let r = touch::touch_number(ui, value, speed, suffix, name, tip);
         super::layout_report::report(|rep| {
@@ -269,6 +271,7 @@ fn slider(
     name: &str,
     tip: &str,
 ) -> Response {
+    let tip = &*super::fonts::on_screen(tip);
     if touch_layout(ui) {
         return touch::touch_slider(ui, value, range, shape, suffix, name, tip);
     }
@@ -284,7 +287,7 @@ fn frequency_slider(ui: &mut Ui, value: &mut f64, name: &str, tip: &str) -> Resp
 
 /// A label that explains itself on hover.
 fn term(ui: &mut Ui, text: &str, tip: &str) {
-    ui.label(text).on_hover_text(tip);
+    ui.label(text).on_hover_text(super::fonts::on_screen(tip));
 }
 
 /// One row of a control grid: the term (explained on hover), then the control with, under it,

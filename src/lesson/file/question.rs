@@ -1,27 +1,27 @@
 //! A step's question in the file: `kind = "choice" | "number" | "text"` and the keys of its kind.
 
-use serde::{Deserialize, Serialize};
+use serde::Deserialize;
 
 use super::super::check::parse_measure;
 use super::super::units::{Dimension, Value, is_unit};
 use super::super::{Answer, LessonError, MAX_CHOICES, MAX_LINE_CHARS, MAX_TEXT_CHARS, Question};
-use super::{Lines, S, sp, text};
+use super::{Lines, S, line, quoted, quoted_list, text};
 use crate::sim::error::clip;
 
-#[derive(Debug, Deserialize, Serialize)]
+#[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(super) struct RawQuestion {
     kind: S<String>,
     text: S<String>,
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(default)]
     choices: Option<Vec<S<String>>>,
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(default)]
     answer: Option<S<String>>,
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(default)]
     unit: Option<S<String>>,
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(default)]
     tolerance: Option<S<String>>,
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(default)]
     model_answer: Option<S<String>>,
 }
 
@@ -149,39 +149,36 @@ fn number(
     Ok(Question::Number { text, unit: unit_value.unit, answer, tolerance })
 }
 
-/// The question as written.
-pub(super) fn write(q: &Question) -> RawQuestion {
-    let mut r = RawQuestion {
-        kind: sp(String::new()),
-        text: sp(String::new()),
-        choices: None,
-        answer: None,
-        unit: None,
-        tolerance: None,
-        model_answer: None,
+/// The question's `[steps.question]` table, after its step's keys.
+pub(super) fn write(q: &Question) -> String {
+    let mut out = String::from("\n[steps.question]\n");
+    let (kind, text) = match q {
+        Question::Choice { text, .. } => ("choice", text),
+        Question::Number { text, .. } => ("number", text),
+        Question::Text { text, .. } => ("text", text),
     };
+    line(&mut out, "kind", &quoted(kind));
+    line(&mut out, "text", &quoted(text));
     match q {
-        Question::Choice { text, choices, answer } => {
-            r.kind = sp("choice".into());
-            r.text = sp(text.clone());
-            r.choices = Some(choices.iter().map(|c| sp(c.clone())).collect());
-            r.answer = choices.get(*answer).map(|c| sp(c.clone()));
+        Question::Choice { choices, answer, .. } => {
+            line(&mut out, "choices", &quoted_list(choices.iter().map(String::as_str)));
+            if let Some(right) = choices.get(*answer) {
+                line(&mut out, "answer", &quoted(right));
+            }
         }
-        Question::Number { text, unit, answer, tolerance } => {
-            r.kind = sp("number".into());
-            r.text = sp(text.clone());
-            r.unit = Some(sp((*unit).to_string()));
-            r.answer = Some(sp(match answer {
+        Question::Number { unit, answer, tolerance, .. } => {
+            line(&mut out, "unit", &quoted(unit));
+            let answer = match answer {
                 Answer::Value(v) => v.to_string(),
                 Answer::Measured(m) => m.to_string(),
-            }));
-            r.tolerance = Some(sp(tolerance.to_string()));
+            };
+            line(&mut out, "answer", &quoted(&answer));
+            line(&mut out, "tolerance", &quoted(&tolerance.to_string()));
         }
-        Question::Text { text, model_answer } => {
-            r.kind = sp("text".into());
-            r.text = sp(text.clone());
-            r.model_answer = (!model_answer.is_empty()).then(|| sp(model_answer.clone()));
+        Question::Text { model_answer, .. } if !model_answer.is_empty() => {
+            line(&mut out, "model_answer", &quoted(model_answer));
         }
+        Question::Text { .. } => {}
     }
-    r
+    out
 }
