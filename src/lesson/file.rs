@@ -1,8 +1,7 @@
-//! The lesson file: TOML read into spanned raw tables (toml's spans give every error its line;
-//! `deny_unknown_fields` refuses a key the format does not have), then into the model, each
+//! The lesson file: TOML read into spanned raw tables ([`raw`]: toml's spans give every error its
+//! line; a key the format does not have is refused), then into the model, each
 //! set-up through the readers of links and scenario files; and the model written back.
 
-use serde::Deserialize;
 use toml::Spanned;
 
 use super::check::Check;
@@ -15,50 +14,35 @@ use crate::sim::scenario::file::edits_from_toml;
 use crate::sim::{Edit, ScenarioConfig};
 
 mod question;
+mod raw;
 
 type S<T> = Spanned<T>;
 
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Debug)]
 pub(super) struct RawLesson {
     title: S<String>,
     audience: S<String>,
     steps: Vec<S<RawStep>>,
 }
 
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Debug)]
 struct RawStep {
-    #[serde(default)]
     title: Option<S<String>>,
-    #[serde(default)]
     link: Option<S<String>>,
-    #[serde(default)]
     preset: Option<S<String>>,
-    #[serde(default)]
     scenario: Option<S<String>>,
-    #[serde(default, rename = "continue")]
     continues: Option<S<bool>>,
-    #[serde(default)]
     set: Option<Vec<S<String>>>,
-    #[serde(default)]
     start_s: Option<S<f64>>,
-    #[serde(default)]
     speed: Option<S<f64>>,
-    #[serde(default)]
     pause_s: Option<S<f64>>,
     first: S<String>,
     why: S<String>,
     plot: S<String>,
-    #[serde(default)]
     shown: Vec<S<String>>,
-    #[serde(default)]
     locked: Vec<S<String>>,
-    #[serde(default)]
     hidden: Vec<S<String>>,
-    #[serde(default)]
     checks: Vec<S<String>>,
-    #[serde(default)]
     question: Option<S<question::RawQuestion>>,
 }
 
@@ -113,12 +97,13 @@ pub(super) fn parse(source: &str) -> Result<Lesson, LessonError> {
             message: format!("larger than {MAX_FILE_BYTES} bytes (1 MiB)"),
         });
     }
-    let raw: RawLesson = toml::from_str(source).map_err(|e| {
+    let doc = toml::de::DeTable::parse(source).map_err(|e| {
         let line = e.span().map(|s| {
             source.as_bytes()[..s.start.min(source.len())].iter().filter(|&&b| b == b'\n').count() + 1
         });
         LessonError { line, message: clip(e.message(), 200) }
     })?;
+    let raw = raw::lesson(raw::At(source), &doc)?;
     let l = Lines(source);
     if raw.steps.is_empty() {
         return Err(l.err(&raw.title, "a lesson needs at least one [[steps]]"));

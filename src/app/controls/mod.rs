@@ -325,7 +325,9 @@ pub fn lockable<R>(ui: &mut Ui, lock: Lock, key: Key, body: impl FnOnce(&mut Ui)
         Lock::Free => Some(body(ui)),
         Lock::Locked => {
             let r = ui.add_enabled_ui(false, body);
-            let id = ui.scope_id().with(("lesson_lock", key.name()));
+            // Of this scope's own id: a key's control drawn several times (a thruster's name in
+            // each row) needs a hover area apiece.
+            let id = r.response.id.with(("lesson_lock", key.name()));
             ui.interact(r.response.rect, id, Sense::hover()).on_hover_text(LOCKED_TIP);
             super::layout_report::report(|rep| rep.locked.push(key.name()));
             Some(r.inner)

@@ -1,28 +1,20 @@
 //! A step's question in the file: `kind = "choice" | "number" | "text"` and the keys of its kind.
 
-use serde::Deserialize;
-
 use super::super::check::parse_measure;
 use super::super::units::{Dimension, Value, is_unit};
 use super::super::{Answer, LessonError, MAX_CHOICES, MAX_LINE_CHARS, MAX_TEXT_CHARS, Question};
 use super::{Lines, S, line, quoted, quoted_list, text};
 use crate::sim::error::clip;
 
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Debug)]
 pub(super) struct RawQuestion {
-    kind: S<String>,
-    text: S<String>,
-    #[serde(default)]
-    choices: Option<Vec<S<String>>>,
-    #[serde(default)]
-    answer: Option<S<String>>,
-    #[serde(default)]
-    unit: Option<S<String>>,
-    #[serde(default)]
-    tolerance: Option<S<String>>,
-    #[serde(default)]
-    model_answer: Option<S<String>>,
+    pub(super) kind: S<String>,
+    pub(super) text: S<String>,
+    pub(super) choices: Option<Vec<S<String>>>,
+    pub(super) answer: Option<S<String>>,
+    pub(super) unit: Option<S<String>>,
+    pub(super) tolerance: Option<S<String>>,
+    pub(super) model_answer: Option<S<String>>,
 }
 
 /// A value as written: a number and an optional unit.
