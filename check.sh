@@ -177,8 +177,10 @@ step_wait() {
 # rose's table and the link notices took the page from 1 193 723 to 1 208 133 B, the compute
 # pool's client and the toolbar's scenario menu to 1 214 762 B, and lessons in the app (the lesson
 # files' reader, grammar and measures, the strip, the runner, the lesson link's packer, authoring)
-# to 1 295 005 B. The simulation core itself must stay in the page (the live run steps in its
-# frames); what is left to find is in the lesson code's share, not yet attributed.
+# to 1 295 005 B; the lesson file then read and written without serde's derive (its instantiations
+# were page code), with authoring of every question kind and checks: 1 278 243 B. The simulation
+# core itself must stay in the page (the live run steps in its frames); the lessons' remaining
+# share (docs/PERFORMANCE.md) is their own code, generic core code and egui's for their views.
 WASM_GZ_MAX=1300000
 wasm_size() {
   local wasm js
