@@ -39,7 +39,6 @@ pub mod compare;
 pub mod compute_pool;
 pub mod experiments;
 pub mod export;
-#[cfg(feature = "gui")]
 pub mod frame_report;
 pub mod hints;
 pub mod json_value;
