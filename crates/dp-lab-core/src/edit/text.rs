@@ -7,7 +7,7 @@ pub fn exact_number(x: f64) -> String {
     if x.fract() == 0.0 && x.abs() < 1e15 { format!("{}", x as i64) } else { format!("{x:?}") }
 }
 
-/// A TOML value as short text that [`Edit::parse`] reads back: bare words, numbers in their
+/// A TOML value as short text that [`super::Edit::parse`] reads back: bare words, numbers in their
 /// shortest form, a top-level list of scalars without brackets (`2.7,1.75,1.5`).
 pub fn compact(v: &toml::Value, top: bool) -> String {
     use toml::Value as V;
