@@ -175,9 +175,16 @@ pub fn drawer_ui(
                 .rect
         }
         Layout::Landscape | Layout::Wide => {
+            // The right edge's grab band reaches resize_grab_radius_side into the drawer too, over
+            // the scroll bar (egui's sits in the last 10 points of the list) and the widgets at the
+            // right; egui gives the band the press first, so a drag on the bar resized the
+            // drawer. The content ends where the band begins.
+            let band =
+                ui.style().interaction.resize_grab_radius_side - f32::from(side_frame(ui).inner_margin.right);
+            let clear = egui::Margin { right: band.clamp(0.0, 100.0).ceil() as i8, ..egui::Margin::ZERO };
             resizable(egui::Panel::left("drawer"), ui, 320.0, 260.0)
                 .show(ui, |ui| {
-                    content(ui, tab, views, lab);
+                    egui::Frame::NONE.inner_margin(clear).show(ui, |ui| content(ui, tab, views, lab));
                 })
                 .response
                 .rect
