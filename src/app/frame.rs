@@ -64,6 +64,7 @@ impl DpLabApp {
             let layout = self.layout_of(ui.ctx());
             self.panels_ui(ui, session, layout);
             self.lesson_after_frame(ui.ctx(), session);
+            super::text_report::collect(ui.ctx());
         }
 
         if session.running() {

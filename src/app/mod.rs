@@ -51,6 +51,7 @@ pub mod recovery;
 pub mod response_view;
 pub mod share;
 pub mod state;
+pub mod text_report;
 pub mod thrust_colours;
 pub mod thrusters_view;
 pub mod toolbar;

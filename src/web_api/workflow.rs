@@ -62,6 +62,16 @@ impl DpLab {
         crate::frame_report::layout::report_json()
     }
 
+    /// The text the app's last frame painted, as JSON: `{frame, pixels_per_point, rows: [{text,
+    /// rect: [x, y, w, h] in points, colors: [[r, g, b, a]] premultiplied, size}]}` (the contrast
+    /// check). The first call starts the reports: it answers `{"frame": 0, …}`, and from the next
+    /// frame on every frame reports its text.
+    #[cfg(feature = "gui")]
+    pub fn texts(&self) -> String {
+        crate::frame_report::texts::want();
+        crate::frame_report::texts::texts_json()
+    }
+
     /// The app's frame times over its last 2 s of frames, as the native `DP_LAB_FRAME_STATS=1`
     /// prints them: `"frame stats: t_sim=… fps=… ui_ms_mean=… cpu_ms_mean=… …"` (the fields are
     /// documented in `frame_report::stats`); "" before the first 2 s.
