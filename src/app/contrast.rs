@@ -8,6 +8,12 @@ use egui::{Color32, Theme};
 /// WCAG AA's contrast for normal text.
 pub const AA: f64 = 4.5;
 
+/// How much of its colour a disabled widget keeps (egui's `Visuals::disabled_alpha`, 0.5 by
+/// default): at 0.5 a disabled number box's text was #959595 on #EFEFEF, 2.6:1, and it still
+/// shows a value the class reads (the notch frequency while another corrector runs). At 0.8 the
+/// text reads at AA and the box is still plainly paler than an enabled one.
+pub const DISABLED_ALPHA: f32 = 0.8;
+
 /// Sets the text colours of both themes (from the next pass on).
 pub fn install(ctx: &egui::Context) {
     for theme in [Theme::Dark, Theme::Light] {
@@ -18,6 +24,7 @@ pub fn install(ctx: &egui::Context) {
             };
             s.visuals.widgets.noninteractive.fg_stroke.color = text;
             s.visuals.weak_text_color = Some(weak);
+            s.visuals.disabled_alpha = DISABLED_ALPHA;
         });
     }
 }
@@ -27,6 +34,22 @@ pub fn install(ctx: &egui::Context) {
 /// one, where the gold is 1.3:1 on the panels and 1.2:1 on a plot's white.
 pub fn highlight(visuals: &egui::Visuals) -> Color32 {
     if visuals.dark_mode { Color32::from_rgb(0xf0, 0xe4, 0x42) } else { Color32::from_rgb(0x7a, 0x5c, 0x00) }
+}
+
+/// `colour` with its hue, darkened on a light background (lightened on a dark one) just enough to
+/// read at [`AA`] on each of `backgrounds`: the plots' series colours name what they label (the
+/// map's set-point, "red = saturated"), and several are 2–4:1 on the light theme's white.
+pub fn readable(colour: Color32, backgrounds: &[Color32]) -> Color32 {
+    let light = backgrounds.iter().all(|&bg| ratio(Color32::BLACK, bg) >= ratio(Color32::WHITE, bg));
+    let toward: u8 = if light { 0 } else { 255 };
+    let mix = |c: u8, t: f32| (f32::from(c) + (f32::from(toward) - f32::from(c)) * t).round() as u8;
+    (0..=40)
+        .map(|k| {
+            let t = k as f32 / 40.0;
+            Color32::from_rgb(mix(colour.r(), t), mix(colour.g(), t), mix(colour.b(), t))
+        })
+        .find(|c| backgrounds.iter().all(|&bg| ratio(*c, bg) >= AA))
+        .unwrap_or(Color32::from_gray(toward))
 }
 
 /// `fill` as it shows over `under`: egui's faint background is an additive tint (premultiplied
@@ -70,6 +93,33 @@ mod tests {
             }
         }
         assert!((ratio(Color32::BLACK, Color32::WHITE) - 21.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn a_readable_colour_keeps_its_hue_and_meets_aa_on_light_and_dark_backgrounds() {
+        let green = Color32::from_rgb(0x00, 0x9e, 0x73);
+        for bgs in
+            [[Color32::WHITE, Color32::from_gray(248)], [Color32::from_gray(10), Color32::from_gray(27)]]
+        {
+            let c = readable(green, &bgs);
+            for bg in bgs {
+                assert!(ratio(c, bg) >= AA, "{c:?} on {bg:?}: {:.2}", ratio(c, bg));
+            }
+            assert!(c.g() > c.r() && c.g() > c.b(), "{c:?} is still green");
+        }
+        // A colour that already reads is kept.
+        assert_eq!(readable(Color32::from_gray(40), &[Color32::WHITE]), Color32::from_gray(40));
+    }
+
+    #[test]
+    fn a_disabled_box_text_meets_aa_on_its_faded_fill_in_the_light_theme() {
+        let ctx = egui::Context::default();
+        install(&ctx);
+        let v = &ctx.style_of(Theme::Light).visuals;
+        let fill = over(v.disable(v.widgets.inactive.weak_bg_fill), v.panel_fill);
+        let text = over(v.disable(v.widgets.inactive.fg_stroke.color), fill);
+        let r = ratio(text, fill);
+        assert!(r >= AA, "{text:?} on {fill:?}: {r:.2}:1");
     }
 
     #[test]

@@ -181,7 +181,9 @@ pub fn setpoint(painter: &Painter, tf: &Transform, sp: &Vector3<f64>) {
     let at = tf.screen(sp.x, sp.y);
     painter.circle_stroke(at, 7.0, Stroke::new(2.0, SETPOINT));
     painter.line_segment([at, at + bearing(sp.z) * 16.0], Stroke::new(2.0, SETPOINT));
-    painter.text(at + vec2(9.0, 9.0), Align2::LEFT_TOP, "η*", FontId::proportional(12.0), SETPOINT);
+    let v = &painter.ctx().global_style().visuals;
+    let label = super::contrast::readable(SETPOINT, &[v.extreme_bg_color, v.panel_fill]);
+    painter.text(at + vec2(9.0, 9.0), Align2::LEFT_TOP, "η*", FontId::proportional(12.0), label);
 }
 
 /// A point of the body frame (x forward, y starboard) \[m\] on the screen, for the ship at η.

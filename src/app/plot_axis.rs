@@ -10,6 +10,15 @@ use egui_plot::GridMark;
 /// labels three ticks.
 pub const Y_LABEL_SPACING: f32 = 10.0;
 
+/// The tick labels' spacing for egui_plot's `AxisHints::label_spacing`: labels `min` points apart
+/// or more, all at full strength. egui_plot fades the labels of a finer tick level in over its
+/// spacing range (the text colour at √strength alpha): at 1280 px in presentation mode the time
+/// axis's labels were drawn #B0B0B0 on #F8F8F8, 2.0:1. A range a hundredth of a point wide
+/// shows a level's labels whole or not at all.
+pub fn unfaded(min: f32) -> RangeInclusive<f32> {
+    min..=min + 0.01
+}
+
 /// A plot's y axis: its range and the step of its labelled ticks.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct YAxis {

@@ -255,7 +255,11 @@ fn bars_ui(ui: &mut Ui, sim: &Simulation) -> Option<usize> {
             let working = state == ThrusterState::Working;
             super::controls::keyed(Key::ThrusterFailures, name);
             let label = RichText::new(*name).small();
-            let label = if working { label } else { label.strikethrough().color(SATURATED) };
+            let label = if working {
+                label
+            } else {
+                label.strikethrough().color(super::contrast::readable(SATURATED, &[ui.visuals().panel_fill]))
+            };
             let r = ui
                 .add(egui::Button::new(label).small().frame(false))
                 .on_hover_text(format!(
@@ -289,7 +293,11 @@ fn bars_ui(ui: &mut Ui, sim: &Simulation) -> Option<usize> {
                  its maximum.",
                 )
                 .accessible_name(format!("{name} load"));
-            let colour = if saturated || !working { SATURATED } else { ui.visuals().text_color() };
+            let colour = if saturated || !working {
+                super::contrast::readable(SATURATED, &[ui.visuals().panel_fill])
+            } else {
+                ui.visuals().text_color()
+            };
             ui.label(RichText::new(text).small().monospace().color(colour));
             ui.end_row();
         }

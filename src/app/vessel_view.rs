@@ -100,7 +100,8 @@ fn legend_ui(ui: &mut Ui) {
     ui.horizontal_wrapped(|ui| {
         ui.label(RichText::new("●→").color(load_colour(0.2, false)));
         ui.label(RichText::new("thrust u_i (full arrow = its maximum), green → orange = % of max,").small());
-        ui.label(RichText::new("red").color(super::thrust_colours::SATURATED).small());
+        let red = super::contrast::readable(super::thrust_colours::SATURATED, &[ui.visuals().panel_fill]);
+        ui.label(RichText::new("red").color(red).small());
         ui.label(RichText::new("= saturated").small());
     })
     .response

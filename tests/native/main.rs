@@ -39,6 +39,8 @@ mod properties;
 mod screens;
 mod spectrum;
 mod teacher;
+#[cfg(feature = "gui")]
+mod texts;
 mod tuning;
 mod validation;
 mod wave_filter;

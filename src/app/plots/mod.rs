@@ -18,7 +18,7 @@ pub(crate) use legend::legend_item_ui;
 pub use markers::{Marker, markers};
 
 use super::decimate::{BLOCK, Blocks, Decimator, simplify};
-use super::plot_axis::{Y_LABEL_SPACING, YAxis, si_tick, ticks_125, y_axis};
+use super::plot_axis::{Y_LABEL_SPACING, YAxis, si_tick, ticks_125, unfaded, y_axis};
 use super::state::TimeWindow;
 use super::{Lab, View};
 use crate::sim::signals::{SIGNALS, signal_index};
@@ -397,7 +397,7 @@ fn plot_ui(
         .label(spec.y_label)
         .formatter(si_tick)
         .min_thickness(Y_AXIS_WIDTH)
-        .label_spacing(Y_LABEL_SPACING..=Y_LABEL_SPACING + 6.0);
+        .label_spacing(unfaded(Y_LABEL_SPACING));
     let mut plot = Plot::new(spec.id)
         .height(axis.height)
         .link_axis(axis.group, [true, false])
@@ -419,7 +419,7 @@ fn plot_ui(
         // Labels every ≥ 30 px (egui_plot's default wants 60): a narrow plot of a whole run
         // would otherwise label only t = 0.
         plot = plot.custom_x_axes(vec![
-            egui_plot::AxisHints::new_x().label("time t [s]").label_spacing(30.0..=45.0),
+            egui_plot::AxisHints::new_x().label("time t [s]").label_spacing(unfaded(30.0)),
         ]);
     }
     let (lo, hi) = (axis.lo, axis.hi);

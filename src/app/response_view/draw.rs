@@ -9,7 +9,7 @@ use egui::{Color32, Id, RichText, Ui};
 use egui_plot::{GridInput, GridMark, HoverPosition, Line, LineStyle, Plot, PlotPoint, Text, VLine};
 
 use super::{Bode, Curve, Markers, OMEGA_FROM_RAD_S, OMEGA_TO_RAD_S, SEGMENT_S, Spectra};
-use crate::app::plot_axis::{ticks_125, y_axis};
+use crate::app::plot_axis::{ticks_125, unfaded, y_axis};
 use crate::app::plots::{BLUE, GOLD, GREEN, GREY, ORANGE, PURPLE};
 use crate::sim::CorrectorMode;
 
@@ -182,14 +182,17 @@ fn plot<'a>(
         .link_axis(group, [true, false])
         .link_cursor(group, [true, false])
         .custom_y_axes(vec![
-            egui_plot::AxisHints::new_y().label(y_label).min_thickness(44.0).label_spacing(11.0..=17.0),
+            egui_plot::AxisHints::new_y().label(y_label).min_thickness(44.0).label_spacing(unfaded(11.0)),
         ])
         .y_grid_spacer(move |input| ticks_125(input.bounds, y.step))
         .x_grid_spacer(decade_grid)
         .show_axes([last, true]);
     if last {
         plot = plot.custom_x_axes(vec![
-            egui_plot::AxisHints::new_x().label("ω [rad/s]").formatter(omega_tick).label_spacing(24.0..=40.0),
+            egui_plot::AxisHints::new_x()
+                .label("ω [rad/s]")
+                .formatter(omega_tick)
+                .label_spacing(unfaded(24.0)),
         ]);
     } else {
         plot = plot.x_axis_formatter(omega_tick);
