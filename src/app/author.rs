@@ -119,7 +119,8 @@ impl Author {
         let ask = self.buttons_ui(ui, session);
         ui.label(RichText::new(format!("{} step(s) recorded.", self.draft.len())).small());
         if let Some((m, error)) = &self.message {
-            let color = if *error { super::controls::ERROR_RED } else { ui.visuals().text_color() };
+            let color =
+                if *error { super::controls::error_red(ui.visuals()) } else { ui.visuals().text_color() };
             ui.label(RichText::new(on_screen(m)).color(color).small());
         }
         ask

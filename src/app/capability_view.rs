@@ -111,7 +111,7 @@ impl CapabilityView {
             }
         });
         if let Some(why) = &self.refused {
-            ui.label(RichText::new(why).color(super::controls::ERROR_RED).small());
+            ui.label(RichText::new(why).color(super::controls::error_red(ui.visuals())).small());
         }
     }
 }

@@ -450,10 +450,17 @@ fn question_ui(ui: &mut Ui, strip: &mut LessonStrip, session: &Session) {
             .clicked();
         if let Some(g) = &strip.grade {
             let (text, color) = match g {
-                Grade::Right => ("Right".to_string(), egui::Color32::from_rgb(0x2e, 0x9d, 0x4e)),
-                Grade::Wrong(why) => (format!("Not quite: {}", on_screen(why)), super::controls::ERROR_RED),
+                Grade::Right => {
+                    let green = egui::Color32::from_rgb(0x2e, 0x9d, 0x4e);
+                    ("Right".to_string(), super::contrast::readable(green, &[ui.visuals().panel_fill]))
+                }
+                Grade::Wrong(why) => {
+                    (format!("Not quite: {}", on_screen(why)), super::controls::error_red(ui.visuals()))
+                }
                 Grade::Ungraded => ("Kept (not graded)".to_string(), ui.visuals().text_color()),
-                Grade::NotJudged(why) => (on_screen(why).into_owned(), super::controls::ERROR_RED),
+                Grade::NotJudged(why) => {
+                    (on_screen(why).into_owned(), super::controls::error_red(ui.visuals()))
+                }
             };
             ui.label(RichText::new(text).color(color).strong())
                 .on_hover_text("The judgement of your last answer.");

@@ -6,7 +6,7 @@
 
 use egui::{RichText, Ui};
 
-use super::controls::ERROR_RED;
+use super::controls::error_red;
 use super::fonts;
 use crate::session::Session;
 
@@ -142,7 +142,7 @@ impl Notices {
             let (name, dismiss) = n.kind.names();
             ui.horizontal_wrapped(|ui| {
                 let text = RichText::new(fonts::on_screen(&n.text));
-                let label = ui.label(if n.error { text.color(ERROR_RED) } else { text });
+                let label = ui.label(if n.error { text.color(error_red(ui.visuals())) } else { text });
                 if let Some(name) = name {
                     label.accessible_name(name);
                 }

@@ -99,7 +99,7 @@ impl View for ReadoutsView {
         ui.label(if matches!(hint, Hint::Mode(_)) {
             text.weak()
         } else {
-            text.color(super::controls::ERROR_RED)
+            text.color(super::controls::error_red(ui.visuals()))
         })
         .on_hover_text("What to look at now, from the state of the run.");
     }

@@ -80,7 +80,9 @@ impl DpLabApp {
     pub(super) fn fault_ui(&mut self, ui: &mut Ui) {
         let mut restart = false;
         egui::CentralPanel::default().frame(super::layout::central_frame(ui)).show(ui, |ui| {
-            ui.heading(RichText::new("DP Lab stopped on an internal error").color(controls::ERROR_RED));
+            ui.heading(
+                RichText::new("DP Lab stopped on an internal error").color(controls::error_red(ui.visuals())),
+            );
             ui.label(RichText::new(self.fault.clone().unwrap_or_default()).monospace())
                 .accessible_name("internal error message");
             ui.label(

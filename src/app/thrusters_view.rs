@@ -147,7 +147,7 @@ fn model_ui(ui: &mut Ui, lab: &mut Lab<'_>) {
         egui::Grid::new("thruster_lag").num_columns(2).spacing([8.0, 4.0]).show(ui, |ui| lag_row(ui, lab));
     }
     if let Some(e) = lab.edits.error(Key::ThrusterModel) {
-        ui.label(RichText::new(e).color(super::controls::ERROR_RED).small());
+        ui.label(RichText::new(e).color(super::controls::error_red(ui.visuals())).small());
     }
     let explain = match chosen {
         ThrusterModel::Ideal => {
@@ -206,7 +206,7 @@ fn allocation_ui(ui: &mut Ui, lab: &mut Lab<'_>) {
         lab.edits.apply(lab.session.sim_mut(), vec![], Edit::ThrusterAllocation(chosen), false);
     }
     if let Some(e) = lab.edits.error(Key::ThrusterAllocation) {
-        ui.label(RichText::new(e).color(super::controls::ERROR_RED).small());
+        ui.label(RichText::new(e).color(super::controls::error_red(ui.visuals())).small());
     }
 }
 

@@ -459,7 +459,7 @@ pub fn status_ui(ui: &mut Ui, session: &mut Session) {
         ui.horizontal_wrapped(|ui| {
             ui.label(
                 RichText::new(format!("The simulation diverged and was paused: {e}"))
-                    .color(controls::ERROR_RED)
+                    .color(controls::error_red(ui.visuals()))
                     .strong(),
             );
             reset = ui
@@ -493,7 +493,7 @@ pub fn help_ui(ui: &mut Ui, edits: &Edits, layout: super::layout::Layout) {
             ui.label(
                 RichText::new(format!("{} edit(s) refused, see the red messages", edits.len()))
                     .small()
-                    .color(controls::ERROR_RED),
+                    .color(controls::error_red(ui.visuals())),
             );
         }
     });

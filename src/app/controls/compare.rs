@@ -3,8 +3,8 @@
 
 use egui::{RichText, Ui};
 
-use super::ERROR_RED;
 use super::corrector::MODE_CHOICES;
+use super::error_red;
 use crate::session::Session;
 use crate::sim::Edit;
 use crate::sim::scenario::ModeSetting;
@@ -56,6 +56,6 @@ pub(crate) fn compare_ui(ui: &mut Ui, session: &mut Session) {
         }
     });
     if let Some(e) = error {
-        ui.label(RichText::new(e).color(ERROR_RED).small());
+        ui.label(RichText::new(e).color(error_red(ui.visuals())).small());
     }
 }

@@ -3,7 +3,7 @@
 
 use egui::{RichText, Ui};
 
-use super::{ERROR_RED, Edits, frequency_slider, keyed, keyed_number, lockable, number, row};
+use super::{Edits, error_red, frequency_slider, keyed, keyed_number, lockable, number, row};
 use crate::sim::scenario::ModeSetting;
 use crate::sim::{Edit, Key, Simulation};
 
@@ -51,7 +51,9 @@ pub(super) fn corrector_ui(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits)
     });
     if let Some(e) = &sim.stats().last_tuning_error {
         ui.label(
-            RichText::new(format!("tuning failed, last good tuning kept: {e}")).color(ERROR_RED).small(),
+            RichText::new(format!("tuning failed, last good tuning kept: {e}"))
+                .color(error_red(ui.visuals()))
+                .small(),
         );
     }
 }

@@ -168,7 +168,7 @@ impl Edits {
             // Wrap to a fixed width: inside a grid the cell would otherwise grow the whole panel.
             ui.scope(|ui| {
                 ui.set_max_width(ERROR_WIDTH);
-                ui.add(egui::Label::new(RichText::new(err).color(ERROR_RED).small()).wrap());
+                ui.add(egui::Label::new(RichText::new(err).color(error_red(ui.visuals())).small()).wrap());
                 if ui
                     .small_button("revert")
                     .on_hover_text("Forget this edit and show the value in use again.")
@@ -185,8 +185,14 @@ impl Edits {
 /// Width at which the core's messages wrap under a control \[points\].
 const ERROR_WIDTH: f32 = 190.0;
 
-/// The colour of error messages.
+/// The red of error messages, before [`error_red`] makes it readable.
 pub const ERROR_RED: Color32 = Color32::from_rgb(0xe0, 0x40, 0x40);
+
+/// The colour of error messages in `visuals`: [`ERROR_RED`] at AA on its panels and windows
+/// (#E04040 itself is 4.0:1 on the light panels and 4.1:1 on the dark ones).
+pub fn error_red(visuals: &egui::Visuals) -> Color32 {
+    crate::app::contrast::readable(ERROR_RED, &[visuals.panel_fill, visuals.window_fill])
+}
 
 /// The set-point row active now as the configuration holds it (x, y \[m\], ψ \[deg\]): the
 /// degrees exactly as typed, not through radians and back.

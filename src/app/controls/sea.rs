@@ -50,7 +50,7 @@ fn sea_switch_note_ui(ui: &mut Ui, sim: &Simulation) {
                  corrector."
             ))
             .small()
-            .color(super::ERROR_RED),
+            .color(super::error_red(ui.visuals())),
         );
     }
 }

@@ -62,7 +62,7 @@ impl Share {
                     "{timed_edits} edit(s) during the run: the link replays them from t = 0."
                 ))
                 .small()
-                .color(crate::app::controls::ERROR_RED),
+                .color(crate::app::controls::error_red(ui.visuals())),
             )
             .on_hover_text("A link holds the configuration, not the history of edits.");
         }
