@@ -25,6 +25,11 @@ pub fn install(ctx: &egui::Context) {
             s.visuals.widgets.noninteractive.fg_stroke.color = text;
             s.visuals.weak_text_color = Some(weak);
             s.visuals.disabled_alpha = DISABLED_ALPHA;
+            if theme == Theme::Light {
+                // egui's #00537D on the selection's #90D1FF is 5.0:1, but a selected choice that a
+                // lesson locks is drawn at DISABLED_ALPHA: 3.8:1. A deeper blue reads at AA both ways.
+                s.visuals.selection.stroke.color = Color32::from_rgb(0x00, 0x40, 0x66);
+            }
         });
     }
 }
@@ -120,6 +125,21 @@ mod tests {
         let text = over(v.disable(v.widgets.inactive.fg_stroke.color), fill);
         let r = ratio(text, fill);
         assert!(r >= AA, "{text:?} on {fill:?}: {r:.2}:1");
+    }
+
+    #[test]
+    fn selected_text_meets_aa_enabled_and_disabled_in_both_themes() {
+        let ctx = egui::Context::default();
+        install(&ctx);
+        for theme in [Theme::Dark, Theme::Light] {
+            let v = &ctx.style_of(theme).visuals;
+            let (fill, text) = (v.selection.bg_fill, v.selection.stroke.color);
+            let faded = over(v.disable(fill), v.panel_fill);
+            for (what, fg, bg) in [("enabled", text, fill), ("disabled", over(v.disable(text), faded), faded)] {
+                let r = ratio(fg, bg);
+                assert!(r >= AA, "{theme:?}: {what} selected text {fg:?} on {bg:?} is {r:.2}:1");
+            }
+        }
     }
 
     #[test]

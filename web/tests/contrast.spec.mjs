@@ -2,8 +2,9 @@
 // normal text; the 3:1 that AA allows large text is not used: every text is held to 4.5:1),
 // measured on screenshots at the classroom's five screen sizes: 1920×1080, 1280×800 in
 // presentation mode, the 1024×768 and 768×1024 tablets and the 390×844 phone (touch). At each,
-// three screens: the run paused after 60 s (plots, ticks and legends drawn), the Experiments menu
-// open, and an experiment's guide open.
+// four screens: the run paused after 60 s (plots, ticks and legends drawn), the Experiments menu
+// open, an experiment's guide open, and a lesson's first step (its strip, its question, the
+// controls it locks greyed) from a lesson link.
 //
 // The app reports the text of its last frame (dpLab.texts(), src/app/text_report.rs): each row
 // of each galley painted, its rectangle on the screen in points and its glyphs' colours as
@@ -26,10 +27,25 @@
 // The coordinates are checked before any ratio: the Run button's label lies inside the Run
 // button that dpLab.layout() reports, and in ≥ 90 % of the rows the screenshot has a pixel at
 // least half-way from the background to the row's colour (a glyph drawn there).
+import fs from 'node:fs';
 import { PNG } from 'pngjs';
 import { test, expect, openLab, writeOut, measure, cut, STATE_MS } from './lab.mjs';
 
 const AA = 4.5;
+
+// The lesson the lesson checks run (web/tests/lessons.spec.mjs): two steps, controls locked.
+const LESSON = fs.readFileSync(new URL('../../tests/fixtures/lesson-locks.toml', import.meta.url), 'utf8');
+
+/** A lesson link's fragment with literal tokens only (src/lesson/pack.rs), base64url. */
+function lessonFragment(text) {
+  const bytes = Buffer.from(text, 'utf8');
+  const out = [];
+  for (let i = 0; i < bytes.length; i += 128) {
+    const run = bytes.subarray(i, i + 128);
+    out.push(run.length - 1, ...run);
+  }
+  return `lesson=${Buffer.from(out).toString('base64url')}`;
+}
 
 const SIZES = [
   { name: '1920x1080', w: 1920, h: 1080 },
@@ -201,9 +217,9 @@ for (const size of SIZES) {
     });
     test.afterAll(async () => T?.close());
 
-    /** Measures the screen now as `view`: every row at ≥ AA. */
-    async function judge(view) {
-      const { shot, texts } = await still(T, `${size.name} ${view}`);
+    /** Measures the screen of `lab` now as `view`: every row at ≥ AA. */
+    async function judge(view, lab = T) {
+      const { shot, texts } = await still(lab, `${size.name} ${view}`);
       writeOut(`contrast-${size.name}-${view}.png`, shot);
       const img = PNG.sync.read(shot);
       const all = measureRows(img, texts);
@@ -253,6 +269,25 @@ for (const size of SIZES) {
       await T.waitFor(() => JSON.parse(window.dpLab.layout()).watched_plot, null, 'the guide open over its plot');
       if ((JSON.parse(await T.call('texts')).rows || []).some((r) => r.text.startsWith('≡ More'))) await press(T, size.touch, '≡ More', 'the toolbar (closing its panel)');
       await judge('guide');
+    });
+
+    test('a lesson open', async ({ browser, served }) => {
+      const contextOptions = { viewport: { width: size.w, height: size.h }, ...(size.touch ? { hasTouch: true, isMobile: true } : {}) };
+      const L = await openLab(browser, `${served}#${lessonFragment(LESSON)}`, { contextOptions });
+      try {
+        await L.waitFor(() => JSON.parse(window.dpLab.layout()).lesson_step, null, 'the lesson strip at its first step');
+        if (size.hash) {
+          // A lesson link carries no zoom: presentation mode from the View menu.
+          await press(L, size.touch, 'View', 'the toolbar');
+          await press(L, size.touch, 'Presentation mode', 'the View menu');
+          await L.page.keyboard.press('Escape');
+          await expect.poll(async () => JSON.parse(await L.call('texts')).pixels_per_point, { message: 'the presentation zoom', timeout: STATE_MS }).toBeGreaterThan(1.05);
+        }
+        await judge('lesson', L);
+        expect(L.errors, L.errors.slice(0, 5).join('\n')).toEqual([]);
+      } finally {
+        await L.close();
+      }
       measure(`contrast ${size.name} lowest`, Number(Math.min(...worst).toFixed(2)));
     });
 
