@@ -135,7 +135,8 @@ mod tests {
             let v = &ctx.style_of(theme).visuals;
             let (fill, text) = (v.selection.bg_fill, v.selection.stroke.color);
             let faded = over(v.disable(fill), v.panel_fill);
-            for (what, fg, bg) in [("enabled", text, fill), ("disabled", over(v.disable(text), faded), faded)] {
+            for (what, fg, bg) in [("enabled", text, fill), ("disabled", over(v.disable(text), faded), faded)]
+            {
                 let r = ratio(fg, bg);
                 assert!(r >= AA, "{theme:?}: {what} selected text {fg:?} on {bg:?} is {r:.2}:1");
             }
