@@ -170,61 +170,63 @@ fn a_tap_on_the_top_quarter_of_a_portrait_drawer_tab_selects_it() {
     }
 }
 
-/// The landscape drawer's resizable right edge takes a finger's band too (reaching
-/// `resize_grab_radius_side` into the drawer, and egui gives it the press first): the list, its
-/// scroll bar and every widget end where the band begins. A finger's drag on the scroll bar
+/// The landscape drawer's resizable right edge (a tablet, a phone held sideways) takes a
+/// finger's band too (reaching `resize_grab_radius_side` into the drawer, and egui gives it the
+/// press first): the list, its scroll bar and every widget end where the band begins. A finger's drag on the scroll bar
 /// scrolls the list and leaves the drawer's width as it was; a tap at the right end of the
 /// rightmost number field opens its editor.
 #[test]
 fn in_the_landscape_drawer_the_scroll_bar_scrolls_and_the_right_edge_widgets_take_a_tap() {
-    let mut s = Session::preset("jonswap").expect("preset");
-    s.set_speed(0.0).expect("paused");
-    let mut h = harness_sized(s, [1024.0, 768.0]);
-    steps(&mut h, 4);
-    let h = &mut h;
-    let r = dp_lab::app::layout_report::last_report();
-    assert_eq!(r.layout, "landscape");
-    let edge = r.drawer_handle.map(|g| g[0] + g[2] / 2.0).expect("the drawer's handle is drawn");
-    let band = h.ctx.global_style().interaction.resize_grab_radius_side;
-    let list = r.drawer.expect("the drawer's list is drawn");
-    assert!(
-        list[0] + list[2] <= edge - band + 0.5,
-        "the list {list:?} reaches into the grab band of the edge at x = {edge} (± {band})"
-    );
-    for (name, [x, _, w, _]) in r.numbers.iter().chain(&r.sliders).chain(&r.tabs) {
+    for size in [[1024.0, 768.0], [844.0, 390.0]] {
+        let mut s = Session::preset("jonswap").expect("preset");
+        s.set_speed(0.0).expect("paused");
+        let mut h = harness_sized(s, size);
+        steps(&mut h, 4);
+        let h = &mut h;
+        let r = dp_lab::app::layout_report::last_report();
+        assert_eq!(r.layout, "landscape", "{size:?}");
+        let edge = r.drawer_handle.map(|g| g[0] + g[2] / 2.0).expect("the drawer's handle is drawn");
+        let band = h.ctx.global_style().interaction.resize_grab_radius_side;
+        let list = r.drawer.expect("the drawer's list is drawn");
         assert!(
-            x + w <= edge - band + 0.5,
-            "{name} ends at {} inside the grab band (edge {edge} ± {band})",
-            x + w
+            list[0] + list[2] <= edge - band + 0.5,
+            "{size:?}: the list {list:?} reaches into the grab band of the edge at x = {edge} (± {band})"
+        );
+        for (name, [x, _, w, _]) in r.numbers.iter().chain(&r.sliders).chain(&r.tabs) {
+            assert!(
+                x + w <= edge - band + 0.5,
+                "{size:?}: {name} ends at {} inside the grab band (edge {edge} ± {band})",
+                x + w
+            );
+        }
+
+        // The scroll bar: egui's floating bar is the last 10 points of the list, its handle at the
+        // top while the list is not scrolled.
+        let header = h.get_by_label("Sea state").rect();
+        let bar = egui::pos2(list[0] + list[2] - 4.0, list[1] + 12.0);
+        finger_drag(h, bar, Vec2::new(0.0, 60.0));
+        let after = dp_lab::app::layout_report::last_report();
+        assert_eq!(after.drawer, r.drawer, "{size:?}: a drag on the scroll bar resized the drawer");
+        let moved = header.top() - h.get_by_label("Sea state").rect().top();
+        assert!(
+            moved > 60.0,
+            "{size:?}: a 60-pt drag on the scroll bar scrolled the list {moved} pt (the list is longer than its view)"
+        );
+
+        // The rightmost number field in view, tapped 2 points inside its right end.
+        let [top, bottom] = [list[1], list[1] + list[3]];
+        let (name, [x, y, w, ht]) = after
+            .numbers
+            .iter()
+            .filter(|(_, [_, y, _, ht])| *y >= top && y + ht <= bottom)
+            .max_by(|a, b| (a.1[0] + a.1[2]).total_cmp(&(b.1[0] + b.1[2])))
+            .cloned()
+            .expect("a number field in view");
+        tap(h, egui::pos2(x + w - 2.0, y + ht / 2.0));
+        assert!(
+            h.query_by_label(&format!("{name} editor")).is_some(),
+            "{size:?}: a tap at the right end of {name} (x = {}, the edge at {edge}) did not open its editor",
+            x + w - 2.0
         );
     }
-
-    // The scroll bar: egui's floating bar is the last 10 points of the list, its handle at the
-    // top while the list is not scrolled.
-    let header = h.get_by_label("Sea state").rect();
-    let bar = egui::pos2(list[0] + list[2] - 4.0, list[1] + 12.0);
-    finger_drag(h, bar, Vec2::new(0.0, 60.0));
-    let after = dp_lab::app::layout_report::last_report();
-    assert_eq!(after.drawer, r.drawer, "a drag on the scroll bar resized the drawer");
-    let moved = header.top() - h.get_by_label("Sea state").rect().top();
-    assert!(
-        moved > 60.0,
-        "a 60-pt drag on the scroll bar scrolled the list {moved} pt (the list is longer than its view)"
-    );
-
-    // The rightmost number field in view, tapped 2 points inside its right end.
-    let [top, bottom] = [list[1], list[1] + list[3]];
-    let (name, [x, y, w, ht]) = after
-        .numbers
-        .iter()
-        .filter(|(_, [_, y, _, ht])| *y >= top && y + ht <= bottom)
-        .max_by(|a, b| (a.1[0] + a.1[2]).total_cmp(&(b.1[0] + b.1[2])))
-        .cloned()
-        .expect("a number field in view");
-    tap(h, egui::pos2(x + w - 2.0, y + ht / 2.0));
-    assert!(
-        h.query_by_label(&format!("{name} editor")).is_some(),
-        "a tap at the right end of {name} (x = {}, the edge at {edge}) did not open its editor",
-        x + w - 2.0
-    );
 }
