@@ -3,11 +3,11 @@
 //! `dp-sim run --config` runs, a caption for a figure, and file names. No IO here: the native
 //! app writes these to files, the page hands them to the browser as downloads.
 
+use crate::sim::ScenarioConfig;
 use crate::sim::error::num;
 use crate::sim::history::History;
 use crate::sim::scenario::ModeSetting;
 use crate::sim::signals::{SIGNALS, csv_header, write_csv_row};
-use crate::sim::{Edit, ScenarioConfig};
 
 /// Bytes of one CSV row, about (a `-1.234567890123457e+05,` per column): for the size shown
 /// before an export.
@@ -42,11 +42,7 @@ impl ExportKind {
     }
 }
 
-/// A number as the core reads it back exactly: integers without a fraction (`10`), others in
-/// Rust's shortest round-trip form (`0.05`, `1e308`, `5e-324`).
-pub fn exact_number(x: f64) -> String {
-    if x.fract() == 0.0 && x.abs() < 1e15 { format!("{}", x as i64) } else { format!("{x:?}") }
-}
+pub use crate::sim::edit::text::exact_number;
 
 /// The CSV of spec §15 (header and one row per sample, oldest first) of the samples with
 /// `t ≥ from_s` (all of them for `None`).
@@ -120,7 +116,7 @@ pub fn caption(c: &ScenarioConfig, t_s: f64, link: &str) -> String {
 fn corrector_words(c: &ScenarioConfig) -> String {
     match c.corrector.mode {
         ModeSetting::Switch => format!("astatic → dynamical at {} s", num(c.corrector.switch_time)),
-        mode => Edit::CorrectorMode(mode).value_text().trim_matches('"').to_string(),
+        mode => mode.name().to_string(),
     }
 }
 

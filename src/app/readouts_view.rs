@@ -122,7 +122,7 @@ pub fn all_failed_ui(ui: &mut Ui, sim: &Simulation) {
     ui.label(
         RichText::new(super::fonts::on_screen(text).into_owned())
             .strong()
-            .color(super::thrust_colours::SATURATED),
+            .color(super::thrust_colours::saturated_text(ui.visuals())),
     )
     .on_hover_text("Restore a thruster: click its name in the Thrusters panel, or the thruster on the map.");
 }

@@ -7,6 +7,13 @@ use egui::Color32;
 /// The red of a saturated thruster.
 pub const SATURATED: Color32 = Color32::from_rgb(0xe0, 0x30, 0x30);
 
+/// [`SATURATED`] for text on the panels of `visuals` (failed and saturated thrusters' names and
+/// readouts): the same red, darker or lighter to read at 4.5:1 (#E03030 is 4.3:1 on the light
+/// panels).
+pub fn saturated_text(visuals: &egui::Visuals) -> Color32 {
+    super::contrast::readable(SATURATED, &[visuals.panel_fill, visuals.window_fill])
+}
+
 /// The colour of a thruster working at `fraction` of its maximum: green (idle) through yellow to
 /// orange (near the limit); red at or beyond it.
 pub fn load_colour(fraction: f64, saturated: bool) -> Color32 {

@@ -12,6 +12,7 @@
 //! observer (5) on y = η + η_w,  τ = τ_dp(ν̂, η̂, η*) + τ_f,  x_f' = α x_f + β ỹ  (7)–(8)
 //! ```
 
+use crate::key::Key;
 use nalgebra::{Matrix3, SVector, Vector3};
 
 use super::controller::{PdGains, astatic_gain};
@@ -94,10 +95,10 @@ pub struct Held<'a> {
     pub eta_star: Vector3<f64>,
     /// The corrector mode.
     pub mode: CorrectorMode,
-    /// K_Δ(ψ*).
-    pub k_delta: Matrix3<f64>,
-    /// β, μ.
-    pub coeffs: CorrectorCoeffs,
+    /// K_Δ(ψ*), borrowed: a step's four evaluations read it where it is kept.
+    pub k_delta: &'a Matrix3<f64>,
+    /// β, μ, borrowed as K_Δ.
+    pub coeffs: &'a CorrectorCoeffs,
     /// The lagged thrusts held over the step (`limited` with a time constant), else `None`: the
     /// thrusts follow τ within the step.
     pub thrust: Option<Thrusts>,
@@ -147,10 +148,11 @@ pub struct ClosedLoop {
 impl ClosedLoop {
     /// From a validated configuration.
     pub fn from_config(c: &ScenarioConfig) -> Result<Self, ConfigError> {
+        // Every field read here is compared in `same_parameters`.
         let m = Matrix3::from_fn(|i, j| c.vessel.mass[i][j]);
         let d = Matrix3::from_fn(|i, j| c.vessel.damping[i][j]);
         let vessel = Vessel::new(m, d)
-            .ok_or_else(|| ConfigError::invalid("vessel.mass", "must be invertible", c.vessel.mass))?;
+            .ok_or_else(|| ConfigError::invalid(Key::VesselMass, "must be invertible", c.vessel.mass))?;
         let a = c.wave.amplitude;
         Ok(Self {
             vessel,
@@ -174,11 +176,47 @@ impl ClosedLoop {
         })
     }
 
+    /// Whether `a` and `b` give the same closed loop: the parameters [`ClosedLoop::from_config`]
+    /// reads are equal (then a change of the other keys keeps the loop, and its thrusters' state).
+    pub fn same_parameters(a: &ScenarioConfig, b: &ScenarioConfig) -> bool {
+        a.vessel.mass == b.vessel.mass
+            && a.vessel.damping == b.vessel.damping
+            && a.observer.k1 == b.observer.k1
+            && a.observer.k2 == b.observer.k2
+            && a.observer.lambda == b.observer.lambda
+            && a.observer.bias_time_s == b.observer.bias_time_s
+            && a.observer.k3 == b.observer.k3
+            && a.controller.kd == b.controller.kd
+            && a.controller.kp == b.controller.kp
+            && a.controller.ki == b.controller.ki
+            && a.corrector.alpha == b.corrector.alpha
+            && a.corrector.gamma == b.corrector.gamma
+            && a.corrector.wave_filter_omega_rad_s == b.corrector.wave_filter_omega_rad_s
+            && a.load.d0 == b.load.d0
+            && a.wave.amplitude == b.wave.amplitude
+            && a.thrusters == b.thrusters
+    }
+
     /// The nonlinear right-hand side of spec §8 and its outputs at time t, in the paper's modes
     /// (in `wave_filter` mode without the filter's states τ is τ_dp alone: see
     /// [`ClosedLoop::rhs_filtered`]).
     pub fn rhs(&self, held: &Held<'_>, t_s: f64, x: &State) -> (State, Outputs) {
         self.evaluate::<true>(held, &self.wave_at(held, t_s), x)
+    }
+
+    /// [`ClosedLoop::rhs`] for a given η_w (the noise included), which the step may already have.
+    pub(crate) fn rhs_with_wave(&self, held: &Held<'_>, eta_w: &Vector3<f64>, x: &State) -> (State, Outputs) {
+        self.evaluate::<true>(held, eta_w, x)
+    }
+
+    /// [`ClosedLoop::rhs_filtered`] for a given η_w.
+    pub(crate) fn rhs_filtered_with_wave(
+        &self,
+        held: &Held<'_>,
+        eta_w: &Vector3<f64>,
+        x: &FilteredState,
+    ) -> (FilteredState, Outputs) {
+        self.evaluate_filtered::<true>(held, eta_w, x)
     }
 
     /// The right-hand side of the 36 states of `wave_filter` mode and its outputs at time t.
@@ -194,6 +232,11 @@ impl ClosedLoop {
     /// The paper's right-hand side for a given η_w. Without `OUTPUTS` (the RK4 stages after the
     /// first, whose outputs are not logged) the `ideal` thrusters' allocation, which does not
     /// change the derivative, is skipped and `u`, `demand` are zero; the derivative is the same bits.
+    ///
+    /// This and the small functions of a stage are inlined natively and in the compute module
+    /// (feature `inline-stages`; their calls and copies were a tenth of a step's instructions),
+    /// not in the page's module, whose size is budgeted.
+    #[cfg_attr(any(not(target_arch = "wasm32"), feature = "inline-stages"), inline(always))]
     fn evaluate<const OUTPUTS: bool>(
         &self,
         held: &Held<'_>,
@@ -230,6 +273,7 @@ impl ClosedLoop {
 
     /// The measurement, the law's τ (τ_wf in `wave_filter` mode when the filter's states are
     /// given, else `τ_dp + τ_f`) and what the thrusters give the vessel, at one instant.
+    #[cfg_attr(any(not(target_arch = "wasm32"), feature = "inline-stages"), inline(always))]
     fn instant<const OUTPUTS: bool>(
         &self,
         held: &Held<'_>,
@@ -245,8 +289,7 @@ impl ClosedLoop {
         let y_tilde = y - eta_hat;
         let r_y = Rotation::new(y.z);
         let tau_dp = self.pd.tau_dp(&nu_hat, &eta_hat, &held.eta_star, &r_y);
-        let tau_f =
-            corrector::output(held.mode, &self.structure, &held.coeffs, &held.k_delta, &x_f, &y_tilde);
+        let tau_f = corrector::output(held.mode, &self.structure, held.coeffs, held.k_delta, &x_f, &y_tilde);
         let tau = match filter {
             Some(f) if held.mode == CorrectorMode::WaveFilter => {
                 self.wave_filter.thrust(&self.pd, &r_y, &held.eta_star, f)
@@ -270,6 +313,7 @@ impl ClosedLoop {
     }
 
     /// The derivative of the paper's 18 states at an instant.
+    #[cfg_attr(any(not(target_arch = "wasm32"), feature = "inline-stages"), inline(always))]
     fn paper_derivative(&self, held: &Held<'_>, x: &State, now: &Instant) -> State {
         let nu = x.fixed_rows::<3>(0).into_owned();
         let nu_hat = x.fixed_rows::<3>(6).into_owned();
@@ -284,7 +328,7 @@ impl ClosedLoop {
         dx.fixed_rows_mut::<3>(9).copy_from(&eta_hat_dot);
         dx.fixed_rows_mut::<6>(12).copy_from(&corrector::state_derivative(
             &self.structure,
-            &held.coeffs,
+            held.coeffs,
             &x_f,
             y_tilde,
         ));
@@ -319,10 +363,23 @@ struct Instant {
 /// inputs; `k1` is the first stage, already evaluated for the step's logged outputs (spec §14
 /// step 3).
 pub fn rk4_step(model: &ClosedLoop, held: &Held<'_>, t_s: f64, dt_s: f64, x: &State, k1: &State) -> State {
+    rk4_step_ahead(model, held, t_s, dt_s, x, k1).0
+}
+
+/// [`rk4_step`], with the wave motion (without noise) at `t + dt` that its last stage used.
+pub(crate) fn rk4_step_ahead(
+    model: &ClosedLoop,
+    held: &Held<'_>,
+    t_s: f64,
+    dt_s: f64,
+    x: &State,
+    k1: &State,
+) -> (State, Vector3<f64>) {
     rk4(model, held, t_s, dt_s, x, k1, |eta_w, x| model.evaluate::<false>(held, eta_w, x).0)
 }
 
-/// As [`rk4_step`] for the 36 states of `wave_filter` mode.
+/// As [`rk4_step`] for the 36 states of `wave_filter` mode, with the wave motion (without noise)
+/// at `t + dt` that its last stage used.
 pub fn rk4_step_filtered(
     model: &ClosedLoop,
     held: &Held<'_>,
@@ -330,11 +387,11 @@ pub fn rk4_step_filtered(
     dt_s: f64,
     x: &FilteredState,
     k1: &FilteredState,
-) -> FilteredState {
+) -> (FilteredState, Vector3<f64>) {
     rk4(model, held, t_s, dt_s, x, k1, |eta_w, x| model.evaluate_filtered::<false>(held, eta_w, x).0)
 }
 
-/// Classical RK4 of `N` states with the derivative `f(η_w, x)`.
+/// Classical RK4 of `N` states with the derivative `f(η_w, x)`; also the wave motion at `t + dt`.
 fn rk4<const N: usize>(
     model: &ClosedLoop,
     held: &Held<'_>,
@@ -343,13 +400,54 @@ fn rk4<const N: usize>(
     x: &SVector<f64, N>,
     k1: &SVector<f64, N>,
     f: impl Fn(&Vector3<f64>, &SVector<f64, N>) -> SVector<f64, N>,
-) -> SVector<f64, N> {
+) -> (SVector<f64, N>, Vector3<f64>) {
     let h2 = 0.5 * dt_s;
     // Stages 2 and 3 are at the same time: one η_w for both (an irregular sea's sum of sines is
     // most of its step).
     let wave_mid = model.wave_at(held, t_s + h2);
     let k2 = f(&wave_mid, &(x + k1 * h2));
     let k3 = f(&wave_mid, &(x + k2 * h2));
-    let k4 = f(&model.wave_at(held, t_s + dt_s), &(x + k3 * dt_s));
-    x + (k1 + (k2 + k3) * 2.0 + k4) * (dt_s / 6.0)
+    let motion_end = wave_motion(&model.amplitude, &held.segment, held.irregular, t_s + dt_s);
+    let k4 = f(&(motion_end + held.delta), &(x + k3 * dt_s));
+    (x + (k1 + (k2 + k3) * 2.0 + k4) * (dt_s / 6.0), motion_end)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::ClosedLoop;
+    use crate::scenario::ScenarioConfig;
+
+    /// One edit of every key `from_config` reads, and of keys it does not: `same_parameters` says
+    /// "same" exactly when the rebuilt loop is equal, so a kept loop is never a stale one.
+    #[test]
+    fn the_loop_is_kept_exactly_when_its_parameters_are_the_same() {
+        let base = ScenarioConfig::paper1();
+        let edits = [
+            ("vessel.mass", "[[5.4e6, 0, 0], [0, 7.5e6, 0], [0, 0, 3.5e9]]"),
+            ("vessel.damping", "[[6e4, 0, 0], [0, 2.3e5, 0], [0, 0, 3e8]]"),
+            ("observer.k1", "0.2,0.2,0.02"),
+            ("observer.k2", "1.2,1.2,1.2"),
+            ("observer.lambda", "0.2"),
+            ("observer.bias_time_s", "500"),
+            ("observer.k3", "0.02,0.02,0.002"),
+            ("controller.ki", "1,1,1"),
+            ("load.d0", "1e5,0,0"),
+            ("wave.amplitude", "2,1,1"),
+            ("thrusters.model", "limited"),
+            ("corrector.wave_filter_omega_rad_s", "0.5"),
+            ("wave.noise", "0.3"),
+            ("wave.omega", "0.3"),
+            ("seed", "9"),
+            ("corrector.mode", "dynamical"),
+            ("t_end", "50"),
+        ];
+        let mut kept = 0;
+        for (key, value) in edits {
+            let next = base.with_set(key, value).unwrap_or_else(|e| panic!("{key}={value}: {e}"));
+            let equal = ClosedLoop::from_config(&base).ok() == ClosedLoop::from_config(&next).ok();
+            assert_eq!(ClosedLoop::same_parameters(&base, &next), equal, "{key}={value}");
+            kept += usize::from(equal);
+        }
+        assert_eq!(kept, 5, "the keys the loop is not made of keep it");
+    }
 }

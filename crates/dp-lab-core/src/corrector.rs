@@ -20,8 +20,9 @@ pub const PAPER_ALPHA: [[[f64; 2]; 2]; 3] =
 pub const PAPER_GAMMA: [[f64; 2]; 3] = [[0.0, 1.0], [0.0, 1.0], [0.0, 1.0]];
 
 /// What the corrector feeds to the thrusters (spec §13).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, strum::IntoStaticStr)]
 #[serde(rename_all = "snake_case")]
+#[strum(serialize_all = "snake_case")]
 pub enum CorrectorMode {
     /// (58): `τ_f = K_Δ ỹ`, the static gain equal to F(0). Rejects constant loads, passes waves.
     Astatic,
@@ -64,13 +65,7 @@ impl CorrectorMode {
 
     /// The name used in configuration files, `--set` and the browser API.
     pub fn name(self) -> &'static str {
-        match self {
-            CorrectorMode::Astatic => "astatic",
-            CorrectorMode::Dynamical => "dynamical",
-            CorrectorMode::Off => "off",
-            CorrectorMode::Fixed => "fixed",
-            CorrectorMode::WaveFilter => "wave_filter",
-        }
+        self.into()
     }
 
     /// The mode after this one, for a "cycle" shortcut.
@@ -141,6 +136,7 @@ pub struct CorrectorCoeffs {
 /// bits whatever the zeros around them (up to the sign of a zero result). The step's evaluations
 /// call this four times, and in the page it was one of the core's slowest parts against native
 /// (measured in Chromium); `block_products_equal_the_dense_ones` below checks it against the dense product.
+#[cfg_attr(any(not(target_arch = "wasm32"), feature = "inline-stages"), inline(always))]
 pub fn state_derivative(
     structure: &CorrectorStructure,
     coeffs: &CorrectorCoeffs,
@@ -157,6 +153,7 @@ pub fn state_derivative(
 }
 
 /// `τ_f` of the active mode (spec §3). `γ x_f` block by block, as `α x_f` in [`state_derivative`].
+#[cfg_attr(any(not(target_arch = "wasm32"), feature = "inline-stages"), inline(always))]
 pub fn output(
     mode: CorrectorMode,
     structure: &CorrectorStructure,

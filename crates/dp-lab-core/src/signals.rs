@@ -152,20 +152,91 @@ pub fn csv_header() -> String {
 ///
 /// Reals are written as the shortest text that reads back as the same `f64` (zmij, the formatter
 /// of serde_json): lossless, as spec §15's "at least 10 significant digits" asks. `{:.15e}` was
-/// about 85 of the CLI's 115 ms with `--csv`; with zmij the whole process takes 64 ms (median).
+/// most of the CLI's time with `--csv`; the figure with zmij is in docs/PERFORMANCE.md.
+/// The columns are written out with constant indices (as in [`first_out_of_bounds`]), so that
+/// each `read` and each format is known where it is used (through the table's function pointers
+/// a row took 4 % more instructions).
 pub fn write_csv_row(s: &Sample, out: &mut String) {
-    let mut real = zmij::Buffer::new();
-    let mut code = itoa::Buffer::new();
-    for (i, sig) in SIGNALS.iter().enumerate() {
-        if i > 0 {
-            out.push(',');
+    write_row(s, out, None);
+}
+
+/// The columns that keep one value for long stretches (the set-point and the true ω follow
+/// schedules): [`CsvRows`] keeps their text instead of formatting the same number again.
+const HELD: [usize; 4] = [
+    signal_index("eta_star_x_m"),
+    signal_index("eta_star_y_m"),
+    signal_index("eta_star_psi_rad"),
+    signal_index("w_true"),
+];
+
+/// The place of column `k` in [`HELD`].
+const fn held_slot(k: usize) -> Option<usize> {
+    let mut i = 0;
+    while i < HELD.len() {
+        if HELD[i] == k {
+            return Some(i);
         }
-        let v = (sig.read)(s);
-        match sig.format {
-            Format::Real => out.push_str(real.format(v)),
-            Format::Code => out.push_str(code.format(v as i64)),
-        }
+        i += 1;
     }
+    None
+}
+
+/// A writer of consecutive CSV rows, the bytes of [`write_csv_row`]: the set-point's columns and
+/// the true ω, which follow schedules, are formatted only when their value changes (their bits);
+/// they are a tenth of a row's numbers.
+#[derive(Debug, Clone, Default)]
+pub struct CsvRows {
+    held: [(Option<u64>, String); HELD.len()],
+}
+
+impl CsvRows {
+    /// Appends the row of `s` (newline-terminated).
+    pub fn write(&mut self, s: &Sample, out: &mut String) {
+        write_row(s, out, Some(&mut self.held));
+    }
+}
+
+/// [`write_csv_row`], with the texts of the [`HELD`] columns kept in `held` if given.
+fn write_row(s: &Sample, out: &mut String, mut held: Option<&mut [(Option<u64>, String); HELD.len()]>) {
+    macro_rules! columns {
+        ($first:literal $($i:literal)*) => {{
+            const _: () = {
+                let indices = [$first, $($i),*];
+                assert!(indices.len() == SIGNALS.len());
+                let mut k = 0;
+                while k < indices.len() {
+                    assert!(indices[k] == k);
+                    k += 1;
+                }
+            };
+            let mut real = zmij::Buffer::new();
+            let mut code = itoa::Buffer::new();
+            macro_rules! column {
+                ($k:literal) => {
+                    match (SIGNALS[$k].format, const { held_slot($k) }, held.as_deref_mut()) {
+                        (Format::Real, Some(i), Some(held)) => {
+                            let v = (SIGNALS[$k].read)(s);
+                            let (bits, text) = &mut held[i];
+                            if *bits != Some(v.to_bits()) {
+                                text.clear();
+                                text.push_str(real.format(v));
+                                *bits = Some(v.to_bits());
+                            }
+                            out.push_str(text);
+                        }
+                        (Format::Real, _, _) => out.push_str(real.format((SIGNALS[$k].read)(s))),
+                        (Format::Code, _, _) => out.push_str(code.format((SIGNALS[$k].read)(s) as i64)),
+                    }
+                };
+            }
+            column!($first);
+            $(
+                out.push(',');
+                column!($i);
+            )*
+        }};
+    }
+    columns!(0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40);
     out.push('\n');
 }
 
@@ -236,6 +307,29 @@ mod tests {
         s.tau.y = 0.0;
         s.nu.z = -2e3;
         assert_eq!(first_out_of_bounds(&s).map(|(g, v)| (g.name, v)), Some(("nu_r_radps", -2e3)));
+    }
+
+    #[test]
+    fn consecutive_rows_are_the_bytes_of_single_rows() {
+        let mut rows = CsvRows::default();
+        let (mut kept, mut single) = (String::new(), String::new());
+        for config in [crate::ScenarioConfig::paper1(), crate::ScenarioConfig::paper2()] {
+            let mut sim = crate::Simulation::with_history(config, 1).expect("sim");
+            for k in 0..3000 {
+                let mut s = sim.step().expect("step");
+                // Held columns that change, and back (−0 and 0 are different texts).
+                match k % 7 {
+                    0 => s.eta_star.x = -0.0,
+                    1 => s.eta_star.x = 0.0,
+                    2 => s.w_true = 1.0 / (k as f64),
+                    _ => {}
+                }
+                rows.write(&s, &mut kept);
+                write_csv_row(&s, &mut single);
+            }
+        }
+        assert_eq!(kept, single);
+        assert!(single.contains(",-0.0,") && single.lines().count() == 6000);
     }
 
     #[test]

@@ -95,6 +95,17 @@ impl Edits {
         }
     }
 
+    /// What a lesson's step lets the failure clicks (the thruster bars' names, the map) do: the
+    /// stricter of its `thrusters.failures` and `thrusters.failed`, the two keys a failure
+    /// changes, with the key that decided it.
+    pub fn failures_lock(&self) -> (Lock, Key) {
+        let keys = [Key::ThrusterFailures, Key::ThrusterFailed];
+        [Lock::Hidden, Lock::Locked]
+            .into_iter()
+            .find_map(|lock| keys.into_iter().find(|&k| self.lock(k) == lock).map(|k| (lock, k)))
+            .unwrap_or((Lock::Free, Key::ThrusterFailures))
+    }
+
     /// The core's message for a control's refused edit.
     pub fn error(&self, key: Key) -> Option<&str> {
         self.pending.get(&key).map(|p| p.error.as_str())
@@ -213,7 +224,9 @@ pub fn controls_ui(ui: &mut Ui, session: &mut Session, edits: &mut Edits) {
     egui::CollapsingHeader::new("Wave filter settings")
         .default_open(false)
         .show(ui, |ui| wave_filter::wave_filter_ui(ui, sim, edits));
-    egui::CollapsingHeader::new("Compare").default_open(true).show(ui, |ui| compare::compare_ui(ui, session));
+    egui::CollapsingHeader::new("Compare")
+        .default_open(true)
+        .show(ui, |ui| compare::compare_ui(ui, session, edits.lock(Key::CorrectorMode)));
     let sim = session.sim_mut();
     egui::CollapsingHeader::new("Set-point")
         .default_open(true)
@@ -238,6 +251,8 @@ pub fn keyed(key: Key, label: &str) {
 /// A number field that does not clamp (the core judges the value) and applies on Enter or when the
 /// field loses focus, so that half-typed numbers are not sent.
 fn number(ui: &mut Ui, value: &mut f64, speed: f64, suffix: &str, name: &str, tip: &str) -> Response {
+    // A tip may write a mark no font of the app has (Rᵀ): drawn, it would have no glyph.
+    let tip = &*super::fonts::on_screen(tip);
     if touch_layout(ui) {
         let r = touch::touch_number(ui, value, speed, suffix, name, tip);
         super::layout_report::report(|rep| {
@@ -262,6 +277,7 @@ fn slider(
     name: &str,
     tip: &str,
 ) -> Response {
+    let tip = &*super::fonts::on_screen(tip);
     if touch_layout(ui) {
         return touch::touch_slider(ui, value, range, shape, suffix, name, tip);
     }
@@ -277,7 +293,7 @@ fn frequency_slider(ui: &mut Ui, value: &mut f64, name: &str, tip: &str) -> Resp
 
 /// A label that explains itself on hover.
 fn term(ui: &mut Ui, text: &str, tip: &str) {
-    ui.label(text).on_hover_text(tip);
+    ui.label(text).on_hover_text(super::fonts::on_screen(tip));
 }
 
 /// One row of a control grid: the term (explained on hover), then the control with, under it,
@@ -315,7 +331,9 @@ pub fn lockable<R>(ui: &mut Ui, lock: Lock, key: Key, body: impl FnOnce(&mut Ui)
         Lock::Free => Some(body(ui)),
         Lock::Locked => {
             let r = ui.add_enabled_ui(false, body);
-            let id = ui.scope_id().with(("lesson_lock", key.name()));
+            // Of this scope's own id: a key's control drawn several times (a thruster's name in
+            // each row) needs a hover area apiece.
+            let id = r.response.id.with(("lesson_lock", key.name()));
             ui.interact(r.response.rect, id, Sense::hover()).on_hover_text(LOCKED_TIP);
             super::layout_report::report(|rep| rep.locked.push(key.name()));
             Some(r.inner)

@@ -91,6 +91,8 @@ pub struct Simulation {
     /// changed, rebuild the states from it at the next step (see `failures.rs`).
     failure_rows_done: usize,
     failures_dirty: bool,
+    /// The sinusoid's motion at the end of the last step (its last RK4 stage), for the next step.
+    wave_ahead: Option<step::WaveAhead>,
 }
 
 /// Default history length: 65 536 samples (54 min at dt = 0.05 s, about 23 MB).
@@ -149,6 +151,7 @@ impl Simulation {
             last_demand: None,
             failure_rows_done: 0,
             failures_dirty: true,
+            wave_ahead: None,
             model,
             config,
         })
@@ -178,9 +181,19 @@ impl Simulation {
     /// On error nothing changes.
     pub fn apply(&mut self, config: ScenarioConfig) -> Result<(), ConfigError> {
         config.validate()?;
-        let mut model = ClosedLoop::from_config(&config)?;
+        self.apply_valid(config)
+    }
+
+    /// [`Simulation::apply`] of a configuration already validated (by [`edit::apply_all`]): the
+    /// closed loop is rebuilt only when a parameter it is made of changed (a noise or ω edit
+    /// keeps it).
+    fn apply_valid(&mut self, config: ScenarioConfig) -> Result<(), ConfigError> {
+        if !ClosedLoop::same_parameters(&self.config, &config) {
+            let mut model = ClosedLoop::from_config(&config)?;
+            self.carry_failures(&mut model, &config);
+            self.model = model;
+        }
         let settings = estimator_settings(&config);
-        self.carry_failures(&mut model, &config);
         let hold = multiple_of(config.wave.noise_hold, config.dt).unwrap_or(1);
         if config.dt != self.config.dt {
             self.base_t = self.time();
@@ -199,7 +212,6 @@ impl Simulation {
         );
         self.estimator.reconfigure(settings);
         self.modes = config.corrector.mode.schedule(config.corrector.switch_time);
-        self.model = model;
         self.config = config;
         // Gains, structure or set-points may have changed: recompute K_Δ and the tuning next step.
         self.eta_star = None;
@@ -220,7 +232,7 @@ impl Simulation {
 
     fn edit_with(&mut self, edit: Edit, continuing: bool) -> Result<(), ConfigError> {
         let next = edit::apply_all(&self.config, std::slice::from_ref(&edit))?;
-        self.apply(next)?;
+        self.apply_valid(next)?;
         self.events.push_edit(self.time(), edit, continuing);
         Ok(())
     }
