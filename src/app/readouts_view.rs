@@ -99,7 +99,7 @@ impl View for ReadoutsView {
         ui.label(if matches!(hint, Hint::Mode(_)) {
             text.weak()
         } else {
-            text.color(super::controls::ERROR_RED)
+            text.color(super::controls::error_red(ui.visuals()))
         })
         .on_hover_text("What to look at now, from the state of the run.");
     }
@@ -122,7 +122,7 @@ pub fn all_failed_ui(ui: &mut Ui, sim: &Simulation) {
     ui.label(
         RichText::new(super::fonts::on_screen(text).into_owned())
             .strong()
-            .color(super::thrust_colours::SATURATED),
+            .color(super::thrust_colours::saturated_text(ui.visuals())),
     )
     .on_hover_text("Restore a thruster: click its name in the Thrusters panel, or the thruster on the map.");
 }

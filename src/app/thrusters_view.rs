@@ -8,7 +8,7 @@
 use egui::{RichText, Ui};
 
 use super::controls::{Lock, keyed_number, lockable, row};
-use super::thrust_colours::{SATURATED, load_colour};
+use super::thrust_colours::{load_colour, saturated_text};
 use super::{Lab, View};
 use crate::sim::scenario::validate::bounds::THRUSTER_TIME_CONSTANT_MAX_S;
 use crate::sim::thrusters::{Allocation, FailureKind, ThrusterState};
@@ -150,7 +150,7 @@ fn model_ui(ui: &mut Ui, lab: &mut Lab<'_>) {
         egui::Grid::new("thruster_lag").num_columns(2).spacing([8.0, 4.0]).show(ui, |ui| lag_row(ui, lab));
     }
     if let Some(e) = lab.edits.error(Key::ThrusterModel) {
-        ui.label(RichText::new(e).color(super::controls::ERROR_RED).small());
+        ui.label(RichText::new(e).color(super::controls::error_red(ui.visuals())).small());
     }
     let explain = match chosen {
         ThrusterModel::Ideal => {
@@ -212,7 +212,7 @@ fn allocation_ui(ui: &mut Ui, lab: &mut Lab<'_>) {
         lab.edits.apply(lab.session.sim_mut(), vec![], Edit::ThrusterAllocation(chosen), false);
     }
     if let Some(e) = lab.edits.error(Key::ThrusterAllocation) {
-        ui.label(RichText::new(e).color(super::controls::ERROR_RED).small());
+        ui.label(RichText::new(e).color(super::controls::error_red(ui.visuals())).small());
     }
 }
 
@@ -245,7 +245,7 @@ fn lag_row(ui: &mut Ui, lab: &mut Lab<'_>) {
 fn name_ui(ui: &mut Ui, th: &Thrusters, i: usize, working: bool, (lock, key): (Lock, Key)) -> egui::Response {
     let name = NAMES[i];
     let label = RichText::new(name).small();
-    let label = if working { label } else { label.strikethrough().color(SATURATED) };
+    let label = if working { label } else { label.strikethrough().color(saturated_text(ui.visuals())) };
     if lock == Lock::Hidden {
         return ui.label(label);
     }
@@ -310,7 +310,8 @@ fn bars_ui(ui: &mut Ui, sim: &Simulation, (lock, key): (Lock, Key)) -> Option<us
                  its maximum.",
                 )
                 .accessible_name(format!("{name} load"));
-            let colour = if saturated || !working { SATURATED } else { ui.visuals().text_color() };
+            let colour =
+                if saturated || !working { saturated_text(ui.visuals()) } else { ui.visuals().text_color() };
             ui.label(RichText::new(text).small().monospace().color(colour));
             ui.end_row();
         }
@@ -336,7 +337,7 @@ fn achieved_ui(ui: &mut Ui, sim: &Simulation, last: &crate::sim::Sample) {
                 last.tau.z / 1e3
             ))
             .small()
-            .color(SATURATED),
+            .color(saturated_text(ui.visuals())),
         )
         .on_hover_text("T u, what the working thrusters give, is not the τ the controller asked for.");
     }

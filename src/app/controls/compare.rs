@@ -4,7 +4,7 @@
 use egui::{RichText, Ui};
 
 use super::corrector::MODE_CHOICES;
-use super::{ERROR_RED, Lock, keyed, lockable};
+use super::{Lock, error_red, keyed, lockable};
 use crate::session::Session;
 use crate::sim::scenario::ModeSetting;
 use crate::sim::{Edit, Key};
@@ -64,6 +64,6 @@ pub(crate) fn compare_ui(ui: &mut Ui, session: &mut Session, lock: Lock) {
         })
     });
     if let Some(e) = error {
-        ui.label(RichText::new(e).color(ERROR_RED).small());
+        ui.label(RichText::new(e).color(error_red(ui.visuals())).small());
     }
 }
