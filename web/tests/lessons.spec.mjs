@@ -1,7 +1,7 @@
 // A lesson in the page (docs/LESSONS.md, "In the app"): a link `#lesson=…` opens it with its
 // controls locked, the run pauses at the step's pause, a number answer is graded wrong then
 // right, the answers download as CSV, Next sets up step 2, and a dropped invalid lesson file is
-// refused naming its line. Every wait is for a state: dpLab.state() or dpLab.layout().
+// refused naming its line, hostile lessons are refused with a clear message. Every wait is for a state: dpLab.state() or dpLab.layout().
 import fs from 'node:fs';
 import { test, expect, openLab, cut, STATE_MS } from './lab.mjs';
 
@@ -132,6 +132,62 @@ test('a dropped invalid lesson file is refused naming its line', async () => {
   const s = await L.waitState((st) => st.notice.includes('bad-lesson.toml'), 'the refusal of bad-lesson.toml');
   expect(s.notice, s.notice).toContain(`line ${line}`);
   expect(s.notice).toContain('colour');
+});
+
+/** Drops a file named `name` with `text` on the page's canvas. */
+async function drop(name, text) {
+  await L.page.evaluate(
+    ([n, t]) => {
+      const dt = new DataTransfer();
+      dt.items.add(new File([t], n, { type: 'application/toml' }));
+      const canvas = document.getElementById('the_canvas_id');
+      canvas.dispatchEvent(new DragEvent('dragover', { dataTransfer: dt, bubbles: true, cancelable: true }));
+      canvas.dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true, cancelable: true }));
+    },
+    [name, text],
+  );
+}
+
+test('hostile lessons are refused with a clear message and the page runs on', async () => {
+  // The same hostile files as the native lesson test (tests/native/lesson_app.rs).
+  const step = '[[steps]]\nlink = "preset=paper1"\nfirst = "a"\nwhy = "b"\nplot = "plot_thrust"\n';
+  const head = 'title = "t"\naudience = "a"\n';
+  const kp = 'controller.kp=%5B%5B2.13e11,0,0%5D,%5B0,9.9e10,0%5D,%5B0,0,4.49e13%5D%5D';
+  const hostile = [
+    [head + step.repeat(10000), 'at most 50 steps'],
+    [`title = "t"\naudience = "${'x'.repeat(3 << 20)}"\n${step}`, 'larger than'],
+    [`${head}${step}colour = "red"\n`, 'line 8'],
+    [`${head}${step}pause_s = 31557600\n`, 'pause_s'],
+    [`${head}${step}checks = ["mean(no_such_signal) over [0, 10) below 1 m"]\n`, 'not a signal'],
+    [step.replace('preset=paper1', `preset=paper1&${kp}`).replace('[[steps]]\n', `${head}[[steps]]\nstart_s = 190\n`), 'diverged'],
+  ];
+  // The app's notices are logged (warnings for refusals); a lesson's own error is the session's
+  // notice, which dpLab.state() reports.
+  const logged = [];
+  const onConsole = (m) => logged.push(m.text());
+  L.page.on('console', onConsole);
+  try {
+    for (const [i, [text, needle]] of hostile.entries()) {
+      const name = `h${i}.toml`;
+      await drop(name, text);
+      const said = () => [L.lastState?.notice || '', ...logged].find((m) => m.includes(needle) && (m.includes(name) || m.includes('not started')));
+      await expect
+        .poll(async () => {
+          L.lastState = await L.state();
+          return !!said();
+        }, { message: `${name}: a message with "${needle}"`, timeout: STATE_MS })
+        .toBe(true);
+      expect((await layout()).lesson_step ?? null, `${name}: no lesson started`).toBeNull();
+    }
+  } finally {
+    L.page.off('console', onConsole);
+  }
+  // The page runs on: the run steps, and a good lesson opens the same way.
+  const t0 = (await L.state()).t;
+  await L.call('step', 20);
+  await L.waitState((st) => st.t > t0, 'the run steps after the hostile files');
+  await drop('good.toml', LESSON);
+  await waitLayout((l) => Array.isArray(l.lesson_step) && l.lesson_step[0] === 1, 'the good lesson opens at step 1');
 });
 
 test('no console error in the lesson’s page', async () => {
