@@ -1,7 +1,8 @@
 // Every text the page paints reads at ≥ 4.5:1 against what is behind it (WCAG 2.x, AA for
 // normal text; the 3:1 that AA allows large text is not used: every text is held to 4.5:1),
 // measured on screenshots at the classroom's five screen sizes: 1920×1080, 1280×800 in
-// presentation mode, the 1024×768 and 768×1024 tablets and the 390×844 phone (touch). At each,
+// presentation mode, the 1024×768 and 768×1024 tablets and the 390×844 phone (touch), and in the
+// dark theme (the system's preference, which the app follows) at 1280×800 and 390×844. At each,
 // four screens: the run paused after 60 s (plots, ticks and legends drawn), the Experiments menu
 // open, an experiment's guide open, and a lesson's first step (its strip, its question, the
 // controls it locks greyed) from a lesson link.
@@ -53,6 +54,9 @@ const SIZES = [
   { name: '1024x768-touch', w: 1024, h: 768, touch: true },
   { name: '768x1024-touch', w: 768, h: 1024, touch: true },
   { name: '390x844-touch', w: 390, h: 844, touch: true },
+  // The dark theme, which the app follows from the system's preference (egui's default).
+  { name: '1280x800-dark', w: 1280, h: 800, dark: true },
+  { name: '390x844-touch-dark', w: 390, h: 844, touch: true, dark: true },
 ];
 
 /** The WCAG 2.x relative luminance of an sRGB colour [r, g, b] (0–255). */
@@ -208,7 +212,11 @@ for (const size of SIZES) {
     let T;
     const worst = [];
     test.beforeAll(async ({ browser, served }) => {
-      const contextOptions = { viewport: { width: size.w, height: size.h }, ...(size.touch ? { hasTouch: true, isMobile: true } : {}) };
+      const contextOptions = {
+        viewport: { width: size.w, height: size.h },
+        colorScheme: size.dark ? 'dark' : 'light',
+        ...(size.touch ? { hasTouch: true, isMobile: true } : {}),
+      };
       T = await openLab(browser, size.hash ? `${served}#${size.hash}` : served, { contextOptions });
       // Paused at 60 s of paper1: every plot has its lines, ticks and legends.
       expect(await T.call('speed', 0)).toBe('');
@@ -272,7 +280,11 @@ for (const size of SIZES) {
     });
 
     test('a lesson open', async ({ browser, served }) => {
-      const contextOptions = { viewport: { width: size.w, height: size.h }, ...(size.touch ? { hasTouch: true, isMobile: true } : {}) };
+      const contextOptions = {
+        viewport: { width: size.w, height: size.h },
+        colorScheme: size.dark ? 'dark' : 'light',
+        ...(size.touch ? { hasTouch: true, isMobile: true } : {}),
+      };
       const L = await openLab(browser, `${served}#${lessonFragment(LESSON)}`, { contextOptions });
       try {
         await L.waitFor(() => JSON.parse(window.dpLab.layout()).lesson_step, null, 'the lesson strip at its first step');
