@@ -266,11 +266,18 @@ fn central_tabs_ui(ui: &mut Ui, response: &mut bool) {
 }
 
 /// The right-hand column of the wide layout: each view under its collapsible title, in a width
-/// the user may drag between 260 and [`layout::SIDE_MAX_W`] points and that its content wraps in
+/// ([`layout::side_width`] at first) the user may drag between 260 and [`layout::SIDE_MAX_W`]
+/// points and that its content wraps in
 /// (a resizable panel otherwise grows to its widest content, the Compare table, and keeps that
 /// width for good). Returns where it was drawn.
 fn side_ui(ui: &mut Ui, views: &mut [Box<dyn View>], lab: &mut Lab<'_>) -> egui::Rect {
-    let panel = layout::bounded(egui::Panel::right("side"), ui, 310.0, 260.0, layout::SIDE_MAX_W);
+    let panel = layout::bounded(
+        egui::Panel::right("side"),
+        ui,
+        layout::side_width(ui.ctx().content_rect().width()),
+        260.0,
+        layout::SIDE_MAX_W,
+    );
     let rect = panel
         .show(ui, |ui| {
             // Scrolled both ways and not shrunk across: its width is the panel's, whatever the

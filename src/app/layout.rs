@@ -69,6 +69,14 @@ pub fn resizable(panel: egui::Panel, ui: &Ui, default_size: f32, min_size: f32) 
 /// of the window with both side panels open.
 pub const SIDE_MAX_W: f32 = 380.0;
 
+/// The right-hand column's width before the user drags it, in a window `window_w` points wide: a
+/// fifth of the window between 310 points (the plots' share at 1280 px) and [`SIDE_MAX_W`], so
+/// that a 1920 screen shows the readouts' and thrusters' rows whole (at 310 points the yaw
+/// column of "thrust τ now" and the thrusters' percentages ran past the window's edge).
+pub fn side_width(window_w: f32) -> f32 {
+    (0.2 * window_w).clamp(310.0, SIDE_MAX_W)
+}
+
 /// [`resizable`], at most `max_size` points across, however wide its content.
 pub fn bounded(panel: egui::Panel, ui: &Ui, default_size: f32, min_size: f32, max_size: f32) -> egui::Panel {
     resizable(panel, ui, default_size, min_size).max_size(max_size)

@@ -341,3 +341,37 @@ fn every_toolbar_item_is_on_one_row_at_1280_and_1920() {
         }
     }
 }
+
+/// The texts drawn in the right-hand column (left edge beyond `from_x`) that contain `needle`,
+/// each with the right edge of its glyphs and of its clip.
+fn side_texts(h: &Harness<'_, DpLabApp>, from_x: f32, needle: &str) -> Vec<(String, f32, f32)> {
+    shapes(h)
+        .into_iter()
+        .filter_map(|(clip, s)| match s {
+            Shape::Text(t) if t.pos.x >= from_x && t.galley.job.text.contains(needle) => {
+                Some((t.galley.job.text.clone(), t.pos.x + t.galley.rect.max.x, clip.max.x))
+            }
+            _ => None,
+        })
+        .collect()
+}
+
+#[test]
+fn on_a_1920_screen_the_right_column_shows_its_readouts_and_thruster_rows_whole() {
+    let mut h = app([1920.0, 1080.0]);
+    steps(&mut h, 2);
+    // 80 s of paper1's astatic start: thrusts of meganewtons, the widest numbers the rows show.
+    h.state().session().borrow_mut().steps(1600);
+    steps(&mut h, 4);
+    let side = settle(&mut h).side.expect("the right column");
+    for needle in ["N / ψ", "kN·m", " %"] {
+        let found = side_texts(&h, side[0], needle);
+        assert!(!found.is_empty(), "{needle:?} is drawn in the right column {side:?}");
+        for (text, right, clip) in found {
+            assert!(
+                right <= clip + 0.5,
+                "{text:?} ends at {right:.0}, beyond what the column shows ({clip:.0})"
+            );
+        }
+    }
+}
