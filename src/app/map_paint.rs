@@ -292,8 +292,9 @@ pub fn scale(painter: &Painter, tf: &Transform, visuals: &Visuals, side: f32) {
         font.clone(),
         visuals.text_color(),
     );
+    // Above the row of the east grid labels along the bottom edge ("y 50" sat under it).
     painter.text(
-        tf.rect.right_bottom() + vec2(-8.0, -8.0),
+        tf.rect.right_bottom() + vec2(-8.0, -20.0),
         Align2::RIGHT_BOTTOM,
         format!("arrows: {:.0} MN = {:.0} px", THRUST_REF_N / 1e6, f64::from(side) * 0.3),
         font,

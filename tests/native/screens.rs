@@ -375,3 +375,24 @@ fn on_a_1920_screen_the_right_column_shows_its_readouts_and_thruster_rows_whole(
         }
     }
 }
+
+#[test]
+fn the_map_s_arrow_scale_does_not_cover_its_grid_labels() {
+    let mut h = app([1920.0, 1080.0]);
+    steps(&mut h, 4);
+    let rect_of = |t: &TextShape| t.galley.rect.translate(t.pos.to_vec2());
+    let texts: Vec<(String, egui::Rect)> = shapes(&h)
+        .into_iter()
+        .filter_map(|(_, s)| match s {
+            Shape::Text(t) => Some((t.galley.job.text.clone(), rect_of(&t))),
+            _ => None,
+        })
+        .collect();
+    let (_, arrows) =
+        texts.iter().find(|(t, _)| t.starts_with("arrows:")).expect("the arrows' scale is drawn");
+    let grid: Vec<_> = texts.iter().filter(|(t, _)| t.starts_with("y ") || t.starts_with("x ")).collect();
+    assert!(grid.len() >= 6, "the map's grid labels are drawn: {grid:?}");
+    for (label, r) in grid {
+        assert!(!r.intersects(*arrows), "{label:?} at {r:?} is under the arrows' scale at {arrows:?}");
+    }
+}
