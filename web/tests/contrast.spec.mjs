@@ -28,25 +28,10 @@
 // The coordinates are checked before any ratio: the Run button's label lies inside the Run
 // button that dpLab.layout() reports, and in ≥ 90 % of the rows the screenshot has a pixel at
 // least half-way from the background to the row's colour (a glyph drawn there).
-import fs from 'node:fs';
 import { PNG } from 'pngjs';
-import { test, expect, openLab, writeOut, measure, cut, STATE_MS } from './lab.mjs';
+import { test, expect, openLab, writeOut, measure, cut, STATE_MS, LESSON_LOCKS as LESSON, lessonFragment } from './lab.mjs';
 
 const AA = 4.5;
-
-// The lesson the lesson checks run (web/tests/lessons.spec.mjs): two steps, controls locked.
-const LESSON = fs.readFileSync(new URL('../../tests/fixtures/lesson-locks.toml', import.meta.url), 'utf8');
-
-/** A lesson link's fragment with literal tokens only (src/lesson/pack.rs), base64url. */
-function lessonFragment(text) {
-  const bytes = Buffer.from(text, 'utf8');
-  const out = [];
-  for (let i = 0; i < bytes.length; i += 128) {
-    const run = bytes.subarray(i, i + 128);
-    out.push(run.length - 1, ...run);
-  }
-  return `lesson=${Buffer.from(out).toString('base64url')}`;
-}
 
 const SIZES = [
   { name: '1920x1080', w: 1920, h: 1080 },

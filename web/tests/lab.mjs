@@ -28,6 +28,22 @@ export const HISTORY_SAMPLES = 65536;
 
 export const SOAK_S = Number(process.env.E2E_SOAK_S ?? 180);
 
+/** The lesson the lesson checks run (tests/fixtures/lesson-locks.toml, shared with the native
+ * lesson tests): two steps, controls locked. */
+export const LESSON_LOCKS = fs.readFileSync(new URL('../../tests/fixtures/lesson-locks.toml', import.meta.url), 'utf8');
+
+/** A lesson link's fragment with literal tokens only (src/lesson/pack.rs reads them as they are:
+ * a byte L < 128, then L + 1 bytes), base64url. */
+export function lessonFragment(text) {
+  const bytes = Buffer.from(text, 'utf8');
+  const out = [];
+  for (let i = 0; i < bytes.length; i += 128) {
+    const run = bytes.subarray(i, i + 128);
+    out.push(run.length - 1, ...run);
+  }
+  return `lesson=${Buffer.from(out).toString('base64url')}`;
+}
+
 export function cut(s, n = 160) {
   s = String(s);
   return s.length > n ? `${s.slice(0, n)}… (${s.length} chars)` : s;

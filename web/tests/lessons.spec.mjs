@@ -1,24 +1,10 @@
 // A lesson in the page (docs/LESSONS.md, "In the app"): a link `#lesson=…` opens it with its
 // controls locked, the run pauses at the step's pause, a number answer is graded wrong then
 // right, the answers download as CSV, Next sets up step 2, and a dropped invalid lesson file is
-// refused naming its line, hostile lessons are refused with a clear message. Every wait is for a state: dpLab.state() or dpLab.layout().
+// refused naming its line, and hostile lessons are refused with a clear message. Every wait is for
+// a state: dpLab.state() or dpLab.layout().
 import fs from 'node:fs';
-import { test, expect, openLab, cut, STATE_MS } from './lab.mjs';
-
-// The lesson the native lesson tests run too (tests/native/lesson_app.rs).
-const LESSON = fs.readFileSync(new URL('../../tests/fixtures/lesson-locks.toml', import.meta.url), 'utf8');
-
-/** The lesson link's fragment with literal tokens only (src/lesson/pack.rs reads them as they
- * are: a byte L < 128, then L + 1 bytes), base64url. */
-function lessonFragment(text) {
-  const bytes = Buffer.from(text, 'utf8');
-  const out = [];
-  for (let i = 0; i < bytes.length; i += 128) {
-    const run = bytes.subarray(i, i + 128);
-    out.push(run.length - 1, ...run);
-  }
-  return `lesson=${Buffer.from(out).toString('base64url')}`;
-}
+import { test, expect, openLab, cut, STATE_MS, LESSON_LOCKS as LESSON, lessonFragment } from './lab.mjs';
 
 test.describe.configure({ mode: 'serial' });
 
@@ -119,21 +105,6 @@ test('leaving the lesson gives the address bar back to the run’s link', async 
   await L.waitFor(() => location.hash.includes('preset='), null, 'the run’s link in the address bar');
 });
 
-test('a dropped invalid lesson file is refused naming its line', async () => {
-  const bad = LESSON.replace('plot = "plot_position"', 'colour = "red"\nplot = "plot_position"');
-  const line = bad.split('\n').findIndex((l) => l.startsWith('colour')) + 1;
-  await L.page.evaluate((text) => {
-    const dt = new DataTransfer();
-    dt.items.add(new File([text], 'bad-lesson.toml', { type: 'application/toml' }));
-    const canvas = document.getElementById('the_canvas_id');
-    canvas.dispatchEvent(new DragEvent('dragover', { dataTransfer: dt, bubbles: true, cancelable: true }));
-    canvas.dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true, cancelable: true }));
-  }, bad);
-  const s = await L.waitState((st) => st.notice.includes('bad-lesson.toml'), 'the refusal of bad-lesson.toml');
-  expect(s.notice, s.notice).toContain(`line ${line}`);
-  expect(s.notice).toContain('colour');
-});
-
 /** Drops a file named `name` with `text` on the page's canvas. */
 async function drop(name, text) {
   await L.page.evaluate(
@@ -147,6 +118,15 @@ async function drop(name, text) {
     [name, text],
   );
 }
+
+test('a dropped invalid lesson file is refused naming its line', async () => {
+  const bad = LESSON.replace('plot = "plot_position"', 'colour = "red"\nplot = "plot_position"');
+  const line = bad.split('\n').findIndex((l) => l.startsWith('colour')) + 1;
+  await drop('bad-lesson.toml', bad);
+  const s = await L.waitState((st) => st.notice.includes('bad-lesson.toml'), 'the refusal of bad-lesson.toml');
+  expect(s.notice, s.notice).toContain(`line ${line}`);
+  expect(s.notice).toContain('colour');
+});
 
 test('hostile lessons are refused with a clear message and the page runs on', async () => {
   // The same hostile files as the native lesson test (tests/native/lesson_app.rs).
