@@ -4,6 +4,10 @@
 //! target); fixed time step; a step never allocates and never panics on user input; every
 //! configuration change goes through validation.
 //!
+//! "Spec §N" in this crate's comments is section N of `docs/DP-MODEL.md`, the consistent equation
+//! set the core implements; "(N)" alone is the paper's equation N (Vedyakova 2020), which the spec
+//! corrects where the paper has typos or sign slips.
+//!
 //! | concept (paper) | module |
 //! |---|---|
 //! | R(ψ) (2) | [`frames`] |
