@@ -24,12 +24,12 @@ const PROCESS_WORDS: [&str; 5] = ["session", "stop", "issue", "task", "helper"];
 /// Directories that hold build outputs or other tools' state, skipped when walking the tree.
 const SKIPPED_DIRS: [&str; 5] = ["target", "node_modules", "dist", ".git", "web/out"];
 
-fn root() -> PathBuf {
+pub(crate) fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
 /// The project's files, relative to the root: tracked by git, or found by walking the tree.
-fn project_files() -> Vec<String> {
+pub(crate) fn project_files() -> Vec<String> {
     let git = Command::new("git").arg("-C").arg(root()).args(["ls-files", "-z"]).output();
     if let Ok(out) = git
         && out.status.success()

@@ -7,6 +7,7 @@
 
 mod common;
 
+mod architecture;
 mod capability;
 #[cfg(feature = "gui")]
 mod capability_view;
