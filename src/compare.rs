@@ -11,6 +11,7 @@
 
 use nalgebra::Vector3;
 
+use crate::catch_up::{CatchUp, CatchUpSlot, Polled};
 use crate::sim::events::EventKind;
 use crate::sim::thrusters::window::ThrusterWindow;
 use crate::sim::{ConfigError, Edit, ScenarioConfig, Simulation};
@@ -26,27 +27,59 @@ pub struct Compare {
     difference: Edit,
     /// The session's configuration the compared run was last brought in line with.
     synced: ScenarioConfig,
+    /// The run from t = 0 to the session's time at the start, in the page's workers: until its
+    /// snapshot arrives `sim` is the run at t = 0 and does not step.
+    catching_up: CatchUpSlot,
 }
 
 impl Compare {
-    /// A compared run of `main`'s scenario with `difference`, run up to `main`'s time (at most
+    /// A compared run of `main`'s scenario with `difference`, run up to `main`'s time: in the
+    /// page's workers when it has them and the run is long ([`CatchUp`]: [`Compare::catching_up`]
+    /// says how far; [`Compare::follow`] takes it over), else at once (at most
     /// [`MAX_CATCH_UP_STEPS`]). Refused if the difference does not validate.
     pub fn start(main: &Simulation, difference: Edit) -> Result<Self, ConfigError> {
         let config = with_difference(main.config(), &difference);
         config.validate()?;
-        let mut sim = Simulation::with_history(config, main.history().capacity())?;
+        let capacity = main.history().capacity();
+        let mut sim = Simulation::with_history(config, capacity)?;
         let ahead = ((main.time() / main.config().dt).round() as usize).min(MAX_CATCH_UP_STEPS);
-        for _ in 0..ahead {
-            if sim.step().is_err() {
-                break;
+        let catching_up = CatchUp::start(sim.config(), capacity, ahead as u64);
+        if catching_up.is_none() {
+            for _ in 0..ahead {
+                if sim.step().is_err() {
+                    break;
+                }
             }
         }
-        Ok(Self { sim, difference, synced: main.config().clone() })
+        Ok(Self { sim, difference, synced: main.config().clone(), catching_up: CatchUpSlot(catching_up) })
+    }
+
+    /// The run from t = 0 being stepped in the page's workers, until its snapshot has arrived.
+    pub fn catching_up(&self) -> Option<&CatchUp> {
+        self.catching_up.0.as_ref()
+    }
+
+    /// Takes over the workers' run when it has arrived (restored from its snapshot); `true` while
+    /// it has not. If they failed, the run is stepped in the frames from t = 0 instead.
+    fn poll_catch_up(&mut self) -> bool {
+        let Some(job) = self.catching_up.0.as_mut() else { return false };
+        match job.poll() {
+            Polled::Running => return true,
+            Polled::Ready(sim) => self.sim = *sim,
+            Polled::Failed(why) => log::warn!("the compared run is caught up in the frames: {why}"),
+        }
+        self.catching_up.0 = None;
+        false
     }
 
     /// Brings the compared run to `main`'s time, after taking over any change of `main`'s
     /// settings (the difference kept). A change the compared run refuses leaves it as it was.
+    /// While it is being caught up in the workers nothing else happens: the time the session ran
+    /// on meanwhile, and a change of its settings, are taken over when the snapshot arrives.
     pub fn follow(&mut self, main: &Simulation) {
+        if self.poll_catch_up() {
+            return;
+        }
         if main.config() != &self.synced {
             let config = with_difference(main.config(), &self.difference);
             if let Err(e) = self.sim.apply(config) {

@@ -37,6 +37,17 @@ pub struct RoseState {
     pub workers: usize,
 }
 
+/// A catch-up job's state as polled: a run being brought from t = 0 to a step.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CatchUpState {
+    /// Where the job stands.
+    pub state: JobState,
+    /// The steps taken so far.
+    pub steps: u64,
+    /// Why it failed ("" otherwise).
+    pub error: String,
+}
+
 /// A job of the pool; dropping it cancels it.
 #[derive(Debug)]
 pub struct PoolJob {
@@ -54,6 +65,16 @@ impl PoolJob {
     /// The state of a rose job (`None` if the pool no longer knows it).
     pub fn rose(&self) -> Option<RoseState> {
         imp::rose(self.id)
+    }
+
+    /// The state of a catch-up job (`None` if the pool no longer knows it).
+    pub fn catch_up(&self) -> Option<CatchUpState> {
+        imp::catch_up(self.id)
+    }
+
+    /// A finished catch-up's snapshot ([`crate::sim::Simulation::snapshot`]), handed over once.
+    pub fn take_snapshot(&self) -> Option<Vec<u8>> {
+        imp::take_snapshot(self.id)
     }
 }
 
@@ -73,9 +94,16 @@ pub fn start_rose(toml: &str, theta_deg: &[f64]) -> Option<PoolJob> {
     imp::start_rose(toml, theta_deg).map(|id| PoolJob { id })
 }
 
+/// Starts a catch-up: the scenario `toml` run from t = 0 for `steps` steps (fewer if it
+/// diverges) with a history of `capacity` samples, on a worker, which then sends the run's
+/// snapshot back; `None` without a pool.
+pub fn start_catch_up(toml: &str, capacity: usize, steps: u64) -> Option<PoolJob> {
+    imp::start_catch_up(toml, capacity, steps).map(|id| PoolJob { id })
+}
+
 #[cfg(not(target_arch = "wasm32"))]
 mod imp {
-    use super::RoseState;
+    use super::{CatchUpState, RoseState};
 
     pub fn available() -> bool {
         false
@@ -90,6 +118,15 @@ mod imp {
         None
     }
     pub fn cancel(_id: f64) {}
+    pub fn start_catch_up(_toml: &str, _capacity: usize, _steps: u64) -> Option<f64> {
+        None
+    }
+    pub fn catch_up(_id: f64) -> Option<CatchUpState> {
+        None
+    }
+    pub fn take_snapshot(_id: f64) -> Option<Vec<u8>> {
+        None
+    }
 }
 
 #[cfg(target_arch = "wasm32")]
@@ -97,7 +134,7 @@ mod imp {
     use js_sys::{Array, Function, Reflect};
     use wasm_bindgen::{JsCast as _, JsValue};
 
-    use super::{JobState, RoseState};
+    use super::{CatchUpState, JobState, RoseState};
 
     /// `window.dpLabCompute`, if the page defines it.
     fn api() -> Option<JsValue> {
@@ -136,12 +173,7 @@ mod imp {
 
     pub fn rose(id: f64) -> Option<RoseState> {
         let r = call("rose", &[JsValue::from_f64(id)])?;
-        let state = match field(&r, "state").as_string()?.as_str() {
-            "running" => JobState::Running,
-            "done" => JobState::Done,
-            "cancelled" => JobState::Cancelled,
-            _ => JobState::Failed,
-        };
+        let state = job_state(&r)?;
         let numbers = |name: &str| -> Vec<Option<f64>> {
             field(&r, name)
                 .dyn_into::<Array>()
@@ -160,5 +192,34 @@ mod imp {
 
     pub fn cancel(id: f64) {
         call("cancel", &[JsValue::from_f64(id)]);
+    }
+
+    fn job_state(r: &JsValue) -> Option<JobState> {
+        Some(match field(r, "state").as_string()?.as_str() {
+            "running" => JobState::Running,
+            "done" => JobState::Done,
+            "cancelled" => JobState::Cancelled,
+            _ => JobState::Failed,
+        })
+    }
+
+    pub fn start_catch_up(toml: &str, capacity: usize, steps: u64) -> Option<f64> {
+        let args =
+            [JsValue::from_str(toml), JsValue::from_f64(capacity as f64), JsValue::from_f64(steps as f64)];
+        call("startCatchUp", &args)?.as_f64()
+    }
+
+    pub fn catch_up(id: f64) -> Option<CatchUpState> {
+        let r = call("catchUp", &[JsValue::from_f64(id)])?;
+        Some(CatchUpState {
+            state: job_state(&r)?,
+            steps: field(&r, "steps").as_f64().unwrap_or(0.0).max(0.0) as u64,
+            error: field(&r, "error").as_string().unwrap_or_default(),
+        })
+    }
+
+    pub fn take_snapshot(id: f64) -> Option<Vec<u8>> {
+        let bytes: js_sys::Uint8Array = call("takeSnapshot", &[JsValue::from_f64(id)])?.dyn_into().ok()?;
+        Some(bytes.to_vec())
     }
 }

@@ -33,6 +33,7 @@
 
 #[cfg(feature = "gui")]
 pub mod app;
+pub mod catch_up;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod cli;
 pub mod compare;

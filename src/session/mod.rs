@@ -13,7 +13,7 @@ use std::collections::BTreeSet;
 use std::rc::Rc;
 
 pub use lesson_run::{ANSWERS_CSV_HEADER, AnswerRecord, Grade, LessonRun};
-pub use report::{CompareReport, StateReport};
+pub use report::{CatchUpReport, CompareReport, StateReport};
 pub use rose::{DynamicRose, FRAME_DIRECTIONS, WORKER_DIRECTIONS};
 
 use crate::compare::Compare;
@@ -181,6 +181,12 @@ impl Session {
     /// `max_steps`. Returns the steps taken. A divergence pauses the session (the error stays in
     /// [`Simulation::error`]).
     pub fn advance(&mut self, wall_dt_s: f64, max_steps: usize) -> usize {
+        // A compared run arriving from the workers is taken over also while paused.
+        if let Some(c) = self.compare.as_mut()
+            && c.catching_up().is_some()
+        {
+            c.follow(&self.sim);
+        }
         if !(self.running() && wall_dt_s.is_finite() && wall_dt_s > 0.0) {
             return 0;
         }

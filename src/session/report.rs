@@ -76,6 +76,34 @@ pub struct CompareReport {
     pub tau: [f64; 3],
     /// Its wave-band thrust over the last wave periods \[N, N, N·m\].
     pub wave_band_std: Option<[f64; 3]>,
+    /// While it is being run from t = 0 to the session's time in the page's workers (its `t` is
+    /// 0 meanwhile): how far; `null` once it runs beside the session.
+    pub catching_up: Option<CatchUpReport>,
+}
+
+/// A run being brought from t = 0 to a time in the page's workers ([`crate::catch_up`]).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CatchUpReport {
+    /// The fraction done, in [0, 1].
+    pub fraction: f64,
+    /// The steps taken so far.
+    pub steps: u64,
+    /// The steps it was asked for (to the time it started at).
+    pub target_steps: u64,
+    /// That time \[s\].
+    pub target_t: f64,
+}
+
+impl CatchUpReport {
+    /// The report of `c`, whose steps are `dt_s` long.
+    pub fn of(c: &crate::catch_up::CatchUp, dt_s: f64) -> Self {
+        Self {
+            fraction: c.fraction(),
+            steps: c.steps(),
+            target_steps: c.target_steps(),
+            target_t: c.target_steps() as f64 * dt_s,
+        }
+    }
 }
 
 impl Session {
@@ -121,6 +149,7 @@ impl Session {
                 omega_hat: c.sim().omega_hat(),
                 tau: c.sim().last_sample().map_or([0.0; 3], |s| s.tau.into()),
                 wave_band_std: c.sim().wave_band(FIT_PERIODS).map(Into::into),
+                catching_up: c.catching_up().map(|j| CatchUpReport::of(j, c.sim().config().dt)),
             }),
         }
     }

@@ -14,6 +14,13 @@
 //   dpLabCompute.rose(id)               {state: running|done|cancelled|failed, done, total,
 //                                       values: [N or null by direction], runs, error, ms}
 //   dpLabCompute.cancel(id)             stops its queued and running tasks
+//   dpLabCompute.startCatchUp(toml, capacity, steps)
+//                                       a job: the scenario run from t = 0 for `steps` steps (a
+//                                       history of `capacity` samples) on a worker, which sends the
+//                                       run's snapshot back; returns its id
+//   dpLabCompute.catchUp(id)            {state, steps (taken), target, error, ms, bytes (of the
+//                                       snapshot, once done)}
+//   dpLabCompute.takeSnapshot(id)       the done job's snapshot (a Uint8Array), handed over once
 //   dpLabCompute.benchSteps(toml, n)    a Promise of {steps, ms}: n steps of the core on a worker
 //   dpLabCompute.stats()                {workers, ready, busy, failed, jobs: [{id, state, done,
 //                                       total, running, queued}]}
@@ -121,6 +128,7 @@
     const job = task.job;
     if (m.kind === 'progress') {
       if (job.runs) job.runs[task.index] = m.runs;
+      if (job.kind === 'catchup') job.steps = m.steps;
       return;
     }
     tasks.delete(m.task);
@@ -130,6 +138,10 @@
         if (job.values) {
           job.values[task.index] = m.value;
           job.runs[task.index] = m.runs;
+        } else if (job.kind === 'catchup') {
+          job.steps = m.value;
+          job.snapshot = m.snapshot;
+          job.bytes = m.snapshot ? m.snapshot.byteLength : 0;
         } else {
           job.resolve({ steps: m.value, ms: m.ms });
         }
@@ -149,6 +161,7 @@
     if (!job || job.state !== 'running') return;
     job.state = 'cancelled';
     job.queue = [];
+    job.snapshot = null;
     for (const [taskId, task] of tasks) {
       if (task.job === job) task.slot.worker.postMessage({ kind: 'cancel', task: taskId });
     }
@@ -184,6 +197,42 @@
     };
   }
 
+  function startCatchUp(toml, capacity, steps) {
+    const job = newJob('catchup', 1);
+    job.steps = 0;
+    job.target = Number(steps);
+    job.bytes = 0;
+    job.snapshot = null;
+    job.queue = [{ index: 0, message: { kind: 'catchup', toml: String(toml), capacity: Number(capacity), steps: job.target } }];
+    if (job.state === 'running') {
+      start();
+      dispatch();
+    }
+    return job.id;
+  }
+
+  function catchUp(id) {
+    const job = jobs.get(id);
+    if (!job || job.kind !== 'catchup') return null;
+    return {
+      state: job.state,
+      steps: job.steps,
+      target: job.target,
+      error: job.error,
+      ms: job.state === 'done' ? job.ms : performance.now() - job.t0,
+      bytes: job.bytes,
+      workers: slots.length,
+    };
+  }
+
+  function takeSnapshot(id) {
+    const job = jobs.get(id);
+    if (!job || job.kind !== 'catchup' || !job.snapshot) return null;
+    const out = job.snapshot;
+    job.snapshot = null;
+    return out;
+  }
+
   function benchSteps(toml, steps) {
     const job = newJob('steps', 1);
     if (job.state !== 'running') return Promise.reject(new Error(job.error));
@@ -217,5 +266,5 @@
 
   const available = () => !failed && typeof Worker === 'function' && location.protocol !== 'file:';
 
-  window.dpLabCompute = { available, startRose, rose, cancel, benchSteps, stats };
+  window.dpLabCompute = { available, startRose, rose, startCatchUp, catchUp, takeSnapshot, cancel, benchSteps, stats };
 })();

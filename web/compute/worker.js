@@ -5,11 +5,13 @@
 //
 // Messages in:  {kind: 'rose', task, toml, theta}   a direction of the dynamic capability rose
 //               {kind: 'steps', task, toml, steps}  the core's speed: `steps` steps, timed here
+//               {kind: 'catchup', task, toml, capacity, steps}  a run from t = 0 for `steps`
+//                                   steps, sent back as its snapshot (transferred, not copied)
 //               {kind: 'cancel', task}
 // Messages out: {kind: 'ready'} | {kind: 'failed', error}  once, when the module is (not) loaded
-//               {kind: 'progress', task, runs}  {kind: 'done', task, value, runs, ms}
+//               {kind: 'progress', task, runs, steps}  {kind: 'done', task, value, runs, ms, snapshot}
 //               {kind: 'cancelled', task}       {kind: 'error', task, error}
-import init, { DirectionJob, run_steps } from './dp_lab_compute.js';
+import init, { CatchUpJob, DirectionJob, run_steps } from './dp_lab_compute.js';
 
 // About 20–40 ms of the core: short enough for a prompt cancel, long enough that the yields cost
 // nothing measurable.
@@ -49,6 +51,25 @@ async function runRose(m) {
   }
 }
 
+async function runCatchUp(m) {
+  const t0 = performance.now();
+  const job = new CatchUpJob(m.toml, m.capacity, m.steps);
+  try {
+    let steps = 0;
+    while (!job.done()) {
+      steps = job.advance(SLICE_STEPS);
+      postMessage({ kind: 'progress', task: m.task, runs: 0, steps });
+      await yieldNow();
+      if (cancelled.has(m.task)) return { kind: 'cancelled', task: m.task };
+    }
+    steps = job.advance(0);
+    const snapshot = job.snapshot();
+    return { kind: 'done', task: m.task, value: steps, runs: 0, ms: performance.now() - t0, snapshot };
+  } finally {
+    job.free();
+  }
+}
+
 function runSteps(m) {
   const t0 = performance.now();
   const steps = run_steps(m.toml, m.steps);
@@ -63,12 +84,14 @@ async function pump() {
     let answer;
     try {
       if (cancelled.has(m.task)) answer = { kind: 'cancelled', task: m.task };
-      else answer = m.kind === 'rose' ? await runRose(m) : runSteps(m);
+      else if (m.kind === 'rose') answer = await runRose(m);
+      else if (m.kind === 'catchup') answer = await runCatchUp(m);
+      else answer = runSteps(m);
     } catch (e) {
       answer = { kind: 'error', task: m.task, error: String(e && e.message ? e.message : e) };
     }
     cancelled.delete(m.task);
-    postMessage(answer);
+    postMessage(answer, answer.snapshot ? [answer.snapshot.buffer] : []);
   }
   busy = false;
 }

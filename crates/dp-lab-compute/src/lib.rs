@@ -9,6 +9,9 @@
 //! const s = new DirectionJob(tomlText, 90);  // throws the scenario's error
 //! while (!s.done()) s.advance(20000);        // steps taken; s.runs() the trials finished
 //! s.result_n();                              // the largest load held [N]
+//! const c = new CatchUpJob(tomlText, 65536, 6000); // paper1 to t = 300 s
+//! while (!c.done()) c.advance(20000);
+//! c.snapshot();                               // Uint8Array, for Simulation::restore in the page
 //! ```
 
 use dp_lab_core::ScenarioConfig;
@@ -57,6 +60,49 @@ impl DirectionJob {
     /// The largest load held \[N\], once done.
     pub fn result_n(&self) -> Option<f64> {
         self.search.result_n()
+    }
+}
+
+/// A run brought from t = 0 to a step (Compare's compared run, a share link's `t=`), stepped in
+/// slices, then handed over as its snapshot ([`Simulation::snapshot`]), which the page restores
+/// ([`Simulation::restore`]) and steps on bit for bit.
+#[wasm_bindgen]
+pub struct CatchUpJob {
+    sim: Simulation,
+    target: u64,
+}
+
+#[wasm_bindgen]
+impl CatchUpJob {
+    /// The scenario `toml` at t = 0 with a history of `capacity` samples, to be stepped `steps`
+    /// steps (whole numbers; fractions and negatives count as 0).
+    #[wasm_bindgen(constructor)]
+    pub fn new(toml: &str, capacity: f64, steps: f64) -> Result<CatchUpJob, JsError> {
+        let capacity = capacity.max(1.0) as usize;
+        let sim =
+            Simulation::with_history(scenario(toml)?, capacity).map_err(|e| JsError::new(&e.to_string()))?;
+        Ok(CatchUpJob { sim, target: steps.max(0.0) as u64 })
+    }
+
+    /// Takes up to `budget` steps towards the target (none after a divergence, which ends the
+    /// run as the page's frames end it); returns the steps taken so far.
+    pub fn advance(&mut self, budget: f64) -> f64 {
+        for _ in 0..budget.max(0.0) as u64 {
+            if self.done() || self.sim.step().is_err() {
+                break;
+            }
+        }
+        self.sim.step_index() as f64
+    }
+
+    /// At the target, or diverged before it.
+    pub fn done(&self) -> bool {
+        self.sim.step_index() >= self.target || self.sim.error().is_some()
+    }
+
+    /// The run's snapshot now.
+    pub fn snapshot(&self) -> Vec<u8> {
+        self.sim.snapshot()
     }
 }
 

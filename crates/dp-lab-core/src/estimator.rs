@@ -111,11 +111,11 @@ pub enum Sight {
 /// A Tustin-discretised second-order band-pass, in transposed direct form II.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct BandPass {
-    b0: f64,
-    a1: f64,
-    a2: f64,
-    s1: [f64; 3],
-    s2: [f64; 3],
+    pub(crate) b0: f64,
+    pub(crate) a1: f64,
+    pub(crate) a2: f64,
+    pub(crate) s1: [f64; 3],
+    pub(crate) s2: [f64; 3],
 }
 
 impl BandPass {
@@ -153,11 +153,11 @@ impl BandPass {
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Washout {
     /// (k − ω_w)/(k + ω_w), k = 2/dt: the pole.
-    pole: f64,
+    pub(crate) pole: f64,
     /// k/(k + ω_w): the gain of the difference x_k − x_{k−1}.
-    gain: f64,
-    x1: [f64; 3],
-    y1: [f64; 3],
+    pub(crate) gain: f64,
+    pub(crate) x1: [f64; 3],
+    pub(crate) y1: [f64; 3],
 }
 
 impl Washout {
@@ -211,17 +211,17 @@ impl Derived {
 pub struct FrequencyEstimator {
     settings: EstimatorSettings,
     /// Ring buffer of the last 2N + 1 regression inputs Y (per channel).
-    buffer: Vec<[f64; 3]>,
+    pub(crate) buffer: Vec<[f64; 3]>,
     /// Number of samples pushed since the last reset.
-    count: usize,
+    pub(crate) count: usize,
     /// `count % buffer.len()`, the slot of the next sample, kept without a division.
-    head: usize,
+    pub(crate) head: usize,
     /// What the update reads of the settings, computed when they are set.
     derived: Derived,
-    c_hat: f64,
-    power: [f64; 3],
-    filter: BandPass,
-    washout: Washout,
+    pub(crate) c_hat: f64,
+    pub(crate) power: [f64; 3],
+    pub(crate) filter: BandPass,
+    pub(crate) washout: Washout,
 }
 
 impl FrequencyEstimator {

@@ -48,8 +48,8 @@ pub const EVENT_CAPACITY: usize = 256;
 /// The loop's events and the user's edits, each a bounded ring in time order.
 #[derive(Debug, Clone, PartialEq)]
 pub struct EventLog {
-    loop_events: VecDeque<Event>,
-    edits: VecDeque<Event>,
+    pub(crate) loop_events: VecDeque<Event>,
+    pub(crate) edits: VecDeque<Event>,
 }
 
 impl Default for EventLog {

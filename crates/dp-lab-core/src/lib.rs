@@ -28,6 +28,7 @@
 //! | measured spectra: Welch PSD of η_w and τ | [`psd`] |
 //! | wave-to-thrust frequency response G(jω) (spec §6, §8) | [`frequency_response`] |
 //! | bounded history | [`history`] |
+//! | a run as bytes and back (a snapshot restored elsewhere) | [`snapshot`] |
 //! | wave-frequency thrust amplitude | [`fit`] |
 //! | thrusters: layout and allocation, limits; wear and power over a window | [`thrusters`] |
 
@@ -59,6 +60,7 @@ pub mod scenario;
 pub mod schedule;
 pub mod signals;
 pub mod simulation;
+pub mod snapshot;
 pub mod thrusters;
 pub mod tuning;
 pub mod vessel;

@@ -6,7 +6,7 @@
 /// SplitMix64: a tiny, seedable generator whose sequence is the same on every target.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SplitMix64 {
-    state: u64,
+    pub(crate) state: u64,
 }
 
 impl SplitMix64 {

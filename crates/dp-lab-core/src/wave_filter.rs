@@ -124,10 +124,10 @@ pub struct Handover<'a> {
 /// per value and step, in every mode.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LowFrequency {
-    gain: f64,
+    pub(crate) gain: f64,
     /// τ, τ_f, ỹ, ν̂ after the first lag, then after the second.
-    first: [Vector3<f64>; 4],
-    second: [Vector3<f64>; 4],
+    pub(crate) first: [Vector3<f64>; 4],
+    pub(crate) second: [Vector3<f64>; 4],
 }
 
 impl LowFrequency {

@@ -39,12 +39,12 @@ pub struct Waves {
     schedule: Schedule<f64>,
     /// Keep the phase continuous when ω changes (otherwise `A sin(ω_new t)`).
     pub phase_continuous: bool,
-    active: Option<WaveSegment>,
+    pub(crate) active: Option<WaveSegment>,
     /// `Some` for a JONSWAP sea.
     irregular: Option<JonswapParams>,
     /// The realisation for the active peak, valid when `built` says so.
-    sea: IrregularSea,
-    built: Option<(f64, JonswapParams)>,
+    pub(crate) sea: IrregularSea,
+    pub(crate) built: Option<(f64, JonswapParams)>,
 }
 
 impl Waves {
@@ -143,10 +143,10 @@ pub fn wave_motion(
 /// Measurement noise δ: i.i.d. uniform in `[−n A_i, n A_i]`, a new sample every `hold_steps` steps.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Noise {
-    rng: SplitMix64,
+    pub(crate) rng: SplitMix64,
     /// Steps a sample is held (noise_hold / dt).
     pub hold_steps: u64,
-    unit: Vector3<f64>,
+    pub(crate) unit: Vector3<f64>,
 }
 
 impl Noise {

@@ -28,6 +28,9 @@ use crate::waves::{Noise, Waves};
 
 mod failures;
 mod queries;
+mod snapshot;
+#[cfg(test)]
+mod snapshot_tests;
 mod step;
 
 /// Counters of a run.
