@@ -5,6 +5,7 @@
 //! [`Session::state`] is the report shared by the GUI's readouts and `window.dpLab.state()`.
 
 mod lesson_run;
+mod replay;
 mod report;
 mod rose;
 
@@ -73,6 +74,8 @@ pub struct Session {
     /// Where a lesson's step pauses its run ([`LessonRun`]): (the run, the time \[s\]); running
     /// stops there once, and only in that run.
     pause_at: Option<(u64, f64)>,
+    /// A link's replay to its `t=` in the page's workers, and what the link does after it.
+    replay: replay::Replay,
 }
 
 impl Session {
@@ -93,6 +96,7 @@ impl Session {
             compute_notice: None,
             compute_notice_said: false,
             pause_at: None,
+            replay: replay::Replay::default(),
         })
     }
 
@@ -181,7 +185,10 @@ impl Session {
     /// `max_steps`. Returns the steps taken. A divergence pauses the session (the error stays in
     /// [`Simulation::error`]).
     pub fn advance(&mut self, wall_dt_s: f64, max_steps: usize) -> usize {
-        // A compared run arriving from the workers is taken over also while paused.
+        // A run arriving from the workers is taken over also while paused.
+        if self.poll_replay() {
+            return 0;
+        }
         if let Some(c) = self.compare.as_mut()
             && c.catching_up().is_some()
         {
@@ -215,6 +222,9 @@ impl Session {
 
     /// Takes `n` steps now (also when paused); stops early at a divergence.
     pub fn steps(&mut self, n: usize) -> usize {
+        if self.replaying().is_some() {
+            return 0;
+        }
         let mut taken = n;
         for i in 0..n {
             if self.sim.step().is_err() {
@@ -275,6 +285,7 @@ impl Session {
     pub fn load_preset(&mut self, name: &str) -> Result<(), ConfigError> {
         let cap = self.sim.history().capacity();
         self.sim = Simulation::with_history(ScenarioConfig::preset(name)?, cap)?;
+        self.replay = replay::Replay::default();
         self.carry_steps = 0.0;
         self.compare = None;
         self.run += 1;
@@ -284,6 +295,7 @@ impl Session {
 
     /// Restarts at t = 0 with the current configuration.
     pub fn reset(&mut self) {
+        self.replay = replay::Replay::default();
         self.sim.reset();
         self.carry_steps = 0.0;
         if let Some(c) = self.compare.as_mut() {
@@ -305,6 +317,7 @@ impl Session {
     /// Returns the notice (empty for a good link), which [`Session::state`] also reports.
     pub fn open_link(&mut self, text: &str) -> String {
         let opened = crate::link::open(text);
+        self.replay = replay::Replay::default();
         let cap = self.sim.history().capacity();
         match Simulation::with_history(opened.config, cap) {
             Ok(sim) => {
@@ -324,15 +337,21 @@ impl Session {
             // Bounded by the link (at most `link::MAX_START_STEPS`); `as` saturates.
             let n = (t / self.sim.config().dt).round() as usize;
             self.speed = 0.0;
-            self.steps(n);
-            // A failure made at t (a click at t, then Copy link at t) is a row due at t: shown now,
-            // not at the next step.
-            self.sim.hold_failures_now();
+            if !self.replay_in_workers(n, opened.compare.clone(), opened.speed) {
+                self.steps(n);
+                // A failure made at t (a click at t, then Copy link at t) is a row due at t: shown
+                // now, not at the next step.
+                self.sim.hold_failures_now();
+            }
         }
         if let Some(z) = opened.zoom {
             self.zoom = z;
         }
         self.compare = None;
+        if self.replaying().is_some() {
+            // Compare and the speed follow the replay ([`Session::poll_replay`]).
+            return self.notice.clone();
+        }
         if let Some(d) = opened.compare
             && let Err(e) = self.start_compare(d)
         {
@@ -376,6 +395,7 @@ impl Session {
     pub fn import_toml(&mut self, text: &str) -> Result<(), ConfigError> {
         let config = ScenarioConfig::from_toml(text)?;
         self.sim = Simulation::with_history(config, self.sim.history().capacity())?;
+        self.replay = replay::Replay::default();
         self.carry_steps = 0.0;
         self.run += 1;
         self.lesson_locks.clear();

@@ -59,6 +59,9 @@ pub struct StateReport {
     pub notice: String,
     /// The compared run, if Compare is on.
     pub compare: Option<CompareReport>,
+    /// While a link's `t=` is replayed in the page's workers (the run waits at t = 0, paused):
+    /// how far; `null` otherwise.
+    pub replaying: Option<CatchUpReport>,
 }
 
 /// What `dpLab.state()` reports of the compared run.
@@ -151,6 +154,7 @@ impl Session {
                 wave_band_std: c.sim().wave_band(FIT_PERIODS).map(Into::into),
                 catching_up: c.catching_up().map(|j| CatchUpReport::of(j, c.sim().config().dt)),
             }),
+            replaying: self.replaying().map(|j| CatchUpReport::of(j, sim.config().dt)),
         }
     }
 
