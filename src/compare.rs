@@ -42,10 +42,12 @@ impl Compare {
         config.validate()?;
         let capacity = main.history().capacity();
         let mut sim = Simulation::with_history(config, capacity)?;
-        let ahead = ((main.time() / main.config().dt).round() as usize).min(MAX_CATCH_UP_STEPS);
-        let catching_up = CatchUp::start(sim.config(), capacity, ahead as u64);
+        // A worker takes every step to now (it has no frame to keep short); the frames at most
+        // MAX_CATCH_UP_STEPS now, and as many a frame after.
+        let ahead = (main.time() / main.config().dt).round() as u64;
+        let catching_up = CatchUp::start(sim.config(), capacity, ahead);
         if catching_up.is_none() {
-            for _ in 0..ahead {
+            for _ in 0..(ahead as usize).min(MAX_CATCH_UP_STEPS) {
                 if sim.step().is_err() {
                     break;
                 }

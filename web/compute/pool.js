@@ -18,8 +18,8 @@
 //                                       a job: the scenario run from t = 0 for `steps` steps (a
 //                                       history of `capacity` samples) on a worker, which sends the
 //                                       run's snapshot back; returns its id
-//   dpLabCompute.catchUp(id)            {state, steps (taken), target, error, ms, bytes (of the
-//                                       snapshot, once done)}
+//   dpLabCompute.catchUp(id)            {state, steps (taken), target, reports (progress messages
+//                                       received), error, ms, bytes (of the snapshot, once done)}
 //   dpLabCompute.takeSnapshot(id)       the done job's snapshot (a Uint8Array), handed over once
 //   dpLabCompute.benchSteps(toml, n)    a Promise of {steps, ms}: n steps of the core on a worker
 //   dpLabCompute.stats()                {workers, ready, busy, failed, jobs: [{id, state, done,
@@ -128,7 +128,10 @@
     const job = task.job;
     if (m.kind === 'progress') {
       if (job.runs) job.runs[task.index] = m.runs;
-      if (job.kind === 'catchup') job.steps = m.steps;
+      if (job.kind === 'catchup') {
+        job.steps = m.steps;
+        job.reports += 1;
+      }
       return;
     }
     tasks.delete(m.task);
@@ -200,6 +203,7 @@
   function startCatchUp(toml, capacity, steps) {
     const job = newJob('catchup', 1);
     job.steps = 0;
+    job.reports = 0;
     job.target = Number(steps);
     job.bytes = 0;
     job.snapshot = null;
@@ -218,6 +222,7 @@
       state: job.state,
       steps: job.steps,
       target: job.target,
+      reports: job.reports,
       error: job.error,
       ms: job.state === 'done' ? job.ms : performance.now() - job.t0,
       bytes: job.bytes,

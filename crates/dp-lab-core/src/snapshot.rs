@@ -224,6 +224,15 @@ impl<T: Field> Field for Option<T> {
     }
 }
 
+/// The FNV-1a 64 digest of a snapshot's bytes, as 16 hex digits: two runs with one digest are
+/// the same run, bit for bit (for the browser suite, which compares runs made in two ways).
+pub fn digest(bytes: &[u8]) -> String {
+    let h = bytes
+        .iter()
+        .fold(0xCBF2_9CE4_8422_2325u64, |h, b| (h ^ u64::from(*b)).wrapping_mul(0x0100_0000_01B3));
+    format!("{h:016x}")
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
