@@ -50,7 +50,7 @@ impl View for CompareView {
             return;
         };
         if let Some(job) = compare.catching_up() {
-            catching_up_ui(ui, job, &compare.label(), compare.sim().config().dt);
+            super::pending::catching_up_ui(ui, job, &compare.label(), compare.sim().config().dt);
             return;
         }
         let sim = session.sim();
@@ -90,19 +90,6 @@ impl View for CompareView {
             }
         });
     }
-}
-
-/// The compared run's pending state while the page's workers run it from t = 0 to now.
-pub(crate) fn catching_up_ui(ui: &mut Ui, job: &crate::catch_up::CatchUp, label: &str, dt_s: f64) {
-    let target_s = job.target_steps() as f64 * dt_s;
-    ui.label(RichText::new(format!("compared run: catching up… {:.0} %", 100.0 * job.fraction())).strong())
-        .on_hover_text(format!(
-            "The compared run ({label}) is being run from t = 0 to t = {target_s:.0} s in a Web Worker, so the \
-             page stays live and this run keeps its speed. Its table and its trace appear when it arrives \
-             ({} of {} steps of {dt_s} s done); then it follows this run.",
-            job.steps(),
-            job.target_steps()
-        ));
 }
 
 type Cell = fn(&RunMeasures) -> String;

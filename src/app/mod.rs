@@ -44,6 +44,7 @@ pub mod layout_report;
 pub mod lesson_strip;
 pub mod map_paint;
 pub mod notices;
+mod pending;
 pub mod plot_axis;
 pub mod plots;
 pub mod readouts_view;

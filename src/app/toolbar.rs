@@ -77,7 +77,7 @@ pub fn toolbar_ui(ui: &mut Ui, bar: &mut Bar<'_>) {
         gap(ui);
         speed_ui(ui, bar.session, diverged);
         gap(ui);
-        time_ui(ui, bar.session);
+        super::pending::time_ui(ui, bar.session);
         gap(ui);
         scenario_ui(ui, bar);
         gap(ui);
@@ -271,29 +271,6 @@ fn speed_ui(ui: &mut Ui, session: &mut Session, diverged: bool) {
             let _ = session.set_speed(speed);
         }
     }
-}
-
-/// The simulated time, in a field of fixed width (monospace, padded to eight digits: up to
-/// 10⁶ s, eleven days of simulated time) so that t = 10 s and t = 1000 s move nothing.
-fn time_ui(ui: &mut Ui, session: &Session) {
-    // One piece that never wraps: a wrapped "t =" on one row and its value on the next moved it.
-    if let Some(job) = session.replaying() {
-        // The link's replay to its t= in a worker: its progress in the same field.
-        let target_s = job.target_steps() as f64 * session.sim().config().dt;
-        let text = format!("{:<14}", format!("replay {:>3.0} %", 100.0 * job.fraction()));
-        ui.add(egui::Label::new(RichText::new(text).monospace()).extend())
-            .on_hover_text(format!(
-                "The link's run is being replayed from t = 0 to t = {target_s:.1} s in a Web Worker ({} of {} \
-                 steps); it is paused there when it arrives.",
-                job.steps(),
-                job.target_steps()
-            ))
-            .accessible_name("simulated time");
-        return;
-    }
-    ui.add(egui::Label::new(RichText::new(time_text(session.sim().time())).monospace()).extend())
-        .on_hover_text("Simulated time.")
-        .accessible_name("simulated time");
 }
 
 /// The time field's text: always the same number of characters below 10⁶ s.

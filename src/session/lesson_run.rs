@@ -154,6 +154,7 @@ impl LessonRun {
         let plan = &self.plans[root];
         let cap = session.sim.history().capacity();
         session.sim = Simulation::with_history(plan.config.clone(), cap).map_err(|e| e.to_string())?;
+        session.replay = super::replay::Replay::default();
         session.run += 1;
         session.carry_steps = 0.0;
         session.compare = None;

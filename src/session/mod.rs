@@ -186,13 +186,8 @@ impl Session {
     /// [`Simulation::error`]).
     pub fn advance(&mut self, wall_dt_s: f64, max_steps: usize) -> usize {
         // A run arriving from the workers is taken over also while paused.
-        if self.poll_replay() {
+        if self.poll_workers() {
             return 0;
-        }
-        if let Some(c) = self.compare.as_mut()
-            && c.catching_up().is_some()
-        {
-            c.follow(&self.sim);
         }
         if !(self.running() && wall_dt_s.is_finite() && wall_dt_s > 0.0) {
             return 0;

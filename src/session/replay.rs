@@ -39,9 +39,23 @@ impl Session {
         true
     }
 
+    /// Takes over what arrived from the workers: a link's replayed run, a compared run caught
+    /// up. `true` while the link's replay runs (the run waits for it).
+    pub(super) fn poll_workers(&mut self) -> bool {
+        if self.poll_replay() {
+            return true;
+        }
+        if let Some(c) = self.compare.as_mut()
+            && c.catching_up().is_some()
+        {
+            c.follow(&self.sim);
+        }
+        false
+    }
+
     /// Takes over the replayed run when it has arrived (if the workers failed, it is replayed in
     /// this frame as without them); `true` while it has not.
-    pub(super) fn poll_replay(&mut self) -> bool {
+    fn poll_replay(&mut self) -> bool {
         let Some(job) = self.replay.job.0.as_mut() else { return false };
         if self.replay.of.as_ref() != Some(self.sim.config()) {
             // The student changed the waiting run: it is theirs from t = 0.

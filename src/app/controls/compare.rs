@@ -66,7 +66,7 @@ pub(crate) fn compare_ui(ui: &mut Ui, session: &mut Session, lock: Lock) {
     if let Some(c) = session.compare()
         && let Some(job) = c.catching_up()
     {
-        crate::app::compare_view::catching_up_ui(ui, job, &c.label(), c.sim().config().dt);
+        crate::app::pending::catching_up_ui(ui, job, &c.label(), c.sim().config().dt);
     }
     if let Some(e) = error {
         ui.label(RichText::new(e).color(error_red(ui.visuals())).small());

@@ -29,6 +29,7 @@ use crate::waves::{Noise, Waves};
 mod failures;
 mod queries;
 mod snapshot;
+mod snapshot_parts;
 #[cfg(test)]
 mod snapshot_tests;
 mod step;
