@@ -49,6 +49,10 @@ impl View for CompareView {
             );
             return;
         };
+        if let Some(job) = compare.catching_up() {
+            super::pending::catching_up_ui(ui, job, &compare.label(), compare.sim().config().dt);
+            return;
+        }
         let sim = session.sim();
         let period_s = std::f64::consts::TAU / sim.config().omega_at(sim.time());
         let from = sim.time() - FIT_PERIODS * period_s;

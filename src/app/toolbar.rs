@@ -77,7 +77,7 @@ pub fn toolbar_ui(ui: &mut Ui, bar: &mut Bar<'_>) {
         gap(ui);
         speed_ui(ui, bar.session, diverged);
         gap(ui);
-        time_ui(ui, bar.session);
+        super::pending::time_ui(ui, bar.session);
         gap(ui);
         scenario_ui(ui, bar);
         gap(ui);
@@ -271,15 +271,6 @@ fn speed_ui(ui: &mut Ui, session: &mut Session, diverged: bool) {
             let _ = session.set_speed(speed);
         }
     }
-}
-
-/// The simulated time, in a field of fixed width (monospace, padded to eight digits: up to
-/// 10⁶ s, eleven days of simulated time) so that t = 10 s and t = 1000 s move nothing.
-fn time_ui(ui: &mut Ui, session: &Session) {
-    // One piece that never wraps: a wrapped "t =" on one row and its value on the next moved it.
-    ui.add(egui::Label::new(RichText::new(time_text(session.sim().time())).monospace()).extend())
-        .on_hover_text("Simulated time.")
-        .accessible_name("simulated time");
 }
 
 /// The time field's text: always the same number of characters below 10⁶ s.
