@@ -10,6 +10,15 @@
 //! - a `null` member of an object is left out (TOML has no null: the field's default holds); a
 //!   `null` anywhere else is an error, as is nesting deeper than [`MAX_DEPTH`].
 
+// The reader of each platform, with the same names: `json_value/native.rs` (serde_json) and
+// `json_value/web.rs` (wasm32: the browser's `JSON.parse`).
+#[cfg(not(target_arch = "wasm32"))]
+#[path = "json_value/native.rs"]
+mod platform;
+#[cfg(target_arch = "wasm32")]
+#[path = "json_value/web.rs"]
+mod platform;
+
 /// The deepest nesting read (the saved state is 3 levels deep).
 pub const MAX_DEPTH: usize = 32;
 
@@ -26,88 +35,12 @@ fn number(n: f64) -> toml::Value {
 
 /// `text`, JSON, as a TOML value; an error says why not.
 pub fn parse(text: &str) -> Result<toml::Value, String> {
-    read(text)
+    platform::read(text)
 }
 
 /// `text`, JSON, into `T` (through [`parse`]).
 pub fn from_str<T: serde::de::DeserializeOwned>(text: &str) -> Result<T, String> {
     parse(text)?.try_into::<T>().map_err(|e| e.message().to_string())
-}
-
-#[cfg(target_arch = "wasm32")]
-fn read(text: &str) -> Result<toml::Value, String> {
-    let value = js_sys::JSON::parse(text).map_err(|_| "not JSON".to_string())?;
-    from_js(&value, 0)
-}
-
-#[cfg(target_arch = "wasm32")]
-fn from_js(v: &wasm_bindgen::JsValue, depth: usize) -> Result<toml::Value, String> {
-    use wasm_bindgen::JsCast as _;
-    if depth > MAX_DEPTH {
-        return Err(format!("nested deeper than {MAX_DEPTH} levels"));
-    }
-    if let Some(b) = v.as_bool() {
-        return Ok(toml::Value::Boolean(b));
-    }
-    if let Some(n) = v.as_f64() {
-        return Ok(number(n));
-    }
-    if let Some(s) = v.as_string() {
-        return Ok(toml::Value::String(s));
-    }
-    if let Some(items) = v.dyn_ref::<js_sys::Array>() {
-        return items
-            .iter()
-            .map(|i| from_js(&i, depth + 1))
-            .collect::<Result<_, _>>()
-            .map(toml::Value::Array);
-    }
-    if v.is_null() || !v.is_object() {
-        return Err("null or a value JSON does not have".into());
-    }
-    let mut table = toml::Table::new();
-    for entry in js_sys::Object::entries(v.unchecked_ref()).iter() {
-        let pair: js_sys::Array = entry.unchecked_into();
-        let (key, value) = (pair.get(0).as_string().unwrap_or_default(), pair.get(1));
-        if !value.is_null() {
-            table.insert(key, from_js(&value, depth + 1)?);
-        }
-    }
-    Ok(toml::Value::Table(table))
-}
-
-#[cfg(not(target_arch = "wasm32"))]
-fn read(text: &str) -> Result<toml::Value, String> {
-    let value: serde_json::Value = serde_json::from_str(text).map_err(|e| format!("not JSON: {e}"))?;
-    from_json(&value, 0)
-}
-
-#[cfg(not(target_arch = "wasm32"))]
-fn from_json(v: &serde_json::Value, depth: usize) -> Result<toml::Value, String> {
-    use serde_json::Value as J;
-    if depth > MAX_DEPTH {
-        return Err(format!("nested deeper than {MAX_DEPTH} levels"));
-    }
-    Ok(match v {
-        J::Bool(b) => toml::Value::Boolean(*b),
-        J::Number(n) => match (n.as_i64(), n.as_f64()) {
-            (Some(i), _) if (i as f64).abs() <= EXACT_INTEGER => toml::Value::Integer(i),
-            (_, Some(x)) => number(x),
-            _ => return Err(format!("the number {n} is out of range")),
-        },
-        J::String(s) => toml::Value::String(s.clone()),
-        J::Array(items) => {
-            toml::Value::Array(items.iter().map(|i| from_json(i, depth + 1)).collect::<Result<_, _>>()?)
-        }
-        J::Object(members) => {
-            let mut table = toml::Table::new();
-            for (key, value) in members.iter().filter(|(_, v)| !v.is_null()) {
-                table.insert(key.clone(), from_json(value, depth + 1)?);
-            }
-            toml::Value::Table(table)
-        }
-        J::Null => return Err("null or a value JSON does not have".into()),
-    })
 }
 
 #[cfg(test)]

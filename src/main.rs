@@ -18,53 +18,16 @@
 
 #![cfg_attr(not(debug_assertions), windows_subsystem = "windows")] // no console window on Windows
 
+// One boot per platform, with the same names (`main`, `Exit`): `boot/native.rs` (the command
+// line, the environment's overrides, eframe's native window) and `boot/web.rs` (the page's
+// runners and `window.dpLab`).
 #[cfg(not(target_arch = "wasm32"))]
 #[path = "boot/native.rs"]
-mod native;
+mod boot;
 #[cfg(target_arch = "wasm32")]
 #[path = "boot/web.rs"]
-mod web;
+mod boot;
 
-#[cfg(not(target_arch = "wasm32"))]
-fn main() -> eframe::Result {
-    use clap::Parser as _;
-    env_logger::Builder::from_env(env_logger::Env::default().default_filter_or("info")).init();
-    let args = native::Args::parse();
-    let link = match native::start_link(&args) {
-        Ok(link) => link,
-        Err(e) => {
-            eprintln!("error: {e}");
-            std::process::exit(2);
-        }
-    };
-
-    let native_options = eframe::NativeOptions {
-        viewport: egui::ViewportBuilder::default()
-            .with_title("DP Lab — dynamic positioning under sea waves")
-            .with_inner_size([1280.0, 800.0])
-            .with_min_inner_size([900.0, 600.0]),
-        // No dithering: see `web::start`.
-        dithering: false,
-        ..Default::default()
-    };
-    eframe::run_native(
-        "DP Lab",
-        native_options,
-        Box::new(|cc| {
-            let mut app = dp_lab::app::DpLabApp::new(cc);
-            native::native_overrides(&mut app);
-            if let Some(link) = &link {
-                let notice = app.open_link(link);
-                if !notice.is_empty() {
-                    eprintln!("warning: {notice}");
-                }
-            }
-            Ok(Box::new(app))
-        }),
-    )
-}
-
-#[cfg(target_arch = "wasm32")]
-fn main() {
-    web::main();
+fn main() -> boot::Exit {
+    boot::main()
 }

@@ -2,6 +2,49 @@
 //! here so that a mistake stops with its message) and the start-up overrides of the environment
 //! (`DP_LAB_*`, see `main.rs`).
 
+/// What `main` returns natively: eframe's result (the window's failure to open).
+pub type Exit = eframe::Result;
+
+/// Opens the native window on what the command line asks for (exit 2 on a bad `--scenario` or
+/// `--set`), with the environment's overrides.
+pub fn main() -> Exit {
+    use clap::Parser as _;
+    env_logger::Builder::from_env(env_logger::Env::default().default_filter_or("info")).init();
+    let args = Args::parse();
+    let link = match start_link(&args) {
+        Ok(link) => link,
+        Err(e) => {
+            eprintln!("error: {e}");
+            std::process::exit(2);
+        }
+    };
+
+    let native_options = eframe::NativeOptions {
+        viewport: egui::ViewportBuilder::default()
+            .with_title("DP Lab — dynamic positioning under sea waves")
+            .with_inner_size([1280.0, 800.0])
+            .with_min_inner_size([900.0, 600.0]),
+        // No dithering: see `start` in boot/web.rs.
+        dithering: false,
+        ..Default::default()
+    };
+    eframe::run_native(
+        "DP Lab",
+        native_options,
+        Box::new(|cc| {
+            let mut app = dp_lab::app::DpLabApp::new(cc);
+            native_overrides(&mut app);
+            if let Some(link) = &link {
+                let notice = app.open_link(link);
+                if !notice.is_empty() {
+                    eprintln!("warning: {notice}");
+                }
+            }
+            Ok(Box::new(app))
+        }),
+    )
+}
+
 /// The command line of `dp-lab` (native).
 #[derive(Debug, clap::Parser)]
 #[command(

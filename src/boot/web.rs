@@ -30,7 +30,12 @@ struct Runners {
     active: usize,
 }
 
-pub fn main() {
+/// What `main` returns in the page: nothing (the runners go on after it, in the browser's
+/// event loop).
+pub type Exit = ();
+
+/// Makes the runners, installs the panic hook and starts the first runner on the canvas.
+pub fn main() -> Exit {
     mark("dp-lab-main");
     // Redirect `log` messages to the browser console.
     eframe::WebLogger::init(log::LevelFilter::Info).ok();

@@ -188,6 +188,23 @@ fn refuse_repeated(edits: &[Edit]) -> Result<()> {
     Ok(())
 }
 
+/// `dp-sim`'s process: parses the command line, runs it, prints an error as `error: …` (with its
+/// context, `{:#}`) and returns the exit status.
+pub fn main() -> i32 {
+    match Cli::try_parse() {
+        Err(e) => report_clap(&e),
+        Ok(cli) => match run(cli) {
+            Ok(()) => 0,
+            Err(failure) => {
+                if let Some(e) = failure.error() {
+                    say(&format!("error: {e:#}"));
+                }
+                failure.exit_code()
+            }
+        },
+    }
+}
+
 /// Runs the command line; errors carry their context for `{:#}` and their exit status.
 pub fn run(cli: Cli) -> Result<(), Failure> {
     match cli.command {

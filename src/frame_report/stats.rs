@@ -23,28 +23,29 @@
 
 use crate::session::Session;
 
+// What the platforms do differently, with the same names: `stats/native.rs` (`Instant`, the
+// line on stderr) and `stats/web.rs` (wasm32: `performance.now()`, the line kept for
+// `dpLab.frameStats()` only).
+#[cfg(not(target_arch = "wasm32"))]
+#[path = "stats/native.rs"]
+mod platform;
+#[cfg(target_arch = "wasm32")]
+#[path = "stats/web.rs"]
+mod platform;
+
 /// Seconds on a monotonic clock: `Instant` natively (from the first call), `performance.now()`
 /// in the page (`Instant::now` panics on wasm32-unknown-unknown).
 pub fn clock_s() -> f64 {
-    #[cfg(target_arch = "wasm32")]
-    {
-        web_sys::window().and_then(|w| w.performance()).map_or(0.0, |p| p.now() / 1e3)
-    }
-    #[cfg(not(target_arch = "wasm32"))]
-    {
-        static START: std::sync::OnceLock<std::time::Instant> = std::sync::OnceLock::new();
-        START.get_or_init(std::time::Instant::now).elapsed().as_secs_f64()
-    }
+    platform::clock_s()
 }
 
-#[cfg(target_arch = "wasm32")]
 thread_local! {
-    /// The page's last line, for `dpLab.frameStats()`.
+    /// The last line, for `dpLab.frameStats()`.
     static LAST_LINE: std::cell::RefCell<String> = const { std::cell::RefCell::new(String::new()) };
 }
 
-/// The last line of the page's frame statistics ("" before the first 2 s of frames).
-#[cfg(target_arch = "wasm32")]
+/// The last line of the frame statistics ("" before the first 2 s of frames): what
+/// `dpLab.frameStats()` answers in the page.
 pub fn last_line() -> String {
     LAST_LINE.with(|l| l.borrow().clone())
 }
@@ -116,10 +117,8 @@ impl FrameStats {
         self.was_full = full;
         if became_full || now - self.window_start >= Self::EVERY_S {
             let line = self.line(now, session);
-            #[cfg(target_arch = "wasm32")]
+            platform::publish(&line);
             LAST_LINE.with(|l| *l.borrow_mut() = line);
-            #[cfg(not(target_arch = "wasm32"))]
-            eprintln!("{line}");
             *self = Self { was_full: full, ..Self::starting_at(now) };
         }
     }

@@ -4,7 +4,11 @@
 //!    an issue, a task or a helper by number (the pattern below); comments keep the technical
 //!    reason, history lives in git.
 //! 2. No Rust source under `src/` or `crates/` is over [`MAX_FILE_LINES`] lines.
-//! 3. No function there is over [`MAX_FN_LINES`] lines.
+//! 3. No function is over 80 lines of code: clippy's `too_many_lines` (rustc's parser counts the
+//!    lines of a body that hold code, not its blank or comment lines), turned on for every crate
+//!    and target of the workspace in Cargo.toml with its threshold in clippy.toml, and denied by
+//!    the builds through `scripts/with-clippy.sh` (check.sh's clippy steps). Checked here: that
+//!    both settings are still there.
 //!
 //! Every offender is reported with `path:line`, all at once. The files are `git ls-files` when git
 //! is there (a checkout), else the tree without build outputs (`target/`, `node_modules/`,
@@ -15,7 +19,7 @@ use std::process::Command;
 
 /// The most lines a Rust source file may have.
 const MAX_FILE_LINES: usize = 500;
-/// The most lines a function may span, from its `fn` line to its closing brace.
+/// The most lines of code a function may have (clippy's `too-many-lines-threshold`).
 const MAX_FN_LINES: usize = 80;
 
 /// The words that name a step of the process when a number follows them.
@@ -119,160 +123,6 @@ fn is_checked_source(rel: &str) -> bool {
     (rel.starts_with("src/") || rel.starts_with("crates/")) && rel.ends_with(".rs")
 }
 
-/// Whether a trimmed line starts a function item: optional `pub` / `pub(...)`, then any of
-/// `const`, `async`, `unsafe`, `extern "…"`, then `fn ` (so `fn` in a comment, a string, a
-/// closure or a type `fn(f64) -> f64` does not count).
-fn starts_fn(trimmed: &str) -> bool {
-    let mut s = trimmed;
-    if let Some(rest) = s.strip_prefix("pub") {
-        if let Some(after) = rest.strip_prefix('(') {
-            match after.find(')') {
-                Some(close) => s = after[close + 1..].trim_start(),
-                None => return false,
-            }
-        } else if rest.starts_with(' ') {
-            s = rest.trim_start();
-        }
-    }
-    loop {
-        let before = s;
-        for q in ["const ", "async ", "unsafe "] {
-            if let Some(rest) = s.strip_prefix(q) {
-                s = rest.trim_start();
-            }
-        }
-        if let Some(rest) = s.strip_prefix("extern ") {
-            s = rest.trim_start();
-            if let Some(abi) = s.strip_prefix('"') {
-                s = abi.split_once('"').map_or("", |(_, r)| r).trim_start();
-            }
-        }
-        if s == before {
-            break;
-        }
-    }
-    s.starts_with("fn ")
-}
-
-/// The braces of Rust code as (byte offset, +1 for `{` / −1 for `}`), skipping comments, string
-/// and character literals (raw strings included) so that a `"{"` or a `'}'` is not counted.
-fn braces(code: &str) -> Vec<(usize, i32)> {
-    let b = code.as_bytes();
-    let mut out = Vec::new();
-    let mut i = 0;
-    while i < b.len() {
-        match b[i] {
-            b'/' if b.get(i + 1) == Some(&b'/') => {
-                while i < b.len() && b[i] != b'\n' {
-                    i += 1;
-                }
-            }
-            b'/' if b.get(i + 1) == Some(&b'*') => {
-                let mut depth = 1;
-                i += 2;
-                while i < b.len() && depth > 0 {
-                    if b[i] == b'/' && b.get(i + 1) == Some(&b'*') {
-                        depth += 1;
-                        i += 1;
-                    } else if b[i] == b'*' && b.get(i + 1) == Some(&b'/') {
-                        depth -= 1;
-                        i += 1;
-                    }
-                    i += 1;
-                }
-                continue;
-            }
-            b'r' if (b.get(i + 1) == Some(&b'"') || b.get(i + 1) == Some(&b'#'))
-                && (i == 0 || !(b[i - 1].is_ascii_alphanumeric() || b[i - 1] == b'_')) =>
-            {
-                let hashes = b[i + 1..].iter().take_while(|&&c| c == b'#').count();
-                if b.get(i + 1 + hashes) == Some(&b'"') {
-                    let close: Vec<u8> =
-                        std::iter::once(b'"').chain(std::iter::repeat_n(b'#', hashes)).collect();
-                    let body = i + 2 + hashes;
-                    i = b[body..]
-                        .windows(close.len())
-                        .position(|w| w == close.as_slice())
-                        .map_or(b.len(), |p| body + p + close.len());
-                    continue;
-                }
-            }
-            b'"' => {
-                i += 1;
-                while i < b.len() && b[i] != b'"' {
-                    i += if b[i] == b'\\' { 2 } else { 1 };
-                }
-            }
-            b'\'' => {
-                // A character literal ('x', '\n', '\u{..}') or a lifetime ('a): only the former is
-                // skipped whole.
-                if b.get(i + 1) == Some(&b'\\') {
-                    i += 3;
-                    while i < b.len() && b[i] != b'\'' {
-                        i += 1;
-                    }
-                } else if let Some(len) = code[i + 1..].chars().next().map(char::len_utf8)
-                    && b.get(i + 1 + len) == Some(&b'\'')
-                {
-                    i += 1 + len;
-                }
-            }
-            b'{' => out.push((i, 1)),
-            b'}' => out.push((i, -1)),
-            _ => {}
-        }
-        i += 1;
-    }
-    out
-}
-
-/// Whether a signature ends in `;` before its body would open (a `;` inside `[u8; 3]` does not).
-fn declares_only(signature: &str) -> bool {
-    let mut depth = 0i32;
-    for c in signature.chars() {
-        match c {
-            '[' | '(' => depth += 1,
-            ']' | ')' => depth -= 1,
-            ';' if depth == 0 => return true,
-            _ => {}
-        }
-    }
-    false
-}
-
-/// The functions of a Rust file longer than [`MAX_FN_LINES`]: (first line, lines, signature).
-/// Heuristic: a function starts on a line for which [`starts_fn`] holds; its body is the first
-/// `{` after it (a `;` first means no body: a trait method's declaration) up to the matching `}`
-/// counted by [`braces`]. Its length is the number of lines from the `fn` line to that `}`.
-fn long_functions(code: &str) -> Vec<(usize, usize, String)> {
-    let braces = braces(code);
-    let mut long = Vec::new();
-    let mut offset = 0;
-    for (index, line) in code.split_inclusive('\n').enumerate() {
-        let start = offset;
-        offset += line.len();
-        let trimmed = line.trim_start();
-        if !starts_fn(trimmed) {
-            continue;
-        }
-        let Some(open) = braces.iter().position(|&(at, d)| at >= start && d == 1) else { continue };
-        if declares_only(&code[start..braces[open].0]) {
-            continue;
-        }
-        let mut depth = 0;
-        let close = braces[open..].iter().find(|&&(_, d)| {
-            depth += d;
-            depth == 0
-        });
-        let Some(&(end, _)) = close else { continue };
-        let lines = line_of(code, end) - index;
-        if lines > MAX_FN_LINES {
-            long.push((index + 1, lines, trimmed.trim_end().chars().take(80).collect()));
-        }
-    }
-    long
-}
-
 #[test]
 fn no_file_names_a_session_a_stop_an_issue_a_task_or_a_helper() {
     let mut offenders = Vec::new();
@@ -313,21 +163,29 @@ fn no_rust_source_is_over_500_lines() {
     );
 }
 
+/// The function-length rule is clippy's: `too_many_lines` warned for the whole workspace (every
+/// crate's `[lints] workspace = true`; warnings are denied in the clippy builds) at a threshold of
+/// [`MAX_FN_LINES`].
 #[test]
-fn no_function_is_over_80_lines() {
-    let mut offenders = Vec::new();
-    for rel in project_files().into_iter().filter(|r| is_checked_source(r)) {
-        let Some(text) = read_text(&rel) else { continue };
-        for (line, lines, signature) in long_functions(&text) {
-            offenders.push(format!("{rel}:{line}: {lines} lines: {signature}"));
-        }
-    }
+fn functions_over_80_lines_are_refused_by_clippy() {
+    let read = |rel: &str| read_text(rel).unwrap_or_else(|| panic!("{rel} is readable text"));
+    let lints = read("Cargo.toml");
+    let threshold = read("clippy.toml");
+    let table = lints.split("[workspace.lints.clippy]").nth(1).unwrap_or_default();
+    let table = table.split("\n[").next().unwrap_or_default();
     assert!(
-        offenders.is_empty(),
-        "{} functions over {MAX_FN_LINES} lines (name their steps as functions):\n{}",
-        offenders.len(),
-        offenders.join("\n")
+        table.lines().any(|l| l.split('#').next().unwrap_or_default().trim() == r#"too_many_lines = "warn""#),
+        "Cargo.toml's [workspace.lints.clippy] lost `too_many_lines = \"warn\"`"
     );
+    let setting = format!("too-many-lines-threshold = {MAX_FN_LINES}");
+    assert!(threshold.lines().any(|l| l.trim() == setting), "clippy.toml lost `{setting}`");
+    for member in ["crates/dp-lab-core/Cargo.toml", "crates/dp-lab-compute/Cargo.toml"] {
+        let text = read(member);
+        assert!(
+            text.split("[lints]").nth(1).is_some_and(|t| t.trim_start().starts_with("workspace = true")),
+            "{member} does not take the workspace's lints"
+        );
+    }
 }
 
 /// The checks themselves, on made-up text: they must flag what they claim and nothing else.
@@ -358,21 +216,5 @@ mod checks {
         assert!(in_name(&numbered("tests/golden/saved_scenario_session", "", 6)));
         assert!(in_name(&numbered("notes/issue", "-", 12)));
         assert!(!in_name("src/session.rs") && !in_name("src/app/sessions_view.rs"));
-    }
-
-    #[test]
-    fn a_long_function_is_measured_from_fn_to_its_brace() {
-        let body = |n: usize| (0..n).map(|i| format!("    let x{i} = '{{'; // }}\n")).collect::<String>();
-        let code = format!(
-            "/// fn in a comment {{\npub(crate) const fn short() -> u8 {{\n    1\n}}\n\npub fn long<'a>(s: &'a str) {{\n    let t = \"}}\";\n{}}}\ntrait T {{\n    fn declared(&self);\n}}\n",
-            body(80)
-        );
-        let long = long_functions(&code);
-        assert_eq!(long.len(), 1, "{long:?}");
-        let (line, lines, signature) = &long[0];
-        assert_eq!((*line, *lines), (6, 83), "{signature}");
-        assert!(signature.starts_with("pub fn long"));
-        assert!(starts_fn("pub(super) async fn f() {") && starts_fn("unsafe extern \"C\" fn g() {"));
-        assert!(!starts_fn("let f: fn(f64) -> f64 = g;") && !starts_fn("// fn h() {"));
     }
 }
