@@ -1,16 +1,9 @@
 // Compare in the page: a link with compare= starts a second run of the same sea with one
 // difference, which dpLab.state() reports and which advances with the session; the link of the
 // page carries it, and a bad compare= is refused naming the key.
-import { test, expect, openLab } from './lab.mjs';
+import { test, expect } from './lab.mjs';
 
-test.describe.configure({ mode: 'serial' });
-let T;
-test.beforeAll(async ({ browser, served }) => {
-  T = await openLab(browser, served);
-});
-test.afterAll(async () => T?.close());
-
-test('a link with compare= runs the wave filter beside the corrector', async () => {
+test('a link with compare= runs the wave filter beside the corrector', async ({ app: T }) => {
   expect(await T.call('open', '#preset=jonswap&t=100&speed=10&compare=corrector.mode:wave_filter')).toBe('');
   const s = await T.waitState((x) => x.compare && x.compare.mode === 'wave_filter' && x.t > 110, 'both runs past 110 s');
   expect(s.compare.difference).toBe('corrector.mode = wave_filter');
@@ -19,12 +12,8 @@ test('a link with compare= runs the wave filter beside the corrector', async () 
   expect(await T.call('link')).toContain('compare=corrector.mode:wave_filter');
 });
 
-test('a bad compare= is refused naming the key', async () => {
+test('a bad compare= is refused naming the key', async ({ app: T }) => {
   const notice = await T.call('open', '#preset=paper1&compare=corrector.mode:banana');
   expect(notice).toContain('compare');
   expect((await T.state()).compare ?? null).toBe(null);
-});
-
-test('no console error', async () => {
-  expect(T.errors, T.errors.slice(0, 5).join('\n')).toEqual([]);
 });

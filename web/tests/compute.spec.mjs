@@ -10,7 +10,7 @@
 import { execFileSync } from 'node:child_process';
 import fs from 'node:fs';
 import path from 'node:path';
-import { test, expect, openLab, measure, OUT, ROOT, cut } from './lab.mjs';
+import { test, expect, openLab, allowErrors, measure, OUT, ROOT, cut } from './lab.mjs';
 
 const DP_SIM = path.join(ROOT, process.env.CARGO_TARGET_DIR || 'target', 'release', 'dp-sim');
 // The rose's whole computation can take minutes on a loaded machine.
@@ -70,20 +70,15 @@ async function fps(lab, windows = 3, still = async () => true) {
   return read[Math.floor(read.length / 2)];
 }
 
-test.describe('on the workers', () => {
-  test.describe.configure({ mode: 'serial' });
-  let T;
-  // The pool's workers (one per core but one), known once its first job started them.
-  let workers = 0;
-  test.beforeAll(async ({ browser, served }) => {
-    T = await openLab(browser, served);
-  });
-  test.afterAll(async () => T?.close());
+/** The pool's workers: one per core but one, 1–8 (web/compute/pool.js). */
+const poolWorkers = (lab) => lab.page.evaluate(() => Math.max(1, Math.min(8, navigator.hardwareConcurrency - 1)));
 
+// On the worker's page (`app`), each test from paper1 opened afresh.
+test.describe('on the workers', () => {
   for (const n of [12, 36]) {
-    test(`the rose of ${n} directions equals dp-sim capability --dynamic to the last bit`, async () => {
+    test(`the rose of ${n} directions equals dp-sim capability --dynamic to the last bit`, async ({ app: T }) => {
       test.setTimeout(ROSE_MS + 5 * 60_000);
-      expect(await T.call('preset', 'paper1')).toBe('');
+      await T.reset('preset=paper1&speed=1');
       const before = await fps(T);
       const s0 = await T.state();
       const t0 = Date.now();
@@ -100,9 +95,8 @@ test.describe('on the workers', () => {
         const jobs = window.dpLabCompute.stats().jobs.filter((j) => j.kind === 'rose');
         return window.dpLabCompute.rose(jobs[jobs.length - 1].id).ms / 1000;
       });
-      workers = done.workers;
-      const cores = await T.page.evaluate(() => navigator.hardwareConcurrency);
-      expect(workers, 'one worker per core but one').toBe(Math.max(1, Math.min(8, cores - 1)));
+      const workers = done.workers;
+      expect(workers, 'one worker per core but one').toBe(await poolWorkers(T));
       // The CLI after the page, so that neither slows the other, with as many threads as workers.
       const cli = cliRose(n, workers);
       expect(done.values_n, 'the page\'s rose [N] against the CLI\'s').toEqual(cli.values);
@@ -119,7 +113,7 @@ test.describe('on the workers', () => {
     });
   }
 
-  test('the worker core\'s steps/s against native and the page module\'s', async () => {
+  test('the worker core\'s steps/s against native and the page module\'s', async ({ app: T }) => {
     // paper1's first 200 000 steps ("" is paper1; 10 000 s, long enough that a loaded machine's
     // preemptions average out) on a worker and natively (dp-sim's own steps/s; it keeps a history
     // of every sample, the worker one), one after the other 9 times, so that both see the same
@@ -158,11 +152,11 @@ test.describe('on the workers', () => {
     expect(await T.call('speed', 1)).toBe('');
   });
 
-  test('a new scenario cancels the old rose\'s jobs, and the new rose is of the new scenario', async () => {
+  test('a new scenario cancels the old rose\'s jobs, and the new rose is of the new scenario', async ({ app: T }) => {
     test.setTimeout(ROSE_MS + 5 * 60_000);
     const sets = ['capability.ramp_s=0', 'capability.run_s=10'];
-    const cli = cliRose(12, Math.max(1, workers), sets);
-    expect(await T.call('preset', 'paper1')).toBe('');
+    const cli = cliRose(12, await poolWorkers(T), sets);
+    await T.reset('preset=paper1&speed=1');
     expect(await T.call('startDynamicRose', 36)).toBe('');
     await T.waitFor(() => window.dpLabCompute.stats().busy > 0, null, 'the workers busy with the rose');
     const oldId = await T.page.evaluate(() => window.dpLabCompute.stats().jobs.filter((j) => j.kind === 'rose').pop().id);
@@ -189,9 +183,9 @@ test.describe('on the workers', () => {
   // Chromium does not hide a tab behind another, so the frames are stopped here as a hidden tab
   // stops them: requestAnimationFrame holds its callbacks (given back at the end). The simulated
   // time, which only frames advance, shows that no frame ran while the rose went on.
-  test('the rose goes on while the page draws no frames, as in a hidden tab', async () => {
+  test('the rose goes on while the page draws no frames, as in a hidden tab', async ({ app: T }) => {
     test.setTimeout(ROSE_MS + 60_000);
-    expect(await T.call('preset', 'paper1')).toBe('');
+    await T.reset('preset=paper1&speed=1');
     for (const [k, v] of [['capability.ramp_s', '0'], ['capability.run_s', '600']]) expect(await T.call('set', k, v)).toBe('');
     expect(await T.call('startDynamicRose', 36)).toBe('');
     await T.page.evaluate(() => {
@@ -216,10 +210,6 @@ test.describe('on the workers', () => {
     }
     const tEnd = (await T.state()).t;
     await T.waitState((s) => s.t > tEnd, 'the frames again');
-  });
-
-  test('no console error', async () => {
-    expect(T.errors, T.errors.slice(0, 5).join('\n')).toEqual([]);
   });
 });
 
@@ -280,6 +270,8 @@ for (const f of FALLBACKS) {
     const sets = ['capability.ramp_s=0', 'capability.run_s=10'];
     const cli = cliRose(12, 1, sets);
     const lab = await openLab(browser, served, { ready: false });
+    // The errors the set-up provokes (a blocked worker or script), and no other (errorCheck).
+    if (f.consoleErrors) allowErrors(f.consoleErrors);
     const notices = [];
     lab.page.on('console', (m) => {
       if (/Long computations run in the page's frames/.test(m.text())) notices.push(m.text());
@@ -300,8 +292,6 @@ for (const f of FALLBACKS) {
       expect((await dynamic(lab)).on, 'straight to the frames').toBe('frames');
       await roseDone(lab, 12, 'the second rose in the frames');
       expect(notices.length, `the app's notice, once: ${notices.join(' | ')}`).toBe(1);
-      const errors = lab.errors.filter((e) => !(f.consoleErrors && f.consoleErrors.test(e)));
-      expect(errors, errors.slice(0, 5).join('\n')).toEqual([]);
     } finally {
       await lab.close();
     }

@@ -193,25 +193,24 @@ async function press(T, touch, start, what) {
 
 for (const size of SIZES) {
   test.describe(`contrast at ${size.name}`, () => {
-    test.describe.configure({ mode: 'serial' });
-    let T;
+    const contextOptions = {
+      viewport: { width: size.w, height: size.h },
+      colorScheme: size.dark ? 'dark' : 'light',
+      ...(size.touch ? { hasTouch: true, isMobile: true } : {}),
+    };
+    // The size's page of the worker (`app`), shared by the tests below.
+    test.use({ appOptions: contextOptions });
+    // The lowest ratio of each view judged in this worker.
     const worst = [];
-    test.beforeAll(async ({ browser, served }) => {
-      const contextOptions = {
-        viewport: { width: size.w, height: size.h },
-        colorScheme: size.dark ? 'dark' : 'light',
-        ...(size.touch ? { hasTouch: true, isMobile: true } : {}),
-      };
-      T = await openLab(browser, size.hash ? `${served}#${size.hash}` : served, { contextOptions });
-      // Paused at 60 s of paper1: every plot has its lines, ticks and legends.
-      expect(await T.call('speed', 0)).toBe('');
-      await T.call('step', 1200);
-      await T.waitState((s) => s.t >= 59.9 && s.running === false, 'paused at 60 s');
-    });
-    test.afterAll(async () => T?.close());
+
+    /** paper1 paused at 60 s (every plot has its lines, ticks and legends), at the size's zoom. */
+    async function pausedAt60(T) {
+      const s = await T.reset(`${size.hash ? `${size.hash}&` : ''}preset=paper1&t=60&speed=0`);
+      expect(s.t >= 59.9 && s.running === false, `paused at 60 s: t ${s.t}, running ${s.running}`).toBe(true);
+    }
 
     /** Measures the screen of `lab` now as `view`: every row at ≥ AA. */
-    async function judge(view, lab = T) {
+    async function judge(view, lab) {
       const { shot, texts } = await still(lab, `${size.name} ${view}`);
       writeOut(`contrast-${size.name}-${view}.png`, shot);
       const img = PNG.sync.read(shot);
@@ -238,8 +237,9 @@ for (const size of SIZES) {
       return texts;
     }
 
-    test('the paused run', async () => {
-      const texts = await judge('run');
+    test('the paused run', async ({ app: T }) => {
+      await pausedAt60(T);
+      const texts = await judge('run', T);
       // The known widget: the Run button's label lies inside the button dpLab.layout() reports.
       const [bx, by, bw, bh] = JSON.parse(await T.call('layout')).run_button;
       const label = texts.rows.find((r) => {
@@ -249,27 +249,20 @@ for (const size of SIZES) {
       expect(label, `a text inside the Run button [${[bx, by, bw, bh]}]`).toBeTruthy();
     });
 
-    test('the Experiments menu open', async () => {
+    test('the Experiments menu open, and a guide opened from it', async ({ app: T }) => {
+      await pausedAt60(T);
       // Narrow toolbars (below 1100 points) keep the menus in "≡ More".
       if ((JSON.parse(await T.call('texts')).rows || []).some((r) => r.text.startsWith('≡ More'))) await press(T, size.touch, '≡ More', 'the toolbar');
       await press(T, size.touch, 'Experiments', 'the toolbar');
       await rowStarting(T, 'The switch at 200', 'the Experiments menu');
-      await judge('menu');
-    });
-
-    test('a guide open', async () => {
+      await judge('menu', T);
       await press(T, size.touch, 'The switch at 200', 'the Experiments menu');
       await T.waitFor(() => JSON.parse(window.dpLab.layout()).watched_plot, null, 'the guide open over its plot');
       if ((JSON.parse(await T.call('texts')).rows || []).some((r) => r.text.startsWith('≡ More'))) await press(T, size.touch, '≡ More', 'the toolbar (closing its panel)');
-      await judge('guide');
+      await judge('guide', T);
     });
 
     test('a lesson open', async ({ browser, served }) => {
-      const contextOptions = {
-        viewport: { width: size.w, height: size.h },
-        colorScheme: size.dark ? 'dark' : 'light',
-        ...(size.touch ? { hasTouch: true, isMobile: true } : {}),
-      };
       const L = await openLab(browser, `${served}#${lessonFragment(LESSON)}`, { contextOptions });
       try {
         await L.waitFor(() => JSON.parse(window.dpLab.layout()).lesson_step, null, 'the lesson strip at its first step');
@@ -281,15 +274,10 @@ for (const size of SIZES) {
           await expect.poll(async () => JSON.parse(await L.call('texts')).pixels_per_point, { message: 'the presentation zoom', timeout: STATE_MS }).toBeGreaterThan(1.05);
         }
         await judge('lesson', L);
-        expect(L.errors, L.errors.slice(0, 5).join('\n')).toEqual([]);
       } finally {
         await L.close();
       }
       measure(`contrast ${size.name} lowest`, Number(Math.min(...worst).toFixed(2)));
-    });
-
-    test('no console error', async () => {
-      expect(T.errors, T.errors.slice(0, 5).join('\n')).toEqual([]);
     });
   });
 }

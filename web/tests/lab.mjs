@@ -1,6 +1,14 @@
 // Shared fixtures and functions of the browser suite: the served page, a page's `window.dpLab`
 // handle (src/web_api/), waits on the app's state, the PNG measures (pngjs).
 //
+// The fixtures of `test` (below): `app`, the worker's app page (opened once per Playwright worker
+// and set of browser context options, the option `appOptions`, and shared by the tests that ask
+// for them; a test that needs a fresh run opens one with `app.reset(fragment)`); `lab`, a fresh
+// page of its own for one test; and `errorCheck`, automatic: at each test's end every page the worker opened (`openLab`, and so
+// `app` and `lab`) must have logged no console or page error, no failed request and no HTTP error
+// since the last test's end, except what the test allowed (the option `allowedErrors`, or
+// `allowErrors(...)` inside the test). No test depends on another having run before it.
+//
 // Every wait here is a wait for a state of the page (dpLab.state(), the DOM, a redrawn picture)
 // with a generous deadline: on a busy two-core machine one frame of software WebGL can take most
 // of a second, and a deadline only stops a wait that would otherwise never end.
@@ -105,6 +113,20 @@ export function watchErrors(page, errors) {
   });
 }
 
+/** Every app page opened in this worker and not yet closed and judged: `errorCheck` judges each
+ * one's errors at the end of every test (errors logged between two tests, in a `beforeAll`, go to
+ * the next test's). */
+const LABS = new Set();
+/** The running test's allowed errors (patterns), or null between tests. */
+let allowed = null;
+
+/** Allows console or page errors that match `patterns` in the running test (a test that provokes
+ * them: a panic, a blocked request). */
+export function allowErrors(...patterns) {
+  if (!allowed) throw new Error('allowErrors() is for the body of a test');
+  allowed.push(...patterns);
+}
+
 /** A page of the app and its `window.dpLab`. */
 export class Lab {
   constructor(context, page, errors, ownsContext) {
@@ -112,6 +134,19 @@ export class Lab {
     this.page = page;
     this.errors = errors;
     this.ownsContext = ownsContext;
+    /** How many of `errors` errorCheck has judged. */
+    this.judged = 0;
+    this.closed = false;
+    LABS.add(this);
+  }
+
+  /** A fresh run on the link's `fragment` (dpLab.open: the preset, the run to its `t=`, its
+   * `speed=`), with no notice; returns its state. What a test on the worker's page starts from
+   * when it needs a known run. */
+  async reset(fragment = 'preset=paper1&speed=1') {
+    const notice = await this.call('open', `#${fragment}`);
+    expect(notice, `dpLab.open('#${fragment}')`).toBe('');
+    return this.state();
   }
 
   /** `dpLab[method](...args)` in the page. */
@@ -203,6 +238,7 @@ export class Lab {
   }
 
   async close() {
+    this.closed = true;
     if (this.ownsContext) await this.context.close().catch(() => {});
     else await this.page.close().catch(() => {});
   }
@@ -232,15 +268,86 @@ export function servedUrl() {
   return url.split('#')[0];
 }
 
+/** The errors of every page in LABS since they were last judged, less the allowed ones. */
+function unjudgedErrors(patterns) {
+  const out = [];
+  for (const lab of LABS) {
+    const fresh = lab.errors.slice(lab.judged);
+    lab.judged = lab.errors.length;
+    out.push(...fresh.filter((e) => !patterns.some((re) => re.test(e))));
+    if (lab.closed) LABS.delete(lab);
+  }
+  return out;
+}
+
 export const test = base.extend({
   // The page's address, worker-wide.
   served: [async ({}, use) => use(servedUrl()), { scope: 'worker' }],
+  // The browser context options of the test's page `app` (a viewport, touch, a colour scheme;
+  // `test.use({ appOptions })`); {} is the configuration's 1280×800.
+  appOptions: [{}, { option: true }],
+  // The worker's app pages, one per set of context options: the default page for the worker's
+  // whole life, and the page of the last other options asked for (a describe block's tests run
+  // one after the other, so a block of one size keeps its page while it runs).
+  appPages: [
+    async ({ browser, served }, use) => {
+      const pages = new Map();
+      await use({
+        async get(options) {
+          const key = JSON.stringify(options);
+          const open = pages.get(key);
+          if (open) return open;
+          for (const [k, lab] of pages) {
+            if (k !== '{}') {
+              pages.delete(k);
+              await lab.close();
+            }
+          }
+          const lab = await openLab(browser, served, { contextOptions: options });
+          pages.set(key, lab);
+          return lab;
+        },
+      });
+      for (const lab of pages.values()) await lab.close();
+    },
+    { scope: 'worker' },
+  ],
+  // The worker's default page, for a `beforeAll` (which has no test-scoped fixtures).
+  workerLab: [async ({ appPages }, use) => use(await appPages.get({})), { scope: 'worker', timeout: LOAD_MS + STATE_MS }],
+  // The worker's page of the test's `appOptions`, as the last test on it left it but not in a
+  // fault (an internal error left by an earlier test is restarted away).
+  app: async ({ appPages, appOptions }, use) => {
+    const lab = await appPages.get(appOptions);
+    if ((await lab.state()).fault) {
+      expect(await lab.call('restart')).toBe('');
+      await lab.waitState((s) => !s.fault && !s.error, 'the worker page restarted');
+    }
+    await use(lab);
+  },
   // A fresh app page (its own context) for one test, closed after it.
   lab: async ({ browser, served }, use) => {
     const lab = await openLab(browser, served);
     await use(lab);
     await lab.close();
   },
+  // Patterns of the console or page errors a test expects (`test.use({ allowedErrors: [...] })`).
+  allowedErrors: [[], { option: true }],
+  // At each test's end: no unexpected console or page error, failed request or HTTP error in any
+  // page of the worker since the last test's end.
+  errorCheck: [
+    async ({ allowedErrors }, use) => {
+      allowed = [...allowedErrors];
+      try {
+        await use();
+      } finally {
+        const patterns = allowed;
+        allowed = null;
+        const errors = unjudgedErrors(patterns);
+        expect(errors, `console or page errors in the test's pages:\n${errors.slice(0, 10).join('\n')}`).toEqual([]);
+      }
+    },
+    { auto: true },
+  ],
 });
 
 /** Writes a file into web/out/ (and, with UPDATE_SCREENSHOTS=1, a copy into assets/). */

@@ -1,26 +1,41 @@
 // Load and run: the page loads cleanly and starts running; at 100× paper1 reaches its dynamical
 // phase; with the corrector off the wave-frequency thrust gets through (the paper's claim); the
-// sea switches to JONSWAP and back; bad calls are refused and the page stays alive.
+// sea switches to JONSWAP and back; bad calls are refused and the page stays alive. The first
+// test loads a page of its own (the load is what it measures); the others run on the worker's page
+// (`app`), each from a run it opens.
 import { test, expect, openLab, measure, imageStats, writeOut, cut, LOAD_MS } from './lab.mjs';
 
-test.describe.configure({ mode: 'serial' });
-
-let lab;
-let tNavigation;
-test.beforeAll(async ({ browser, served }) => {
-  lab = await openLab(browser, served, { ready: false });
-  tNavigation = Date.now();
-  await lab.page.goto(served, { waitUntil: 'load', timeout: LOAD_MS });
+test('a fresh page loads, draws its first frame, hides its overlay and runs paper1 at 1×', async ({ browser, served }) => {
+  const lab = await openLab(browser, served, { ready: false });
+  try {
+    const tNavigation = Date.now();
+    await lab.page.goto(served, { waitUntil: 'load', timeout: LOAD_MS });
+    await test.step('window.dpLab appears and the loading message goes away', () => appears(lab, tNavigation));
+    await test.step('the first frame is drawn (performance.marks dp-lab-first-frame, dp-lab-first-paint)', () => firstFrame(lab));
+    await test.step('the error overlay #dp_fault is in the page and hidden', async () => {
+      const ov = await lab.overlay();
+      expect(ov, JSON.stringify(ov)).toMatchObject({ exists: true, visible: false });
+    });
+    await test.step('the app starts on paper1, running at 1×', async () => {
+      // A fresh browser profile: the default UI state runs at 1× (a paused start is a failure).
+      const s = await lab.state();
+      const seen = `scenario ${s.scenario}, running ${s.running}, speed ${s.speed}, error ${s.error}`;
+      expect(s.scenario, seen).toBe('paper1');
+      expect(s.running === true && s.speed === 1 && !s.error, seen).toBe(true);
+    });
+    await test.step('at start the app is alive: t advances and the plots are redrawn', () => aliveAtStart(lab));
+  } finally {
+    await lab.close();
+  }
 });
-test.afterAll(async () => lab?.close());
 
-test('window.dpLab appears and the loading message goes away', async () => {
+async function appears(lab, tNavigation) {
   await lab.waitFor(() => typeof window.dpLab === 'object' && window.dpLab !== null, null, 'window.dpLab', LOAD_MS);
   measure('load_s', (Date.now() - tNavigation) / 1000);
   await lab.waitFor(() => !document.getElementById('loading_text'), null, 'the loading message is removed', LOAD_MS);
-});
+}
 
-test('the first frame is drawn (performance.marks dp-lab-first-frame, dp-lab-first-paint)', async () => {
+async function firstFrame(lab) {
   // src/app/mod.rs marks the end of the first frame's ui(); startTime counts from the navigation.
   await lab.waitFor(() => performance.getEntriesByName('dp-lab-first-paint').length > 0, null, 'the first-paint mark', LOAD_MS);
   measure('first_frame_s', await lab.page.evaluate(() => performance.getEntriesByName('dp-lab-first-frame')[0].startTime / 1000));
@@ -45,22 +60,9 @@ test('the first frame is drawn (performance.marks dp-lab-first-frame, dp-lab-fir
   const order = Object.values(marks);
   expect(order.every((v) => typeof v === 'number') && order.every((v, i) => i === 0 || v >= order[i - 1]), JSON.stringify(marks)).toBe(true);
   measure('startup_s', Object.fromEntries(Object.entries(marks).map(([k, v]) => [k, Number((v / 1000).toFixed(3))])));
-});
+}
 
-test('the error overlay #dp_fault is in the page and hidden', async () => {
-  const ov = await lab.overlay();
-  expect(ov, JSON.stringify(ov)).toMatchObject({ exists: true, visible: false });
-});
-
-test('the app starts on paper1, running at 1×', async () => {
-  // A fresh browser profile: the default UI state runs at 1× (a paused start is a failure).
-  const s = await lab.state();
-  const seen = `scenario ${s.scenario}, running ${s.running}, speed ${s.speed}, error ${s.error}`;
-  expect(s.scenario, seen).toBe('paper1');
-  expect(s.running === true && s.speed === 1 && !s.error, seen).toBe(true);
-});
-
-test('at start the app is alive: t advances and the plots are redrawn', async () => {
+async function aliveAtStart(lab) {
   const alive = await lab.expectAlive('at start, 1×');
   measure('t_advance', alive.t);
   measure('start_changed_pixels', alive.changed);
@@ -81,9 +83,10 @@ test('at start the app is alive: t advances and the plots are redrawn', async ()
         }),
     ),
   );
-});
+}
 
-test('a click on Pause takes effect in the next frame; at 1× the run keeps up with the clock', async () => {
+test('a click on Pause takes effect in the next frame; at 1× the run keeps up with the clock', async ({ app: lab }) => {
+  await lab.reset('preset=paper1&speed=1');
   // Frames counted in the page: from the click's pointerup on the canvas to the first frame
   // whose state is paused. eframe reads the click in its next frame; a counter called before
   // eframe's callback in that frame sees it one frame later, hence ≤ 2.
@@ -123,7 +126,8 @@ test('a click on Pause takes effect in the next frame; at 1× the run keeps up w
   measure('realtime_at_1x', Number(ratio.toFixed(3)));
 });
 
-test('dpLab.frameStats() reports the frames of the last 2 s, as the native window prints them', async () => {
+test('dpLab.frameStats() reports the frames of the last 2 s, as the native window prints them', async ({ app: lab }) => {
+  await lab.reset('preset=paper1&speed=1');
   // The app's part of a frame (ui(), the steps in it, eframe's CPU time with tessellation and the
   // WebGL calls); what the browser then spends drawing is in web/trace.mjs's trace.
   let line = '';
@@ -138,7 +142,7 @@ test('dpLab.frameStats() reports the frames of the last 2 s, as the native windo
   measure('frame_stats', line.slice('frame stats: '.length));
 });
 
-test('stand-alone paper1 runs (window.wasmBindings.DpLab) take 20 000 steps each to t = 1000 s', async () => {
+test('stand-alone paper1 runs (window.wasmBindings.DpLab) take 20 000 steps each to t = 1000 s', async ({ app: lab }) => {
   // The core's speed in this browser on stand-alone instances (reported, never checked). The app is
   // paused meanwhile so that its frames are not drawn between the runs. The first run is partly
   // in V8's baseline compiler; the figure to compare with native is the median of the others.
@@ -168,8 +172,25 @@ test('stand-alone paper1 runs (window.wasmBindings.DpLab) take 20 000 steps each
   for (const r of bench) expect(r.steps === 20000 && Math.abs(r.t - 1000) < 1e-6 && !r.error, JSON.stringify(r)).toBe(true);
 });
 
-let on;
-test('at 100× paper1 reaches its dynamical phase (t > 320 s)', async () => {
+test('at 100× paper1 reaches its dynamical phase, where the corrector off for 70 s lets the wave-frequency thrust through', async ({ app: lab }) => {
+  const on = await test.step('at 100× paper1 reaches its dynamical phase (t > 320 s)', async () => {
+    await lab.reset('preset=paper1&speed=0');
+    return dynamicalPhase(lab);
+  });
+  await test.step('with the corrector off for 70 s the wave-frequency thrust in surge and yaw grows > 100×', () => correctorOff(lab, on));
+  // The README's picture of the page: paper1 with the corrector switched off.
+  await test.step('a screenshot of the page is not blank', async () => {
+    const shot = await lab.page.screenshot({ type: 'png' });
+    writeOut('web.png', shot, 'screenshot-web.png');
+    const st = imageStats(shot);
+    measure('screenshot', { size: `${st.width}x${st.height}`, colours: st.colours, std: Number(st.std.toFixed(1)) });
+    expect(st.colours, JSON.stringify(st)).toBeGreaterThanOrEqual(64);
+    expect(st.std, JSON.stringify(st)).toBeGreaterThanOrEqual(8);
+  });
+});
+
+/** Runs the open paper1 run past 320 s and pauses it in its dynamical phase; returns that state. */
+async function dynamicalPhase(lab) {
   expect(await lab.call('speed', 100)).toBe('');
   const t0 = Date.now();
   await lab.waitState((s) => s.t > 320, 't > 320 s at 100×', 10 * 60_000);
@@ -178,20 +199,22 @@ test('at 100× paper1 reaches its dynamical phase (t > 320 s)', async () => {
   // One slow frame at 100× advances tens of seconds, so the run stops somewhere past 320 s.
   // paper1's set-point steps at 500 s, and the PD law answers it for about 100 s: the fit over
   // the last four wave periods is the wave's response again only from about 650 s. When the
-  // 70 s of the next test would reach 500 s, or the run stopped before 650 s, it is first
+  // 70 s of the next step would reach 500 s, or the run stopped before 650 s, it is first
   // stepped (deterministically) to 650 s.
   const tPaused = (await lab.state()).t;
   if (tPaused + 70 >= 500 && tPaused < 650) await lab.call('step', Math.ceil((650 - tPaused) / 0.05));
-  on = await lab.state();
+  const on = await lab.state();
   const seen = `t ${on.t}, mode ${on.mode}, running ${on.running}, ω̂ ${on.omega_hat}, ω ${on.omega}, wave_thrust_amp ${JSON.stringify(on.wave_thrust_amp)}`;
   expect(on.running, seen).toBe(false);
   expect(on.mode, seen).toBe('dynamical');
   expect(Array.isArray(on.wave_thrust_amp), seen).toBe(true);
   measure('dynamical', { t: on.t, omega_hat: on.omega_hat, wave_thrust_amp: on.wave_thrust_amp });
   writeOut('web-dynamical.png', await lab.page.screenshot({ type: 'png' }));
-});
+  return on;
+}
 
-test('with the corrector off for 70 s the wave-frequency thrust in surge and yaw grows > 100×', async () => {
+/** Switches the corrector off in the paused dynamical phase `on` for exactly 70 s. */
+async function correctorOff(lab, on) {
   const r = await lab.call('set', 'corrector.mode', 'off');
   expect(r, "dpLab.set('corrector.mode', 'off')").toBe('');
   const tOff = (await lab.state()).t;
@@ -205,18 +228,10 @@ test('with the corrector off for 70 s the wave-frequency thrust in surge and yaw
   const seen = `${JSON.stringify(on.wave_thrust_amp)} → ${JSON.stringify(off.wave_thrust_amp)}`;
   expect(ratio[0], `X (surge) ${seen}`).toBeGreaterThan(100);
   expect(ratio[2], `N (yaw) ${seen}`).toBeGreaterThan(100);
-});
+}
 
-test('a screenshot of the page is not blank', async () => {
-  const shot = await lab.page.screenshot({ type: 'png' });
-  writeOut('web.png', shot, 'screenshot-web.png');
-  const st = imageStats(shot);
-  measure('screenshot', { size: `${st.width}x${st.height}`, colours: st.colours, std: Number(st.std.toFixed(1)) });
-  expect(st.colours, JSON.stringify(st)).toBeGreaterThanOrEqual(64);
-  expect(st.std, JSON.stringify(st)).toBeGreaterThanOrEqual(8);
-});
-
-test('the sea switches to JONSWAP and back while running, without a restart', async () => {
+test('the sea switches to JONSWAP and back while running, without a restart', async ({ app: lab }) => {
+  await lab.reset('preset=paper1&t=10&speed=1');
   const before = await lab.state();
   expect(await lab.call('set', 'wave.spectrum', 'jonswap')).toBe('');
   await lab.call('step', 400);
@@ -230,19 +245,14 @@ test('the sea switches to JONSWAP and back while running, without a restart', as
   expect((await lab.state()).spectrum).toBe('regular');
 });
 
-test('a bad key and a bad value are refused with a message naming them', async () => {
+test('a bad key and a bad value are refused with a message naming them, and the page runs on at 1×', async ({ app: lab }) => {
+  await lab.reset('preset=paper1&speed=0');
   const bad = await lab.call('set', 'no.such.key', '1');
   expect(bad, cut(bad)).toContain('no.such.key');
   const badValue = await lab.call('set', 'estimator.h', '4.01');
   expect(badValue, cut(badValue)).toContain('estimator.h');
-});
-
-test('after the bad calls the page resumes at 1× and is alive', async () => {
+  // After the bad calls the page resumes at 1× and is alive.
   expect(await lab.call('speed', 1)).toBe('');
   await lab.expectAlive('after the bad calls');
-});
-
-test('no console error, page error or failed request', async () => {
-  expect(lab.errors, lab.errors.slice(0, 10).join('\n')).toEqual([]);
 });
 

@@ -1,32 +1,27 @@
 // The classroom's screen sizes not covered by the tablet suite: a projector's 1920×1080 and a
 // phone's 390×844 (touch). Each is laid out and running, and is photographed for the README
 // (web/out/screen-*.png; UPDATE_SCREENSHOTS=1 copies them to assets/). On the phone a vertical
-// swipe that starts on a number scrolls the drawer and leaves the scenario as it was.
-import { test, expect, openLab, writeOut } from './lab.mjs';
+// swipe that starts on a number scrolls the drawer and leaves the scenario as it was. Each size's
+// tests share the worker's page of that size (`app`); each test opens the run it needs.
+import { test, expect, writeOut } from './lab.mjs';
 
 for (const [w, h, touch] of [[1920, 1080, false], [390, 844, true]]) {
   test.describe(`${w}×${h}`, () => {
-    test.describe.configure({ mode: 'serial' });
-    let T;
-    test.beforeAll(async ({ browser, served }) => {
-      const contextOptions = { viewport: { width: w, height: h }, ...(touch ? { hasTouch: true, isMobile: true } : {}) };
-      T = await openLab(browser, served, { contextOptions });
-    });
-    test.afterAll(async () => T?.close());
-    const layout = async () => JSON.parse(await T.call('layout'));
+    test.use({ appOptions: { viewport: { width: w, height: h }, ...(touch ? { hasTouch: true, isMobile: true } : {}) } });
+    const layout = async (T) => JSON.parse(await T.call('layout'));
 
-    test('it runs and is photographed', async () => {
-      await T.call('speed', 10);
+    test('it runs and is photographed', async ({ app: T }) => {
+      await T.reset('preset=paper1&speed=10');
       await T.waitState((s) => s.t >= 60, 'simulated time at 60 s');
-      const lay = await layout();
+      const lay = await layout(T);
       expect(lay.window[0] > 0.9 * w, JSON.stringify(lay.window)).toBe(true);
       writeOut(`screen-${w}x${h}.png`, await T.page.screenshot({ type: 'png' }), `screenshot-${w}x${h}.png`);
     });
 
     if (touch) {
-      test('a vertical swipe on a number scrolls and edits nothing', async () => {
-        await T.call('speed', 0);
-        const lay = await layout();
+      test('a vertical swipe on a number scrolls and edits nothing', async ({ app: T }) => {
+        await T.reset('preset=paper1&t=10&speed=0');
+        const lay = await layout(T);
         const box = (lay.numbers || []).find(([name]) => name === 'Wave amplitude x');
         expect(box, JSON.stringify(lay.numbers)).toBeTruthy();
         const [, [x, y, bw, bh]] = box;
@@ -47,15 +42,11 @@ for (const [w, h, touch] of [[1920, 1080, false], [390, 844, true]]) {
         // The swipe edited nothing, and the drawer followed the finger: the number moved up with
         // it by most of the 120 px (less egui's few points before a press is decidedly a drag).
         expect(await T.call('link')).toBe(before);
-        const after = (await layout()).numbers?.find(([name]) => name === 'Wave amplitude x');
+        const after = (await layout(T)).numbers?.find(([name]) => name === 'Wave amplitude x');
         expect(after, 'the number is still on screen').toBeTruthy();
         const moved = y - after[1][1];
         expect(moved >= 90 && moved <= 125, `the drawer scrolled ${moved} px for a 120 px swipe`).toBe(true);
       });
     }
-
-    test('no console error', async () => {
-      expect(T.errors, T.errors.slice(0, 5).join('\n')).toEqual([]);
-    });
   });
 }

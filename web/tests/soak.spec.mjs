@@ -2,7 +2,8 @@
 // ~5 s once simulated time has moved on: once the history ring is full the wasm memory does not
 // grow, the JS heap's maximum in the last third is at most 1.2 × that of the middle third (after
 // a forced GC), and t advances with no error. Its page has a browser context (a renderer) of its
-// own, so neither its wasm memory nor its JS heap is another test's.
+// own, so neither its wasm memory nor its JS heap is another test's. The soak runs once, before
+// the tests that judge its samples; its console errors fail the first of them (lab.mjs, errorCheck).
 import { test, expect, openLab, measure, cut, SOAK_S, HISTORY_SAMPLES } from './lab.mjs';
 
 const DT = 0.05;
@@ -99,8 +100,4 @@ test('soak: the JS heap does not grow (last third ≤ 1.2 × middle third, after
   measure('heap_max_mb', { middle: Number((midMax / 1e6).toFixed(2)), last: Number((endMax / 1e6).toFixed(2)) });
   expect(mid.length > 0 && end.length > 0, seen).toBe(true);
   expect(endMax, seen).toBeLessThanOrEqual(1.2 * midMax);
-});
-
-test('soak: no console error, page error or failed request', async () => {
-  expect(lab.errors, lab.errors.slice(0, 10).join('\n')).toEqual([]);
 });

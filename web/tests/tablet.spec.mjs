@@ -1,37 +1,45 @@
 // Tablets: at 1024×768 and 768×1024 with touch emulation the layout is the compact one, the
 // Run/Pause button is a touch target, a tap pauses and resumes, a touch drag moves the ω slider
 // with the finger, a vertical swipe on a slider scrolls the drawer instead, a tap on the map moves
-// the set-point, the plots are redrawn while running (web/out/tablet-*.png).
-import { test, expect, openLab, writeOut, MIN_CHANGED_PIXELS, STATE_MS } from './lab.mjs';
+// the set-point, the plots are redrawn while running (web/out/tablet-*.png). Each size's tests
+// share the worker's page of that size and touch context (`app`); each test opens the run it needs.
+import { test, expect, writeOut, MIN_CHANGED_PIXELS, STATE_MS } from './lab.mjs';
+
+const layout = async (T) => JSON.parse(await T.call('layout'));
+
+/** paper1 running at 1× with the drawer's Controls tab shown (where a drawer has tabs). */
+async function controls(T) {
+  await T.reset('preset=paper1&speed=1');
+  const tab = ((await layout(T)).tabs || []).find(([name]) => name === 'tab Controls');
+  if (tab) {
+    const [tx, ty, tw, th] = tab[1];
+    await T.page.touchscreen.tap(tx + tw / 2, ty + th / 2);
+  }
+  await T.waitFor(() => JSON.parse(window.dpLab.layout()).omega_slider, null, 'the ω slider drawn');
+  return layout(T);
+}
 
 for (const [w, h, want] of [[1024, 768, 'landscape'], [768, 1024, 'portrait']]) {
   test.describe(`${w}×${h} touch`, () => {
-    test.describe.configure({ mode: 'serial' });
-    let T;
-    let lay;
-    test.beforeAll(async ({ browser, served }) => {
-      T = await openLab(browser, served, { contextOptions: { viewport: { width: w, height: h }, hasTouch: true, isMobile: true } });
-    });
-    test.afterAll(async () => T?.close());
-    const layout = async () => JSON.parse(await T.call('layout'));
+    test.use({ appOptions: { viewport: { width: w, height: h }, hasTouch: true, isMobile: true } });
 
-    test(`the ${want} layout`, async () => {
-      lay = await layout();
+    test(`the ${want} layout`, async ({ app: T }) => {
+      const lay = await layout(T);
       expect(lay.layout, JSON.stringify(lay)).toBe(want);
     });
 
-    test('the Run/Pause button is a touch target ≥ 40 px', async () => {
-      const [, , bw, bh] = lay.run_button || [0, 0, 0, 0];
+    test('the Run/Pause button is a touch target ≥ 40 px', async ({ app: T }) => {
+      const [, , bw, bh] = (await layout(T)).run_button || [0, 0, 0, 0];
       expect(bw >= 40 && bh >= 40, `${bw}×${bh}`).toBe(true);
     });
 
-    test('the plots keep ≥ 500 px of width and ≥ 40 % of the height', async () => {
-      const [, , pw, ph] = lay.plots || [0, 0, 0, 0];
+    test('the plots keep ≥ 500 px of width and ≥ 40 % of the height', async ({ app: T }) => {
+      const [, , pw, ph] = (await layout(T)).plots || [0, 0, 0, 0];
       expect(pw >= 500 && ph >= 0.4 * h, `${pw}×${ph}`).toBe(true);
     });
 
-    test('a touch tap on the button pauses, a second resumes', async () => {
-      const [bx, by, bw, bh] = lay.run_button;
+    test('a touch tap on the button pauses, a second resumes', async ({ app: T }) => {
+      const [bx, by, bw, bh] = (await controls(T)).run_button;
       expect((await T.state()).running, 'running before the tap').toBe(true);
       await T.page.touchscreen.tap(bx + bw / 2, by + bh / 2);
       await T.waitState((s) => s.running === false, 'paused after the first tap');
@@ -39,8 +47,8 @@ for (const [w, h, want] of [[1024, 768, 'landscape'], [768, 1024, 'portrait']]) 
       await T.waitState((s) => s.running === true, 'running after the second tap');
     });
 
-    test('a touch drag of 40 px on the ω slider moves ω with the finger', async () => {
-      const [sx, sy, sw, sh] = (await layout()).omega_slider || [0, 0, 0, 0];
+    test('a touch drag of 40 px on the ω slider moves ω with the finger', async ({ app: T }) => {
+      const [sx, sy, sw, sh] = (await controls(T)).omega_slider || [0, 0, 0, 0];
       // The rail 0.05 … 1.5 rad/s spans the slider's width less a handle radius (egui: height /
       // 2.5) at each end; the value follows the finger.
       const radius = sh / 2.5;
@@ -68,20 +76,21 @@ for (const [w, h, want] of [[1024, 768, 'landscape'], [768, 1024, 'portrait']]) 
       expect(w1 > w0 + 0.05 && Math.abs(w1 - at(DRAG_PX)) < 0.02, `${w0} → ${w1} rad/s (${at(DRAG_PX).toFixed(3)} ± 0.02 expected)`).toBe(true);
     });
 
-    test('a vertical touch swipe on a slider scrolls the drawer and leaves every value as it was', async () => {
+    test('a vertical touch swipe on a slider scrolls the drawer and leaves every value as it was', async ({ app: T }) => {
       // Paused, so that no value moves with the run (the schedules); the run goes on afterwards.
+      await controls(T);
       const speed = (await T.state()).speed;
       expect(await T.call('speed', 0)).toBe('');
       const cdp = await T.context.newCDPSession(T.page);
       const touch = (type, x, y) => cdp.send('Input.dispatchTouchEvent', { type, touchPoints: type === 'touchEnd' ? [] : [{ x, y }] });
-      const lay0 = await layout();
+      const lay0 = await layout(T);
       const [, top, , height] = lay0.drawer || [0, 0, 0, 0];
       const SWIPE = 80;
       // The sliders wholly in the drawer's view (each swipe starts on one).
       const inView = (lay0.sliders || []).filter(([, [, y, , h]]) => y >= top && y + h <= top + height);
       expect(inView.length, `sliders in the drawer ${JSON.stringify(lay0.drawer)}: ${JSON.stringify(lay0.sliders)}`).toBeGreaterThan(0);
       for (const [name] of inView) {
-        const rail = async () => ((await layout()).sliders || []).find(([n]) => n === name)?.[1] || [0, 0, 0, 0];
+        const rail = async () => ((await layout(T)).sliders || []).find(([n]) => n === name)?.[1] || [0, 0, 0, 0];
         const [sx, sy, sw, sh] = await rail();
         const before = await T.allKeys();
         const [x, y] = [sx + sw / 2, sy + sh / 2];
@@ -103,8 +112,9 @@ for (const [w, h, want] of [[1024, 768, 'landscape'], [768, 1024, 'portrait']]) 
       expect(await T.call('speed', speed ?? Infinity)).toBe('');
     });
 
-    test('a touch tap on the vessel map (its drawer tab first) moves the set-point there', async () => {
-      const vesselTab = ((await layout()).tabs || []).find(([name]) => name.startsWith('tab Vessel'));
+    test('a touch tap on the vessel map (its drawer tab first) moves the set-point there', async ({ app: T }) => {
+      await T.reset('preset=paper1&speed=1');
+      const vesselTab = ((await layout(T)).tabs || []).find(([name]) => name.startsWith('tab Vessel'));
       expect(vesselTab, 'the Vessel tab in dpLab.layout().tabs').toBeTruthy();
       const [tx, ty, tw, th] = vesselTab[1];
       await T.page.touchscreen.tap(tx + tw / 2, ty + th / 2);
@@ -127,22 +137,19 @@ for (const [w, h, want] of [[1024, 768, 'landscape'], [768, 1024, 'portrait']]) 
       await expect
         .poll(settled, { message: 'the map shown wholly in the drawer, still over two frames', timeout: STATE_MS })
         .toBe(true);
-      const [mx, my, mw, mh] = (await layout()).map;
+      const [mx, my, mw, mh] = (await layout(T)).map;
       const sp0 = await T.call('get', 'setpoint');
       await T.page.touchscreen.tap(mx + mw * 0.75, my + mh * 0.25);
       await T.waitFor((sp0) => window.dpLab.get('setpoint') !== sp0, sp0, `the set-point moves from ${sp0}`);
     });
 
-    test('the plots are redrawn while running', async () => {
-      const [px, py, pw, ph] = lay.plots;
+    test('the plots are redrawn while running', async ({ app: T }) => {
+      await T.reset('preset=paper1&speed=1');
+      const [px, py, pw, ph] = (await layout(T)).plots;
       const clip = { x: px + 5, y: py + 5, width: Math.max(10, pw - 10), height: Math.max(10, ph - 10) };
       const alive = await T.expectAlive(`${w}×${h}`, clip);
       expect(alive.changed).toBeGreaterThanOrEqual(MIN_CHANGED_PIXELS);
       writeOut(`tablet-${w}x${h}.png`, await T.page.screenshot({ type: 'png' }), `screenshot-tablet-${w}x${h}.png`);
-    });
-
-    test('no console error', async () => {
-      expect(T.errors, T.errors.slice(0, 5).join('\n')).toEqual([]);
     });
   });
 }

@@ -2,28 +2,13 @@
 // address bar follows an edit without new history entries, a link beats the saved settings, a bad
 // link opens its preset with a notice naming the keys and a working page, a link typed into the
 // address bar of the open page is opened; CSV, TOML and PNG exports arrive as downloads, the TOML
-// imports back, a TOML file dropped on the canvas is imported.
+// imports back, a TOML file dropped on the canvas is imported. The links' checks open pages of their
+// own (a page opened from a URL, a fresh browser context, saved settings); the exports run on the
+// worker's page (`app`), each from the teacher's set-up opened there.
 import fs from 'node:fs';
 import { test, expect, openLab, measure, imageStats, writeOut, cut, STATE_MS } from './lab.mjs';
 
-test.describe.configure({ mode: 'serial' });
-
 const FRAGMENT = 'preset=paper2&wave.omega=0.3&wave.noise=0.2&corrector.mode=fixed&corrector.fixed_omega=0.455&speed=10';
-let base;
-let A;
-let B;
-let C;
-let keysA;
-let link;
-let tomlText;
-
-test.beforeAll(async ({ browser, served }) => {
-  base = served;
-  A = await openLab(browser, `${base}#${FRAGMENT}`);
-});
-test.afterAll(async () => {
-  for (const x of [A, B, C]) await x?.close();
-});
 
 function sameKeys(a, b) {
   const diff = Object.keys(a).filter((k) => a[k] !== b[k]);
@@ -35,97 +20,112 @@ async function download(lab, kind) {
   return { answer, name: dl.suggestedFilename(), bytes: fs.readFileSync(await dl.path()) };
 }
 
-test('a link opens its set-up: paper2 at 10×, running, no notice', async () => {
-  const s = await A.state();
-  expect(s.scenario === 'paper2' && s.speed === 10 && s.notice === '' && s.running, JSON.stringify({ scenario: s.scenario, speed: s.speed, notice: s.notice, running: s.running })).toBe(true);
-  expect(await A.call('get', 'corrector.mode')).toBe('"fixed"');
-  expect(await A.call('get', 'wave.omega')).toBe('0.3');
-});
-
-test('the address bar follows an edit without new history entries', async () => {
-  const hist0 = await A.page.evaluate(() => history.length);
-  expect(await A.call('set', 'estimator.gain', '0.2')).toBe('');
-  await A.waitFor(() => location.hash.includes('estimator.gain=0.2'), null, 'the address bar shows estimator.gain=0.2');
-  const hist1 = await A.page.evaluate(() => history.length);
-  expect(hist1, `history ${hist0} → ${hist1}`).toBe(hist0);
-});
-
-test('dpLab.link() is the page address with the fragment, and short', async () => {
-  link = await A.call('link');
-  measure('link_chars', link.length);
-  expect(link.startsWith(base) && link.includes('#preset=paper2') && link.includes('estimator.gain=0.2'), cut(link, 300)).toBe(true);
-  expect(link.length, cut(link, 300)).toBeLessThan(2000);
-  keysA = await A.allKeys();
-});
-
-test('the link opens the same set-up and state in a fresh browser context', async ({ browser }) => {
-  const sA = await A.state();
-  B = await openLab(browser, link);
-  const same = sameKeys(keysA, await B.allKeys());
-  expect(same.ok, `${Object.keys(keysA).length} keys compared: ${same.diff}`).toBe(true);
-  const sB = await B.state();
-  expect(sB.scenario === sA.scenario && sB.speed === sA.speed && sB.mode === sA.mode && sB.notice === '', JSON.stringify({ scenario: sB.scenario, speed: sB.speed, mode: sB.mode, notice: sB.notice })).toBe(true);
-});
-
-test('the page opened from the link is alive', async () => {
-  await B.expectAlive('the page opened from the link');
-});
-
-test('the app saves its settings (localStorage dp_lab.scenario)', async () => {
-  expect(await B.call('preset', 'paper1')).toBe('');
-  expect(await B.call('set', 'estimator.gain', '0.3')).toBe('');
-  // The app saves every 5 s of its clock.
-  await B.waitFor(() => /^gain = 0\.3$/m.test(localStorage.getItem('dp_lab.scenario') || ''), null, 'the saved settings have gain = 0.3');
-});
-
 async function reload(lab, url) {
   await lab.page.goto('about:blank');
   await lab.goto(url);
 }
 
-test('without a link the saved settings are restored, and the address bar shows their link', async () => {
-  await reload(B, base);
-  const s = await B.state();
-  expect(s.scenario).toBe('paper1');
-  expect(await B.call('get', 'estimator.gain')).toBe('0.3');
-  await B.waitFor(() => location.hash.includes('preset=paper1') && location.hash.includes('estimator.gain=0.3'), null, 'the address bar shows the restored settings');
+test('a link opens its set-up, the address bar follows an edit, and the link opens the same in a fresh browser context', async ({ browser, served }) => {
+  const A = await openLab(browser, `${served}#${FRAGMENT}`);
+  let B = null;
+  try {
+    await test.step('a link opens its set-up: paper2 at 10×, running, no notice', async () => {
+      const s = await A.state();
+      expect(s.scenario === 'paper2' && s.speed === 10 && s.notice === '' && s.running, JSON.stringify({ scenario: s.scenario, speed: s.speed, notice: s.notice, running: s.running })).toBe(true);
+      expect(await A.call('get', 'corrector.mode')).toBe('"fixed"');
+      expect(await A.call('get', 'wave.omega')).toBe('0.3');
+    });
+    await test.step('the address bar follows an edit without new history entries', async () => {
+      const hist0 = await A.page.evaluate(() => history.length);
+      expect(await A.call('set', 'estimator.gain', '0.2')).toBe('');
+      await A.waitFor(() => location.hash.includes('estimator.gain=0.2'), null, 'the address bar shows estimator.gain=0.2');
+      const hist1 = await A.page.evaluate(() => history.length);
+      expect(hist1, `history ${hist0} → ${hist1}`).toBe(hist0);
+    });
+    const link = await A.call('link');
+    await test.step('dpLab.link() is the page address with the fragment, and short', async () => {
+      measure('link_chars', link.length);
+      expect(link.startsWith(served) && link.includes('#preset=paper2') && link.includes('estimator.gain=0.2'), cut(link, 300)).toBe(true);
+      expect(link.length, cut(link, 300)).toBeLessThan(2000);
+    });
+    const keysA = await A.allKeys();
+    await test.step('the link opens the same set-up and state in a fresh browser context, alive', async () => {
+      const sA = await A.state();
+      B = await openLab(browser, link);
+      const same = sameKeys(keysA, await B.allKeys());
+      expect(same.ok, `${Object.keys(keysA).length} keys compared: ${same.diff}`).toBe(true);
+      const sB = await B.state();
+      expect(sB.scenario === sA.scenario && sB.speed === sA.speed && sB.mode === sA.mode && sB.notice === '', JSON.stringify({ scenario: sB.scenario, speed: sB.speed, mode: sB.mode, notice: sB.notice })).toBe(true);
+      await B.expectAlive('the page opened from the link');
+    });
+  } finally {
+    await A.close();
+    await B?.close();
+  }
 });
 
-test('a link beats the saved settings', async () => {
-  await reload(B, link);
-  const beats = sameKeys(keysA, await B.allKeys());
-  expect(beats.ok, beats.diff).toBe(true);
-  expect(B.errors, B.errors.slice(0, 5).join('\n')).toEqual([]);
-  await B.close();
-  B = null;
+test('the app saves its settings, restores them without a link, and a link beats them', async ({ browser, served }) => {
+  // The teacher's link with the edit, as dpLab.link() gives it (the test above).
+  const link = `${served}#${FRAGMENT}&estimator.gain=0.2`;
+  const B = await openLab(browser, link);
+  const keysA = await B.allKeys();
+  try {
+    await test.step('the app saves its settings (localStorage dp_lab.scenario)', async () => {
+      expect(await B.call('preset', 'paper1')).toBe('');
+      expect(await B.call('set', 'estimator.gain', '0.3')).toBe('');
+      // The app saves every 5 s of its clock.
+      await B.waitFor(() => /^gain = 0\.3$/m.test(localStorage.getItem('dp_lab.scenario') || ''), null, 'the saved settings have gain = 0.3');
+    });
+    await test.step('without a link the saved settings are restored, and the address bar shows their link', async () => {
+      await reload(B, served);
+      const s = await B.state();
+      expect(s.scenario).toBe('paper1');
+      expect(await B.call('get', 'estimator.gain')).toBe('0.3');
+      await B.waitFor(() => location.hash.includes('preset=paper1') && location.hash.includes('estimator.gain=0.3'), null, 'the address bar shows the restored settings');
+    });
+    await test.step('a link beats the saved settings', async () => {
+      await reload(B, link);
+      const beats = sameKeys(keysA, await B.allKeys());
+      expect(beats.ok, beats.diff).toBe(true);
+    });
+  } finally {
+    await B.close();
+  }
 });
 
-test('a bad link opens its preset as it is, with a notice naming the bad keys', async ({ browser }) => {
-  C = await openLab(browser, `${base}#preset=paper2&wave.omega=99&corrector.mode=sideways`);
-  const s = await C.state();
-  expect(s.scenario === 'paper2' && s.notice.includes('wave.omega') && s.notice.includes('corrector.mode'), `scenario ${s.scenario}, notice “${cut(s.notice, 200)}”`).toBe(true);
-  const keysC = await C.allKeys();
-  expect(await C.call('preset', 'paper2')).toBe('');
-  const p2 = sameKeys(keysC, await C.allKeys());
-  expect(p2.ok, p2.diff).toBe(true);
+test('a bad link opens its preset with a notice naming the bad keys, and its page works and opens a typed link', async ({ browser, served }) => {
+  const C = await openLab(browser, `${served}#preset=paper2&wave.omega=99&corrector.mode=sideways`);
+  try {
+    await test.step('a bad link opens its preset as it is, with a notice naming the bad keys', async () => {
+      const s = await C.state();
+      expect(s.scenario === 'paper2' && s.notice.includes('wave.omega') && s.notice.includes('corrector.mode'), `scenario ${s.scenario}, notice “${cut(s.notice, 200)}”`).toBe(true);
+      const keysC = await C.allKeys();
+      expect(await C.call('preset', 'paper2')).toBe('');
+      const p2 = sameKeys(keysC, await C.allKeys());
+      expect(p2.ok, p2.diff).toBe(true);
+    });
+    await test.step('a bad link leaves a working page', () => C.expectAlive('the page opened from a bad link'));
+    await test.step('a link typed into the address bar of the open page is opened', async () => {
+      await C.page.evaluate(() => (location.hash = '#preset=paper1&wave.noise=0.1&speed=100'));
+      const s = await C.waitState((x) => x.speed === 100, 'the typed link’s speed 100');
+      expect(s.scenario === 'paper1' && s.notice === '', `scenario ${s.scenario}, notice ${s.notice}`).toBe(true);
+      expect(await C.call('get', 'wave.noise')).toBe('0.1');
+    });
+  } finally {
+    await C.close();
+  }
 });
 
-test('a bad link leaves a working page', async () => {
-  await C.expectAlive('the page opened from a bad link');
-});
+// --- the exports, on the worker's page ------------------------------------------------------------
 
-test('a link typed into the address bar of the open page is opened', async () => {
-  await C.page.evaluate(() => (location.hash = '#preset=paper1&wave.noise=0.1&speed=100'));
-  const s = await C.waitState((x) => x.speed === 100, 'the typed link’s speed 100');
-  expect(s.scenario === 'paper1' && s.notice === '', `scenario ${s.scenario}, notice ${s.notice}`).toBe(true);
-  expect(await C.call('get', 'wave.noise')).toBe('0.1');
-  expect(C.errors, C.errors.slice(0, 5).join('\n')).toEqual([]);
-  await C.close();
-  C = null;
-});
+/** The teacher's set-up on `app`, run to 5 s and paused: the exports' run. */
+async function exportsRun(app) {
+  await app.reset(`${FRAGMENT.replace('&speed=10', '')}&estimator.gain=0.2&t=5&speed=0`);
+  return app.allKeys();
+}
 
-test('the CSV export downloads the spec §15 header and rows of equal width', async () => {
-  expect(await A.call('speed', 0)).toBe('');
+test('the CSV export downloads the spec §15 header and rows of equal width', async ({ app: A }) => {
+  await exportsRun(A);
   const csv = await download(A, 'csv');
   const rows = csv.bytes.toString('utf8').trim().split('\n');
   const head = rows[0];
@@ -139,14 +139,16 @@ test('the CSV export downloads the spec §15 header and rows of equal width', as
   measure('csv', { rows: rows.length - 1, columns: cols });
 });
 
-test('the TOML export downloads a config for dp-sim', async () => {
+test('the TOML export downloads a config for dp-sim', async ({ app: A }) => {
+  await exportsRun(A);
   const toml = await download(A, 'toml');
-  tomlText = toml.bytes.toString('utf8');
+  const tomlText = toml.bytes.toString('utf8');
   expect(toml.name).toMatch(/\.toml$/);
   expect(tomlText.includes('dp-sim run --config') && tomlText.includes('[wave]'), cut(tomlText, 300)).toBe(true);
 });
 
-test('the PNG export downloads a captioned picture of the plots alone, larger than on screen', async () => {
+test('the PNG export downloads a captioned picture of the plots alone, larger than on screen', async ({ app: A }) => {
+  await exportsRun(A);
   const plotsBefore = JSON.parse(await A.call('layout')).plots;
   const png = await download(A, 'png');
   writeOut('export-plots.png', png.bytes);
@@ -160,12 +162,14 @@ test('the PNG export downloads a captioned picture of the plots alone, larger th
   expect(png.bytes.includes(Buffer.from('Description')), 'a Description text chunk').toBe(true);
 });
 
-test('export("pdf") is refused naming the kinds', async () => {
+test('export("pdf") is refused naming the kinds', async ({ app: A }) => {
   const r = await A.call('export', 'pdf');
   expect(r, r).toContain('csv, csv_all, toml, png');
 });
 
-test('the exported TOML imports back to the same set-up', async () => {
+test('the exported TOML imports back to the same set-up', async ({ app: A }) => {
+  const keysA = await exportsRun(A);
+  const tomlText = (await download(A, 'toml')).bytes.toString('utf8');
   expect(await A.call('preset', 'paper1')).toBe('');
   expect(await A.call('import_toml', tomlText)).toBe('');
   const keysImported = await A.allKeys();
@@ -175,12 +179,14 @@ test('the exported TOML imports back to the same set-up', async () => {
   expect(keysImported['estimator.gain']).toBe('0.2');
 });
 
-test('a bad TOML is refused naming the key and the line', async () => {
+test('a bad TOML is refused naming the key and the line', async ({ app: A }) => {
   const r = await A.call('import_toml', '[wave]\nnoise = 0.1\namplitude = [1, 2]\n');
   expect(r.includes('line 3') && r.includes('wave.amplitude'), cut(r)).toBe(true);
 });
 
-test('a TOML file dropped on the canvas is imported', async () => {
+test('a TOML file dropped on the canvas is imported', async ({ app: A }) => {
+  await exportsRun(A);
+  const tomlText = (await download(A, 'toml')).bytes.toString('utf8');
   const dropped = tomlText.replace(/^name = .*$/m, 'name = "dropped-lab"');
   await A.page.evaluate((text) => {
     const dt = new DataTransfer();
@@ -190,8 +196,4 @@ test('a TOML file dropped on the canvas is imported', async () => {
     canvas.dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true, cancelable: true }));
   }, dropped);
   await A.waitState((s) => s.scenario === 'dropped-lab', 'the scenario named dropped-lab');
-});
-
-test('no console error in the teacher’s page', async () => {
-  expect(A.errors, A.errors.slice(0, 5).join('\n')).toEqual([]);
 });
