@@ -3,8 +3,8 @@
 // right, the answers download as CSV, Next sets up step 2, and a dropped invalid lesson file is
 // refused naming its line, and hostile lessons are refused with a clear message. Every wait is for
 // a state: dpLab.state() or dpLab.layout(). The lesson's walk-through runs on a page opened from
-// its link; the dropped files on the worker's page (`app`), or on a page of its own (`lab`) where
-// a good lesson is opened at the end.
+// its link; the dropped files on the worker's page (`app`), which the good lesson dropped last
+// leaves again.
 import fs from 'node:fs';
 import { test, expect, openLab, cut, STATE_MS, LESSON_LOCKS as LESSON, lessonFragment } from './lab.mjs';
 
@@ -125,7 +125,8 @@ test('a dropped invalid lesson file is refused naming its line', async ({ app: L
   expect(s.notice).toContain('colour');
 });
 
-test('hostile lessons are refused with a clear message and the page runs on', async ({ lab: L }) => {
+test('hostile lessons are refused with a clear message and the page runs on', async ({ app: L }) => {
+  await L.reset('preset=paper1&speed=1');
   // The same hostile files as the native lesson test (tests/native/lesson_app.rs).
   const step = '[[steps]]\nlink = "preset=paper1"\nfirst = "a"\nwhy = "b"\nplot = "plot_thrust"\n';
   const head = 'title = "t"\naudience = "a"\n';
@@ -165,4 +166,6 @@ test('hostile lessons are refused with a clear message and the page runs on', as
   await L.waitState((st) => st.t > t0, 'the run steps after the hostile files');
   await drop(L, 'good.toml', LESSON);
   await waitLayout(L, (l) => Array.isArray(l.lesson_step) && l.lesson_step[0] === 1, 'the good lesson opens at step 1');
+  await tap(L, 'Leave the lesson');
+  await waitLayout(L, (l) => (l.lesson_step ?? null) === null, 'the lesson left');
 });

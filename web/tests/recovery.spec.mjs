@@ -1,8 +1,9 @@
 // Recovery from an internal error: `dpLab.__test_panic('api')` throws (the only throw allowed),
 // the overlay shows the message, every method answers "error: internal error: …" (never "busy"),
 // `dpLab.restart()` brings the app back alive with its settings and speed; `__test_panic('frame')`
-// panics an app frame and the overlay's button brings it back. Each test on a page of its own
-// (`lab`): a frame's panic leaves its runner dead, which no other test should inherit.
+// panics an app frame and the overlay's button brings it back. The API's panic runs on the
+// worker's page (`app`: the restart keeps its runner, and the page runs on for the next test); the
+// frame's panic on a page of its own (`lab`), since it leaves its runner dead.
 import { test, expect, allowErrors, measure, cut } from './lab.mjs';
 
 // DP Lab's and eframe's panic hooks log to the console, and the frame panic is an uncaught
@@ -15,15 +16,17 @@ async function setUp(lab) {
   expect(await lab.call('speed', 10)).toBe('');
 }
 
-/** The provoked panics were logged as errors (at least `n` lines). */
-function expectLogged(lab, n) {
-  const provoked = lab.errors.filter((e) => PROVOKED.test(e));
+/** The provoked panics were logged as errors (at least `n` lines since the `from`th). */
+function expectLogged(lab, n, from = 0) {
+  const provoked = lab.errors.slice(from).filter((e) => PROVOKED.test(e));
   measure('provoked_error_lines', provoked.length);
   expect(provoked.length, 'lines that the panics logged').toBeGreaterThanOrEqual(n);
 }
 
-test("after __test_panic('api') every method answers the internal error and dpLab.restart() brings the app back", async ({ lab }) => {
+test("after __test_panic('api') every method answers the internal error and dpLab.restart() brings the app back", async ({ app: lab }) => {
   allowErrors(PROVOKED);
+  await lab.reset('preset=paper1&speed=1');
+  const logged = lab.errors.length;
   await setUp(lab);
   const wasmBefore = await lab.call('memory_bytes');
 
@@ -89,7 +92,7 @@ test("after __test_panic('api') every method answers the internal error and dpLa
     await lab.expectAlive('after dpLab.restart()');
     measure('wasm_bytes_api', { before: wasmBefore, after: await lab.call('memory_bytes') });
   });
-  expectLogged(lab, 1);
+  expectLogged(lab, 1, logged);
 });
 
 test("after __test_panic('frame') the app stays in its fault until the overlay's button restarts it", async ({ lab }) => {

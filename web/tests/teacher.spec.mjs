@@ -25,7 +25,7 @@ async function reload(lab, url) {
   await lab.goto(url);
 }
 
-test('a link opens its set-up, the address bar follows an edit, and the link opens the same in a fresh browser context', async ({ browser, served }) => {
+test('a link opens its set-up, follows an edit, opens the same in a fresh browser context, and beats the settings saved there', async ({ browser, served }) => {
   const A = await openLab(browser, `${served}#${FRAGMENT}`);
   let B = null;
   try {
@@ -58,18 +58,6 @@ test('a link opens its set-up, the address bar follows an edit, and the link ope
       expect(sB.scenario === sA.scenario && sB.speed === sA.speed && sB.mode === sA.mode && sB.notice === '', JSON.stringify({ scenario: sB.scenario, speed: sB.speed, mode: sB.mode, notice: sB.notice })).toBe(true);
       await B.expectAlive('the page opened from the link');
     });
-  } finally {
-    await A.close();
-    await B?.close();
-  }
-});
-
-test('the app saves its settings, restores them without a link, and a link beats them', async ({ browser, served }) => {
-  // The teacher's link with the edit, as dpLab.link() gives it (the test above).
-  const link = `${served}#${FRAGMENT}&estimator.gain=0.2`;
-  const B = await openLab(browser, link);
-  const keysA = await B.allKeys();
-  try {
     await test.step('the app saves its settings (localStorage dp_lab.scenario)', async () => {
       expect(await B.call('preset', 'paper1')).toBe('');
       expect(await B.call('set', 'estimator.gain', '0.3')).toBe('');
@@ -89,7 +77,8 @@ test('the app saves its settings, restores them without a link, and a link beats
       expect(beats.ok, beats.diff).toBe(true);
     });
   } finally {
-    await B.close();
+    await A.close();
+    await B?.close();
   }
 });
 
