@@ -288,11 +288,17 @@ export const test = base.extend({
   appOptions: [{}, { option: true }],
   // The worker's app pages, one per set of context options: the default page for the worker's
   // whole life, and the page of the last other options asked for (a describe block's tests run
-  // one after the other, so a block of one size keeps its page while it runs).
+  // one after the other, so a block of one size keeps its page while it runs). `pause()` pauses
+  // them all at each test's end (errorCheck): a page waiting for its next test draws no frames
+  // beside the pages of the tests between (a running app repaints every frame, a paused one
+  // every 250 ms).
   appPages: [
     async ({ browser, served }, use) => {
       const pages = new Map();
       await use({
+        async pause() {
+          for (const lab of pages.values()) await lab.call('speed', 0).catch(() => {});
+        },
         async get(options) {
           const key = JSON.stringify(options);
           const open = pages.get(key);
@@ -335,11 +341,12 @@ export const test = base.extend({
   // At each test's end: no unexpected console or page error, failed request or HTTP error in any
   // page of the worker since the last test's end.
   errorCheck: [
-    async ({ allowedErrors }, use) => {
+    async ({ allowedErrors, appPages }, use) => {
       allowed = [...allowedErrors];
       try {
         await use();
       } finally {
+        await appPages.pause();
         const patterns = allowed;
         allowed = null;
         const errors = unjudgedErrors(patterns);
