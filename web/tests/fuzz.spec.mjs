@@ -161,10 +161,10 @@ async function recover(why) {
   await lab.waitState((s) => s.running === false, `paused after the restart (${why})`);
 }
 
-test.beforeAll(async ({ workerLab }) => {
+test.beforeAll(async ({ appPages }) => {
   test.setTimeout(20 * 60_000);
   bounds = loadBounds();
-  lab = workerLab;
+  lab = await appPages.get({});
   await installFuzzValues(lab.page);
   const t0 = Date.now();
   expect(await lab.call('speed', 0)).toBe('');
@@ -191,14 +191,14 @@ const accepted = () => sweep.set.filter((o) => !o.threw && !o.threw_after && o.r
 const refused = () => sweep.set.filter((o) => !o.threw && !o.threw_after && o.r !== '');
 const lines = (list) => list.slice(0, 15).join('\n');
 
-test('dpLab.keys() lists the keys', async () => {
+test('dpLab.keys() lists the keys', async ({ app: lab }) => {
   measure('keys', keys.length);
   expect(keys.length, cut(keys.join(', '), 300)).toBeGreaterThanOrEqual(20);
   expect(keys).toContain('dt');
   expect(keys).toContain('estimator.h');
 });
 
-test('the exported bounds name keys of the page and hold for paper1 and paper2', async () => {
+test('the exported bounds name keys of the page and hold for paper1 and paper2', async ({ app: lab }) => {
   const unknown = Object.keys(bounds.keys).filter((k) => !keys.includes(k));
   const dangling = Object.entries(bounds.keys).filter(([, n]) => (Array.isArray(n) ? n : [n]).some((x) => !bounds.bounds[x]));
   measure('bounded_keys', Object.keys(bounds.keys).filter((k) => keys.includes(k)).length);
@@ -213,51 +213,51 @@ test('the exported bounds name keys of the page and hold for paper1 and paper2',
   expect(await lab.call('preset', 'paper1')).toBe('');
 });
 
-test('fuzz: no set(key, hostile value) throws or answers something other than text', async () => {
+test('fuzz: no set(key, hostile value) throws or answers something other than text', async ({ app: lab }) => {
   measure('fuzz', { set_calls: sweep.set.length, accepted: accepted().length, refused: refused().length, hostile_calls: sweep.hostile.length, restarts: sweep.restarts, wall_s: sweep.wall_s });
   const bad = sweep.set.filter((o) => o.threw || o.threw_after || o.type !== 'string').map((o) => `${o.what}: ${o.threw || o.threw_after ? 'threw ' + cut(o.threw || o.threw_after, 120) : 'returned a ' + o.type}`);
   expect(bad, lines(bad)).toEqual([]);
 });
 
-test('fuzz: no set call leads to an internal error', async () => {
+test('fuzz: no set call leads to an internal error', async ({ app: lab }) => {
   const bad = refused().filter((o) => o.r.startsWith('error: internal error')).map((o) => `${o.what}: ${cut(o.r)}`);
   expect(bad, lines(bad)).toEqual([]);
 });
 
-test('fuzz: every refusal of set is a short message naming its key', async () => {
+test('fuzz: every refusal of set is a short message naming its key', async ({ app: lab }) => {
   const bad = refused()
     .filter((o) => !o.r.includes(o.key) || o.len > 3000)
     .map((o) => `${o.what} → (${o.len} chars) ${cut(o.r)}`);
   expect(bad, lines(bad)).toEqual([]);
 });
 
-test('fuzz: every accepted value is finite and inside the core’s exported bounds', async () => {
+test('fuzz: every accepted value is finite and inside the core’s exported bounds', async ({ app: lab }) => {
   const bad = accepted().flatMap((o) => boundsViolations(o.cfg || {}, bounds).map((v) => `${o.what} (now ${cut(o.get, 80)}): ${v}`));
   expect(bad, lines(bad)).toEqual([]);
 });
 
-test('fuzz: every accepted value leaves a finite run with no error', async () => {
+test('fuzz: every accepted value leaves a finite run with no error', async ({ app: lab }) => {
   const bad = accepted()
     .filter((o) => o.steps !== 20 || o.state?.error || !finiteState(o.state || {}))
     .map((o) => `${o.what} (now ${cut(o.get, 80)}): ${o.state?.error ? 'failed: ' + cut(o.state.error, 120) : `took ${o.steps} of 20 steps, t ${o.state?.t}`}`);
   expect(bad, lines(bad)).toEqual([]);
 });
 
-test("fuzz: set('dt', '1e-9') is refused naming dt", async () => {
+test("fuzz: set('dt', '1e-9') is refused naming dt", async ({ app: lab }) => {
   const o = sweep.set.find((x) => x.key === 'dt' && x.value === FUZZ_NAMES[TINY]);
   expect(o, 'the call was made').toBeTruthy();
   const seen = cut(o.threw || o.r);
   expect(!o.threw && typeof o.r === 'string' && o.r !== '' && o.r.includes('dt') && !o.r.includes('internal error'), seen).toBe(true);
 });
 
-test('fuzz: hostile get/speed/preset/step/set/restart/__test_panic calls are refused naming the method or key', async () => {
+test('fuzz: hostile get/speed/preset/step/set/restart/__test_panic calls are refused naming the method or key', async ({ app: lab }) => {
   const bad = sweep.hostile
     .filter((o) => o.threw || o.threw_after || o.type !== 'string' || o.r === '' || !o.r.includes(o.mustName) || o.len > 3000 || o.r.startsWith('error: internal error'))
     .map((o) => `${o.what} (must name ${JSON.stringify(o.mustName)}): ${o.threw || o.threw_after ? 'threw ' + cut(o.threw || o.threw_after, 120) : `${o.type} ${cut(o.r)}`}`);
   expect(bad, lines(bad)).toEqual([]);
 });
 
-test('fuzz: the accepted speeds and step counts are accepted, and 100 000 steps leave a finite run', async () => {
+test('fuzz: the accepted speeds and step counts are accepted, and 100 000 steps leave a finite run', async ({ app: lab }) => {
   await lab.reset('preset=paper1&speed=0');
   for (const [method, arg, want] of [['speed', Infinity, ''], ['speed', 1e6, ''], ['speed', 0, ''], ['step', 0, 0], ['step', 100000, 100000]]) {
     expect(await lab.call(method, arg), `${method}(${arg})`).toBe(want);
@@ -266,7 +266,7 @@ test('fuzz: the accepted speeds and step counts are accepted, and 100 000 steps 
   expect(!s.error && finiteState(s), `t ${s.t}, error ${s.error}`).toBe(true);
 });
 
-test('fuzz: afterwards paper1 at 1× is alive', async () => {
+test('fuzz: afterwards paper1 at 1× is alive', async ({ app: lab }) => {
   expect(await lab.call('preset', 'paper1')).toBe('');
   expect(await lab.call('speed', 1)).toBe('');
   await lab.expectAlive('after the fuzz');

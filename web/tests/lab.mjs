@@ -237,6 +237,14 @@ export class Lab {
     );
   }
 
+  /** Freezes the page (`frozen`: hidden, no frame, timer or task runs, as a discarded background
+   * tab) or wakes it (`active`), through the DevTools protocol. */
+  async lifecycle(state) {
+    if (this.closed) return;
+    this.cdp ??= await this.context.newCDPSession(this.page);
+    await this.cdp.send('Page.setWebLifecycleState', { state });
+  }
+
   async close() {
     this.closed = true;
     if (this.ownsContext) await this.context.close().catch(() => {});
@@ -288,21 +296,27 @@ export const test = base.extend({
   appOptions: [{}, { option: true }],
   // The worker's app pages, one per set of context options: the default page for the worker's
   // whole life, and the page of the last other options asked for (a describe block's tests run
-  // one after the other, so a block of one size keeps its page while it runs). `pause()` pauses
-  // them all at each test's end (errorCheck): a page waiting for its next test draws no frames
-  // beside the pages of the tests between (a running app repaints every frame, a paused one
-  // every 250 ms).
+  // one after the other, so a block of one size keeps its page while it runs). `idle()` pauses
+  // and freezes them all at each test's end (errorCheck), and `get` wakes the one it gives: a page
+  // waiting for its next test draws no frames beside the pages of the tests between (a paused
+  // app still repaints every 250 ms; a frozen page, as a hidden tab, runs nothing).
   appPages: [
     async ({ browser, served }, use) => {
       const pages = new Map();
       await use({
-        async pause() {
-          for (const lab of pages.values()) await lab.call('speed', 0).catch(() => {});
+        async idle() {
+          for (const lab of pages.values()) {
+            await lab.call('speed', 0).catch(() => {});
+            await lab.lifecycle('frozen').catch(() => {});
+          }
         },
         async get(options) {
           const key = JSON.stringify(options);
           const open = pages.get(key);
-          if (open) return open;
+          if (open) {
+            await open.lifecycle('active');
+            return open;
+          }
           for (const [k, lab] of pages) {
             if (k !== '{}') {
               pages.delete(k);
@@ -318,8 +332,6 @@ export const test = base.extend({
     },
     { scope: 'worker' },
   ],
-  // The worker's default page, for a `beforeAll` (which has no test-scoped fixtures).
-  workerLab: [async ({ appPages }, use) => use(await appPages.get({})), { scope: 'worker', timeout: LOAD_MS + STATE_MS }],
   // The worker's page of the test's `appOptions`, as the last test on it left it but not in a
   // fault (an internal error left by an earlier test is restarted away).
   app: async ({ appPages, appOptions }, use) => {
@@ -346,7 +358,7 @@ export const test = base.extend({
       try {
         await use();
       } finally {
-        await appPages.pause();
+        await appPages.idle();
         const patterns = allowed;
         allowed = null;
         const errors = unjudgedErrors(patterns);
