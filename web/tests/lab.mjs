@@ -237,7 +237,7 @@ export class Lab {
     );
   }
 
-  /** Freezes the page (`frozen`: hidden, no frame, timer or task runs, as a discarded background
+  /** Freezes the page (`frozen`: hidden, no frame, timer or task runs, as a frozen background
    * tab) or wakes it (`active`), through the DevTools protocol. */
   async lifecycle(state) {
     if (this.closed) return;
