@@ -318,7 +318,7 @@ mod tests {
             if k < 100 {
                 s.tau.x = 1e9;
             }
-            other.push(s);
+            other.push(&s);
         }
         blocks.update(&other, read);
         let mut d = Decimator::<1>::new(0.0, 20.0, 2);

@@ -58,6 +58,7 @@ fn g_matches_the_time_domain_response_of_the_nonlinear_loop() {
                     segment: WaveSegment { omega_rad_s: omega, phase_rad: 0.0 },
                     irregular: None,
                     thrust: None,
+                    blend: None,
                     delta: Vector3::zeros(),
                     eta_star,
                     mode,

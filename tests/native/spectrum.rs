@@ -78,6 +78,7 @@ fn analytic_linearisation_matches_the_nonlinear_rhs() {
             k_delta: &k_delta,
             coeffs: &coeffs,
             thrust: None,
+            blend: None,
         };
         let mut x0 = State::zeros();
         x0.fixed_rows_mut::<3>(3).copy_from(&eta_star);

@@ -205,11 +205,11 @@ fn a_live_switch_keeps_the_low_frequency_thrust() {
     // Under a constant load the old law's low-frequency τ holds it (τ̄ = −d0). The filter starts
     // from the running observer with its bias and integral set from τ̄, so over the four wave
     // periods after the switch τ̄ stays near it; a filter started from rest (b̂ = 0, z = 0) would
-    // drop the whole load. Measured from dynamical: τ̄ −2.00e5 → −2.52e5 N, 1.50e5 → 1.47e5 N,
-    // −7.99e6 → −8.19e6 N·m (the first period's wave transient, ξ starting at zero, leaks into the
-    // fit). From astatic, whose observer carries far more of the wave, surge moves by half the load
-    // over those periods (−2.00e5 → −2.99e5 N): only the return to the load is held there. Both
-    // are back on the load over [400, 450).
+    // drop the whole load. Measured from dynamical: τ̄ −2.00e5 → −2.42e5 N, 1.50e5 → 1.56e5 N,
+    // −7.99e6 → −8.17e6 N·m (the old law eased out over the first periods, and ξ starting at
+    // zero, leak into this fit). From astatic, whose 2.8 MN wave thrust fades over those periods,
+    // this fit sees −2.00e5 → −2.88e5 N in surge: only the return to the load is held here, the
+    // fit that allows for the fading is the next test's. Both are back on the load over [400, 450).
     let d0 = [2e5, -1.5e5, 8e6];
     let load = Vector3::from(d0);
     for from in [ModeSetting::Dynamical, ModeSetting::Astatic] {
@@ -227,6 +227,57 @@ fn a_live_switch_keeps_the_low_frequency_thrust() {
                 after[i]
             );
             assert!((late[i] + load[i]).abs() < tol, "{from:?}: τ̄{i} {:.4e} over [400, 450)", late[i]);
+        }
+    }
+}
+
+/// τ's low-frequency part over `[from, to)` while the wave thrust's amplitude may change (a
+/// switch eases one law's out): the mean m of a fit `τ ≈ m + (c + c' u) cos θ + (s + s' u) sin θ`,
+/// u the time from the window's middle in windows. Without the amplitude's terms a wave thrust
+/// that fades within the window leaks into m (a fading 2.8 MN would seem a shift of 0.5 MN).
+fn low_frequency_tau_fading(s: &[dp_lab::sim::Sample], from: f64, to: f64) -> Vector3<f64> {
+    let (mut gram, mut rhs) = (SMatrix::<f64, 5, 5>::zeros(), [SVector::<f64, 5>::zeros(); 3]);
+    let mid = 0.5 * (from + to);
+    for s in s.iter().filter(|s| s.t >= from && s.t < to) {
+        let u = (s.t - mid) / (to - from);
+        let (c, si) = (s.wave_phase.cos(), s.wave_phase.sin());
+        let r = SVector::<f64, 5>::from_column_slice(&[1.0, c, si, u * c, u * si]);
+        gram += r * r.transpose();
+        for (j, rhs) in rhs.iter_mut().enumerate() {
+            *rhs += r * s.tau[j];
+        }
+    }
+    let inv = gram.try_inverse().expect("a window of a whole wave period");
+    Vector3::from_fn(|j, _| (inv * rhs[j])[0])
+}
+
+#[test]
+fn a_live_switch_from_astatic_eases_the_old_law_out_without_a_low_frequency_jump() {
+    // The astatic law sends the wave to the thrusters (2.8 MN in surge): cut within one step, it
+    // leaves the vessel with the 1.1 m/s it gave it, and the filter's PID pulls the drift back
+    // with 3.6 times the load in the first wave period (measured). Eased out over
+    // `BLEND_PERIODS` of the filter's ω_o, the low-frequency τ of every wave period after the
+    // switch stays within a fifth of the load (measured: 0.16 in surge, the worst).
+    let d0 = [2e5, -1.5e5, 8e6];
+    let load = Vector3::from(d0);
+    let s = switched_at_300(ModeSetting::Astatic, d0);
+    let period = std::f64::consts::TAU / 0.455;
+    let before = low_frequency_tau(&s, 300.0 - 4.0 * period, 300.0);
+    for k in 0..8 {
+        let from = 300.0 + k as f64 * period;
+        let after = low_frequency_tau_fading(&s, from, from + period);
+        for i in 0..3 {
+            assert!(
+                (before[i] + load[i]).abs() < 0.05 * load[i].abs(),
+                "τ̄{i} {:.4e} holds the load",
+                before[i]
+            );
+            assert!(
+                (after[i] + load[i]).abs() < 0.2 * load[i].abs(),
+                "wave period {k} after the switch: τ̄{i} {:.4e} against the load {:.4e}",
+                after[i],
+                -load[i]
+            );
         }
     }
 }

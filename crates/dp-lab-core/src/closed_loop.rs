@@ -102,6 +102,21 @@ pub struct Held<'a> {
     /// The lagged thrusts held over the step (`limited` with a time constant), else `None`: the
     /// thrusts follow τ within the step.
     pub thrust: Option<Thrusts>,
+    /// A live switch to `wave_filter` being eased in, else `None`.
+    pub blend: Option<Blend>,
+}
+
+/// The first periods after a live switch to `wave_filter` ([`BLEND_PERIODS`](crate::simulation::BLEND_PERIODS)):
+/// the old law keeps running and `τ = (1 − s) τ_old + s τ_wf`, s held over each step. Cut within
+/// one step, the old law's wave-frequency thrust (2.8 MN in paper1's astatic surge) would leave
+/// the vessel with the velocity it gave it (1.1 m/s), a drift the filter's PID then pulls back:
+/// the low-frequency τ of the first wave period after an astatic switch was 3.6 times the load.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Blend {
+    /// The law being eased out (its states are the paper's, integrated in every mode).
+    pub from: CorrectorMode,
+    /// s, the wave filter's share of τ over this step, in (0, 1).
+    pub weight: f64,
 }
 
 /// Outputs of the loop at one instant.
@@ -254,8 +269,7 @@ impl ClosedLoop {
         eta_w: &Vector3<f64>,
         x: &FilteredState,
     ) -> (FilteredState, Outputs) {
-        let paper: State = x.fixed_rows::<PAPER_STATES>(0).into_owned();
-        let filter: FilterState = x.fixed_rows::<{ wave_filter::STATES }>(PAPER_STATES).into_owned();
+        let (paper, filter) = split_filtered(x);
         let now = self.instant::<OUTPUTS>(held, eta_w, &paper, Some(&filter));
         let drive = Drive {
             r_y: &now.r_y,
@@ -264,10 +278,9 @@ impl ClosedLoop {
             y: now.outputs.y,
             eta_star: held.eta_star,
         };
-        let mut dx = FilteredState::zeros();
-        dx.fixed_rows_mut::<PAPER_STATES>(0).copy_from(&self.paper_derivative(held, &paper, &now));
+        let paper_dot = self.paper_derivative(held, &paper, &now);
         let filter_dot = self.wave_filter.derivative(&self.vessel, &self.observer, &drive, &filter);
-        dx.fixed_rows_mut::<{ wave_filter::STATES }>(PAPER_STATES).copy_from(&filter_dot);
+        let dx = join_filtered(&paper_dot, &filter_dot);
         (dx, now.outputs)
     }
 
@@ -290,11 +303,15 @@ impl ClosedLoop {
         let r_y = Rotation::new(y.z);
         let tau_dp = self.pd.tau_dp(&nu_hat, &eta_hat, &held.eta_star, &r_y);
         let tau_f = corrector::output(held.mode, &self.structure, held.coeffs, held.k_delta, &x_f, &y_tilde);
-        let tau = match filter {
+        let (tau, tau_f) = match filter {
             Some(f) if held.mode == CorrectorMode::WaveFilter => {
-                self.wave_filter.thrust(&self.pd, &r_y, &held.eta_star, f)
+                let tau_wf = self.wave_filter.thrust(&self.pd, &r_y, &held.eta_star, f);
+                match &held.blend {
+                    None => (tau_wf, tau_f),
+                    Some(b) => self.blended(b, held, (&tau_dp, &tau_wf), &x_f, &y_tilde),
+                }
             }
-            _ => tau_dp + tau_f,
+            _ => (tau_dp + tau_f, tau_f),
         };
         // The vessel and the observer get what the thrusters give: τ itself in `ideal`, T u with
         // each thrust clipped in `limited` (the same τ for both, so it still cancels in spec §2).
@@ -310,6 +327,21 @@ impl ClosedLoop {
             None => (demand, self.thrusters.tau_of(&demand)),
         };
         Instant { r_y, tau_applied, outputs: Outputs { eta_w, y, y_tilde, tau_f, tau, u, demand } }
+    }
+
+    /// `(τ, τ_f)` of a [`Blend`]: the old law's `τ_dp + τ_f` eased out, τ_wf in (out of line).
+    #[inline(never)]
+    fn blended(
+        &self,
+        b: &Blend,
+        held: &Held<'_>,
+        (tau_dp, tau_wf): (&Vector3<f64>, &Vector3<f64>),
+        x_f: &SVector<f64, 6>,
+        y_tilde: &Vector3<f64>,
+    ) -> (Vector3<f64>, Vector3<f64>) {
+        let old = corrector::output(b.from, &self.structure, held.coeffs, held.k_delta, x_f, y_tilde);
+        let s = b.weight;
+        ((tau_dp + old) * (1.0 - s) + tau_wf * s, old * (1.0 - s))
     }
 
     /// The derivative of the paper's 18 states at an instant.
@@ -357,6 +389,21 @@ struct Instant {
     r_y: Rotation,
     tau_applied: Vector3<f64>,
     outputs: Outputs,
+}
+
+/// The paper's and the wave filter's states of the 36, copied through arrays (nalgebra's
+/// `fixed_rows::<18>(…).into_owned()` took 180 instructions, out of line, eight times a step).
+pub(crate) fn split_filtered(x: &FilteredState) -> (State, FilterState) {
+    let paper: [f64; PAPER_STATES] = std::array::from_fn(|i| x[i]);
+    let filter: [f64; wave_filter::STATES] = std::array::from_fn(|i| x[PAPER_STATES + i]);
+    (State::from(paper), FilterState::from(filter))
+}
+
+/// The 36 states from the paper's and the wave filter's (see [`split_filtered`]).
+pub(crate) fn join_filtered(paper: &State, filter: &FilterState) -> FilteredState {
+    let x: [f64; FILTERED_STATES] =
+        std::array::from_fn(|i| if i < PAPER_STATES { paper[i] } else { filter[i - PAPER_STATES] });
+    FilteredState::from(x)
 }
 
 /// One classical RK4 step of the paper's states, of length `dt` from `(t, x)` with the held

@@ -290,6 +290,7 @@ mod tests {
                 segment: WaveSegment { omega_rad_s: 0.455, phase_rad: 0.0 },
                 irregular: None,
                 thrust: None,
+                blend: None,
                 delta,
                 eta_star,
                 mode,

@@ -58,11 +58,11 @@ impl History {
     }
 
     /// Appends a sample, dropping the oldest when full. Never allocates once full.
-    pub fn push(&mut self, s: Sample) {
+    pub fn push(&mut self, s: &Sample) {
         if self.buf.len() < self.capacity {
-            self.buf.push(s);
+            self.buf.push(*s);
         } else {
-            self.buf[self.head] = s;
+            self.buf[self.head] = *s;
             // A wrap instead of `%`: a division in every step of a full history.
             self.head = if self.head + 1 == self.capacity { 0 } else { self.head + 1 };
         }

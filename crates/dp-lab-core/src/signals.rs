@@ -199,7 +199,8 @@ impl CsvRows {
 /// [`write_csv_row`], with the texts of the [`HELD`] columns kept in `held` if given.
 fn write_row(s: &Sample, out: &mut String, mut held: Option<&mut [(Option<u64>, String); HELD.len()]>) {
     macro_rules! columns {
-        ($first:literal $($i:literal)*) => {{
+        // `tt`, not `literal`: a forwarded literal fragment is opaque and would not match `(32)`.
+        ($first:tt $($i:tt)*) => {{
             const _: () = {
                 let indices = [$first, $($i),*];
                 assert!(indices.len() == SIGNALS.len());
@@ -211,8 +212,25 @@ fn write_row(s: &Sample, out: &mut String, mut held: Option<&mut [(Option<u64>, 
             };
             let mut real = zmij::Buffer::new();
             let mut code = itoa::Buffer::new();
+            // ω̂ and the frequency tuned from it are the same bits whenever the policy re-tunes
+            // at every step: the text of ω̂ is written again (a fortieth of a row's formatting).
+            const _: () = assert!(signal_index("omega_hat") == 32 && signal_index("w_tuned") == 33);
+            let mut omega_buffer = zmij::Buffer::new();
+            let omega_text: &str;
             macro_rules! column {
-                ($k:literal) => {
+                (32) => {{
+                    omega_text = omega_buffer.format((SIGNALS[32].read)(s));
+                    out.push_str(omega_text);
+                }};
+                (33) => {{
+                    let w = (SIGNALS[33].read)(s);
+                    if w.to_bits() == (SIGNALS[32].read)(s).to_bits() {
+                        out.push_str(omega_text);
+                    } else {
+                        out.push_str(real.format(w));
+                    }
+                }};
+                ($k:tt) => {
                     match (SIGNALS[$k].format, const { held_slot($k) }, held.as_deref_mut()) {
                         (Format::Real, Some(i), Some(held)) => {
                             let v = (SIGNALS[$k].read)(s);
@@ -283,6 +301,32 @@ pub fn first_out_of_bounds(s: &Sample) -> Option<(&'static Signal, f64)> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Every column reads back as its signal's value, with ω̂ and ω_tuned equal or not, through
+    /// both writers (the row's text of ω̂ is reused for an equal ω_tuned).
+    #[test]
+    fn every_column_reads_back_as_its_value() {
+        let mut sim = crate::Simulation::with_history(crate::ScenarioConfig::paper1(), 1).expect("sim");
+        let mut samples = Vec::new();
+        for _ in 0..300 {
+            samples.push(sim.step().expect("step"));
+        }
+        let mut other = samples[299];
+        other.w_tuned = 0.25;
+        samples.push(other);
+        assert!(samples.iter().any(|s| s.w_tuned.to_bits() == s.omega_hat.to_bits()));
+        let mut rows = CsvRows::default();
+        for s in &samples {
+            let (mut one, mut kept) = (String::new(), String::new());
+            write_csv_row(s, &mut one);
+            rows.write(s, &mut kept);
+            assert_eq!(one, kept);
+            for (sig, text) in SIGNALS.iter().zip(one.trim_end().split(',')) {
+                let v: f64 = text.parse().expect("a number");
+                assert_eq!(v.to_bits(), (sig.read)(s).to_bits(), "{} at t = {}: {text}", sig.name, s.t);
+            }
+        }
+    }
 
     #[test]
     fn names_are_unique_and_the_header_is_spec_15() {

@@ -382,6 +382,7 @@ mod tests {
             k_delta: &k_delta,
             coeffs: &coeffs,
             thrust: None,
+            blend: None,
         };
         let mut x0 = FilteredState::zeros();
         x0.fixed_rows_mut::<3>(3).copy_from(&eta_star);

@@ -4,8 +4,9 @@
 use egui::Color32;
 
 use super::{GREEN, GREY, PURPLE, RED, TEAL};
-use crate::sim::Key;
 use crate::sim::events::{Event, EventKind};
+use crate::sim::simulation::BLEND_PERIODS;
+use crate::sim::{CorrectorMode, Key};
 
 /// A marker: a vertical line at an event.
 #[derive(Debug, Clone, PartialEq)]
@@ -27,6 +28,14 @@ pub fn markers<'a>(events: impl Iterator<Item = &'a Event>, lo: f64, hi: f64) ->
     let mut last_config: Vec<(Key, f64)> = Vec::new();
     for e in events.filter(|e| e.t >= lo && e.t <= hi) {
         let (group, text, color) = match &e.kind {
+            EventKind::Mode(CorrectorMode::WaveFilter) => (
+                "mode switch",
+                format!(
+                    "corrector → wave_filter, switching over {BLEND_PERIODS} of its wave periods \
+                     (the old law eased out, so the vessel is not left drifting)"
+                ),
+                RED,
+            ),
             EventKind::Mode(m) => ("mode switch", format!("corrector → {}", m.name()), RED),
             EventKind::Omega(w) => ("ω change", format!("wave ω → {w} rad/s"), TEAL),
             EventKind::Setpoint(sp) => (
@@ -63,7 +72,7 @@ mod tests {
     use nalgebra::Vector3;
 
     use super::*;
-    use crate::sim::{CorrectorMode, Edit};
+    use crate::sim::Edit;
 
     fn ev(t: f64, kind: EventKind) -> Event {
         Event { t, kind }
@@ -94,6 +103,8 @@ mod tests {
             ]
         );
         assert!(m[2].text.contains("off"));
+        let switch = markers([ev(4.0, EventKind::Mode(CorrectorMode::WaveFilter))].iter(), 0.0, 10.0);
+        assert!(switch[0].text.contains("switching over 2 of its wave periods"), "{}", switch[0].text);
         assert_eq!(m[0].text, "wave.omega = 0.4");
     }
 }

@@ -29,6 +29,7 @@ use crate::waves::{Noise, Waves};
 mod failures;
 mod queries;
 mod step;
+pub use step::BLEND_PERIODS;
 
 /// Counters of a run.
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -93,6 +94,8 @@ pub struct Simulation {
     failures_dirty: bool,
     /// The sinusoid's motion at the end of the last step (its last RK4 stage), for the next step.
     wave_ahead: Option<step::WaveAhead>,
+    /// A live switch to `wave_filter` being eased in.
+    easing: Option<step::Easing>,
 }
 
 /// Default history length: 65 536 samples (54 min at dt = 0.05 s, about 23 MB).
@@ -152,6 +155,7 @@ impl Simulation {
             failure_rows_done: 0,
             failures_dirty: true,
             wave_ahead: None,
+            easing: None,
             model,
             config,
         })

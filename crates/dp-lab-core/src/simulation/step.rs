@@ -7,7 +7,8 @@
 use nalgebra::Vector3;
 
 use crate::closed_loop::{
-    FilteredState, Held, Outputs, PAPER_STATES, STATE_NAMES, State, rk4_step_ahead, rk4_step_filtered,
+    Blend, Held, Outputs, STATE_NAMES, State, join_filtered, rk4_step_ahead, rk4_step_filtered,
+    split_filtered,
 };
 use crate::corrector::CorrectorMode;
 use crate::error::SimError;
@@ -17,7 +18,7 @@ use crate::sample::Sample;
 use crate::scenario::PsiA;
 use crate::signals::first_out_of_bounds;
 use crate::thrusters::Thrusts;
-use crate::wave_filter::{FilterState, Handover, STATES as FILTER_STATES, WaveFilter};
+use crate::wave_filter::{FilterState, Handover, WaveFilter};
 use crate::waves::{WaveSegment, wave_motion};
 
 use super::{Simulation, setpoint_at};
@@ -44,6 +45,36 @@ struct Inputs {
     eta_star: Vector3<f64>,
     setpoint_changed: bool,
     mode: CorrectorMode,
+    blend: Option<Blend>,
+}
+
+/// How long a live switch to `wave_filter` eases the old law out, in periods of the filter's ω_o.
+/// Measured on paper1 under a load of (2e5 N, −1.5e5 N, 8e6 N·m) switched from astatic at 300 s
+/// (tests/native/wave_filter.rs), the low-frequency τ of each wave period after the switch: cut
+/// in one step, 3.6 times the surge load in the first period; eased over one period of ω_o, a
+/// third of the load away from it at worst; over two, 0.16; over three, 0.07 (the old law holds
+/// the vessel that much longer, and the sea's ω is not known better than ω_o).
+pub const BLEND_PERIODS: f64 = 2.0;
+
+/// A live switch to `wave_filter` being eased in ([`Blend`]): from the law `from`, over `steps`
+/// steps ([`BLEND_PERIODS`] of the filter's ω_o; 0 until step 2 has tuned it) from step `first`.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Easing {
+    from: CorrectorMode,
+    first: u64,
+    steps: u64,
+}
+
+impl Easing {
+    /// The blend of step `k`, or `None` once the filter has all of τ. s rises as a raised cosine
+    /// from 0 to 1 (no kink in τ at either end), held over each step at its middle.
+    fn at(&self, k: u64) -> Option<Blend> {
+        let done = k.checked_sub(self.first)?;
+        (done < self.steps).then(|| {
+            let r = (done as f64 + 0.5) / self.steps as f64;
+            Blend { from: self.from, weight: 0.5 * (1.0 - libm::cos(std::f64::consts::PI * r)) }
+        })
+    }
 }
 
 impl Simulation {
@@ -59,6 +90,7 @@ impl Simulation {
         self.hold_failures(t);
         // 2. Tune from ω̂ before this step's estimator update.
         let omega_hat = self.tune_from_estimate(&inputs, t);
+        let inputs = Inputs { blend: self.blend_now(), ..inputs };
         let thrust = self.lagged_thrust(dt);
         let held = Held {
             segment: inputs.segment,
@@ -69,6 +101,7 @@ impl Simulation {
             k_delta: &self.k_delta,
             coeffs: &self.coeffs,
             thrust,
+            blend: inputs.blend,
         };
         // 3. Outputs at t_k (the first RK4 stage evaluates exactly these), and 5. the classical
         // RK4 of the states with the held inputs. RK4 reads neither the estimator nor the log, so
@@ -82,13 +115,11 @@ impl Simulation {
                 (out, (next, None), motion_end)
             }
             Some(f) => {
-                let mut x = FilteredState::zeros();
-                x.fixed_rows_mut::<PAPER_STATES>(0).copy_from(&self.x);
-                x.fixed_rows_mut::<FILTER_STATES>(PAPER_STATES).copy_from(f);
+                let x = join_filtered(&self.x, f);
                 let (k1, out) = self.model.rhs_filtered_with_wave(&held, &eta_w, &x);
                 let (next, motion_end) = rk4_step_filtered(&self.model, &held, t, dt, &x, &k1);
-                let filter: FilterState = next.fixed_rows::<FILTER_STATES>(PAPER_STATES).into_owned();
-                (out, (next.fixed_rows::<PAPER_STATES>(0).into_owned(), Some(filter)), motion_end)
+                let (next, filter) = split_filtered(&next);
+                (out, (next, Some(filter)), motion_end)
             }
         };
         self.wave_ahead = self.waves.irregular().is_none().then_some(WaveAhead {
@@ -103,7 +134,9 @@ impl Simulation {
         }
         // 4. Estimator update with ỹ_k.
         self.estimator.update(&out.y_tilde);
-        self.advance(t, next, thrust, &out, sample)
+        // The sample is built in the return value and copied once, into the history.
+        self.advance(t, next, thrust, &out, &sample)?;
+        Ok(sample)
     }
 
     /// The wave motion without noise at t_k for the held segment: the last step's end when it is
@@ -151,9 +184,33 @@ impl Simulation {
             }
             self.filter =
                 (mode == CorrectorMode::WaveFilter).then(|| self.filter_at_switch(t, &segment, &delta));
+            // A live switch to the filter eases the old law out (`wave_filter` only: the paper's
+            // laws share the observer and switch as the paper does).
+            self.easing = self
+                .mode
+                .filter(|m| mode == CorrectorMode::WaveFilter && *m != CorrectorMode::WaveFilter)
+                .map(|from| Easing { from, first: self.step, steps: 0 });
             self.mode = Some(mode);
         }
-        Inputs { segment, delta, eta_star, setpoint_changed, mode }
+        Inputs { segment, delta, eta_star, setpoint_changed, mode, blend: None }
+    }
+
+    /// The blend of this step ([`Easing`]), after step 2's tuning: a new easing lasts
+    /// [`BLEND_PERIODS`] of the filter's ω_o as just tuned (the estimate ω̂ under the policy, not
+    /// the tuning the astatic law left).
+    fn blend_now(&mut self) -> Option<Blend> {
+        let easing = self.easing.as_mut()?;
+        if easing.steps == 0 {
+            let omega_o = self.model.wave_filter.omega_o(self.coeffs.omega_rad_s);
+            let steps = (BLEND_PERIODS * std::f64::consts::TAU / omega_o / self.config.dt).round();
+            easing.steps = if steps.is_finite() { steps.clamp(1.0, 1e9) as u64 } else { 1 };
+        }
+        let blend = easing.at(self.step);
+        if blend.is_none() {
+            self.easing = None;
+            return None;
+        }
+        blend
     }
 
     /// The wave filter's states as it takes over at t_k: at rest on the observer's estimate at
@@ -239,8 +296,8 @@ impl Simulation {
         (next, filter): (State, Option<FilterState>),
         thrust: Option<Thrusts>,
         out: &Outputs,
-        sample: Sample,
-    ) -> Result<Sample, SimError> {
+        sample: &Sample,
+    ) -> Result<(), SimError> {
         // x · 0 is ±0 for a finite x and NaN otherwise: one branch-free sum says whether every
         // state is finite; only when one is not is the first one looked for.
         let finite = |v: &[f64]| v.iter().fold(0.0, |acc, x| acc + x * 0.0) == 0.0;
@@ -261,7 +318,7 @@ impl Simulation {
         self.last_demand = Some(out.demand);
         self.step += 1;
         self.history.push(sample);
-        Ok(sample)
+        Ok(())
     }
 
     /// The thrusts of this step through the first-order lag (see [`crate::thrusters`]), or `None`
