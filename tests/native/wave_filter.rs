@@ -255,7 +255,7 @@ fn low_frequency_tau_fading(s: &[dp_lab::sim::Sample], from: f64, to: f64) -> Ve
 fn a_live_switch_from_astatic_eases_the_old_law_out_without_a_low_frequency_jump() {
     // The astatic law sends the wave to the thrusters (2.8 MN in surge): cut within one step, it
     // leaves the vessel with the 1.1 m/s it gave it, and the filter's PID pulls the drift back
-    // with 3.6 times the load in the first wave period (measured). Eased out over
+    // with 3.5 times the load in the first wave period (measured). Eased out over
     // `BLEND_PERIODS` of the filter's ω_o, the low-frequency τ of every wave period after the
     // switch stays within a fifth of the load (measured: 0.16 in surge, the worst).
     let d0 = [2e5, -1.5e5, 8e6];

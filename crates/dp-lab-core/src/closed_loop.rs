@@ -110,7 +110,7 @@ pub struct Held<'a> {
 /// the old law keeps running and `τ = (1 − s) τ_old + s τ_wf`, s held over each step. Cut within
 /// one step, the old law's wave-frequency thrust (2.8 MN in paper1's astatic surge) would leave
 /// the vessel with the velocity it gave it (1.1 m/s), a drift the filter's PID then pulls back:
-/// the low-frequency τ of the first wave period after an astatic switch was 3.6 times the load.
+/// the low-frequency τ of the first wave period after an astatic switch was 3.5 times the load.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Blend {
     /// The law being eased out (its states are the paper's, integrated in every mode).

@@ -51,7 +51,7 @@ struct Inputs {
 /// How long a live switch to `wave_filter` eases the old law out, in periods of the filter's ω_o.
 /// Measured on paper1 under a load of (2e5 N, −1.5e5 N, 8e6 N·m) switched from astatic at 300 s
 /// (tests/native/wave_filter.rs), the low-frequency τ of each wave period after the switch: cut
-/// in one step, 3.6 times the surge load in the first period; eased over one period of ω_o, a
+/// in one step, 3.5 times the surge load in the first period; eased over one period of ω_o, a
 /// third of the load away from it at worst; over two, 0.16; over three, 0.07 (the old law holds
 /// the vessel that much longer, and the sea's ω is not known better than ω_o).
 pub const BLEND_PERIODS: f64 = 2.0;
