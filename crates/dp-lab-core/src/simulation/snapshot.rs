@@ -71,7 +71,7 @@ impl Simulation {
         let n = r.usize_at_most(capacity, "its history's length")?;
         let mut history = History::new(capacity);
         for _ in 0..n {
-            history.push(get_sample(&mut r)?);
+            history.push(&get_sample(&mut r)?);
         }
         sim.history = history;
         r.finish()?;
@@ -108,6 +108,7 @@ impl Simulation {
             last_demand,
             failure_rows_done,
             failures_dirty,
+            easing,
             // A cache of the last RK4 stage's wave motion: the next step evaluates it again.
             wave_ahead: _,
         } = self;
@@ -147,6 +148,12 @@ impl Simulation {
         last_demand.put(w);
         w.usize(*failure_rows_done);
         failures_dirty.put(w);
+        w.bool(easing.is_some());
+        if let Some(e) = easing {
+            w.u8(e.from.code());
+            w.u64(e.first);
+            w.u64(e.steps);
+        }
     }
 
     /// [`Simulation::put_state`] read back over a run built from the configuration.
@@ -199,6 +206,11 @@ impl Simulation {
         let rows = self.config.thrusters.failures.len();
         self.failure_rows_done = r.usize_at_most(rows, "the failure rows it applied")?;
         self.failures_dirty = Field::read(r)?;
+        self.easing = if r.bool()? {
+            Some(super::step::Easing { from: mode_of(r.u8()?)?, first: r.u64()?, steps: r.u64()? })
+        } else {
+            None
+        };
         Ok(())
     }
 }

@@ -60,9 +60,9 @@ pub const BLEND_PERIODS: f64 = 2.0;
 /// steps ([`BLEND_PERIODS`] of the filter's ω_o; 0 until step 2 has tuned it) from step `first`.
 #[derive(Debug, Clone, Copy)]
 pub(super) struct Easing {
-    from: CorrectorMode,
-    first: u64,
-    steps: u64,
+    pub(super) from: CorrectorMode,
+    pub(super) first: u64,
+    pub(super) steps: u64,
 }
 
 impl Easing {
