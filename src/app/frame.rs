@@ -7,7 +7,7 @@ use egui::{RichText, Ui};
 
 use super::frame_stats::clock_s;
 use super::layout::{self, Layout};
-use super::layout_report::{report, xywh};
+use super::layout_report::{self, record, xywh};
 use super::share::ShareCtx;
 use super::toolbar::{self, Bar};
 use super::{DpLabApp, Lab, MAX_WALL_DT_S, View, controls};
@@ -75,6 +75,8 @@ impl DpLabApp {
             let ui_s = clock_s() - t0;
             stats.record(ui_s, advance_s, frame.info().cpu_usage, steps, session);
         }
+        // The frame's reports, once: `dpLab.layout()` and the tests read the last published one.
+        layout_report::publish(ui.ctx());
         // The settings a restart after an internal error starts from.
         frame_mark::remember(session);
     }
@@ -132,21 +134,7 @@ impl DpLabApp {
             layout::set_touch_style(ctx, layout != Layout::Wide);
             self.layout = Some(layout);
         }
-        report(|r| {
-            r.layout = layout.name();
-            r.window = window.into();
-            r.numbers.clear();
-            r.controls.clear();
-            r.sliders.clear();
-            r.locked.clear();
-            r.lesson_strip = None;
-            r.lesson_step = None;
-            r.lesson_grade = None;
-            r.lesson_widgets.clear();
-            r.drawer = None;
-            r.watched_plot = None;
-            r.side = None;
-        });
+        layout_report::begin(ctx, layout.name(), window.into());
         layout
     }
 
@@ -157,7 +145,7 @@ impl DpLabApp {
         let (share, plots, response) = (&mut self.share, &mut self.plots, &mut self.response);
         egui::CentralPanel::default().frame(layout::central_frame(ui)).show(ui, |ui| {
             share.plots_rect = Some(ui.max_rect());
-            report(|r| r.plots = xywh(ui.max_rect()));
+            record(ui.ctx(), |r| r.plots = xywh(ui.max_rect()));
             if let Some(caption) = share.png_pending() {
                 ui.label(RichText::new(caption).strong());
             }
@@ -187,7 +175,7 @@ impl DpLabApp {
         let help = egui::Panel::bottom("help")
             .frame(layout::side_frame(ui))
             .show(ui, |ui| toolbar::help_ui(ui, &self.edits, layout));
-        report(|r| r.help = xywh(help.response.rect));
+        record(ui.ctx(), |r| r.help = xywh(help.response.rect));
         let wide = layout == Layout::Wide;
         // Where the toasts go: over a side panel, not over the plots.
         let mut toast_home = None;
@@ -227,7 +215,7 @@ impl DpLabApp {
             }
             super::guide::guide_ui(ui, lab.session, lab.edits, lab.ui, !wide);
             super::lesson_strip::strip_ui(ui, lesson, lab.session, lab.edits, lab.ui, !wide);
-            report(|r| r.plots = xywh(ui.max_rect()));
+            record(ui.ctx(), |r| r.plots = xywh(ui.max_rect()));
             if wide && lab.ui.panels.response {
                 response.ui(ui, &mut lab);
             } else {
@@ -293,7 +281,7 @@ fn side_ui(ui: &mut Ui, views: &mut [Box<dyn View>], lab: &mut Lab<'_>) -> egui:
         })
         .response
         .rect;
-    report(|r| r.side = Some(xywh(rect)));
+    record(ui.ctx(), |r| r.side = Some(xywh(rect)));
     rect
 }
 

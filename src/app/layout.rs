@@ -5,7 +5,7 @@
 
 use egui::Ui;
 
-use super::layout_report::{report, xywh};
+use super::layout_report::{record, xywh};
 use super::{Lab, View, controls};
 
 /// Below this window width \[points\] the side panels collapse into the drawer.
@@ -210,9 +210,9 @@ pub fn drawer_ui(
 /// The drawer's tab row: the controls, each view, then `last`.
 fn tabs_ui(ui: &mut Ui, tab: &mut usize, views: &[Box<dyn View>], last: &dyn View) {
     ui.horizontal_wrapped(|ui| {
-        report(|r| r.tabs.clear());
+        record(ui.ctx(), |r| r.tabs.clear());
         let controls = ui.selectable_label(*tab == 0, "Controls").accessible_name("tab Controls");
-        report(|r| r.tabs.push(("tab Controls".into(), xywh(controls.rect))));
+        record(ui.ctx(), |r| r.tabs.push(("tab Controls".into(), xywh(controls.rect))));
         if controls.clicked() {
             *tab = 0;
         }
@@ -225,7 +225,7 @@ fn tabs_ui(ui: &mut Ui, tab: &mut usize, views: &[Box<dyn View>], last: &dyn Vie
                 .selectable_label(*tab == i + 1, title)
                 .on_hover_text(full)
                 .accessible_name(format!("tab {title}"));
-            report(|rep| rep.tabs.push((format!("tab {title}"), xywh(r.rect))));
+            record(ui.ctx(), |rep| rep.tabs.push((format!("tab {title}"), xywh(r.rect))));
             if r.clicked() {
                 *tab = i + 1;
             }
@@ -251,7 +251,7 @@ fn handle_ui(ui: &Ui, drawer: egui::Rect, top_edge: bool) {
     ui.ctx().set_sublayer(ui.layer_id(), layer);
     let painter = ui.ctx().layer_painter(layer);
     painter.rect_filled(grip, 4.0, ui.visuals().widgets.inactive.fg_stroke.color);
-    report(|r| r.drawer_handle = Some(xywh(grip)));
+    record(ui.ctx(), |r| r.drawer_handle = Some(xywh(grip)));
 }
 
 /// The length of the drawer's handle \[points\]: at least a touch target.
@@ -278,7 +278,7 @@ fn finger_scrolled(
     add_contents: impl FnOnce(&mut Ui),
 ) {
     let area = ui.available_rect_before_wrap();
-    report(|r| r.drawer = Some(xywh(area)));
+    record(ui.ctx(), |r| r.drawer = Some(xywh(area)));
     let vertical = controls::swipe(ui.ctx()) == controls::Swipe::Vertical;
     let (pressed, origin, pos, dragging) = ui.input(|i| {
         let p = &i.pointer;

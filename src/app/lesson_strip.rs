@@ -68,7 +68,7 @@ impl Named for egui::Response {
     fn named(self, name: impl Into<String>) -> Self {
         let name = name.into();
         let rect = super::layout_report::xywh(self.rect);
-        super::layout_report::report(|r| r.lesson_widgets.push((name.clone(), rect)));
+        super::layout_report::record(&self.ctx, |r| r.lesson_widgets.push((name.clone(), rect)));
         self.accessible_name(name)
     }
 }
@@ -273,7 +273,7 @@ pub fn strip_ui(
         Grade::NotJudged(why) => format!("not judged: {why}"),
     });
     let step = [strip.run.index() + 1, strip.run.lesson().steps.len()];
-    super::layout_report::report(|r| {
+    super::layout_report::record(ui.ctx(), |r| {
         r.lesson_strip = Some(super::layout_report::xywh(frame.response.rect));
         r.lesson_step = Some(step);
         r.lesson_grade = grade;

@@ -1,4 +1,4 @@
-//! The app's side of the text report ([`crate::frame_report::texts`]): after a frame's panels,
+//! The app's side of the text report ([`crate::frame_report::texts`]): at a frame's end,
 //! every text row painted in it, where it shows and in which colours, read from the shapes the
 //! frame gave egui (the browser suite measures each against the pixels behind it).
 
@@ -6,14 +6,15 @@ use egui::emath::{Rot2, TSTransform};
 use egui::epaint::{ClippedShape, Shape, TextShape};
 use egui::{Color32, Context, LayerId, Order, Rect};
 
-use crate::frame_report::texts::{self, TextRow};
+use crate::frame_report::published;
+use crate::frame_report::texts::TextRow;
 
-/// Reports the text of the frame so far, once the page asked for it ([`texts::want`]).
+/// Publishes the text of the frame so far, once the page asked for it ([`published::want_texts`]).
 ///
 /// Layers are taken back to front, as egui paints them; a row under a window, menu or tooltip
 /// that a later layer puts over it is left out, since the screen does not show it.
 pub fn collect(ctx: &Context) {
-    if !texts::wanted() {
+    if !published::texts_wanted() {
         return;
     }
     let (layers, areas) = ctx.memory(|m| {
@@ -47,7 +48,7 @@ pub fn collect(ctx: &Context) {
     let hidden =
         |rank: usize, at: Rect| areas.iter().any(|&(above, area)| above > rank && area.intersects(at));
     let shown = rows.into_iter().filter(|&(rank, at, _)| !hidden(rank, at)).map(|(.., r)| r).collect();
-    texts::store(ctx.pixels_per_point(), shown);
+    published::publish_texts(ctx.pixels_per_point(), shown);
 }
 
 /// Calls `f` on every text shape in `shape`.

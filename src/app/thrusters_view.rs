@@ -121,7 +121,7 @@ fn model_ui(ui: &mut Ui, lab: &mut Lab<'_>) {
     lockable(ui, lock, Key::ThrusterModel, |ui| {
         ui.horizontal(|ui| {
             ui.label("Thrusters:");
-            super::controls::keyed(Key::ThrusterModel, "Thrusters");
+            super::controls::keyed(ui, Key::ThrusterModel, "Thrusters");
             for (model, label, tip) in [
                 (
                     ThrusterModel::Ideal,
@@ -187,7 +187,7 @@ fn allocation_ui(ui: &mut Ui, lab: &mut Lab<'_>) {
     lockable(ui, lock, Key::ThrusterAllocation, |ui| {
         ui.horizontal(|ui| {
             ui.label("Allocation:");
-            super::controls::keyed(Key::ThrusterAllocation, "Allocation");
+            super::controls::keyed(ui, Key::ThrusterAllocation, "Allocation");
             for (allocation, label, tip) in [
                 (
                     Allocation::PseudoInverse,
@@ -261,7 +261,7 @@ fn name_ui(ui: &mut Ui, th: &Thrusters, i: usize, working: bool, (lock, key): (L
     );
     let button = |ui: &mut Ui| {
         for key in [Key::ThrusterFailures, Key::ThrusterFailed] {
-            super::controls::keyed(key, name);
+            super::controls::keyed(ui, key, name);
         }
         ui.add(egui::Button::new(label).small().frame(false))
             .on_hover_text(tip)

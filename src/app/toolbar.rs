@@ -10,7 +10,7 @@
 
 use egui::{Color32, Key, Modifiers, RichText, Ui};
 
-use super::layout_report::{report, xywh};
+use super::layout_report::{record, xywh};
 use super::notices::Notices;
 use super::share::Share;
 use super::{Edits, UiState, controls, state};
@@ -83,7 +83,7 @@ pub fn toolbar_ui(ui: &mut Ui, bar: &mut Bar<'_>) {
         gap(ui);
         let from = window_from(bar.session, bar.ui_state);
         bar.share.toolbar_ui(ui, bar.session, bar.notices, from);
-        report(|r| r.toolbar = Some(xywh(ui.min_rect())));
+        record(ui.ctx(), |r| r.toolbar = Some(xywh(ui.min_rect())));
     });
 }
 
@@ -218,7 +218,7 @@ fn run_button_ui(ui: &mut Ui, session: &mut Session, diverged: bool) {
         .add_enabled(!diverged, button.min_size(egui::vec2(button_w(ui, &RUN_LABELS), 0.0)))
         .on_hover_text(tip)
         .accessible_name(name);
-    report(|r| r.run_button = xywh(run.rect));
+    record(ui.ctx(), |r| r.run_button = xywh(run.rect));
     if run.clicked() {
         session.toggle_run();
     }
@@ -367,7 +367,7 @@ pub fn toasts_ui(ctx: &egui::Context, bar: &mut Bar<'_>, home: Option<egui::Rect
         ctx.request_repaint_after(std::time::Duration::from_secs_f64(left_s.max(0.0)));
     }
     if bar.notices.is_empty() && bar.undo.is_none() {
-        report(|r| r.toasts = None);
+        record(ctx, |r| r.toasts = None);
         return;
     }
     let mut undo_clicked = false;
@@ -399,7 +399,7 @@ pub fn toasts_ui(ctx: &egui::Context, bar: &mut Bar<'_>, home: Option<egui::Rect
             }
         });
     });
-    report(|r| r.toasts = Some(xywh(shown.response.rect)));
+    record(ctx, |r| r.toasts = Some(xywh(shown.response.rect)));
     if bar.undo.is_some() {
         // Offered for a limited time: repaint so that it goes away on time, paused or not.
         ctx.request_repaint_after(std::time::Duration::from_millis(500));

@@ -63,7 +63,7 @@ impl View for VesselView {
             .map(|i| map_paint::thruster_centre(&tf, &eta, th, i))
             .map(|p| [p.x, p.y])
             .collect();
-        super::layout_report::report(|r| {
+        super::layout_report::record(ui.ctx(), |r| {
             r.map = super::layout_report::xywh(rect);
             r.map_thrusters = centres;
         });

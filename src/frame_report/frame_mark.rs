@@ -22,10 +22,20 @@ pub struct LastValid {
     pub run_speed: f64,
 }
 
+/// The frame mark: plain cells, so that a panic or a trap in any borrow leaves them readable.
+struct Mark {
+    /// A frame began and has not ended.
+    in_frame: Cell<bool>,
+    /// The next frame panics (the test hook).
+    panic_next_frame: Cell<bool>,
+    /// What [`remember`] kept last.
+    last: RefCell<Option<LastValid>>,
+}
+
 thread_local! {
-    static IN_FRAME: Cell<bool> = const { Cell::new(false) };
-    static PANIC_NEXT_FRAME: Cell<bool> = const { Cell::new(false) };
-    static LAST: RefCell<Option<LastValid>> = const { RefCell::new(None) };
+    static MARK: Mark = const {
+        Mark { in_frame: Cell::new(false), panic_next_frame: Cell::new(false), last: RefCell::new(None) }
+    };
 }
 
 /// Marks an app frame as running until the returned guard is dropped (a frame that traps never
@@ -33,8 +43,11 @@ thread_local! {
 /// borrowed, so that the panic is one inside a frame.
 #[must_use = "the frame counts as running until the guard is dropped"]
 pub fn frame_begin() -> FrameGuard {
-    IN_FRAME.set(true);
-    if PANIC_NEXT_FRAME.replace(false) {
+    let panic = MARK.with(|m| {
+        m.in_frame.set(true);
+        m.panic_next_frame.replace(false)
+    });
+    if panic {
         panic!(
             "a deliberate test panic inside an app frame (dpLab.__test_panic('frame'), app::arm_test_panic)"
         );
@@ -48,34 +61,36 @@ pub struct FrameGuard(());
 
 impl Drop for FrameGuard {
     fn drop(&mut self) {
-        IN_FRAME.set(false);
+        let _ = MARK.try_with(|m| m.in_frame.set(false));
     }
 }
 
 /// An app frame began and has not ended (in the page, after a trap: that frame trapped).
 pub fn frame_running() -> bool {
-    IN_FRAME.try_with(Cell::get).unwrap_or(false)
+    MARK.try_with(|m| m.in_frame.get()).unwrap_or(false)
 }
 
 /// Test hook: the next app frame panics while it holds the session (`dpLab.__test_panic('frame')`,
 /// the native recovery tests).
 #[doc(hidden)]
 pub fn arm_frame_panic() {
-    PANIC_NEXT_FRAME.set(true);
+    MARK.with(|m| m.panic_next_frame.set(true));
 }
 
 /// After a restart: no frame is running and no test panic is pending.
 pub fn clear() {
-    IN_FRAME.set(false);
-    PANIC_NEXT_FRAME.set(false);
+    MARK.with(|m| {
+        m.in_frame.set(false);
+        m.panic_next_frame.set(false);
+    });
 }
 
 /// Keeps a copy of the session's configuration and speeds, outside any borrow. The app calls it
 /// at the end of each frame; every `dpLab` call too.
 pub fn remember(session: &Session) {
     let config = session.sim().config();
-    let _ = LAST.try_with(|l| {
-        if let Ok(mut l) = l.try_borrow_mut() {
+    let _ = MARK.try_with(|m| {
+        if let Ok(mut l) = m.last.try_borrow_mut() {
             match l.as_mut() {
                 Some(last) => {
                     if &last.config != config {
@@ -98,5 +113,5 @@ pub fn remember(session: &Session) {
 
 /// What [`remember`] kept last, if a frame or a call has ended.
 pub fn last_valid() -> Option<LastValid> {
-    LAST.try_with(|l| l.try_borrow().ok().and_then(|l| l.clone())).ok().flatten()
+    MARK.try_with(|m| m.last.try_borrow().ok().and_then(|l| l.clone())).ok().flatten()
 }

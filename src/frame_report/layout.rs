@@ -1,10 +1,9 @@
-//! What the last frame laid out, for `dpLab.layout()` (the browser check taps the Run button,
-//! drags the ω slider, taps the map). A leaf: the widgets that are measured report into it, and
-//! the browser API reads it, without either knowing the other.
+//! What a frame laid out, for `dpLab.layout()` (the browser check taps the Run button, drags the
+//! ω slider, taps the map): plain data. The app builds one per frame in egui's context
+//! (`app::layout_report`) and publishes it at the frame's end ([`super::published`]), where the
+//! browser API and the native tests read it.
 
-use std::cell::RefCell;
-
-/// What the last frame laid out, for `dpLab.layout()` (the browser check taps the Run button).
+/// What a frame laid out, for `dpLab.layout()` (the browser check taps the Run button).
 #[derive(Debug, Clone, Default, serde::Serialize)]
 pub struct LayoutReport {
     /// `wide`, `landscape` or `portrait`.
@@ -59,27 +58,4 @@ pub struct LayoutReport {
     pub lesson_grade: Option<String>,
     /// The lesson strip's buttons and fields drawn in the last frame: accessible name, rectangle.
     pub lesson_widgets: Vec<(String, [f32; 4])>,
-}
-
-thread_local! {
-    static REPORT: RefCell<LayoutReport> = RefCell::new(LayoutReport::default());
-}
-
-/// Updates the layout report.
-pub fn report(f: impl FnOnce(&mut LayoutReport)) {
-    let _ = REPORT.try_with(|r| r.try_borrow_mut().map(|mut r| f(&mut r)));
-}
-
-/// A copy of the layout report (tests).
-pub fn last_report() -> LayoutReport {
-    REPORT.try_with(|r| r.try_borrow().map(|r| r.clone()).unwrap_or_default()).unwrap_or_default()
-}
-
-/// The layout report as JSON.
-pub fn report_json() -> String {
-    REPORT
-        .try_with(|r| r.try_borrow().ok().and_then(|r| serde_json::to_string(&*r).ok()))
-        .ok()
-        .flatten()
-        .unwrap_or_else(|| "{}".into())
 }

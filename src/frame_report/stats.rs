@@ -37,18 +37,6 @@ pub fn clock_s() -> f64 {
     }
 }
 
-#[cfg(target_arch = "wasm32")]
-thread_local! {
-    /// The page's last line, for `dpLab.frameStats()`.
-    static LAST_LINE: std::cell::RefCell<String> = const { std::cell::RefCell::new(String::new()) };
-}
-
-/// The last line of the page's frame statistics ("" before the first 2 s of frames).
-#[cfg(target_arch = "wasm32")]
-pub fn last_line() -> String {
-    LAST_LINE.with(|l| l.borrow().clone())
-}
-
 /// Frame-time statistics over the current wall-time window.
 #[derive(Debug)]
 pub struct FrameStats {
@@ -117,7 +105,7 @@ impl FrameStats {
         if became_full || now - self.window_start >= Self::EVERY_S {
             let line = self.line(now, session);
             #[cfg(target_arch = "wasm32")]
-            LAST_LINE.with(|l| *l.borrow_mut() = line);
+            super::published::publish_stats_line(line);
             #[cfg(not(target_arch = "wasm32"))]
             eprintln!("{line}");
             *self = Self { was_full: full, ..Self::starting_at(now) };

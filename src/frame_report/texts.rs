@@ -1,12 +1,10 @@
-//! The text the last frame painted, for `dpLab.texts()`: every row of every galley with its
-//! colour and where it is on the screen, so that the browser suite can measure each text's
-//! contrast against the pixels behind it on a screenshot (WCAG 2.x, 4.5:1). A leaf like
-//! [`super::layout`]: the app writes it, the browser API reads it.
+//! The text a frame painted, for `dpLab.texts()`: every row of every galley with its colour and
+//! where it is on the screen, so that the browser suite can measure each text's contrast against
+//! the pixels behind it on a screenshot (WCAG 2.x, 4.5:1). Plain data like [`super::layout`]:
+//! the app collects it at a frame's end and publishes it ([`super::published`]).
 //!
 //! Collecting it walks every shape of a frame, so the app does it only once the page asked for
-//! it ([`want`]): a page nobody measures pays nothing.
-
-use std::cell::{Cell, RefCell};
+//! it ([`super::published::want_texts`]): a page nobody measures pays nothing.
 
 /// One row of painted text.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
@@ -32,44 +30,4 @@ pub struct TextReport {
     pub pixels_per_point: f32,
     /// Every row of text painted, in paint order.
     pub rows: Vec<TextRow>,
-}
-
-thread_local! {
-    static WANTED: Cell<bool> = const { Cell::new(false) };
-    static REPORT: RefCell<TextReport> = RefCell::new(TextReport::default());
-}
-
-/// From now on every frame reports its text.
-pub fn want() {
-    let _ = WANTED.try_with(|w| w.set(true));
-}
-
-/// Whether a frame should report its text.
-pub fn wanted() -> bool {
-    WANTED.try_with(Cell::get).unwrap_or(false)
-}
-
-/// Stores a frame's text (numbered after the last one).
-pub fn store(pixels_per_point: f32, rows: Vec<TextRow>) {
-    let _ = REPORT.try_with(|r| {
-        if let Ok(mut r) = r.try_borrow_mut() {
-            r.frame += 1;
-            r.pixels_per_point = pixels_per_point;
-            r.rows = rows;
-        }
-    });
-}
-
-/// A copy of the last frame's text (tests).
-pub fn last_texts() -> TextReport {
-    REPORT.try_with(|r| r.try_borrow().map(|r| r.clone()).unwrap_or_default()).unwrap_or_default()
-}
-
-/// The last frame's text as JSON (`{"frame": 0, …}` before the first).
-pub fn texts_json() -> String {
-    REPORT
-        .try_with(|r| r.try_borrow().ok().and_then(|r| serde_json::to_string(&*r).ok()))
-        .ok()
-        .flatten()
-        .unwrap_or_else(|| "{}".into())
 }

@@ -59,7 +59,7 @@ impl DpLab {
     /// window, run_button: [x, y, w, h], plots: [x, y, w, h]}` in CSS px (the tablet checks).
     #[cfg(feature = "gui")]
     pub fn layout(&self) -> String {
-        crate::frame_report::layout::report_json()
+        crate::frame_report::published::report_json()
     }
 
     /// The text the app's last frame painted, as JSON: `{frame, pixels_per_point, rows: [{text,
@@ -68,8 +68,8 @@ impl DpLab {
     /// frame on every frame reports its text.
     #[cfg(feature = "gui")]
     pub fn texts(&self) -> String {
-        crate::frame_report::texts::want();
-        crate::frame_report::texts::texts_json()
+        crate::frame_report::published::want_texts();
+        crate::frame_report::published::texts_json()
     }
 
     /// The app's frame times over its last 2 s of frames, as the native `DP_LAB_FRAME_STATS=1`
@@ -78,7 +78,7 @@ impl DpLab {
     #[cfg(feature = "gui")]
     #[wasm_bindgen(js_name = frameStats)]
     pub fn frame_stats(&self) -> String {
-        crate::frame_report::stats::last_line()
+        crate::frame_report::published::stats_line()
     }
 
     /// The static capability rose of the thrusters now, as the Capability panel draws it, as

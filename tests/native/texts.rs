@@ -3,7 +3,8 @@
 //! only what the screen shows (a row under an open menu is not reported).
 
 use dp_lab::app::layout_report::last_report;
-use dp_lab::frame_report::texts::{TextRow, last_texts, want};
+use dp_lab::frame_report::published::{last_texts, want_texts as want};
+use dp_lab::frame_report::texts::TextRow;
 use dp_lab::session::Session;
 use egui_kittest::kittest::Queryable as _;
 

@@ -33,7 +33,7 @@ pub(crate) fn compare_ui(ui: &mut Ui, session: &mut Session, lock: Lock) {
     let mut error = None;
     lockable(ui, lock, Key::CorrectorMode, |ui| {
         ui.horizontal_wrapped(|ui| {
-            keyed(Key::CorrectorMode, "Compare");
+            keyed(ui, Key::CorrectorMode, "Compare");
             ui.label("with:");
             for (setting, label, tip) in MODE_CHOICES {
                 if setting == current || setting == ModeSetting::Switch {

@@ -13,7 +13,7 @@ pub(super) fn corrector_ui(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits)
     let mut chosen = current;
     let lock = edits.lock(Key::CorrectorMode);
     lockable(ui, lock, Key::CorrectorMode, |ui| {
-        keyed(Key::CorrectorMode, "Corrector");
+        keyed(ui, Key::CorrectorMode, "Corrector");
         ui.horizontal_wrapped(|ui| {
             for (setting, label, tip) in MODE_CHOICES {
                 ui.selectable_value(&mut chosen, setting, label).on_hover_text(tip).accessible_name(label);

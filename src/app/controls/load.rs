@@ -16,7 +16,7 @@ pub(super) fn load_ui(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits) {
     let lock = edits.lock(Key::LoadD0);
     lockable(ui, lock, Key::LoadD0, |ui| {
         ui.horizontal(|ui| term(ui, "d0", tip));
-        keyed(Key::LoadD0, "d0");
+        keyed(ui, Key::LoadD0, "d0");
         keyed_triplet(
             ui,
             sim,

@@ -244,8 +244,8 @@ fn touch_layout(ui: &Ui) -> bool {
 
 /// Records that a control of `key`, labelled `label` on screen, was drawn this frame (the test
 /// that every key a lesson names has a control reads it).
-pub fn keyed(key: Key, label: &str) {
-    super::layout_report::report(|rep| rep.controls.push((key.name(), label.to_string())));
+pub fn keyed(ui: &Ui, key: Key, label: &str) {
+    super::layout_report::record(ui.ctx(), |rep| rep.controls.push((key.name(), label.to_string())));
 }
 
 /// A number field that does not clamp (the core judges the value) and applies on Enter or when the
@@ -255,7 +255,7 @@ fn number(ui: &mut Ui, value: &mut f64, speed: f64, suffix: &str, name: &str, ti
     let tip = &*super::fonts::on_screen(tip);
     if touch_layout(ui) {
         let r = touch::touch_number(ui, value, speed, suffix, name, tip);
-        super::layout_report::report(|rep| {
+        super::layout_report::record(ui.ctx(), |rep| {
             rep.numbers.push((name.to_string(), super::layout_report::xywh(r.rect)))
         });
         return r;
@@ -312,7 +312,7 @@ pub fn row(
         return;
     }
     term(ui, label, tip);
-    keyed(key, label);
+    keyed(ui, key, label);
     lockable(ui, lock, key, |ui| {
         ui.vertical(|ui| {
             control(ui, edits);
@@ -335,7 +335,7 @@ pub fn lockable<R>(ui: &mut Ui, lock: Lock, key: Key, body: impl FnOnce(&mut Ui)
             // each row) needs a hover area apiece.
             let id = r.response.id.with(("lesson_lock", key.name()));
             ui.interact(r.response.rect, id, Sense::hover()).on_hover_text(LOCKED_TIP);
-            super::layout_report::report(|rep| rep.locked.push(key.name()));
+            super::layout_report::record(ui.ctx(), |rep| rep.locked.push(key.name()));
             Some(r.inner)
         }
     }

@@ -5,7 +5,7 @@ use std::f64::consts::TAU;
 use egui::{RichText, Ui};
 
 use super::{Edits, frequency_slider, keyed_bool, keyed_number, keyed_triplet, radio_pair, row, slider};
-use crate::app::layout_report::{report, xywh};
+use crate::app::layout_report::{record, xywh};
 use crate::sim::events::EventKind;
 use crate::sim::scenario::SeaSpectrum;
 use crate::sim::{Edit, Key, Simulation};
@@ -132,7 +132,7 @@ fn omega_row(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits, irregular: bo
                     r.rect.min,
                     egui::vec2(ui.spacing().slider_width.min(r.rect.width()), r.rect.height()),
                 );
-                report(|rep| rep.omega_slider = xywh(rail));
+                record(ui.ctx(), |rep| rep.omega_slider = xywh(rail));
                 r
             },
             Edit::WaveOmega,

@@ -18,7 +18,7 @@ pub(super) fn setpoint_ui(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits) 
     ];
     let mut changed = false;
     lockable(ui, edits.lock(key), key, |ui| {
-        keyed(key, "Set-point");
+        keyed(ui, key, "Set-point");
         egui::Grid::new("setpoint_grid").num_columns(2).spacing([8.0, 6.0]).show(ui, |ui| {
             let fields = [
                 ("x* (north)", "Set-point x", " m"),

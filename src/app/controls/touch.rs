@@ -15,7 +15,7 @@ use std::ops::RangeInclusive;
 
 use egui::{Response, Slider, SliderClamping, Ui};
 
-use crate::app::layout_report::{report, xywh};
+use crate::app::layout_report::{record, xywh};
 
 /// The height of buttons, sliders and fields in the compact layouts \[points = CSS px\]: a layout
 /// whose interaction size is this tall is a touch one (there a swipe scrolls and a tap edits).
@@ -79,7 +79,7 @@ pub fn touch_slider(
         });
         let slider = shape(slider).show_value(false).clamping(SliderClamping::Never);
         let mut r = ui.add(slider).on_hover_text(tip).accessible_name(name);
-        report(|rep| rep.sliders.push((name.to_string(), xywh(r.rect))));
+        record(ui.ctx(), |rep| rep.sliders.push((name.to_string(), xywh(r.rect))));
         let gesture = r.id.with("touch_slider_moved");
         let pointer = r.is_pointer_button_down_on() || r.drag_stopped();
         let accept = match swipe(ui.ctx()) {

@@ -267,7 +267,7 @@ impl PlotsView {
                         egui::StrokeKind::Outside,
                     );
                     let seen = rect.intersect(ui.clip_rect()).intersect(ui.ctx().content_rect());
-                    crate::app::layout_report::report(|r| {
+                    crate::app::layout_report::record(ui.ctx(), |r| {
                         r.watched_plot = Some(crate::app::layout_report::xywh(seen));
                     });
                     let now = (spec.id, lab.ui.guide_run, [size.x as i32, size.y as i32]);
