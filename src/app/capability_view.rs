@@ -17,7 +17,7 @@
 use egui::{RichText, Ui};
 use egui_plot::{HoverPosition, Line, LineStyle, Plot, PlotPoints, Points, Polygon};
 
-use super::plots::{BLUE, GOLD, GREEN, GREY, ORANGE};
+use super::plots::{GOLD, GREEN, GREY, ORANGE, SKY_BLUE};
 use super::{Lab, View};
 use crate::session::{FRAME_DIRECTIONS, WORKER_DIRECTIONS};
 use crate::sim::ScenarioConfig;
@@ -27,13 +27,9 @@ use crate::sim::thrusters::{ThrusterState, ThrustersConfig};
 /// Directions of the app's dynamic rose in its frames: every 30° (on the page's workers, every
 /// 10° as `dp-sim capability --dynamic`; one direction is some 300 000 steps).
 pub const DYNAMIC_DIRECTIONS: usize = FRAME_DIRECTIONS;
-/// Steps of the dynamic search per frame: about 2.5 ms natively, 3 ms in the page (the core's
-/// speed there is a third of native), so that a frame's `ui()` stays within 4 ms.
-#[cfg(not(target_arch = "wasm32"))]
-pub const STEPS_PER_FRAME: u64 = 1200;
-/// Steps of the dynamic search per frame in the page (see the native one).
-#[cfg(target_arch = "wasm32")]
-pub const STEPS_PER_FRAME: u64 = 400;
+/// Steps of the dynamic search per frame (about 2.5 ms natively, 3 ms in the page, where the
+/// core runs at a third of native), so that a frame's `ui()` stays within 4 ms.
+pub const STEPS_PER_FRAME: u64 = super::platform::ROSE_STEPS_PER_FRAME;
 
 /// The static roses of one set of thrusters.
 #[derive(Debug)]
@@ -210,7 +206,7 @@ fn rose_plot(ui: &mut Ui, c: &Curves) {
             // No bands (egui_plot merges a run of points within a pixel into one and fills across
             // to the next): cut by a scrolled-off edge, an arc of the rose became a wedge.
             let line = |name: &str, points: &[[f64; 2]]| Line::new(name, points.to_vec()).allow_band(false);
-            p.line(line(INTACT, &c.intact).color(BLUE).width(1.8));
+            p.line(line(INTACT, &c.intact).color(SKY_BLUE).width(1.8));
             p.line(line(WORST, &c.worst).color(ORANGE).style(LineStyle::dashed_loose()));
             if let Some(now) = &c.now {
                 p.line(line(NOW, now).color(GOLD).width(2.2));
@@ -254,7 +250,7 @@ fn legend_ui(ui: &mut Ui, c: &Curves) {
     use super::plots::legend_item_ui;
     ui.horizontal_wrapped(|ui| {
         ui.spacing_mut().item_spacing.x = 6.0;
-        legend_item_ui(ui, INTACT, BLUE, false);
+        legend_item_ui(ui, INTACT, SKY_BLUE, false);
         legend_item_ui(ui, WORST, ORANGE, true);
         if c.now.is_some() {
             legend_item_ui(ui, NOW, GOLD, false);

@@ -8,9 +8,7 @@ use egui::{RichText, Ui};
 use super::frame_stats::clock_s;
 use super::layout::{self, Layout};
 use super::layout_report::{self, record, xywh};
-use super::share::ShareCtx;
-use super::toolbar::{self, Bar};
-use super::{DpLabApp, Lab, MAX_WALL_DT_S, View, controls};
+use super::{DpLabApp, Lab, MAX_WALL_DT_S, View, controls, toasts, toolbar};
 use crate::frame_report::frame_mark;
 use crate::session::{MAX_STEPS_PER_FRAME, Session};
 
@@ -43,10 +41,6 @@ impl DpLabApp {
             None => self.follow_zoom(ui.ctx(), session),
         }
         let (steps, advance_s) = self.logic(ui, session);
-        let mut lab = Lab { session: &mut *session, ui: &mut self.ui_state, edits: &mut self.edits };
-        for view in &mut self.side_views {
-            view.every_frame(ui.ctx(), &mut lab);
-        }
         // Until the frames are drawn at the session's zoom again (a zoom takes effect a frame after
         // it is set), the export's picture stays: panels laid out at its zoom would keep the
         // widths they got there. That includes the frame whose share work ended the export (its
@@ -67,9 +61,8 @@ impl DpLabApp {
 
         if session.running() {
             ui.ctx().request_repaint();
-        } else if cfg!(target_arch = "wasm32") {
-            // The browser API may change the session between frames; look at it a few times a second.
-            ui.ctx().request_repaint_after(std::time::Duration::from_millis(250));
+        } else if let Some(after) = super::platform::PAUSED_REPAINT {
+            ui.ctx().request_repaint_after(after);
         }
         if let (Some(stats), Some(t0)) = (self.stats.as_mut(), started) {
             let ui_s = clock_s() - t0;
@@ -83,8 +76,9 @@ impl DpLabApp {
 
     /// The frame's logic before any panel: the shortcuts, the steps that the wall time since the
     /// last frame is worth, and the share work (dropped files, background reads, screenshots, the
-    /// browser API's export requests, the address bar). Returns the steps taken and the wall time
-    /// they took \[s\] (0 unless the frame statistics are on).
+    /// browser API's export requests, the address bar), then every side view's work of a frame
+    /// ([`View::every_frame`]). Returns the steps taken and the wall time they took \[s\] (0 unless
+    /// the frame statistics are on).
     fn logic(&mut self, ui: &Ui, session: &mut Session) -> (usize, f64) {
         toolbar::shortcuts_ui(ui, session);
         let wall_dt = f64::from(ui.input(|i| i.stable_dt)).min(MAX_WALL_DT_S);
@@ -93,16 +87,18 @@ impl DpLabApp {
         let advance_s = advance_started.map_or(0.0, |t| clock_s() - t);
 
         let from = toolbar::window_from(session, &self.ui_state);
-        let mut opened = None;
-        let mut cx = ShareCtx {
-            session,
+        let lesson_link = self.lesson.as_ref().map(|l| l.link.as_str());
+        let mut lab = Lab {
+            session: &mut *session,
+            ui: &mut self.ui_state,
             edits: &mut self.edits,
             notices: &mut self.notices,
-            lesson: &mut opened,
-            lesson_link: self.lesson.as_ref().map(|l| l.link.as_str()),
         };
-        self.share.frame(ui.ctx(), &mut cx, from);
-        self.share.windows_ui(ui.ctx(), &mut cx);
+        let opened = self.share.frame(ui.ctx(), &mut lab, from, lesson_link);
+        let opened = self.share.windows_ui(ui.ctx(), &mut lab).or(opened);
+        for view in &mut self.side_views {
+            view.every_frame(ui.ctx(), &mut lab);
+        }
         if let Some(lesson) = opened {
             self.begin_lesson(lesson, session);
         }
@@ -141,7 +137,8 @@ impl DpLabApp {
     /// What a PNG export pictures, alone in the window: its caption, then the plots (or the
     /// frequency response, if that is the tab shown).
     fn png_ui(&mut self, ui: &mut Ui, session: &mut Session) {
-        let mut lab = Lab { session, ui: &mut self.ui_state, edits: &mut self.edits };
+        let mut lab =
+            Lab { session, ui: &mut self.ui_state, edits: &mut self.edits, notices: &mut self.notices };
         let (share, plots, response) = (&mut self.share, &mut self.plots, &mut self.response);
         egui::CentralPanel::default().frame(layout::central_frame(ui)).show(ui, |ui| {
             share.plots_rect = Some(ui.max_rect());
@@ -160,36 +157,31 @@ impl DpLabApp {
     /// The panels: toolbar and status on top, help at the bottom, the controls and the views at
     /// the sides (or in the drawer), the frequency response below the plots, the plots between.
     fn panels_ui(&mut self, ui: &mut Ui, session: &mut Session, layout: Layout) {
+        // One context for every panel of the frame, the toolbar and the toasts included.
+        let mut lab =
+            Lab { session, ui: &mut self.ui_state, edits: &mut self.edits, notices: &mut self.notices };
+        let (share, undo) = (&mut self.share, &mut self.undo_reset);
         egui::Panel::top("toolbar").frame(layout::side_frame(ui)).show(ui, |ui| {
-            let mut bar = Bar {
-                session: &mut *session,
-                ui_state: &mut self.ui_state,
-                edits: &mut self.edits,
-                notices: &mut self.notices,
-                share: &mut self.share,
-                undo: &mut self.undo_reset,
-            };
-            toolbar::toolbar_ui(ui, &mut bar);
-            toolbar::status_ui(ui, bar.session);
+            toolbar::toolbar_ui(ui, &mut lab, share, undo);
+            toolbar::status_ui(ui, lab.session);
         });
         let help = egui::Panel::bottom("help")
             .frame(layout::side_frame(ui))
-            .show(ui, |ui| toolbar::help_ui(ui, &self.edits, layout));
+            .show(ui, |ui| toolbar::help_ui(ui, lab.edits, layout));
         record(ui.ctx(), |r| r.help = xywh(help.response.rect));
         let wide = layout == Layout::Wide;
         // Where the toasts go: over a side panel, not over the plots.
         let mut toast_home = None;
-        if wide && self.ui_state.panels.controls {
+        if wide && lab.ui.panels.controls {
             let panel = layout::resizable(egui::Panel::left("controls"), ui, 300.0, 260.0);
             let shown = panel.show(ui, |ui| {
                 egui::ScrollArea::vertical().show(ui, |ui| {
-                    controls::controls_ui(ui, session, &mut self.edits);
+                    controls::controls_ui(ui, lab.session, lab.edits);
                 });
             });
             toast_home = Some(shown.response.rect);
         }
-        let show_side = self.ui_state.panels.side;
-        let mut lab = Lab { session, ui: &mut self.ui_state, edits: &mut self.edits };
+        let show_side = lab.ui.panels.side;
         let views = &mut self.side_views;
         if !wide && (show_side || lab.ui.panels.controls) {
             toast_home = Some(layout::drawer_ui(
@@ -225,15 +217,7 @@ impl DpLabApp {
         if let (Some(stats), Some(t0)) = (self.stats.as_mut(), started) {
             stats.add_plots(clock_s() - t0);
         }
-        let mut bar = Bar {
-            session,
-            ui_state: &mut self.ui_state,
-            edits: &mut self.edits,
-            notices: &mut self.notices,
-            share: &mut self.share,
-            undo: &mut self.undo_reset,
-        };
-        toolbar::toasts_ui(ui.ctx(), &mut bar, toast_home);
+        toasts::toasts_ui(ui.ctx(), &mut lab, share, undo, toast_home);
     }
 }
 
@@ -283,42 +267,4 @@ fn side_ui(ui: &mut Ui, views: &mut [Box<dyn View>], lab: &mut Lab<'_>) -> egui:
         .rect;
     record(ui.ctx(), |r| r.side = Some(xywh(rect)));
     rect
-}
-
-/// `performance.mark("dp-lab-first-paint")` once per page, in the first pass of egui's second
-/// frame: the first was painted at the end of its animation frame, and the browser has read its
-/// canvas back for the compositor before it runs the next one, so this is when the first frame
-/// was handed to the screen, tessellation and software WebGL included. (Not the second call of
-/// `ui()`: egui may run a frame's UI twice, a sizing pass, as it does in the first frame.)
-#[cfg(target_arch = "wasm32")]
-pub fn mark_first_paint(ctx: &egui::Context) {
-    static ONCE: std::sync::Once = std::sync::Once::new();
-    if ctx.cumulative_frame_nr() >= 1 {
-        ONCE.call_once(|| {
-            if let Some(p) = web_sys::window().and_then(|w| w.performance()) {
-                let _ = p.mark("dp-lab-first-paint");
-            }
-        });
-    }
-}
-
-/// `performance.mark("dp-lab-first-frame")` once per page, at the end of the first frame's `ui()`
-/// (eframe paints it right after, in the same animation frame): the browser check reads its time
-/// since navigation as `first_frame_s`. The loading spinner goes here too, in the same animation
-/// frame as the first painted one: removed when the runner had merely started, it left a blank
-/// page for up to a second.
-#[cfg(target_arch = "wasm32")]
-pub fn mark_first_frame() {
-    static ONCE: std::sync::Once = std::sync::Once::new();
-    ONCE.call_once(|| {
-        let window = web_sys::window();
-        if let Some(p) = window.as_ref().and_then(|w| w.performance()) {
-            let _ = p.mark("dp-lab-first-frame");
-        }
-        if let Some(loading) =
-            window.and_then(|w| w.document()).and_then(|d| d.get_element_by_id("loading_text"))
-        {
-            loading.remove();
-        }
-    });
 }

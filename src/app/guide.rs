@@ -8,14 +8,14 @@
 use egui::{RichText, Ui};
 
 use super::fonts::on_screen;
-use super::{Edits, UiState};
+use super::{EditGate, UiState};
 use crate::experiments::{Experiment, experiment, experiments};
 use crate::session::Session;
 
 /// Opens `e`: its link, paused (Start or Run goes on at the link's speed), its guide shown.
 pub fn open(
     session: &mut Session,
-    edits: &mut Edits,
+    edits: &mut EditGate,
     ui_state: &mut UiState,
     e: &'static Experiment,
 ) -> String {
@@ -34,7 +34,7 @@ pub fn open(
 }
 
 /// The experiments menu of the toolbar: every experiment one click from the first screen.
-pub fn menu_ui(ui: &mut Ui, session: &mut Session, edits: &mut Edits, ui_state: &mut UiState) {
+pub fn menu_ui(ui: &mut Ui, session: &mut Session, edits: &mut EditGate, ui_state: &mut UiState) {
     ui.menu_button("Experiments", |ui| {
         for e in experiments() {
             if ui
@@ -70,7 +70,7 @@ pub fn menu_ui(ui: &mut Ui, session: &mut Session, edits: &mut Edits, ui_state: 
 pub fn guide_ui(
     ui: &mut Ui,
     session: &mut Session,
-    edits: &mut Edits,
+    edits: &mut EditGate,
     ui_state: &mut UiState,
     compact: bool,
 ) {

@@ -2,12 +2,12 @@
 //! top of the middle of the window, where the experiment's guide goes: step n of N, Back, Next,
 //! the step's sentence, Start, the why, the question with its answer field and "Check my
 //! answer", and "Leave the lesson". The step's locked and hidden controls are handed to
-//! [`Edits::set_lesson_controls`], the one place a control is locked.
+//! [`EditGate::set_lesson_controls`], the one place a control is locked.
 
 use egui::{RichText, Ui};
 
 use super::fonts::on_screen;
-use super::{Edits, UiState};
+use super::{EditGate, UiState};
 use crate::lesson::{Lesson, Question};
 use crate::session::{Grade, LessonRun, Session};
 use crate::sim::Key;
@@ -222,7 +222,7 @@ pub fn strip_ui(
     ui: &mut Ui,
     slot: &mut Option<LessonStrip>,
     session: &mut Session,
-    edits: &mut Edits,
+    edits: &mut EditGate,
     ui_state: &mut UiState,
     compact: bool,
 ) {
@@ -299,9 +299,9 @@ pub fn strip_ui(
     }
 }
 
-/// The controls a step locks and hides: greyed or left out by the controls ([`Edits`]), and
+/// The controls a step locks and hides: greyed or left out by the controls ([`EditGate`]), and
 /// refused by the session whoever sends the edit (`dpLab.set` too).
-fn set_locks(edits: &mut Edits, session: &mut Session, locked: &[Key], hidden: &[Key]) {
+fn set_locks(edits: &mut EditGate, session: &mut Session, locked: &[Key], hidden: &[Key]) {
     edits.set_lesson_controls(locked, hidden);
     session.set_lesson_locks(locked.iter().chain(hidden).copied());
 }
@@ -310,7 +310,7 @@ fn set_locks(edits: &mut Edits, session: &mut Session, locked: &[Key], hidden: &
 fn start_asked(
     slot: &mut Option<LessonStrip>,
     session: &mut Session,
-    edits: &mut Edits,
+    edits: &mut EditGate,
     ui_state: &mut UiState,
 ) {
     if let Some(id) = ui_state.start_lesson.take()

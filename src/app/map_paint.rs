@@ -31,7 +31,7 @@ const HULL_EDGE: Color32 = Color32::from_rgb(0xd0, 0xd8, 0xe8);
 pub const SETPOINT: Color32 = super::plots::GREEN;
 const TRACK: Color32 = Color32::from_rgb(0x8a, 0x9b, 0xb8);
 /// The surge thrust's colour.
-pub const SURGE: Color32 = super::plots::BLUE;
+pub const SURGE: Color32 = super::plots::SKY_BLUE;
 /// The sway thrust's colour.
 pub const SWAY: Color32 = super::plots::ORANGE;
 /// The yaw moment's colour.

@@ -16,6 +16,7 @@
 //!   spectra, in a resizable panel below the time plots (View ▸ Frequency response).
 //! - [`state`]: the persisted UI state (no physics) and the validated restore of the scenario.
 //! - [`thrusters_view`]: the thruster panel (bars, wear and energy counters, ideal/limited).
+//! - `platform`: what a frame does differently in the page and in the window (one file each).
 //! - [`share`]: share links, exports and imports; [`layout`]: the tablet layouts, and
 //!   [`layout_report`] what the last frame laid out.
 //!
@@ -44,6 +45,9 @@ pub mod layout_report;
 pub mod lesson_strip;
 pub mod map_paint;
 pub mod notices;
+#[cfg_attr(not(target_arch = "wasm32"), path = "platform/native.rs")]
+#[cfg_attr(target_arch = "wasm32", path = "platform/web.rs")]
+mod platform;
 pub mod plot_axis;
 pub mod plots;
 pub mod readouts_view;
@@ -54,6 +58,7 @@ pub mod state;
 pub mod text_report;
 pub mod thrust_colours;
 pub mod thrusters_view;
+pub mod toasts;
 pub mod toolbar;
 pub mod vessel_view;
 
@@ -64,7 +69,7 @@ use egui::Ui;
 
 use crate::session::Session;
 pub use crate::session::SharedSession;
-pub use controls::Edits;
+pub use controls::EditGate;
 pub use notices::{NoticeKind, Notices};
 pub use recovery::arm_test_panic;
 pub use state::{TimeWindow, UiState};
@@ -75,14 +80,17 @@ pub use state::{TimeWindow, UiState};
 /// it fall behind (13.3 simulated s in 18 s, measured in the page).
 pub const MAX_WALL_DT_S: f64 = 1.0;
 
-/// What a view gets to work with for one frame.
+/// What every part of a frame works on (the views, the controls, the toolbar and its toasts, the
+/// share work): built once for the frame's logic and once for its panels.
 pub struct Lab<'a> {
     /// The running session (read it, or send changes to its simulation).
     pub session: &'a mut Session,
     /// The persisted UI state.
     pub ui: &'a mut UiState,
-    /// Edits the core refused, by control.
-    pub edits: &'a mut Edits,
+    /// The way edits reach the core: a lesson's locks, the refused edits by control.
+    pub edits: &'a mut EditGate,
+    /// The messages for the user.
+    pub notices: &'a mut Notices,
 }
 
 /// A part of the window that shows (and possibly edits) the session.
@@ -105,7 +113,7 @@ pub trait View {
 pub struct DpLabApp {
     session: SharedSession,
     ui_state: UiState,
-    edits: Edits,
+    edits: EditGate,
     notices: Notices,
     plots: plots::PlotsView,
     response: response_view::ResponseView,
@@ -122,7 +130,7 @@ pub struct DpLabApp {
     layout: Option<layout::Layout>,
     drawer_tab: usize,
     /// What Reset all replaced, while "Undo reset" is offered.
-    undo_reset: Option<toolbar::UndoReset>,
+    undo_reset: Option<toasts::UndoReset>,
     /// The zoom factor last set on egui's context (the session's presentation zoom).
     applied_zoom: f32,
     /// The frames are drawn at a PNG export's zoom (its picture is drawn, not the panels).
@@ -180,7 +188,7 @@ impl DpLabApp {
             fault: None,
             session,
             ui_state,
-            edits: Edits::default(),
+            edits: EditGate::default(),
             notices: Notices::default(),
             plots: plots::PlotsView::default(),
             response: response_view::ResponseView::default(),
@@ -192,7 +200,7 @@ impl DpLabApp {
                 Box::new(capability_view::CapabilityView::default()),
                 Box::new(experiments::TryThisView),
             ],
-            stats: cfg!(target_arch = "wasm32").then(frame_stats::FrameStats::default),
+            stats: platform::FRAME_STATS_ALWAYS.then(frame_stats::FrameStats::default),
             share: share::Share::default(),
             layout: None,
             drawer_tab: 0,
@@ -323,8 +331,8 @@ impl DpLabApp {
         &self.response
     }
 
-    /// Edits the core refused.
-    pub fn edits(&self) -> &Edits {
+    /// The edit gate: the refused edits and a lesson's locks.
+    pub fn edits(&self) -> &EditGate {
         &self.edits
     }
 
@@ -343,15 +351,13 @@ impl eframe::App for DpLabApp {
     }
 
     fn ui(&mut self, ui: &mut Ui, frame: &mut eframe::Frame) {
-        #[cfg(target_arch = "wasm32")]
-        frame::mark_first_paint(ui.ctx());
+        platform::frame_begins(ui.ctx());
         if self.fault.is_some() {
             self.fault_ui(ui);
             return;
         }
         self.guarded_frame(ui, frame);
-        #[cfg(target_arch = "wasm32")]
-        frame::mark_first_frame();
+        platform::frame_ended();
     }
 
     /// Every 5 s instead of eframe's 30 s: on the web eframe 0.37 saves only on this timer (not

@@ -4,51 +4,22 @@
 //! The toolbar's items keep their places whatever the run does: the paused state is shown inside
 //! the run button, the time field has a fixed width, and "edited" has its own fixed-width field,
 //! so that a button a teacher aimed at is still there a frame later. Reset all is in the View
-//! menu, away from Share and Copy link, and can be undone for [`UNDO_RESET_S`] seconds.
+//! menu, away from Share and Copy link, and can be undone for [`UNDO_RESET_S`] seconds
+//! ([`super::toasts`]).
 //!
 //! The speed is the session's ([`Session::speed`]); the toolbar only reads and sets it there.
 
 use egui::{Color32, Key, Modifiers, RichText, Ui};
 
 use super::layout_report::{record, xywh};
-use super::notices::Notices;
 use super::share::Share;
-use super::{Edits, UiState, controls, state};
+use super::toasts::{UNDO_RESET_S, UndoReset};
+use super::{EditGate, Lab, UiState, controls};
 use crate::session::{MAX_STEPS_PER_FRAME, SPEEDS, Session};
-use crate::sim::ConfigError;
 use crate::sim::scenario::{PRESETS, PresetInfo};
-
-/// What the toolbar works on.
-pub struct Bar<'a> {
-    /// The running session.
-    pub session: &'a mut Session,
-    /// The persisted UI state (the View menu, reset all).
-    pub ui_state: &'a mut UiState,
-    /// Edits the core refused (a preset or reset all forgets them).
-    pub edits: &'a mut Edits,
-    /// The messages for the user.
-    pub notices: &'a mut Notices,
-    /// Share link, exports and imports.
-    pub share: &'a mut Share,
-    /// What Reset all replaced, while it can still be undone.
-    pub undo: &'a mut Option<UndoReset>,
-}
 
 /// The zoom of the presentation mode: text and controls half as large again.
 pub const PRESENTATION_ZOOM: f32 = 1.5;
-
-/// How long "Undo reset" is offered after Reset all \[s of wall time\].
-pub const UNDO_RESET_S: f64 = 10.0;
-
-/// Everything Reset all replaced: the whole session (its run, history and events included), the
-/// UI state and the refused edits, so that an undo loses nothing.
-pub struct UndoReset {
-    session: Box<Session>,
-    ui_state: UiState,
-    edits: Edits,
-    /// Wall time (egui's `input.time`) until which the undo is offered \[s\].
-    until_s: f64,
-}
 
 /// Below this width \[points\] (a phone) the toolbar is one row: run, step, time and a menu
 /// with the rest, instead of four wrapped rows that push the plots off the screen.
@@ -58,31 +29,39 @@ pub const ONE_ROW_WIDTH: f32 = 760.0;
 /// (1100 points and more: 1280 px in presentation mode, at 1.16×) has the whole bar on one row.
 const BAR_GAP: f32 = 4.0;
 
+/// The horizontal padding of the toolbar's buttons in the touch layouts \[points\] (the drawer's
+/// are 10: with those the bar wrapped to a second row at 1024 points).
+const TOUCH_BAR_PAD: f32 = 6.0;
+
 /// The toolbar: on one row in every wide window (a wrapped bar put "jonswap" alone on a second
 /// row at 1280 px and pushed the plots down).
-pub fn toolbar_ui(ui: &mut Ui, bar: &mut Bar<'_>) {
+pub fn toolbar_ui(ui: &mut Ui, lab: &mut Lab<'_>, share: &mut Share, undo: &mut Option<UndoReset>) {
     if ui.available_width() < ONE_ROW_WIDTH {
-        return one_row_ui(ui, bar);
+        return one_row_ui(ui, lab, share, undo);
     }
     ui.horizontal_wrapped(|ui| {
         ui.spacing_mut().item_spacing.x = BAR_GAP;
+        // Touch-sized buttons keep their height and take less padding across, so that a landscape
+        // tablet (1024 points) has the bar on one row too.
+        let pad = &mut ui.spacing_mut().button_padding.x;
+        *pad = pad.min(TOUCH_BAR_PAD);
         let gap = |ui: &mut Ui| ui.add(egui::Separator::default().spacing(BAR_GAP));
         ui.heading(RichText::new("DP Lab").strong())
             .on_hover_text("Dynamic positioning under sea waves — Vedyakova (2020).");
-        view_menu_ui(ui, bar);
-        super::guide::menu_ui(ui, bar.session, bar.edits, bar.ui_state);
+        view_menu_ui(ui, lab, share, undo);
+        super::guide::menu_ui(ui, lab.session, lab.edits, lab.ui);
         gap(ui);
-        let diverged = bar.session.sim().error().is_some();
-        run_buttons_ui(ui, bar.session, diverged);
+        let diverged = lab.session.sim().error().is_some();
+        run_buttons_ui(ui, lab.session, diverged);
         gap(ui);
-        speed_ui(ui, bar.session, diverged);
+        speed_ui(ui, lab.session, diverged);
         gap(ui);
-        time_ui(ui, bar.session);
+        time_ui(ui, lab.session);
         gap(ui);
-        scenario_ui(ui, bar);
+        scenario_ui(ui, lab);
         gap(ui);
-        let from = window_from(bar.session, bar.ui_state);
-        bar.share.toolbar_ui(ui, bar.session, bar.notices, from);
+        let from = window_from(lab.session, lab.ui);
+        share.toolbar_ui(ui, lab.session, lab.notices, from);
         record(ui.ctx(), |r| r.toolbar = Some(xywh(ui.min_rect())));
     });
 }
@@ -90,14 +69,14 @@ pub fn toolbar_ui(ui: &mut Ui, bar: &mut Bar<'_>) {
 /// The phone's toolbar: run, step, time, then "≡ More", which opens a panel with the speed, the
 /// scenario, the views, the experiments and sharing (a panel of its own, not a pop-up menu: its
 /// own menus open inside it).
-fn one_row_ui(ui: &mut Ui, bar: &mut Bar<'_>) {
+fn one_row_ui(ui: &mut Ui, lab: &mut Lab<'_>, share: &mut Share, undo: &mut Option<UndoReset>) {
     let id = egui::Id::unique("toolbar_more_open");
     let mut open = ui.data(|d| d.get_temp::<bool>(id)).unwrap_or(false);
     let more = ui
         .horizontal(|ui| {
-            let diverged = bar.session.sim().error().is_some();
-            run_button_ui(ui, bar.session, diverged);
-            ui.label(RichText::new(format!("t = {:.0} s", bar.session.sim().time())).monospace())
+            let diverged = lab.session.sim().error().is_some();
+            run_button_ui(ui, lab.session, diverged);
+            ui.label(RichText::new(format!("t = {:.0} s", lab.session.sim().time())).monospace())
                 .on_hover_text("Simulated time.");
             let r = ui
                 .add(egui::Button::new("≡ More").selected(open))
@@ -110,7 +89,7 @@ fn one_row_ui(ui: &mut Ui, bar: &mut Bar<'_>) {
         })
         .inner;
     if open {
-        let diverged = bar.session.sim().error().is_some();
+        let diverged = lab.session.sim().error().is_some();
         egui::Area::new(egui::Id::unique("toolbar_more"))
             .fixed_pos(more.rect.left_bottom() + egui::vec2(0.0, 4.0))
             .order(egui::Order::Foreground)
@@ -118,16 +97,16 @@ fn one_row_ui(ui: &mut Ui, bar: &mut Bar<'_>) {
             .show(ui.ctx(), |ui| {
                 egui::Frame::popup(ui.style()).show(ui, |ui| {
                     ui.set_max_width((ui.ctx().content_rect().width() - 16.0).max(200.0));
-                    ui.horizontal_wrapped(|ui| step_restart_ui(ui, bar.session, diverged));
-                    ui.horizontal_wrapped(|ui| speed_ui(ui, bar.session, diverged));
+                    ui.horizontal_wrapped(|ui| step_restart_ui(ui, lab.session, diverged));
+                    ui.horizontal_wrapped(|ui| speed_ui(ui, lab.session, diverged));
                     ui.separator();
-                    ui.horizontal_wrapped(|ui| scenario_ui(ui, bar));
+                    ui.horizontal_wrapped(|ui| scenario_ui(ui, lab));
                     ui.separator();
                     ui.horizontal_wrapped(|ui| {
-                        view_menu_ui(ui, bar);
-                        super::guide::menu_ui(ui, bar.session, bar.edits, bar.ui_state);
-                        let from = window_from(bar.session, bar.ui_state);
-                        bar.share.toolbar_ui(ui, bar.session, bar.notices, from);
+                        view_menu_ui(ui, lab, share, undo);
+                        super::guide::menu_ui(ui, lab.session, lab.edits, lab.ui);
+                        let from = window_from(lab.session, lab.ui);
+                        share.toolbar_ui(ui, lab.session, lab.notices, from);
                     });
                     if ui.button("Close").accessible_name("Close more").clicked() {
                         open = false;
@@ -138,22 +117,22 @@ fn one_row_ui(ui: &mut Ui, bar: &mut Bar<'_>) {
     ui.data_mut(|d| d.insert_temp(id, open));
 }
 
-fn view_menu_ui(ui: &mut Ui, bar: &mut Bar<'_>) {
+fn view_menu_ui(ui: &mut Ui, lab: &mut Lab<'_>, share: &mut Share, undo: &mut Option<UndoReset>) {
     ui.menu_button("View", |ui| {
-        let p = &mut bar.ui_state.panels;
+        let p = &mut lab.ui.panels;
         ui.checkbox(&mut p.controls, "Control panel");
         ui.checkbox(&mut p.side, "Vessel map and readouts");
         ui.checkbox(&mut p.markers, "Event markers on the plots");
         ui.checkbox(&mut p.frequency_plot, "Frequency plot");
         ui.checkbox(&mut p.response, "Frequency response");
-        let mut presenting = bar.session.zoom() > 1.0;
+        let mut presenting = lab.session.zoom() > 1.0;
         if ui
             .checkbox(&mut presenting, "Presentation mode (text and controls 1.5×)")
             .on_hover_text("Larger text for a projector; a share link carries it (zoom=1.5).")
             .changed()
         {
             // Both factors are in the zoom range.
-            let _ = bar.session.set_zoom(if presenting { PRESENTATION_ZOOM } else { 1.0 });
+            let _ = lab.session.set_zoom(if presenting { PRESENTATION_ZOOM } else { 1.0 });
         }
         ui.separator();
         if ui
@@ -166,7 +145,7 @@ fn view_menu_ui(ui: &mut Ui, bar: &mut Bar<'_>) {
             .clicked()
         {
             let now = ui.input(|i| i.time);
-            if let Err(e) = reset_to_defaults(bar, now) {
+            if let Err(e) = super::toasts::reset_all(lab, share, undo, now) {
                 log::error!("cannot reset to defaults: {e}");
             }
             ui.close();
@@ -292,8 +271,8 @@ pub fn time_text(t_s: f64) -> String {
 /// nothing moves when it appears). One button of a fixed width, not a label per preset: three
 /// preset names were 190 points of a toolbar that has to fit in 1100, and a menu makes loading
 /// one (which restarts the run) a deliberate choice.
-fn scenario_ui(ui: &mut Ui, bar: &mut Bar<'_>) {
-    let config = bar.session.sim().config();
+fn scenario_ui(ui: &mut Ui, lab: &mut Lab<'_>) {
+    let config = lab.session.sim().config();
     let edited = PRESETS.iter().find(|p| p.name == config.name).is_some_and(|p| &(p.build)() != config);
     let name = config.name.clone();
     let font = egui::TextStyle::Button.resolve(ui.style());
@@ -315,8 +294,8 @@ fn scenario_ui(ui: &mut Ui, bar: &mut Bar<'_>) {
                 .accessible_name(preset);
             ui.label(RichText::new(description).small().weak());
             if r.clicked() {
-                match bar.session.load_preset(preset) {
-                    Ok(()) => bar.edits.clear(),
+                match lab.session.load_preset(preset) {
+                    Ok(()) => lab.edits.clear(),
                     Err(e) => log::error!("cannot load {preset}: {e}"),
                 }
                 ui.close();
@@ -331,85 +310,6 @@ fn scenario_ui(ui: &mut Ui, bar: &mut Bar<'_>) {
             "The running scenario differs from its preset: the preset's menu item loads it afresh.",
         )
         .accessible_name(if edited { "scenario edited" } else { "scenario as its preset" });
-}
-
-/// Reset all (PhET's reset-all): `paper1`, 1×, default UI state, no refused edits, no notice.
-/// What it replaced is kept for "Undo reset"; on the web the address bar gets a new history entry,
-/// so that Back brings the old link back too.
-fn reset_to_defaults(bar: &mut Bar<'_>, now_s: f64) -> Result<(), ConfigError> {
-    let before = bar.session.clone();
-    bar.session.load_preset(state::DEFAULT_PRESET)?;
-    *bar.undo = Some(UndoReset {
-        session: Box::new(before),
-        ui_state: std::mem::take(bar.ui_state),
-        edits: std::mem::take(bar.edits),
-        until_s: now_s + UNDO_RESET_S,
-    });
-    bar.session.set_notice("");
-    bar.notices.clear();
-    bar.share.new_history_entry();
-    bar.session.set_speed(1.0)
-}
-
-/// The toasts: the notices, then "Undo reset" while it is offered. They are drawn over `home`, the
-/// side column or the drawer, at its foot and as wide as it, rather than over the plots (a class
-/// watches the plots; "Link copied" covered the ω plot) or above them (a message must not push
-/// every panel down); without a side panel, over the foot of the window. Information goes after
-/// [`super::notices::INFO_NOTICE_S`] on screen, failures when dismissed.
-pub fn toasts_ui(ctx: &egui::Context, bar: &mut Bar<'_>, home: Option<egui::Rect>) {
-    let now = ctx.input(|i| i.time);
-    if bar.undo.as_ref().is_some_and(|u| now > u.until_s) {
-        *bar.undo = None;
-    }
-    bar.notices.follow(bar.session);
-    bar.notices.follow_compute(bar.session);
-    if let Some(left_s) = bar.notices.expire(now) {
-        ctx.request_repaint_after(std::time::Duration::from_secs_f64(left_s.max(0.0)));
-    }
-    if bar.notices.is_empty() && bar.undo.is_none() {
-        record(ctx, |r| r.toasts = None);
-        return;
-    }
-    let mut undo_clicked = false;
-    let area = egui::Area::new(egui::Id::unique("toasts"))
-        .order(egui::Order::Foreground)
-        // At once: a message that fades in is missed by a class watching the plots.
-        .fade_in(false);
-    let (area, width) = match home {
-        Some(home) => (
-            area.pivot(egui::Align2::LEFT_BOTTOM).fixed_pos(home.left_bottom() + egui::vec2(4.0, -4.0)),
-            (home.width() - 8.0).max(120.0),
-        ),
-        None => (
-            area.anchor(egui::Align2::CENTER_BOTTOM, egui::vec2(0.0, 0.0)),
-            (ctx.content_rect().width() - 40.0).clamp(200.0, 720.0),
-        ),
-    };
-    let shown = area.show(ctx, |ui| {
-        // The frame's margins inside the width.
-        ui.set_max_width(width - 14.0);
-        egui::Frame::popup(ui.style()).show(ui, |ui| {
-            bar.notices.ui(ui, bar.session);
-            if let Some(undo) = bar.undo.as_ref() {
-                let left = (undo.until_s - now).ceil().max(0.0);
-                ui.horizontal_wrapped(|ui| {
-                    ui.label(format!("Everything was reset to paper1 ({left:.0} s to undo)."));
-                    undo_clicked = ui.button("Undo reset").accessible_name("Undo reset").clicked();
-                });
-            }
-        });
-    });
-    record(ctx, |r| r.toasts = Some(xywh(shown.response.rect)));
-    if bar.undo.is_some() {
-        // Offered for a limited time: repaint so that it goes away on time, paused or not.
-        ctx.request_repaint_after(std::time::Duration::from_millis(500));
-    }
-    if undo_clicked && let Some(u) = bar.undo.take() {
-        *bar.session = *u.session;
-        *bar.ui_state = u.ui_state;
-        *bar.edits = u.edits;
-        bar.share.new_history_entry();
-    }
 }
 
 /// Pauses and advances by one step.
@@ -476,7 +376,7 @@ pub fn status_ui(ui: &mut Ui, session: &mut Session) {
 
 /// The help line at the bottom, and how many edits were refused. On a phone the keys alone, in
 /// one line (the whole sentence took two lines of a screen that has none to spare).
-pub fn help_ui(ui: &mut Ui, edits: &Edits, layout: super::layout::Layout) {
+pub fn help_ui(ui: &mut Ui, edits: &EditGate, layout: super::layout::Layout) {
     let text = if ui.available_width() < ONE_ROW_WIDTH && layout != super::layout::Layout::Wide {
         "Keys: space run · s step · r restart · c mode"
     } else {

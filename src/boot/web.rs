@@ -93,7 +93,7 @@ fn start(runner: eframe::WebRunner, canvas: web_sys::HtmlCanvasElement, session:
             )
             .await;
         match (start_result, first) {
-            // The spinner stays until the first painted frame (`app::frame::mark_first_frame`).
+            // The spinner stays until the first painted frame (`frame_ended` in `src/app/platform/web.rs`).
             (Ok(()), true) => log::info!("DP Lab started"),
             (Ok(()), false) => log::info!("DP Lab restarted"),
             (Err(e), true) => start_failed(&format!("{e:?}")),

@@ -57,7 +57,8 @@ pub struct AnswerRecord {
 pub struct LessonRun {
     lesson: Lesson,
     plans: Vec<StepPlan>,
-    step: usize,
+    /// The present step's index (0-based).
+    index: usize,
     /// The session as it was before the lesson, given back by [`LessonRun::leave`].
     before: Box<Session>,
     /// The session's run the present step set up ([`Session::run`]).
@@ -73,7 +74,7 @@ impl LessonRun {
         let mut run = LessonRun {
             lesson,
             plans,
-            step: 0,
+            index: 0,
             before: Box::new(session.clone()),
             run: 0,
             answers: Vec::new(),
@@ -92,12 +93,12 @@ impl LessonRun {
 
     /// The present step's index (0-based).
     pub fn index(&self) -> usize {
-        self.step
+        self.index
     }
 
     /// The present step.
     pub fn step(&self) -> &Step {
-        &self.lesson.steps[self.step]
+        &self.lesson.steps[self.index]
     }
 
     /// The controls the present step shows, locks and hides.
@@ -119,7 +120,7 @@ impl LessonRun {
     /// Goes to the next step, if there is one: a `continue` step goes on from the live run when
     /// it is the lesson's and has not passed the step's start, else the steps are set up anew.
     pub fn next(&mut self, session: &mut Session) -> Result<(), String> {
-        let i = self.step + 1;
+        let i = self.index + 1;
         if i >= self.lesson.steps.len() {
             return Err("this is the last step".into());
         }
@@ -132,7 +133,7 @@ impl LessonRun {
             run_to(session, plan.from_s)?;
             self.edit(session, i)?;
             self.pause_for(session, i);
-            self.step = i;
+            self.index = i;
             Ok(())
         } else {
             self.set_up(session, i)
@@ -141,10 +142,10 @@ impl LessonRun {
 
     /// Goes back one step, set up anew.
     pub fn back(&mut self, session: &mut Session) -> Result<(), String> {
-        if self.step == 0 {
+        if self.index == 0 {
             return Err("this is the first step".into());
         }
-        self.set_up(session, self.step - 1)
+        self.set_up(session, self.index - 1)
     }
 
     /// Sets up step `i` afresh: from the last step at or before it that is not a `continue`,
@@ -171,7 +172,7 @@ impl LessonRun {
         }
         self.run = session.run;
         self.pause_for(session, i);
-        self.step = i;
+        self.index = i;
         Ok(())
     }
 
@@ -221,7 +222,7 @@ impl LessonRun {
         };
         if !matches!(grade, Grade::NotJudged(_)) {
             self.answers.push(AnswerRecord {
-                step: self.step + 1,
+                step: self.index + 1,
                 question: text.clone(),
                 answer: answer.trim().to_string(),
                 grade: grade.clone(),

@@ -230,3 +230,47 @@ fn in_the_landscape_drawer_the_scroll_bar_scrolls_and_the_right_edge_widgets_tak
         );
     }
 }
+
+/// A number's editor (tap-to-edit, with − and + steppers and OK) opens inside the landscape
+/// drawer at 1024×768: the drawer keeps its width and every part of the editor is in it (it wraps
+/// instead of widening the panel, which otherwise keeps the wider width for good).
+#[test]
+fn at_1024_a_number_editor_opens_inside_the_drawer_without_widening_it() {
+    let mut s = Session::preset("jonswap").expect("preset");
+    s.set_speed(0.0).expect("paused");
+    let mut h = harness_sized(s, [1024.0, 768.0]);
+    steps(&mut h, 4);
+    let before = dp_lab::app::layout_report::last_report();
+    assert_eq!(before.layout, "landscape");
+    let drawer = before.drawer.expect("the drawer's list is drawn");
+    let mut names: Vec<String> = before.numbers.iter().map(|(n, _)| n.clone()).collect();
+    names.dedup();
+    assert!(names.len() >= 10, "the Controls tab's numbers: {names:?}");
+    for name in &names {
+        if h.query_all_by_label(name).count() != 1 {
+            continue;
+        }
+        h.get_by_label(name).scroll_to_me();
+        steps(&mut h, 3);
+        h.get_by_label(name).click();
+        steps(&mut h, 3);
+        let now = dp_lab::app::layout_report::last_report().drawer.expect("the drawer's list is drawn");
+        assert!(
+            (now[2] - drawer[2]).abs() < 0.5,
+            "opening the editor of {name} widened the drawer's list from {} to {} pt",
+            drawer[2],
+            now[2]
+        );
+        for part in ["minus", "editor", "plus", "OK"] {
+            let r = h.get_by_label(&format!("{name} {part}")).rect();
+            assert!(
+                r.right() <= drawer[0] + drawer[2] + 0.5,
+                "{name} {part} ends at {} beyond the drawer's list {drawer:?}",
+                r.right()
+            );
+        }
+        h.get_by_label(&format!("{name} OK")).click();
+        steps(&mut h, 3);
+        assert!(h.query_by_label(&format!("{name} OK")).is_none(), "{name}: OK closes the editor");
+    }
+}

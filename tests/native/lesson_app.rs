@@ -132,7 +132,7 @@ fn a_locked_control_does_not_change_by_click_drag_or_keyboard_and_leaving_restor
         let app = h.state_mut();
         let s = app.session().clone();
         let mut s = s.borrow_mut();
-        let mut edits = dp_lab::app::Edits::default();
+        let mut edits = dp_lab::app::EditGate::default();
         edits.set_lesson_controls(&[dp_lab::sim::Key::WaveOmega], &[]);
         edits.apply(s.sim_mut(), vec![0.3], Edit::WaveOmega(0.3), false);
         assert_eq!(s.sim().config().wave.schedule, w0);

@@ -313,33 +313,53 @@ const TOOLBAR: [&str; 11] = [
 fn every_toolbar_item_is_on_one_row_at_1280_and_1920() {
     for size in [[1280.0, 800.0], [1920.0, 1080.0]] {
         for zoom in [1.0, dp_lab::app::toolbar::PRESENTATION_ZOOM] {
-            let mut h = app(size);
-            h.state().session().borrow_mut().set_zoom(zoom).expect("a zoom");
-            h.state().session().borrow_mut().set_speed(0.0).expect("paused: the longest run label");
-            settle(&mut h);
-            steps(&mut h, 2);
-            // The time field reads its text (a label's accessible name is its text).
-            let t = dp_lab::app::toolbar::time_text(h.state().session().borrow().sim().time());
-            let name = |n: &'static str| if n == "simulated time" { t.as_str() } else { n };
-            let rects: Vec<(&str, egui::Rect)> =
-                TOOLBAR.iter().map(|n| (*n, h.get_by_label(name(n)).rect())).collect();
-            let top = rects.iter().map(|(_, r)| r.top()).fold(f32::MIN, f32::max);
-            let bottom = rects.iter().map(|(_, r)| r.bottom()).fold(f32::MAX, f32::min);
-            assert!(top < bottom, "{size:?} at zoom {zoom}: the toolbar wraps: {rects:?}");
-            // In their order, left to right.
-            assert!(
-                rects.windows(2).all(|w| w[0].1.left() < w[1].1.left()),
-                "{size:?} at zoom {zoom}: {rects:?}"
-            );
-            // And the bar is one row: as tall as its tallest item.
-            let bar = last_report().toolbar.expect("the wide toolbar");
-            let tallest = rects.iter().map(|(_, r)| r.height()).fold(0.0, f32::max);
-            assert!(
-                bar[3] <= tallest + 0.5,
-                "{size:?} at zoom {zoom}: the bar {bar:?}, its items {tallest} tall"
-            );
+            toolbar_on_one_row(size, zoom, &TOOLBAR);
         }
     }
+}
+
+/// A landscape tablet (1024×768, touch-sized buttons): the whole toolbar on one row too, sharing
+/// included (Copy link and Share… wrapped to a second row that pushed the drawer and the plots
+/// down): the Share menu alone, Copy link its first entry.
+#[test]
+fn every_toolbar_item_is_on_one_row_on_a_1024_tablet() {
+    let items: Vec<&str> = TOOLBAR.into_iter().filter(|n| *n != "Copy link").collect();
+    let mut h = toolbar_on_one_row([1024.0, 768.0], 1.0, &items);
+    h.get_by_label("Share…").click();
+    still(&mut h, "Copy link");
+    h.get_by_label("Copy link").click();
+    steps(&mut h, 1);
+    let (msg, error) = h.state().notices().get(NoticeKind::Export).expect("the link's message");
+    assert!(!error && msg.starts_with("Link copied"), "{msg}");
+}
+
+/// Every item of `items` (of [`TOOLBAR`]) on one row, in its order, in a window of `size` at `zoom`.
+fn toolbar_on_one_row(size: [f32; 2], zoom: f32, items: &[&'static str]) -> Harness<'static, DpLabApp> {
+    let mut h = app(size);
+    h.state().session().borrow_mut().set_zoom(zoom).expect("a zoom");
+    h.state().session().borrow_mut().set_speed(0.0).expect("paused: the longest run label");
+    settle(&mut h);
+    steps(&mut h, 2);
+    // The time field reads its text (a label's accessible name is its text).
+    let t = dp_lab::app::toolbar::time_text(h.state().session().borrow().sim().time());
+    let name = |n: &'static str| if n == "simulated time" { t.as_str() } else { n };
+    let rects: Vec<(&str, egui::Rect)> = items.iter().map(|n| (*n, h.get_by_label(name(n)).rect())).collect();
+    let top = rects.iter().map(|(_, r)| r.top()).fold(f32::MIN, f32::max);
+    let bottom = rects.iter().map(|(_, r)| r.bottom()).fold(f32::MAX, f32::min);
+    assert!(top < bottom, "{size:?} at zoom {zoom}: the toolbar wraps: {rects:?}");
+    // In their order, left to right, and inside the window.
+    assert!(rects.windows(2).all(|w| w[0].1.left() < w[1].1.left()), "{size:?} at zoom {zoom}: {rects:?}");
+    let width = h.ctx.content_rect().width();
+    assert!(
+        rects.iter().all(|(_, r)| r.right() <= width),
+        "{size:?} at zoom {zoom}: {rects:?} within {width}"
+    );
+    // And the bar is one row: as tall as its tallest item.
+    let bar = last_report().toolbar.expect("the wide toolbar");
+    let tallest = rects.iter().map(|(_, r)| r.height()).fold(0.0, f32::max);
+    assert!(bar[3] <= tallest + 0.5, "{size:?} at zoom {zoom}: the bar {bar:?}, its items {tallest} tall");
+    drop(t);
+    h
 }
 
 /// The texts drawn in the right-hand column (left edge beyond `from_x`) that contain `needle`,

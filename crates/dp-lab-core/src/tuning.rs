@@ -229,12 +229,12 @@ pub fn tune(
 /// Tuning of the whole corrector at ω0: F*(ω0) from the loop, then (31)–(32).
 #[cfg_attr(any(not(target_arch = "wasm32"), feature = "inline-stages"), inline)]
 pub fn tune_at(
-    loop_: &WaveToThrust,
+    wave_to_thrust: &WaveToThrust,
     structure: &CorrectorStructure,
     k_delta: &Matrix3<f64>,
     omega_rad_s: f64,
 ) -> Result<CorrectorCoeffs, TuningError> {
-    let f_star = loop_.f_star(omega_rad_s)?;
+    let f_star = wave_to_thrust.f_star(omega_rad_s)?;
     tune(structure, k_delta, &f_star, omega_rad_s)
 }
 

@@ -3,11 +3,11 @@
 
 use egui::{RichText, Ui};
 
-use super::{Edits, error_red, frequency_slider, keyed, keyed_number, lockable, number, row};
+use super::{EditGate, error_red, frequency_slider, keyed, keyed_number, lockable, number, row};
 use crate::sim::scenario::ModeSetting;
 use crate::sim::{Edit, Key, Simulation};
 
-pub(super) fn corrector_ui(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits) {
+pub(super) fn corrector_ui(ui: &mut Ui, sim: &mut Simulation, edits: &mut EditGate) {
     ui.label(RichText::new("τ = τ_dp + τ_f: the corrector F(s) (7)–(8) adds τ_f = F(s) ỹ.").weak().small());
     let current = sim.config().corrector.mode;
     let mut chosen = current;

@@ -2,12 +2,12 @@
 
 use egui::{RichText, Ui};
 
-use super::{Edits, keyed_bool, keyed_number, number, radio_pair, row};
+use super::{EditGate, keyed_bool, keyed_number, number, radio_pair, row};
 use crate::sim::estimator::Sight;
 use crate::sim::scenario::EstimatorConfig;
 use crate::sim::{Edit, Key, Simulation};
 
-pub(super) fn estimator_ui(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits) {
+pub(super) fn estimator_ui(ui: &mut Ui, sim: &mut Simulation, edits: &mut EditGate) {
     ui.label(
         RichText::new("Online ω̂ from the delayed residual ỹ(t), ỹ(t−h), ỹ(t−2h) (37)–(51).").weak().small(),
     );
@@ -31,7 +31,7 @@ pub(super) fn estimator_ui(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits)
 }
 
 /// The gain, the delay and the bounds of ω̂.
-fn number_rows(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits, e: &EstimatorConfig) {
+fn number_rows(ui: &mut Ui, sim: &mut Simulation, edits: &mut EditGate, e: &EstimatorConfig) {
     // (label, key, edit, value, drag speed, unit, accessible name, tooltip)
     let rows = [
         (
@@ -97,7 +97,7 @@ fn number_rows(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits, e: &Estimat
 }
 
 /// The gradient (raw or normalised) and the prefilter.
-fn switch_rows(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits, e: &EstimatorConfig) {
+fn switch_rows(ui: &mut Ui, sim: &mut Simulation, edits: &mut EditGate, e: &EstimatorConfig) {
     let tip = "The paper's raw gradient (44), whose speed grows with the square of the residual \
                amplitude, or a power-normalised gradient that converges at the same rate for \
                any amplitude.";

@@ -2,10 +2,10 @@
 
 use egui::{RichText, Ui};
 
-use super::{Edits, keyed, keyed_triplet, lockable, term};
+use super::{EditGate, keyed, keyed_triplet, lockable, term};
 use crate::sim::{Edit, Key, Simulation};
 
-pub(super) fn load_ui(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits) {
+pub(super) fn load_ui(ui: &mut Ui, sim: &mut Simulation, edits: &mut EditGate) {
     ui.label(
         RichText::new("A slowly varying load d (1): current, wind. The astatic and dynamical correctors remove its offset.")
             .weak()

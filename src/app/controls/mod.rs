@@ -8,7 +8,7 @@
 //!
 //! The value a widget shows is read from the current configuration each frame, so that changes from
 //! elsewhere (a preset, the browser API, a shortcut) show up at once. The exception is an edit that
-//! the core refused ([`Edits`]): the widget keeps the user's value, the core's message is shown under
+//! the core refused ([`EditGate`]): the widget keeps the user's value, the core's message is shown under
 //! it in red, and the simulation keeps its last valid setting. A refused edit is tried again after
 //! every accepted change, so that fixing the *other* side of a rule (lowering ω̄ after a too long
 //! delay h, say) lets it through.
@@ -42,9 +42,11 @@ struct Pending {
     edit: Edit,
 }
 
-/// Edits the core refused, by control (its key), and the controls a lesson's step locks or hides.
+/// The one way a control's edit reaches the core ([`EditGate::apply`]): a lesson's step drops the
+/// edits of the controls it locks or hides, and an edit the core refused is kept under its control
+/// (its key) with the core's message and retried after each accepted change.
 #[derive(Default)]
-pub struct Edits {
+pub struct EditGate {
     pending: BTreeMap<Key, Pending>,
     locked: BTreeSet<Key>,
     hidden: BTreeSet<Key>,
@@ -65,13 +67,13 @@ pub enum Lock {
 pub const LOCKED_TIP: &str =
     "The lesson locks this control at the value its step set up. Leave the lesson to change it.";
 
-impl std::fmt::Debug for Edits {
+impl std::fmt::Debug for EditGate {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_map().entries(self.pending.iter().map(|(k, p)| (k.name(), &p.error))).finish()
     }
 }
 
-impl Edits {
+impl EditGate {
     /// Forgets every refused edit (after a preset or a reset to defaults).
     pub fn clear(&mut self) {
         self.pending.clear();
@@ -212,7 +214,7 @@ pub fn active_setpoint(sim: &Simulation) -> [f64; 3] {
 }
 
 /// The control panel.
-pub fn controls_ui(ui: &mut Ui, session: &mut Session, edits: &mut Edits) {
+pub fn controls_ui(ui: &mut Ui, session: &mut Session, edits: &mut EditGate) {
     let sim = session.sim_mut();
     egui::CollapsingHeader::new("Sea state").default_open(true).show(ui, |ui| sea::sea_ui(ui, sim, edits));
     egui::CollapsingHeader::new("Constant load")
@@ -301,11 +303,11 @@ fn term(ui: &mut Ui, text: &str, tip: &str) {
 /// show and apply its value (`keyed_number`, `keyed_bool`, `keyed_triplet`).
 pub fn row(
     ui: &mut Ui,
-    edits: &mut Edits,
+    edits: &mut EditGate,
     key: Key,
     label: &str,
     tip: &str,
-    control: impl FnOnce(&mut Ui, &mut Edits),
+    control: impl FnOnce(&mut Ui, &mut EditGate),
 ) {
     let lock = edits.lock(key);
     if lock == Lock::Hidden {
@@ -323,7 +325,7 @@ pub fn row(
 }
 
 /// Draws a keyed control as a lesson's step lets it be: greyed under the lock's hover text when
-/// locked (with [`Edits::apply`], which drops a locked key's edit whatever sent it, the one place
+/// locked (with [`EditGate::apply`], which drops a locked key's edit whatever sent it, the one place
 /// a lesson locks a control); `None` and nothing drawn when hidden.
 pub fn lockable<R>(ui: &mut Ui, lock: Lock, key: Key, body: impl FnOnce(&mut Ui) -> R) -> Option<R> {
     match lock {
@@ -352,7 +354,7 @@ fn continuing(r: &Response) -> bool {
 pub fn keyed_number(
     ui: &mut Ui,
     sim: &mut Simulation,
-    edits: &mut Edits,
+    edits: &mut EditGate,
     key: Key,
     current: f64,
     draw: impl FnOnce(&mut Ui, &mut f64) -> Response,
@@ -381,7 +383,7 @@ fn radio_pair(ui: &mut Ui, b: &mut bool, yes: (&str, &str), no: (&str, &str), ti
 /// A yes/no control bound to one key.
 fn keyed_bool(
     sim: &mut Simulation,
-    edits: &mut Edits,
+    edits: &mut EditGate,
     key: Key,
     current: bool,
     draw: impl FnOnce(&mut bool) -> bool,
@@ -400,7 +402,7 @@ fn keyed_bool(
 fn keyed_triplet(
     ui: &mut Ui,
     sim: &mut Simulation,
-    edits: &mut Edits,
+    edits: &mut EditGate,
     key: Key,
     current: [f64; 3],
     fields: [(&str, &str, f64); 3],
@@ -411,7 +413,9 @@ fn keyed_triplet(
     let mut v = edits.shown(key, current.map(|x| x / scale));
     let mut changed = false;
     let mut dragging = false;
-    ui.horizontal(|ui| {
+    // Wrapped: a field's editor opened in a touch layout is wider than the field, and a row that
+    // cannot wrap widens the drawer (for good: a resizable panel keeps its widest content).
+    ui.horizontal_wrapped(|ui| {
         for (i, (name, suffix, speed)) in fields.iter().enumerate() {
             let r = number(ui, &mut v[i], *speed, suffix, name, tip);
             changed |= r.changed();

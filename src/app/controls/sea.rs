@@ -4,13 +4,13 @@ use std::f64::consts::TAU;
 
 use egui::{RichText, Ui};
 
-use super::{Edits, frequency_slider, keyed_bool, keyed_number, keyed_triplet, radio_pair, row, slider};
+use super::{EditGate, frequency_slider, keyed_bool, keyed_number, keyed_triplet, radio_pair, row, slider};
 use crate::app::layout_report::{record, xywh};
 use crate::sim::events::EventKind;
 use crate::sim::scenario::SeaSpectrum;
 use crate::sim::{Edit, Key, Simulation};
 
-pub(super) fn sea_ui(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits) {
+pub(super) fn sea_ui(ui: &mut Ui, sim: &mut Simulation, edits: &mut EditGate) {
     let irregular = sim.config().wave.spectrum == SeaSpectrum::Jonswap;
     let what = if irregular {
         "An irregular JONSWAP sea η_w = A·s(t), s a sum of sinusoids around the peak ω, added to the \
@@ -58,7 +58,7 @@ fn sea_switch_note_ui(ui: &mut Ui, sim: &Simulation) {
 /// How long the note after a sea-type switch stays \[wave periods\].
 const SWITCH_NOTE_PERIODS: f64 = 6.0;
 
-fn spectrum_row(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits, irregular: bool) {
+fn spectrum_row(ui: &mut Ui, sim: &mut Simulation, edits: &mut EditGate, irregular: bool) {
     let tip = "Regular: the paper's single sinusoid (57). JONSWAP: a real, irregular sea whose \
                energy spreads around the peak ω (the spectrum of the North Sea measurements), \
                made of many sinusoids with random phases. A notch at ω̂ removes one frequency, \
@@ -76,7 +76,7 @@ fn spectrum_row(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits, irregular:
 }
 
 /// The peak enhancement γ and the number of components of an irregular sea.
-fn jonswap_rows(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits) {
+fn jonswap_rows(ui: &mut Ui, sim: &mut Simulation, edits: &mut EditGate) {
     let tip = "Peak enhancement γ of the JONSWAP spectrum: 1 is the broad Pierson–Moskowitz \
                sea, 3.3 the standard JONSWAP, up to 10 a narrow swell-like peak.";
     row(ui, edits, Key::WaveGamma, "Peak γ", tip, |ui, edits| {
@@ -111,7 +111,7 @@ fn jonswap_rows(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits) {
 }
 
 /// The wave (or peak) frequency, its period and the next scheduled change.
-fn omega_row(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits, irregular: bool) {
+fn omega_row(ui: &mut Ui, sim: &mut Simulation, edits: &mut EditGate, irregular: bool) {
     let tip = "Wave frequency ω of the sinusoidal sea disturbance (57); in a JONSWAP sea, its \
                peak frequency ω_p. The dynamical corrector must be tuned to it; the estimator \
                (37)–(51) tracks it online as ω̂. Editing replaces the frequency schedule: from \
@@ -145,7 +145,7 @@ fn omega_row(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits, irregular: bo
     });
 }
 
-fn amplitude_and_noise_rows(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits) {
+fn amplitude_and_noise_rows(ui: &mut Ui, sim: &mut Simulation, edits: &mut EditGate) {
     let tip = "Wave amplitudes A of (57) in the measurement: x and y [m], heading ψ [deg]. The \
                presets use the force-equivalent amplitudes A_i = F_i/(ω0² M_ii) of forces \
                3·10⁶ N, 3·10⁶ N, 2·10⁷ N·m.";
@@ -185,7 +185,7 @@ fn amplitude_and_noise_rows(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits
     });
 }
 
-fn phase_row(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits) {
+fn phase_row(ui: &mut Ui, sim: &mut Simulation, edits: &mut EditGate) {
     let tip = "What happens to the sinusoid when ω changes: continuous phase (a smooth sea), or \
                the paper's jump to A sin(ω_new t), which kicks the estimator.";
     row(ui, edits, Key::WavePhaseContinuous, "On a change of ω", tip, |ui, edits| {

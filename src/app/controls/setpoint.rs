@@ -2,10 +2,10 @@
 
 use egui::{RichText, Ui};
 
-use super::{Edits, active_setpoint, keyed, lockable, number, term};
+use super::{EditGate, active_setpoint, keyed, lockable, number, term};
 use crate::sim::{Key, Simulation};
 
-pub(super) fn setpoint_ui(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits) {
+pub(super) fn setpoint_ui(ui: &mut Ui, sim: &mut Simulation, edits: &mut EditGate) {
     ui.label(RichText::new("η* of the PD law (7). Click the vessel map to move x, y there.").weak().small());
     let current = active_setpoint(sim);
     let key = Key::Setpoint;

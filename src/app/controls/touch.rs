@@ -68,7 +68,8 @@ pub fn touch_slider(
     tip: &str,
 ) -> Response {
     let span = (range.end() - range.start()).abs();
-    ui.horizontal(|ui| {
+    // Wrapped, so that the value's editor goes under the rail where the row has no room for it.
+    ui.horizontal_wrapped(|ui| {
         let shown = *value;
         let mut proposed = None;
         let slider = Slider::from_get_set(range, |v| {
@@ -150,7 +151,8 @@ pub fn touch_number(
     let base = if text.trim() == shown(*value) { Some(*value) } else { text.trim().parse::<f64>().ok() };
     let mut applied = None;
     let mut done = false;
-    let inner = ui.horizontal(|ui| {
+    // Wrapped within the room the row leaves it: the editor never widens the drawer.
+    let inner = ui.horizontal_wrapped(|ui| {
         if ui
             .button(" - ")
             .on_hover_text(format!("− {}", shown(step)))

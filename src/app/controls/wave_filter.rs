@@ -4,11 +4,11 @@
 
 use egui::{RichText, Ui};
 
-use super::{Edits, keyed_number, keyed_triplet, number, row, slider};
+use super::{EditGate, keyed_number, keyed_triplet, number, row, slider};
 use crate::sim::scenario::validate::bounds::{BIAS_TIME_S, K3_MAX, KI_MAX, WAVE_LAMBDA};
 use crate::sim::{Edit, Key, Simulation};
 
-pub(super) fn wave_filter_ui(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits) {
+pub(super) fn wave_filter_ui(ui: &mut Ui, sim: &mut Simulation, edits: &mut EditGate) {
     ui.label(
         RichText::new(
             "Used in the Wave filter mode: the observer keeps a wave model ξ and a bias b̂, and PID acts \

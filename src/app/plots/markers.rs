@@ -3,7 +3,7 @@
 
 use egui::Color32;
 
-use super::{GREEN, GREY, PURPLE, RED, TEAL};
+use super::{BLUE, GREEN, GREY, PURPLE, RED};
 use crate::sim::Key;
 use crate::sim::events::{Event, EventKind};
 
@@ -28,7 +28,7 @@ pub fn markers<'a>(events: impl Iterator<Item = &'a Event>, lo: f64, hi: f64) ->
     for e in events.filter(|e| e.t >= lo && e.t <= hi) {
         let (group, text, color) = match &e.kind {
             EventKind::Mode(m) => ("mode switch", format!("corrector → {}", m.name()), RED),
-            EventKind::Omega(w) => ("ω change", format!("wave ω → {w} rad/s"), TEAL),
+            EventKind::Omega(w) => ("ω change", format!("wave ω → {w} rad/s"), BLUE),
             EventKind::Setpoint(sp) => (
                 "set-point",
                 format!("set-point → ({:.1} m, {:.1} m, {:.1}°)", sp.x, sp.y, sp.z.to_degrees()),

@@ -60,14 +60,15 @@ fn signals(s: &crate::sim::Sample) -> [f64; N_SIGNALS] {
 
 /// Colours of the signals, from the Okabe–Ito palette (distinguishable with the common colour
 /// vision deficiencies, where sway's orange and yaw's green of the usual palettes merge):
-/// x-like sky blue, y-like orange, heading bluish green, estimates reddish purple, tuned yellow.
-pub(super) const BLUE: Color32 = Color32::from_rgb(0x56, 0xb4, 0xe9);
+/// x-like sky blue, y-like orange, heading bluish green, estimates reddish purple, tuned yellow;
+/// the ω-change markers blue (Okabe–Ito names).
+pub(super) const SKY_BLUE: Color32 = Color32::from_rgb(0x56, 0xb4, 0xe9);
 pub(super) const ORANGE: Color32 = Color32::from_rgb(0xe6, 0x9f, 0x00);
 pub(super) const GREEN: Color32 = Color32::from_rgb(0x00, 0x9e, 0x73);
 pub(super) const PURPLE: Color32 = Color32::from_rgb(0xcc, 0x79, 0xa7);
 pub(super) const GREY: Color32 = Color32::from_rgb(0xa8, 0xa8, 0xa8);
 const RED: Color32 = Color32::from_rgb(0xd5, 0x5e, 0x00);
-const TEAL: Color32 = Color32::from_rgb(0x00, 0x72, 0xb2);
+const BLUE: Color32 = Color32::from_rgb(0x00, 0x72, 0xb2);
 pub(super) const GOLD: Color32 = Color32::from_rgb(0xf0, 0xe4, 0x42);
 
 /// One line of a plot.
@@ -104,7 +105,7 @@ const PLOTS: [PlotSpec; 5] = [
         y_label: "τ_X, τ_Y [N]",
         unit: "N",
         min_span: 2e5,
-        series: &[line("τ_X surge", TAU_X, BLUE), line("τ_Y sway", TAU_Y, ORANGE)],
+        series: &[line("τ_X surge", TAU_X, SKY_BLUE), line("τ_Y sway", TAU_Y, ORANGE)],
     },
     PlotSpec {
         id: "plot_moment",
@@ -119,9 +120,9 @@ const PLOTS: [PlotSpec; 5] = [
         unit: "m",
         min_span: 2.0,
         series: &[
-            line("x north", X, BLUE),
+            line("x north", X, SKY_BLUE),
             line("y east", Y, ORANGE),
-            target("x* set-point", X_STAR, BLUE),
+            target("x* set-point", X_STAR, SKY_BLUE),
             target("y* set-point", Y_STAR, ORANGE),
         ],
     },

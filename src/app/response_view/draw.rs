@@ -10,7 +10,7 @@ use egui_plot::{GridInput, GridMark, HoverPosition, Line, LineStyle, Plot, PlotP
 
 use super::{Bode, Curve, Markers, OMEGA_FROM_RAD_S, OMEGA_TO_RAD_S, SEGMENT_S, Spectra};
 use crate::app::plot_axis::{ticks_125, unfaded, y_axis};
-use crate::app::plots::{BLUE, GOLD, GREEN, GREY, ORANGE, PURPLE};
+use crate::app::plots::{GOLD, GREEN, GREY, ORANGE, PURPLE, SKY_BLUE};
 use crate::sim::CorrectorMode;
 
 /// What is active, and what G(jω) means.
@@ -108,7 +108,7 @@ impl MarkerLines {
 
 /// The three channels: colour and a dash of their own, so that they are told apart without colour.
 const CHANNELS: [(&str, Color32, Dash); 3] =
-    [("surge x", BLUE, Dash::Solid), ("sway y", ORANGE, Dash::Dashed), ("yaw ψ", GREEN, Dash::Dotted)];
+    [("surge x", SKY_BLUE, Dash::Solid), ("sway y", ORANGE, Dash::Dashed), ("yaw ψ", GREEN, Dash::Dotted)];
 
 #[derive(Debug, Clone, Copy)]
 enum Dash {

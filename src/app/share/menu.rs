@@ -2,13 +2,21 @@
 
 use egui::{RichText, Ui};
 
-use super::{ExportKind, NoticeKind, Notices, Share, ShareCtx, say, share_url};
+use super::{ExportKind, NoticeKind, Notices, Share, say, share_url};
+use crate::app::Lab;
 use crate::export;
 use crate::link;
 use crate::session::Session;
 
+/// The toolbar's Copy link button (its label and accessible name).
+const COPY_LINK: &str = "Copy link";
+/// The toolbar's Share menu.
+const SHARE: &str = "Share…";
+
 impl Share {
-    /// The "Copy link" button and the "Share" menu (in the toolbar).
+    /// The "Copy link" button and the "Share" menu (in the toolbar). Where the row has no room
+    /// for both (a landscape tablet's touch-sized buttons, 1024 points), the Share menu alone,
+    /// whose first entry is Copy link: as a tablet's share button, one row instead of two.
     pub fn toolbar_ui(
         &mut self,
         ui: &mut Ui,
@@ -16,26 +24,38 @@ impl Share {
         notices: &mut Notices,
         window_from: Option<f64>,
     ) {
-        if ui
-            .button("Copy link")
-            .on_hover_text(
-                "Copies a link to this set-up (scenario, edits and speed) to the clipboard: send it to a class; \
-                 it opens the same set-up in the browser, or natively with dp-lab 'LINK'.",
-            )
-            .accessible_name("Copy link")
-            .clicked()
-        {
-            copy_link(ui.ctx(), session, notices, false);
-        }
-        ui.menu_button("Share…", |ui| self.menu_ui(ui, session, notices, window_from))
+        let font = egui::TextStyle::Button.resolve(ui.style());
+        let text_w = |t: &str| {
+            ui.ctx()
+                .fonts_mut(|f| f.layout_no_wrap(t.to_string(), font.clone(), egui::Color32::WHITE).size().x)
+        };
+        let pad = 2.0 * ui.spacing().button_padding.x;
+        let both = text_w(COPY_LINK) + text_w(SHARE) + 2.0 * pad + ui.spacing().item_spacing.x;
+        let room = ui.available_size_before_wrap().x;
+        let tip = if room >= both {
+            if ui
+                .button(COPY_LINK)
+                .on_hover_text(
+                    "Copies a link to this set-up (scenario, edits and speed) to the clipboard: send it to a class; \
+                     it opens the same set-up in the browser, or natively with dp-lab 'LINK'.",
+                )
+                .accessible_name(COPY_LINK)
+                .clicked()
+            {
+                copy_link(ui.ctx(), session, notices, false);
+            }
+            "Share this set-up by link; export data, the scenario and a figure; import a scenario."
+        } else {
+            "Copy a link to this set-up (it opens the same set-up in the browser); export data, the scenario \
+             and a figure; import a scenario."
+        };
+        ui.menu_button(SHARE, |ui| self.menu_ui(ui, session, notices, window_from))
             .response
-            .on_hover_text(
-                "Share this set-up by link; export data, the scenario and a figure; import a scenario.",
-            );
+            .on_hover_text(tip);
     }
 
     fn menu_ui(&mut self, ui: &mut Ui, session: &Session, notices: &mut Notices, window_from: Option<f64>) {
-        if ui.button("Copy link").on_hover_text("A link to this set-up, from t = 0.").clicked() {
+        if ui.button(COPY_LINK).on_hover_text("A link to this set-up, from t = 0.").clicked() {
             copy_link(ui.ctx(), session, notices, false);
         }
         // A link carries a configuration, not a history: edits made during the run are in it as
@@ -96,8 +116,10 @@ impl Share {
     }
 
     /// The import window (native: a path field; the web uses the browser's file picker).
-    pub fn windows_ui(&mut self, ctx: &egui::Context, cx: &mut ShareCtx<'_>) {
-        let Some(mut path) = self.import_window.take() else { return };
+    /// Returns a lesson file it opened, for the app to start.
+    pub fn windows_ui(&mut self, ctx: &egui::Context, lab: &mut Lab<'_>) -> Option<crate::lesson::Lesson> {
+        let mut path = self.import_window.take()?;
+        let mut opened = None;
         let mut open = true;
         let mut import = false;
         egui::Window::new("Import a scenario (TOML)").open(&mut open).collapsible(false).show(ctx, |ui| {
@@ -110,12 +132,13 @@ impl Share {
             ui.label(RichText::new("Or drop the file on the window.").weak().small());
         });
         if import {
-            super::platform::import_path(cx, &path);
-            open = cx.notices.get(NoticeKind::Export).is_some_and(|(_, error)| error);
+            opened = super::platform::import_path(lab, &path);
+            open = lab.notices.get(NoticeKind::Export).is_some_and(|(_, error)| error);
         }
         if open {
             self.import_window = Some(path);
         }
+        opened
     }
 }
 

@@ -29,7 +29,7 @@ mod platform;
 
 use std::sync::{Arc, Mutex};
 
-use super::Edits;
+use super::Lab;
 use super::notices::{NoticeKind, Notices};
 use crate::export;
 pub use crate::export::ExportKind;
@@ -109,20 +109,6 @@ impl Share {
 /// Frames a PNG export waits for its screenshot.
 const PNG_WAIT_FRAMES: u32 = 120;
 
-/// What a frame's share work needs: the session, its refused edits and the notices.
-pub struct ShareCtx<'a> {
-    /// The running session.
-    pub session: &'a mut Session,
-    /// Edits the core refused (an import forgets them).
-    pub edits: &'a mut Edits,
-    /// Where outcomes are told.
-    pub notices: &'a mut Notices,
-    /// A lesson file opened (imported, dropped or from a link), for the app to start.
-    pub lesson: &'a mut Option<crate::lesson::Lesson>,
-    /// The link fragment of the lesson running, if one is: the page's address shows it.
-    pub lesson_link: Option<&'a str>,
-}
-
 fn say(notices: &mut Notices, text: impl Into<String>, error: bool) {
     notices.post(NoticeKind::Export, text, error);
 }
@@ -160,52 +146,63 @@ impl Share {
     }
 
     /// Work of one frame: files dropped on the window, files read in the background, a finished
-    /// screenshot, the browser API's export requests, and (web) the address bar.
-    pub fn frame(&mut self, ctx: &egui::Context, cx: &mut ShareCtx<'_>, window_from: Option<f64>) {
+    /// screenshot, the browser API's export requests, and (web) the address bar, which shows
+    /// `lesson_link`, the link fragment of the lesson running, if one is. Returns a lesson file
+    /// opened (imported or dropped), for the app to start.
+    pub fn frame(
+        &mut self,
+        ctx: &egui::Context,
+        lab: &mut Lab<'_>,
+        window_from: Option<f64>,
+        lesson_link: Option<&str>,
+    ) -> Option<crate::lesson::Lesson> {
+        let mut opened = None;
         let dropped = ctx.input(|i| i.raw.dropped_files.clone());
         for file in dropped {
-            self.platform.dropped(file, cx);
+            opened = self.platform.dropped(file, lab).or(opened);
         }
-        self.platform.frame(cx);
-        for kind in cx.session.take_export_requests() {
-            self.export(ctx, cx.session, cx.notices, kind, window_from);
+        opened = self.platform.frame(lab, lesson_link).or(opened);
+        for kind in lab.session.take_export_requests() {
+            self.export(ctx, lab.session, lab.notices, kind, window_from);
         }
         self.request_png(ctx);
-        self.finish_png(ctx, cx.notices);
+        self.finish_png(ctx, lab.notices);
+        opened
     }
 
     /// Imports a scenario file's text (a full or partial TOML over paper1, as `dp-sim run
-    /// --config` reads it).
-    pub fn import(cx: &mut ShareCtx<'_>, name: &str, text: &str) {
+    /// --config` reads it), or a lesson file: returned, for the app to start.
+    pub fn import(lab: &mut Lab<'_>, name: &str, text: &str) -> Option<crate::lesson::Lesson> {
         if crate::lesson::looks_like_lesson(text) {
             // A lesson file (docs/LESSONS.md) through the same path: refused with its line.
             match crate::lesson::Lesson::parse(text) {
                 Ok(l) => {
                     say(
-                        cx.notices,
+                        lab.notices,
                         format!("Opened the lesson {name}: \"{}\", {} step(s).", l.title, l.steps.len()),
                         false,
                     );
-                    *cx.lesson = Some(l);
+                    return Some(l);
                 }
                 // The session's notice (shown as the link's is, until dismissed): `dpLab.state()`
                 // reports it to a script too.
-                Err(e) => cx.session.set_notice(format!("The lesson {name} was not opened: {e}")),
+                Err(e) => lab.session.set_notice(format!("The lesson {name} was not opened: {e}")),
             }
-            return;
+            return None;
         }
-        match cx.session.import_toml(text) {
+        match lab.session.import_toml(text) {
             Ok(()) => {
-                cx.edits.clear();
-                let c = cx.session.sim().config();
+                lab.edits.clear();
+                let c = lab.session.sim().config();
                 say(
-                    cx.notices,
+                    lab.notices,
                     format!("Imported {name}: scenario \"{}\", restarted at t = 0.", c.name),
                     false,
                 );
             }
-            Err(e) => say(cx.notices, format!("{name} was not imported: {e}"), true),
+            Err(e) => say(lab.notices, format!("{name} was not imported: {e}"), true),
         }
+        None
     }
 
     /// Starts an export; a PNG finishes a frame or two later, when the screenshot is there.

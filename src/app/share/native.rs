@@ -2,8 +2,10 @@
 //! window with a path field, files dropped on the window read at once, the PNG by the `png`
 //! crate. The page's side is `web.rs`, with the same names.
 
-use super::{Share, ShareCtx, say};
+use super::{Share, say};
+use crate::app::Lab;
 use crate::app::notices::Notices;
+use crate::lesson::Lesson;
 
 /// Exports go into a folder the user chooses (the Share menu shows its field).
 pub const EXPORTS_TO_A_FOLDER: bool = true;
@@ -17,18 +19,21 @@ impl Platform {
     pub fn new_history_entry(&mut self) {}
 
     /// A frame's platform work: none natively.
-    pub fn frame(&mut self, _cx: &mut ShareCtx<'_>) {}
+    pub fn frame(&mut self, _lab: &mut Lab<'_>, _lesson_link: Option<&str>) -> Option<Lesson> {
+        None
+    }
 
-    /// A file dropped on the window, read and imported at once.
-    pub fn dropped(&mut self, file: egui::DroppedFileHandle, cx: &mut ShareCtx<'_>) {
+    /// A file dropped on the window, read and imported at once (a lesson file is returned).
+    pub fn dropped(&mut self, file: egui::DroppedFileHandle, lab: &mut Lab<'_>) -> Option<Lesson> {
         let name = file.path().display().to_string();
         match file.bytes() {
             Ok(bytes) => match super::files::text_of(&bytes) {
-                Ok(text) => Share::import(cx, &name, &text),
-                Err(e) => say(cx.notices, format!("{name} was not imported: {e}"), true),
+                Ok(text) => return Share::import(lab, &name, &text),
+                Err(e) => say(lab.notices, format!("{name} was not imported: {e}"), true),
             },
-            Err(e) => say(cx.notices, format!("cannot read {name}: {e}"), true),
+            Err(e) => say(lab.notices, format!("cannot read {name}: {e}"), true),
         }
+        None
     }
 
     /// "Import…": the import window with its path field.
@@ -86,8 +91,8 @@ pub fn now_text() -> String {
     super::files::iso_of_unix(s)
 }
 
-/// Imports the scenario or lesson file at `path` (the import window).
-pub fn import_path(cx: &mut ShareCtx<'_>, path: &str) {
+/// Imports the scenario or lesson file at `path` (the import window); a lesson is returned.
+pub fn import_path(lab: &mut Lab<'_>, path: &str) -> Option<Lesson> {
     let path = path.trim();
     let max = crate::sim::scenario::file::MAX_FILE_BYTES;
     let read = std::fs::metadata(path).map_err(|e| e.to_string()).and_then(|m| {
@@ -101,9 +106,10 @@ pub fn import_path(cx: &mut ShareCtx<'_>, path: &str) {
     });
     match read {
         Ok(bytes) => match super::files::text_of(&bytes) {
-            Ok(text) => Share::import(cx, path, &text),
-            Err(e) => say(cx.notices, format!("{path} was not imported: {e}"), true),
+            Ok(text) => return Share::import(lab, path, &text),
+            Err(e) => say(lab.notices, format!("{path} was not imported: {e}"), true),
         },
-        Err(e) => say(cx.notices, format!("cannot read {path}: {e}"), true),
+        Err(e) => say(lab.notices, format!("cannot read {path}: {e}"), true),
     }
+    None
 }

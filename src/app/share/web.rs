@@ -5,9 +5,10 @@
 use wasm_bindgen::JsCast as _;
 use wasm_bindgen::prelude::*;
 
-use super::{Share, ShareCtx, say};
-use crate::app::Edits;
+use super::{Share, say};
 use crate::app::notices::Notices;
+use crate::app::{EditGate, Lab};
+use crate::lesson::Lesson;
 use crate::link;
 use crate::session::Session;
 
@@ -32,26 +33,30 @@ impl Platform {
         self.url.push_next = true;
     }
 
-    /// A frame's platform work: the files read since the last frame, then the address bar.
-    pub fn frame(&mut self, cx: &mut ShareCtx<'_>) {
+    /// A frame's platform work: the files read since the last frame (a lesson file among them is
+    /// returned), then the address bar (showing `lesson_link` while a lesson runs).
+    pub fn frame(&mut self, lab: &mut Lab<'_>, lesson_link: Option<&str>) -> Option<Lesson> {
         let read: Vec<_> = self.inbox.borrow_mut().drain(..).collect();
+        let mut opened = None;
         for (name, text) in read {
             match text {
-                Ok(text) => Share::import(cx, &name, &text),
-                Err(e) => say(cx.notices, format!("cannot read {name}: {e}"), true),
+                Ok(text) => opened = Share::import(lab, &name, &text).or(opened),
+                Err(e) => say(lab.notices, format!("cannot read {name}: {e}"), true),
             }
         }
-        self.url.frame(cx.session, cx.edits, cx.lesson_link);
+        self.url.frame(lab.session, lab.edits, lesson_link);
+        opened
     }
 
     /// A file dropped on the page, read in the background (its text arrives in a later frame).
-    pub fn dropped(&mut self, file: egui::DroppedFileHandle, _cx: &mut ShareCtx<'_>) {
+    pub fn dropped(&mut self, file: egui::DroppedFileHandle, _lab: &mut Lab<'_>) -> Option<Lesson> {
         let inbox = self.inbox.clone();
         wasm_bindgen_futures::spawn_local(async move {
             let name = file.path().display().to_string();
             let text = file.bytes_async().await.and_then(|b| super::files::text_of(&b));
             inbox.borrow_mut().push((name, text));
         });
+        None
     }
 
     /// "Import…": the browser's file picker (there is no path to type).
@@ -68,7 +73,9 @@ pub fn start_hash() -> Option<String> {
 }
 
 /// The page has no import path field: the file picker and drops bring files.
-pub fn import_path(_cx: &mut ShareCtx<'_>, _path: &str) {}
+pub fn import_path(_lab: &mut Lab<'_>, _path: &str) -> Option<Lesson> {
+    None
+}
 
 /// The PNG by [`super::page_png::encode`], compressed by a small run-length deflate (the page's
 /// size budget has no room for a full deflate encoder; the browser's own is asynchronous).
@@ -187,7 +194,7 @@ pub struct UrlSync {
 }
 
 impl UrlSync {
-    pub fn frame(&mut self, session: &mut Session, edits: &mut Edits, lesson_link: Option<&str>) {
+    pub fn frame(&mut self, session: &mut Session, edits: &mut EditGate, lesson_link: Option<&str>) {
         let hash = hash();
         if self.seen.as_deref() != Some(hash.as_str()) {
             // The page's first frame (the start-up link was opened by the app already), or the user
