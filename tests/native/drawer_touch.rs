@@ -274,3 +274,30 @@ fn at_1024_a_number_editor_opens_inside_the_drawer_without_widening_it() {
         assert!(h.query_by_label(&format!("{name} OK")).is_none(), "{name}: OK closes the editor");
     }
 }
+
+/// On a phone (390×844, the drawer below the plots) a vertical swipe that starts on a number
+/// scrolls the drawer by the swipe: the number moves up with the finger.
+#[test]
+fn on_a_phone_a_vertical_swipe_on_a_number_scrolls_the_drawer() {
+    let mut s = Session::preset("paper1").expect("preset");
+    s.set_speed(0.0).expect("paused");
+    let mut h = harness_sized(s, [390.0, 844.0]);
+    steps(&mut h, 4);
+    let at = || {
+        let r = dp_lab::app::layout_report::last_report();
+        r.numbers.iter().find(|(n, _)| n == "Wave amplitude x").map(|(_, b)| *b).expect("the amplitude's x")
+    };
+    let before = at();
+    let drawer = dp_lab::app::layout_report::last_report().drawer.expect("the drawer's list is drawn");
+    assert!(
+        before[1] + before[3] <= drawer[1] + drawer[3] + 0.5,
+        "the number {before:?} is whole in the drawer's list {drawer:?}"
+    );
+    finger_drag(
+        &mut h,
+        egui::pos2(before[0] + before[2] / 2.0, before[1] + before[3] / 2.0),
+        Vec2::new(0.0, -120.0),
+    );
+    let moved = before[1] - at()[1];
+    assert!((90.0..=121.0).contains(&moved), "a 120-pt swipe scrolled the drawer {moved} pt");
+}

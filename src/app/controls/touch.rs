@@ -68,8 +68,13 @@ pub fn touch_slider(
     tip: &str,
 ) -> Response {
     let span = (range.end() - range.start()).abs();
-    // Wrapped, so that the value's editor goes under the rail where the row has no room for it.
-    ui.horizontal_wrapped(|ui| {
+    let value_name = format!("{name} value");
+    // The value's editor, once open, is wider than the value: the row then wraps, so that the
+    // editor goes under the rail where the row has no room for it (a row that cannot wrap widens
+    // the drawer, for good). Closed, the row is laid out as one line, as it always was.
+    let editor = ui.scope_id().with(("touch_slider_value", name));
+    let editing = ui.data(|d| d.get_temp::<String>(editor)).is_some();
+    let row = |ui: &mut Ui| {
         let shown = *value;
         let mut proposed = None;
         let slider = Slider::from_get_set(range, |v| {
@@ -109,12 +114,12 @@ pub fn touch_slider(
                 ui.data_mut(|d| d.insert_temp(gesture, true));
             }
         }
-        let n = touch_number(ui, value, span / 1000.0, suffix, &format!("{name} value"), tip);
+        let n = number_editor(ui, editor, value, span / 1000.0, suffix, &value_name, tip);
         continues &= !n.changed();
         ui.data_mut(|d| d.insert_temp(r.id.with("touch_slider_continues"), continues));
         r.union(n)
-    })
-    .inner
+    };
+    if editing { ui.horizontal_wrapped(row).inner } else { ui.horizontal(row).inner }
 }
 
 /// Whether a change of `r` continues the previous edit of its drag: `Some` for a touch slider's
@@ -135,6 +140,19 @@ pub fn touch_number(
     tip: &str,
 ) -> Response {
     let id = ui.scope_id().with(("touch_number", name));
+    number_editor(ui, id, value, speed, suffix, name, tip)
+}
+
+/// [`touch_number`], its editor's text kept under `id` while it is open.
+fn number_editor(
+    ui: &mut Ui,
+    id: egui::Id,
+    value: &mut f64,
+    speed: f64,
+    suffix: &str,
+    name: &str,
+    tip: &str,
+) -> Response {
     let editing: Option<String> = ui.data(|d| d.get_temp(id));
     let Some(mut text) = editing else {
         let r = ui
