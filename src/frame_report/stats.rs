@@ -39,17 +39,6 @@ pub fn clock_s() -> f64 {
     platform::clock_s()
 }
 
-thread_local! {
-    /// The last line, for `dpLab.frameStats()`.
-    static LAST_LINE: std::cell::RefCell<String> = const { std::cell::RefCell::new(String::new()) };
-}
-
-/// The last line of the frame statistics ("" before the first 2 s of frames): what
-/// `dpLab.frameStats()` answers in the page.
-pub fn last_line() -> String {
-    LAST_LINE.with(|l| l.borrow().clone())
-}
-
 /// Frame-time statistics over the current wall-time window.
 #[derive(Debug)]
 pub struct FrameStats {
@@ -118,7 +107,7 @@ impl FrameStats {
         if became_full || now - self.window_start >= Self::EVERY_S {
             let line = self.line(now, session);
             platform::publish(&line);
-            LAST_LINE.with(|l| *l.borrow_mut() = line);
+            super::published::publish_stats_line(line);
             *self = Self { was_full: full, ..Self::starting_at(now) };
         }
     }

@@ -230,3 +230,74 @@ fn in_the_landscape_drawer_the_scroll_bar_scrolls_and_the_right_edge_widgets_tak
         );
     }
 }
+
+/// A number's editor (tap-to-edit, with − and + steppers and OK) opens inside the landscape
+/// drawer at 1024×768: the drawer keeps its width and every part of the editor is in it (it wraps
+/// instead of widening the panel, which otherwise keeps the wider width for good).
+#[test]
+fn at_1024_a_number_editor_opens_inside_the_drawer_without_widening_it() {
+    let mut s = Session::preset("jonswap").expect("preset");
+    s.set_speed(0.0).expect("paused");
+    let mut h = harness_sized(s, [1024.0, 768.0]);
+    steps(&mut h, 4);
+    let before = dp_lab::app::layout_report::last_report();
+    assert_eq!(before.layout, "landscape");
+    let drawer = before.drawer.expect("the drawer's list is drawn");
+    let mut names: Vec<String> = before.numbers.iter().map(|(n, _)| n.clone()).collect();
+    names.dedup();
+    assert!(names.len() >= 10, "the Controls tab's numbers: {names:?}");
+    for name in &names {
+        if h.query_all_by_label(name).count() != 1 {
+            continue;
+        }
+        h.get_by_label(name).scroll_to_me();
+        steps(&mut h, 3);
+        h.get_by_label(name).click();
+        steps(&mut h, 3);
+        let now = dp_lab::app::layout_report::last_report().drawer.expect("the drawer's list is drawn");
+        assert!(
+            (now[2] - drawer[2]).abs() < 0.5,
+            "opening the editor of {name} widened the drawer's list from {} to {} pt",
+            drawer[2],
+            now[2]
+        );
+        for part in ["minus", "editor", "plus", "OK"] {
+            let r = h.get_by_label(&format!("{name} {part}")).rect();
+            assert!(
+                r.right() <= drawer[0] + drawer[2] + 0.5,
+                "{name} {part} ends at {} beyond the drawer's list {drawer:?}",
+                r.right()
+            );
+        }
+        h.get_by_label(&format!("{name} OK")).click();
+        steps(&mut h, 3);
+        assert!(h.query_by_label(&format!("{name} OK")).is_none(), "{name}: OK closes the editor");
+    }
+}
+
+/// On a phone (390×844, the drawer below the plots) a vertical swipe that starts on a number
+/// scrolls the drawer by the swipe: the number moves up with the finger.
+#[test]
+fn on_a_phone_a_vertical_swipe_on_a_number_scrolls_the_drawer() {
+    let mut s = Session::preset("paper1").expect("preset");
+    s.set_speed(0.0).expect("paused");
+    let mut h = harness_sized(s, [390.0, 844.0]);
+    steps(&mut h, 4);
+    let at = || {
+        let r = dp_lab::app::layout_report::last_report();
+        r.numbers.iter().find(|(n, _)| n == "Wave amplitude x").map(|(_, b)| *b).expect("the amplitude's x")
+    };
+    let before = at();
+    let drawer = dp_lab::app::layout_report::last_report().drawer.expect("the drawer's list is drawn");
+    assert!(
+        before[1] + before[3] <= drawer[1] + drawer[3] + 0.5,
+        "the number {before:?} is whole in the drawer's list {drawer:?}"
+    );
+    finger_drag(
+        &mut h,
+        egui::pos2(before[0] + before[2] / 2.0, before[1] + before[3] / 2.0),
+        Vec2::new(0.0, -120.0),
+    );
+    let moved = before[1] - at()[1];
+    assert!((90.0..=121.0).contains(&moved), "a 120-pt swipe scrolled the drawer {moved} pt");
+}

@@ -2,10 +2,10 @@
 
 use egui::{RichText, Ui};
 
-use super::{Edits, keyed, keyed_triplet, lockable, term};
+use super::{EditGate, keyed, keyed_triplet, lockable, term};
 use crate::sim::{Edit, Key, Simulation};
 
-pub(super) fn load_ui(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits) {
+pub(super) fn load_ui(ui: &mut Ui, sim: &mut Simulation, edits: &mut EditGate) {
     ui.label(
         RichText::new("A slowly varying load d (1): current, wind. The astatic and dynamical correctors remove its offset.")
             .weak()
@@ -16,7 +16,7 @@ pub(super) fn load_ui(ui: &mut Ui, sim: &mut Simulation, edits: &mut Edits) {
     let lock = edits.lock(Key::LoadD0);
     lockable(ui, lock, Key::LoadD0, |ui| {
         ui.horizontal(|ui| term(ui, "d0", tip));
-        keyed(Key::LoadD0, "d0");
+        keyed(ui, Key::LoadD0, "d0");
         keyed_triplet(
             ui,
             sim,

@@ -15,7 +15,7 @@ use std::ops::RangeInclusive;
 
 use egui::{Response, Slider, SliderClamping, Ui};
 
-use crate::app::layout_report::{report, xywh};
+use crate::app::layout_report::{record, xywh};
 
 /// The height of buttons, sliders and fields in the compact layouts \[points = CSS px\]: a layout
 /// whose interaction size is this tall is a touch one (there a swipe scrolls and a tap edits).
@@ -68,7 +68,13 @@ pub fn touch_slider(
     tip: &str,
 ) -> Response {
     let span = (range.end() - range.start()).abs();
-    ui.horizontal(|ui| {
+    let value_name = format!("{name} value");
+    // The value's editor, once open, is wider than the value: the row then wraps, so that the
+    // editor goes under the rail where the row has no room for it (a row that cannot wrap widens
+    // the drawer, for good). Closed, the row is laid out as one line, as it always was.
+    let editor = ui.scope_id().with(("touch_slider_value", name));
+    let editing = ui.data(|d| d.get_temp::<String>(editor)).is_some();
+    let row = |ui: &mut Ui| {
         let shown = *value;
         let mut proposed = None;
         let slider = Slider::from_get_set(range, |v| {
@@ -79,7 +85,7 @@ pub fn touch_slider(
         });
         let slider = shape(slider).show_value(false).clamping(SliderClamping::Never);
         let mut r = ui.add(slider).on_hover_text(tip).accessible_name(name);
-        report(|rep| rep.sliders.push((name.to_string(), xywh(r.rect))));
+        record(ui.ctx(), |rep| rep.sliders.push((name.to_string(), xywh(r.rect))));
         let gesture = r.id.with("touch_slider_moved");
         let pointer = r.is_pointer_button_down_on() || r.drag_stopped();
         let accept = match swipe(ui.ctx()) {
@@ -108,12 +114,12 @@ pub fn touch_slider(
                 ui.data_mut(|d| d.insert_temp(gesture, true));
             }
         }
-        let n = touch_number(ui, value, span / 1000.0, suffix, &format!("{name} value"), tip);
+        let n = number_editor(ui, editor, value, span / 1000.0, suffix, &value_name, tip);
         continues &= !n.changed();
         ui.data_mut(|d| d.insert_temp(r.id.with("touch_slider_continues"), continues));
         r.union(n)
-    })
-    .inner
+    };
+    if editing { ui.horizontal_wrapped(row).inner } else { ui.horizontal(row).inner }
 }
 
 /// Whether a change of `r` continues the previous edit of its drag: `Some` for a touch slider's
@@ -134,6 +140,19 @@ pub fn touch_number(
     tip: &str,
 ) -> Response {
     let id = ui.scope_id().with(("touch_number", name));
+    number_editor(ui, id, value, speed, suffix, name, tip)
+}
+
+/// [`touch_number`], its editor's text kept under `id` while it is open.
+fn number_editor(
+    ui: &mut Ui,
+    id: egui::Id,
+    value: &mut f64,
+    speed: f64,
+    suffix: &str,
+    name: &str,
+    tip: &str,
+) -> Response {
     let editing: Option<String> = ui.data(|d| d.get_temp(id));
     let Some(mut text) = editing else {
         let r = ui
@@ -150,7 +169,8 @@ pub fn touch_number(
     let base = if text.trim() == shown(*value) { Some(*value) } else { text.trim().parse::<f64>().ok() };
     let mut applied = None;
     let mut done = false;
-    let inner = ui.horizontal(|ui| {
+    // Wrapped within the room the row leaves it: the editor never widens the drawer.
+    let inner = ui.horizontal_wrapped(|ui| {
         if ui
             .button(" - ")
             .on_hover_text(format!("− {}", shown(step)))

@@ -6,5 +6,5 @@ pub fn clock_s() -> f64 {
     web_sys::window().and_then(|w| w.performance()).map_or(0.0, |p| p.now() / 1e3)
 }
 
-/// Nothing more to do with a finished line in the page: it is kept as the last line.
+/// Nothing more to do with a finished line in the page: `published` keeps it as the last line.
 pub fn publish(_line: &str) {}
