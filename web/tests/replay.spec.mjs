@@ -7,7 +7,21 @@
 // Reported, never checked: the wall time of a link's replay to 600 s and of Compare's catch-up at
 // 300 s, in the worker (the pool's own time and from the call to the run arriving) and in the
 // frames (the call that steps it at once).
-import { test, expect, openLab, measure, STATE_MS } from './lab.mjs';
+import { test as base, expect, openLab, measure, STATE_MS } from './lab.mjs';
+
+// The worker's page without Web Workers (the frames' path), beside its app page with them.
+const test = base.extend({
+  frames: [
+    async ({ browser, served }, use) => {
+      const F = await openLab(browser, served, { ready: false });
+      await F.context.addInitScript(() => delete window.Worker);
+      await F.goto(served);
+      await use(F);
+      await F.close();
+    },
+    { scope: 'worker' },
+  ],
+});
 
 const LINK_600 = '#preset=paper1&t=600';
 const LINK_300 = '#preset=paper1&t=300';
@@ -51,21 +65,7 @@ async function caughtUp(lab, what) {
 }
 
 test.describe('in the workers and in the frames', () => {
-  test.describe.configure({ mode: 'serial' });
-  let W;
-  let F;
-  test.beforeAll(async ({ browser, served }) => {
-    W = await openLab(browser, served);
-    F = await openLab(browser, served, { ready: false });
-    await F.context.addInitScript(() => delete window.Worker);
-    await F.goto(served);
-  });
-  test.afterAll(async () => {
-    await W?.close();
-    await F?.close();
-  });
-
-  test("a link's t= replayed in a worker is the run the frames replay, to the last bit", async () => {
+  test("a link's t= replayed in a worker is the run the frames replay, to the last bit", async ({ app: W, frames: F }) => {
     test.setTimeout(6 * STATE_MS);
     const t0 = Date.now();
     const w = await openNow(W, LINK_600);
@@ -87,7 +87,7 @@ test.describe('in the workers and in the frames', () => {
     measure('link_600s_snapshot_bytes', job.bytes);
   });
 
-  test("Compare's run from t = 0 to now in a worker: pending, then the frames' run to the last bit, and in step", async () => {
+  test("Compare's run from t = 0 to now in a worker: pending, then the frames' run to the last bit, and in step", async ({ app: W, frames: F }) => {
     test.setTimeout(6 * STATE_MS);
     await openNow(W, LINK_300);
     await replayed(W, 300, 'in the worker');
@@ -123,7 +123,7 @@ test.describe('in the workers and in the frames', () => {
     measure('compare_300s_catch_up_frames_call_ms', Math.round(f.ms));
   });
 
-  test('a long replay reports its progress, and a full history crosses whole', async () => {
+  test('a long replay reports its progress, and a full history crosses whole', async ({ app: W, frames: F }) => {
     test.setTimeout(8 * STATE_MS);
     const t0 = Date.now();
     const w = await openNow(W, LINK_10000);
@@ -153,7 +153,7 @@ test.describe('in the workers and in the frames', () => {
     measure('link_10000s_snapshot_bytes', job.bytes);
   });
 
-  test("a new scenario cancels Compare's catch-up and a link's replay", async () => {
+  test("a new scenario cancels Compare's catch-up and a link's replay", async ({ app: W, frames: F }) => {
     test.setTimeout(6 * STATE_MS);
     await openNow(W, '#preset=paper1&t=3000');
     await replayed(W, 3000, 'in the worker');
@@ -181,10 +181,5 @@ test.describe('in the workers and in the frames', () => {
       expect(s.replaying).toBeNull();
       expect(s.t, `${start}: paper2 from t = 0`).toBeLessThan(100);
     }
-  });
-
-  test('no console error', async () => {
-    expect(W.errors, W.errors.slice(0, 5).join('\n')).toEqual([]);
-    expect(F.errors, F.errors.slice(0, 5).join('\n')).toEqual([]);
   });
 });

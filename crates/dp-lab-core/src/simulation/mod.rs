@@ -81,7 +81,7 @@ pub struct Simulation {
     eta_star: Option<Vector3<f64>>,
     mode: Option<CorrectorMode>,
     k_delta: Matrix3<f64>,
-    loop_: WaveToThrust,
+    wave_to_thrust: WaveToThrust,
     coeffs: CorrectorCoeffs,
     force_retune: bool,
     stats: Stats,
@@ -120,13 +120,13 @@ impl Simulation {
         let estimator = FrequencyEstimator::new(settings);
         let sp0 = setpoint_at(&config, 0.0);
         let k_delta = model.k_delta(sp0.z);
-        let loop_ = model.wave_to_thrust(sp0.z);
+        let wave_to_thrust = model.wave_to_thrust(sp0.z);
         let w0 = match config.corrector.mode {
             ModeSetting::Fixed => config.corrector.fixed_omega,
             _ if config.corrector.retune == RetunePolicy::Fixed => *config.wave.schedule.first(),
             _ => estimator.omega_hat_rad_s(),
         };
-        let coeffs = tune_at(&loop_, &model.structure, &k_delta, w0)
+        let coeffs = tune_at(&wave_to_thrust, &model.structure, &k_delta, w0)
             .map_err(|e| ConfigError::invalid("corrector", format!("initial tuning failed: {e}"), w0))?;
         let hold = multiple_of(config.wave.noise_hold, config.dt).unwrap_or(1);
         Ok(Self {
@@ -147,7 +147,7 @@ impl Simulation {
             eta_star: None,
             mode: None,
             k_delta,
-            loop_,
+            wave_to_thrust,
             coeffs,
             force_retune: false,
             stats: Stats { retunes: 1, ..Stats::default() },
@@ -279,7 +279,7 @@ impl Simulation {
     }
 
     fn tune(&mut self, omega_rad_s: f64) -> Result<(), TuningError> {
-        match tune_at(&self.loop_, &self.model.structure, &self.k_delta, omega_rad_s) {
+        match tune_at(&self.wave_to_thrust, &self.model.structure, &self.k_delta, omega_rad_s) {
             Ok(coeffs) => {
                 self.coeffs = coeffs;
                 self.stats.retunes += 1;

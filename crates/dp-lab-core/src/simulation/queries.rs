@@ -54,7 +54,7 @@ impl Simulation {
 
     /// The loop P(s) used by the tuning.
     pub fn wave_to_thrust(&self) -> &WaveToThrust {
-        &self.loop_
+        &self.wave_to_thrust
     }
 
     /// The mode the next step will use.

@@ -97,7 +97,7 @@ impl Simulation {
             eta_star,
             mode,
             k_delta,
-            loop_,
+            wave_to_thrust,
             coeffs,
             force_retune,
             stats,
@@ -137,7 +137,7 @@ impl Simulation {
         eta_star.put(w);
         w.u8(mode.map_or(u8::MAX, CorrectorMode::code));
         k_delta.put(w);
-        loop_.psi_a_rad.put(w);
+        wave_to_thrust.psi_a_rad.put(w);
         coeffs.beta.put(w);
         coeffs.mu.put(w);
         coeffs.omega_rad_s.put(w);
@@ -194,7 +194,7 @@ impl Simulation {
             code => Some(mode_of(code)?),
         };
         self.k_delta = Field::read(r)?;
-        self.loop_ = self.model.wave_to_thrust(Field::read(r)?);
+        self.wave_to_thrust = self.model.wave_to_thrust(Field::read(r)?);
         self.coeffs.beta = Field::read(r)?;
         self.coeffs.mu = Field::read(r)?;
         self.coeffs.omega_rad_s = Field::read(r)?;

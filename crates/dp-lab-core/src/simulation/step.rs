@@ -175,7 +175,7 @@ impl Simulation {
             }
             self.eta_star = Some(eta_star);
             self.k_delta = self.model.k_delta(eta_star.z);
-            self.loop_ = self.model.wave_to_thrust(eta_star.z);
+            self.wave_to_thrust = self.model.wave_to_thrust(eta_star.z);
         }
         let mode = self.mode();
         if self.mode != Some(mode) {
@@ -245,7 +245,7 @@ impl Simulation {
                 let y_psi = self.x[5]
                     + wave_motion(&self.model.amplitude, &inputs.segment, self.waves.irregular(), t).z
                     + inputs.delta.z;
-                self.loop_ = self.model.wave_to_thrust(y_psi);
+                self.wave_to_thrust = self.model.wave_to_thrust(y_psi);
             }
             // A failure keeps the last good tuning; it is counted and reported by `tune`.
             let _ = self.tune(w);
