@@ -6,7 +6,10 @@
 //! longest prefix of the path that is a module file). Two kinds of naming are structure, not use,
 //! and are left out: the crate root's (it declares every module), and a module's `pub use` of its
 //! own submodules (a re-export). Comments, strings and `#[cfg(test)]` modules are not read: a test
-//! may use what it tests.
+//! may use what it tests. A path relative to the module (`child::f`, as a parent names the
+//! children it declares, a `#[path]` platform module among them) is structure too and is not
+//! read: a module is read with its children, so a child's `super::` is a use and its parent's
+//! `child::` is not.
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
