@@ -45,7 +45,7 @@ pub mod layout_report;
 pub mod lesson_strip;
 pub mod map_paint;
 pub mod notices;
-mod pending;
+pub mod pending;
 #[cfg_attr(not(target_arch = "wasm32"), path = "platform/native.rs")]
 #[cfg_attr(target_arch = "wasm32", path = "platform/web.rs")]
 mod platform;

@@ -38,9 +38,12 @@ pub(crate) fn time_ui(ui: &mut Ui, session: &Session) {
             .accessible_name("simulated time");
         return;
     }
-    ui.add(
-        egui::Label::new(RichText::new(super::toolbar::time_text(session.sim().time())).monospace()).extend(),
-    )
-    .on_hover_text("Simulated time.")
-    .accessible_name("simulated time");
+    ui.add(egui::Label::new(RichText::new(time_text(session.sim().time())).monospace()).extend())
+        .on_hover_text("Simulated time.")
+        .accessible_name("simulated time");
+}
+
+/// The time field's text: always the same number of characters below 10⁶ s.
+pub fn time_text(t_s: f64) -> String {
+    format!("t = {t_s:>8.1} s")
 }

@@ -252,11 +252,6 @@ fn speed_ui(ui: &mut Ui, session: &mut Session, diverged: bool) {
     }
 }
 
-/// The time field's text: always the same number of characters below 10⁶ s.
-pub fn time_text(t_s: f64) -> String {
-    format!("t = {t_s:>8.1} s")
-}
-
 /// The scenario menu: the running scenario's name, the presets with what each is inside, and
 /// whether the running one was edited since it was loaded (in a field of its own width, so that
 /// nothing moves when it appears). One button of a fixed width, not a label per preset: three

@@ -341,7 +341,7 @@ fn toolbar_on_one_row(size: [f32; 2], zoom: f32, items: &[&'static str]) -> Harn
     settle(&mut h);
     steps(&mut h, 2);
     // The time field reads its text (a label's accessible name is its text).
-    let t = dp_lab::app::toolbar::time_text(h.state().session().borrow().sim().time());
+    let t = dp_lab::app::pending::time_text(h.state().session().borrow().sim().time());
     let name = |n: &'static str| if n == "simulated time" { t.as_str() } else { n };
     let rects: Vec<(&str, egui::Rect)> = items.iter().map(|n| (*n, h.get_by_label(name(n)).rect())).collect();
     let top = rects.iter().map(|(_, r)| r.top()).fold(f32::MIN, f32::max);

@@ -13,7 +13,8 @@
 
 use super::Simulation;
 use super::snapshot_parts::{
-    get_error, get_events, get_sample, get_stats, put_error, put_events, put_sample, put_stats,
+    get_error, get_events, get_sample, get_stats, get_thruster_state, mode_of, put_error, put_events,
+    put_sample, put_stats, put_thruster_state,
 };
 use crate::corrector::CorrectorMode;
 use crate::history::History;
@@ -232,33 +233,6 @@ fn differing_line(taken_of: &str, here: &str) -> String {
             }
         }
     }
-}
-
-pub(super) fn mode_of(code: u8) -> Result<CorrectorMode, SnapshotError> {
-    CorrectorMode::ALL
-        .get(usize::from(code))
-        .copied()
-        .ok_or_else(|| SnapshotError(format!("{code} is no corrector mode's code (0–4)")))
-}
-
-pub(super) fn put_thruster_state(s: ThrusterState, w: &mut Writer) {
-    match s {
-        ThrusterState::Working => w.u8(0),
-        ThrusterState::Off => w.u8(1),
-        ThrusterState::Stuck(u) => {
-            w.u8(2);
-            w.f64(u);
-        }
-    }
-}
-
-pub(super) fn get_thruster_state(r: &mut Reader<'_>) -> Result<ThrusterState, SnapshotError> {
-    Ok(match r.u8()? {
-        0 => ThrusterState::Working,
-        1 => ThrusterState::Off,
-        2 => ThrusterState::Stuck(r.f64()?),
-        t => return Err(SnapshotError(format!("{t} is no thruster state"))),
-    })
 }
 
 fn put_jonswap(omega: f64, p: &JonswapParams, w: &mut Writer) {

@@ -4,15 +4,15 @@
 use nalgebra::Vector3;
 
 use super::Stats;
-use super::snapshot::{get_thruster_state, mode_of, put_thruster_state};
 use crate::closed_loop::STATE_NAMES;
+use crate::corrector::CorrectorMode;
 use crate::edit::{Edit, MAX_VALUE_LEN};
 use crate::error::{SimError, TuningError};
 use crate::events::{EVENT_CAPACITY, Event, EventKind, EventLog};
 use crate::sample::Sample;
 use crate::signals::SIGNALS;
 use crate::snapshot::{Field, Reader, SnapshotError, Writer};
-use crate::thrusters::ThrusterEvent;
+use crate::thrusters::{ThrusterEvent, ThrusterState};
 
 pub(super) fn put_stats(s: &Stats, w: &mut Writer) {
     s.retunes.put(w);
@@ -208,5 +208,32 @@ pub(super) fn get_sample(r: &mut Reader<'_>) -> Result<Sample, SnapshotError> {
         mode,
         wave_phase,
         u,
+    })
+}
+
+pub(super) fn mode_of(code: u8) -> Result<CorrectorMode, SnapshotError> {
+    CorrectorMode::ALL
+        .get(usize::from(code))
+        .copied()
+        .ok_or_else(|| SnapshotError(format!("{code} is no corrector mode's code (0–4)")))
+}
+
+pub(super) fn put_thruster_state(s: ThrusterState, w: &mut Writer) {
+    match s {
+        ThrusterState::Working => w.u8(0),
+        ThrusterState::Off => w.u8(1),
+        ThrusterState::Stuck(u) => {
+            w.u8(2);
+            w.f64(u);
+        }
+    }
+}
+
+pub(super) fn get_thruster_state(r: &mut Reader<'_>) -> Result<ThrusterState, SnapshotError> {
+    Ok(match r.u8()? {
+        0 => ThrusterState::Working,
+        1 => ThrusterState::Off,
+        2 => ThrusterState::Stuck(r.f64()?),
+        t => return Err(SnapshotError(format!("{t} is no thruster state"))),
     })
 }
