@@ -151,6 +151,7 @@ impl Session {
             ));
         }
         self.speed_to(speed);
+        self.replay_takes_speed(speed);
         self.carry_steps = 0.0;
         Ok(())
     }
@@ -173,6 +174,7 @@ impl Session {
     pub fn toggle_run(&mut self) {
         let speed = if self.speed > 0.0 { 0.0 } else { self.run_speed };
         self.speed_to(speed);
+        self.replay_takes_speed(speed);
         self.carry_steps = 0.0;
     }
 

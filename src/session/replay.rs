@@ -39,6 +39,14 @@ impl Session {
         true
     }
 
+    /// A speed chosen while the link's run is replayed (Run pressed, a speed picked, `dpLab.speed`)
+    /// is the one taken when it lands, instead of the link's `speed=`.
+    pub(super) fn replay_takes_speed(&mut self, speed: f64) {
+        if self.replay.job.0.is_some() {
+            self.replay.speed = Some(speed);
+        }
+    }
+
     /// Takes over what arrived from the workers: a link's replayed run, a compared run caught
     /// up. `true` while the link's replay runs (the run waits for it).
     pub(super) fn poll_workers(&mut self) -> bool {

@@ -153,6 +153,16 @@ test.describe('in the workers and in the frames', () => {
     measure('link_10000s_snapshot_bytes', job.bytes);
   });
 
+  test("a speed chosen while a link's run is replayed is the one it runs at when it lands", async ({ app: W }) => {
+    test.setTimeout(6 * STATE_MS);
+    const w = await openNow(W, `${LINK_600}&speed=0`);
+    expect(w.state.replaying, 'the replay pending').not.toBeNull();
+    expect(await W.call('speed', 10)).toBe('');
+    const landed = await W.waitState((s) => s.replaying === null && s.t >= 600, 'the replay landed', 4 * STATE_MS);
+    expect(landed.speed, "the student's speed, not the link's speed=0").toBe(10);
+    await W.waitState((s) => s.t > 601, 'the run goes on from 600 s');
+  });
+
   test("a new scenario cancels Compare's catch-up and a link's replay", async ({ app: W, frames: F }) => {
     test.setTimeout(6 * STATE_MS);
     await openNow(W, '#preset=paper1&t=3000');
