@@ -9,9 +9,10 @@
 // frames (the call that steps it at once).
 import { test as base, expect, openLab, measure, STATE_MS } from './lab.mjs';
 
-// The worker's page without Web Workers (the frames' path), beside its app page with them.
+// The worker's page without Web Workers (the frames' path), beside its app page with them: made
+// once per Playwright worker, and paused and frozen between its tests as the app pages are.
 const test = base.extend({
-  frames: [
+  framesPage: [
     async ({ browser, served }, use) => {
       const F = await openLab(browser, served, { ready: false });
       await F.context.addInitScript(() => delete window.Worker);
@@ -21,6 +22,12 @@ const test = base.extend({
     },
     { scope: 'worker' },
   ],
+  frames: async ({ framesPage: F }, use) => {
+    await F.lifecycle('active');
+    await use(F);
+    await F.call('speed', 0).catch(() => {});
+    await F.lifecycle('frozen').catch(() => {});
+  },
 });
 
 const LINK_600 = '#preset=paper1&t=600';
