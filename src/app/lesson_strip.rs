@@ -67,8 +67,13 @@ trait Named {
 impl Named for egui::Response {
     fn named(self, name: impl Into<String>) -> Self {
         let name = name.into();
-        let rect = super::layout_report::xywh(self.rect);
-        super::layout_report::record(&self.ctx, |r| r.lesson_widgets.push((name.clone(), rect)));
+        // The part that takes a tap: a widget under a folding header that is still opening is
+        // clipped, and a tap at the centre of its whole rectangle would miss it.
+        let visible = self.interact_rect;
+        if visible.is_positive() {
+            let rect = super::layout_report::xywh(visible);
+            super::layout_report::record(&self.ctx, |r| r.lesson_widgets.push((name.clone(), rect)));
+        }
         self.accessible_name(name)
     }
 }

@@ -56,6 +56,7 @@ pub struct LayoutReport {
     pub lesson_step: Option<[usize; 2]>,
     /// The judgement of the step's last answer (`right`, `wrong`, `ungraded`, `not judged: …`).
     pub lesson_grade: Option<String>,
-    /// The lesson strip's buttons and fields drawn in the last frame: accessible name, rectangle.
+    /// The lesson strip's buttons and fields drawn in the last frame: accessible name and the part
+    /// of its rectangle that takes a tap (not clipped away).
     pub lesson_widgets: Vec<(String, [f32; 4])>,
 }
